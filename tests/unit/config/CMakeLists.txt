@@ -1,0 +1,1 @@
+leanguard_gtest(config_tests SOURCES yaml_reader_test.cpp DEPS leanguard_config)
