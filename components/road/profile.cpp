@@ -1,0 +1,136 @@
+#include "components/road/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace leanguard::road {
+namespace {
+
+template <typename Record>
+std::size_t record_index(const std::vector<Record>& records, double s_m) {
+  // Last record starting at or before s; records are right-continuous at their start.
+  const auto it = std::upper_bound(records.begin(), records.end(), s_m,
+                                   [](double s, const Record& r) { return s < r.s_m; });
+  return it == records.begin() ? 0 : static_cast<std::size_t>(it - records.begin()) - 1;
+}
+
+template <typename Record>
+void check_sorted(const std::vector<Record>& records) {
+  if (records.empty()) throw std::invalid_argument("a profile needs at least one record");
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (!std::isfinite(records[i].s_m))
+      throw std::invalid_argument("profile record s must be finite");
+    if (i > 0 && !(records[i].s_m > records[i - 1].s_m)) {
+      throw std::invalid_argument("profile records must have increasing s (record " +
+                                  std::to_string(i) + " at s=" + std::to_string(records[i].s_m) +
+                                  ")");
+    }
+  }
+}
+
+}  // namespace
+
+CubicProfile::CubicProfile(double constant) : records_{{0.0, constant, 0.0, 0.0, 0.0}} {
+  if (!std::isfinite(constant)) throw std::invalid_argument("profile value must be finite");
+}
+
+CubicProfile::CubicProfile(std::vector<CubicRecord> records) : records_(std::move(records)) {
+  check_sorted(records_);
+  for (const auto& r : records_) {
+    if (!std::isfinite(r.a) || !std::isfinite(r.b) || !std::isfinite(r.c) || !std::isfinite(r.d))
+      throw std::invalid_argument("profile coefficients must be finite");
+  }
+}
+
+CubicValue CubicProfile::evaluate(double s_m) const {
+  const CubicRecord& r = records_[record_index(records_, s_m)];
+  const double x = s_m - r.s_m;
+  return {r.a + x * (r.b + x * (r.c + x * r.d)), r.b + x * (2.0 * r.c + 3.0 * r.d * x),
+          2.0 * r.c + 6.0 * r.d * x, 6.0 * r.d};
+}
+
+CubicProfile CubicProfile::joined(const CubicProfile& next, double s_join_m) const {
+  std::vector<CubicRecord> out;
+  for (const auto& r : records_) {
+    if (r.s_m < s_join_m) out.push_back(r);
+  }
+  // next's polynomial at its own s = 0 (possibly its first record extrapolated backwards),
+  // re-expanded there so that the join carries next's exact values.
+  const CubicValue v = next.evaluate(0.0);
+  out.push_back({s_join_m, v.value, v.first, 0.5 * v.second, v.third / 6.0});
+  for (auto r : next.records_) {
+    if (r.s_m > 0.0) out.push_back({r.s_m + s_join_m, r.a, r.b, r.c, r.d});
+  }
+  return CubicProfile(std::move(out));
+}
+
+CubicProfile CubicProfile::sum(const std::vector<std::pair<double, const CubicProfile*>>& terms) {
+  std::vector<double> breaks;
+  for (const auto& [weight, profile] : terms) {
+    for (const auto& r : profile->records_) breaks.push_back(r.s_m);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  if (breaks.empty()) return CubicProfile(0.0);
+  std::vector<CubicRecord> out;
+  for (double s : breaks) {
+    CubicRecord r{s, 0.0, 0.0, 0.0, 0.0};
+    for (const auto& [weight, profile] : terms) {
+      // A cubic piece is its own Taylor expansion, so the re-expansion is exact.
+      const CubicValue v = profile->evaluate(s);
+      r.a += weight * v.value;
+      r.b += weight * v.first;
+      r.c += weight * v.second / 2.0;
+      r.d += weight * v.third / 6.0;
+    }
+    out.push_back(r);
+  }
+  return CubicProfile(std::move(out));
+}
+
+StepProfile::StepProfile(double constant) : records_{{0.0, constant}} {
+  if (!std::isfinite(constant)) throw std::invalid_argument("profile value must be finite");
+}
+
+StepProfile::StepProfile(std::vector<StepRecord> records) : records_(std::move(records)) {
+  check_sorted(records_);
+  for (const auto& r : records_) {
+    if (!std::isfinite(r.value)) throw std::invalid_argument("profile value must be finite");
+  }
+}
+
+double StepProfile::value(double s_m) const {
+  return records_[record_index(records_, s_m)].value;
+}
+
+void StepProfile::set_range(double s_begin_m, double s_end_m, double value) {
+  if (!(s_end_m > s_begin_m) || !std::isfinite(value))
+    throw std::invalid_argument("a profile range needs s_end > s_begin and a finite value");
+  const double after = this->value(s_end_m);
+  std::vector<StepRecord> out;
+  for (const auto& r : records_) {
+    if (r.s_m < s_begin_m) out.push_back(r);
+  }
+  out.push_back({s_begin_m, value});
+  out.push_back({s_end_m, after});
+  for (const auto& r : records_) {
+    if (r.s_m > s_end_m) out.push_back(r);
+  }
+  records_ = std::move(out);
+}
+
+StepProfile StepProfile::joined(const StepProfile& next, double s_join_m) const {
+  std::vector<StepRecord> out;
+  for (const auto& r : records_) {
+    if (r.s_m < s_join_m) out.push_back(r);
+  }
+  out.push_back({s_join_m, next.value(0.0)});
+  for (const auto& r : next.records_) {
+    if (r.s_m > 0.0) out.push_back({r.s_m + s_join_m, r.value});
+  }
+  return StepProfile(std::move(out));
+}
+
+}  // namespace leanguard::road

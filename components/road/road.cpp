@@ -1,0 +1,156 @@
+#include "components/road/road.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace leanguard::road {
+namespace {
+
+// Queries this close outside [0, length] are rounding of a caller's s arithmetic.
+constexpr double kEndSlack_m = 1e-9;
+// A lane this close to its centre of curvature would fold over itself.
+constexpr double kMinLaneStretch = 0.05;
+
+std::string at_s(double s_m) {
+  std::ostringstream out;
+  out << " at s=" << s_m << " m";
+  return out.str();
+}
+
+}  // namespace
+
+Road::Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles)
+    : name_(std::move(name)), segments_(std::move(segments)), profiles_(std::move(profiles)) {
+  if (segments_.empty()) throw std::invalid_argument("a road needs at least one segment");
+  double s = 0.0;
+  for (const auto& segment : segments_) {
+    segment_starts_m_.push_back(s);
+    s += segment.length_m();
+  }
+  length_m_ = s;
+  check_profiles();
+}
+
+void Road::check_profiles() const {
+  // Sample every record start plus a 1 m grid and every segment end: cubic pieces cannot hide
+  // a sign change between samples that close on any realistic road.
+  std::vector<double> samples;
+  for (double s = 0.0; s < length_m_; s += 1.0) samples.push_back(s);
+  samples.push_back(length_m_);
+  for (double s0 : segment_starts_m_) samples.push_back(s0);
+  for (const auto* p : {&profiles_.width_m, &profiles_.lane_offset_m}) {
+    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
+  }
+  for (const auto* p : {&profiles_.mu_x, &profiles_.mu_y, &profiles_.speed_limit_mps}) {
+    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
+  }
+  for (double s : samples) {
+    const RoadSurface surface = this->surface(s);
+    if (!(surface.width_m > 0.0)) throw std::invalid_argument("lane width must be > 0" + at_s(s));
+    if (!(surface.mu_x > 0.0 && surface.mu_x <= 2.0 && surface.mu_y > 0.0 && surface.mu_y <= 2.0))
+      throw std::invalid_argument("adhesion mu must lie in (0, 2]" + at_s(s));
+    if (!(surface.speed_limit_mps > 0.0))
+      throw std::invalid_argument("speed limit must be > 0" + at_s(s));
+    const double stretch = 1.0 - reference(s).curvature_1pm * surface.lane_offset_m;
+    if (stretch < kMinLaneStretch)
+      throw std::invalid_argument("lane offset reaches the centre of curvature" + at_s(s));
+  }
+}
+
+std::size_t Road::segment_at(double s_m) const {
+  const auto it = std::upper_bound(segment_starts_m_.begin(), segment_starts_m_.end(), s_m);
+  if (it == segment_starts_m_.begin()) return 0;
+  return static_cast<std::size_t>(it - segment_starts_m_.begin()) - 1;
+}
+
+bool Road::contains(double s_m) const {
+  return s_m >= -kEndSlack_m && s_m <= length_m_ + kEndSlack_m;
+}
+
+CurvePoint Road::reference(double s_m) const {
+  if (!contains(s_m)) {
+    throw std::out_of_range("s=" + std::to_string(s_m) + " m is outside road '" + name_ + "' [0, " +
+                            std::to_string(length_m_) + "]");
+  }
+  const std::size_t i = segment_at(s_m);
+  return segments_[i].evaluate(s_m - segment_starts_m_[i]);
+}
+
+CurvePoint Road::lane(double s_m) const {
+  const CurvePoint ref = reference(s_m);
+  const CubicValue t = profiles_.lane_offset_m.evaluate(s_m);
+  if (t.value == 0.0 && t.first == 0.0 && t.second == 0.0 && t.third == 0.0) return ref;
+  const double k = ref.curvature_1pm;
+  const double k1 = ref.dcurvature_ds_1pm2;
+  // Offset curve P = r + t N: P' = m T + t' N with m = 1 - k t. Curvature = (P' x P'') / |P'|^3
+  // and its rate per metre of lane; the k'' term (non-zero only for poly3/paramPoly3 with a
+  // varying lane offset) is neglected.
+  const double m = 1.0 - k * t.value;
+  const double m1 = -(k1 * t.value + k * t.first);
+  const double a = m * (k * m + t.second) + t.first * (k1 * t.value + 2.0 * k * t.first);
+  const double a1 = m1 * (k * m + t.second) + m * (k1 * m + k * m1 + t.third) +
+                    t.second * (k1 * t.value + 2.0 * k * t.first) +
+                    t.first * (3.0 * k1 * t.first + 2.0 * k * t.second);
+  const double b = m * m + t.first * t.first;
+  const double b1 = 2.0 * m * m1 + 2.0 * t.first * t.second;
+  const double nx = -std::sin(ref.heading_rad);
+  const double ny = std::cos(ref.heading_rad);
+  CurvePoint out;
+  out.x_m = ref.x_m + t.value * nx;
+  out.y_m = ref.y_m + t.value * ny;
+  out.heading_rad = wrap_angle(ref.heading_rad + std::atan2(t.first, m));
+  out.curvature_1pm = a / (b * std::sqrt(b));
+  out.dcurvature_ds_1pm2 = (a1 * b - 1.5 * a * b1) / (b * b * b);
+  return out;
+}
+
+RoadSurface Road::surface(double s_m) const {
+  RoadSurface out;
+  out.bank_rad = profiles_.bank_rad.value(s_m);
+  const CubicValue z = profiles_.elevation_m.evaluate(s_m);
+  out.elevation_m = z.value;
+  out.grade_rad = std::atan(z.first);
+  out.mu_x = profiles_.mu_x.value(s_m);
+  out.mu_y = profiles_.mu_y.value(s_m);
+  out.speed_limit_mps = profiles_.speed_limit_mps.value(s_m);
+  out.width_m = profiles_.width_m.value(s_m);
+  out.lane_offset_m = profiles_.lane_offset_m.value(s_m);
+  return out;
+}
+
+Road chain_roads(const std::vector<Road>& roads, std::string name, double max_gap_m,
+                 double max_kink_rad) {
+  if (roads.empty()) throw std::invalid_argument("a chain needs at least one road");
+  std::vector<Segment> segments;
+  RoadProfiles profiles = roads.front().profiles();
+  double s_join = 0.0;
+  for (std::size_t k = 0; k < roads.size(); ++k) {
+    const Road& road = roads[k];
+    if (k > 0) {
+      const Pose2 end = segments.back().end_pose();
+      const Pose2 start = road.segments().front().start();
+      const double gap = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
+      const double kink = std::abs(wrap_angle(end.heading_rad - start.heading_rad));
+      if (gap > max_gap_m || kink > max_kink_rad) {
+        throw std::invalid_argument("road '" + road.name() + "' does not start where road '" +
+                                    roads[k - 1].name() + "' ends (gap " + std::to_string(gap) +
+                                    " m, kink " + std::to_string(kink) + " rad)");
+      }
+      const RoadProfiles& p = road.profiles();
+      profiles.bank_rad = profiles.bank_rad.joined(p.bank_rad, s_join);
+      profiles.elevation_m = profiles.elevation_m.joined(p.elevation_m, s_join);
+      profiles.lane_offset_m = profiles.lane_offset_m.joined(p.lane_offset_m, s_join);
+      profiles.width_m = profiles.width_m.joined(p.width_m, s_join);
+      profiles.mu_x = profiles.mu_x.joined(p.mu_x, s_join);
+      profiles.mu_y = profiles.mu_y.joined(p.mu_y, s_join);
+      profiles.speed_limit_mps = profiles.speed_limit_mps.joined(p.speed_limit_mps, s_join);
+    }
+    segments.insert(segments.end(), road.segments().begin(), road.segments().end());
+    s_join += road.length_m();
+  }
+  return Road(std::move(name), std::move(segments), std::move(profiles));
+}
+
+}  // namespace leanguard::road

@@ -1,0 +1,77 @@
+#pragma once
+// A road: a reference line made of segments joined end to end, plus its s-dependent profiles
+// and the driving lane (a lateral offset from the reference line). Immutable value type;
+// every query is a pure function of s, so two callers asking for the same s get the same
+// bits (horizons rely on that).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "components/road/curve_point.hpp"
+#include "components/road/profile.hpp"
+#include "components/road/segment.hpp"
+
+namespace leanguard::road {
+
+struct RoadProfiles {
+  CubicProfile bank_rad{0.0};       // superelevation phi_d, MODEL.md sign: > 0 right side low
+  CubicProfile elevation_m{0.0};    // grade is atan(d elevation / ds)
+  CubicProfile lane_offset_m{0.0};  // driving-lane centre, > 0 left of the reference line
+  CubicProfile width_m{3.5};        // width of the driving lane
+  StepProfile mu_x{0.8};            // mapped longitudinal adhesion
+  StepProfile mu_y{0.8};            // mapped lateral adhesion
+  StepProfile speed_limit_mps{100.0 / 3.6};
+};
+
+// Road properties at one s.
+struct RoadSurface {
+  double bank_rad = 0.0;
+  double grade_rad = 0.0;  // > 0 uphill in the direction of increasing s
+  double elevation_m = 0.0;
+  double mu_x = 0.0;
+  double mu_y = 0.0;
+  double speed_limit_mps = 0.0;
+  double width_m = 0.0;
+  double lane_offset_m = 0.0;
+};
+
+class Road {
+ public:
+  // Throws std::invalid_argument: no segments, profile values out of range (width <= 0,
+  // mu outside (0, 2], speed limit <= 0), or a lane offset reaching the centre of curvature.
+  Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles);
+
+  const std::string& name() const { return name_; }
+  double length_m() const { return length_m_; }
+  const std::vector<Segment>& segments() const { return segments_; }
+  const RoadProfiles& profiles() const { return profiles_; }
+  double segment_start_s(std::size_t index) const { return segment_starts_m_[index]; }
+  // Segment owning s: [start, next start); the last one also owns the road's end.
+  std::size_t segment_at(double s_m) const;
+  bool contains(double s_m) const;
+
+  // Exact reference-line point; throws std::out_of_range when s is outside [0, length].
+  CurvePoint reference(double s_m) const;
+  // Driving-lane centre line at reference s: position, heading, curvature and dkappa/ds of
+  // the offset curve itself (per metre along the lane).
+  CurvePoint lane(double s_m) const;
+  RoadSurface surface(double s_m) const;
+
+ private:
+  void check_profiles() const;
+
+  std::string name_;
+  std::vector<Segment> segments_;
+  std::vector<double> segment_starts_m_;
+  double length_m_ = 0.0;
+  RoadProfiles profiles_;
+};
+
+// Roads joined end to end into one, s continuing across; segments keep their absolute poses.
+// Throws std::invalid_argument when road k's end does not meet road k+1's start within
+// max_gap_m / max_kink_rad.
+Road chain_roads(const std::vector<Road>& roads, std::string name, double max_gap_m = 0.05,
+                 double max_kink_rad = 0.01);
+
+}  // namespace leanguard::road

@@ -1,0 +1,65 @@
+#pragma once
+// One piece of a reference line, OpenDRIVE planView style: a start pose, a length, and a
+// geometry evaluated exactly at any local arc length (no stepping, no tables).
+
+#include <variant>
+
+#include "components/road/curve_point.hpp"
+#include "components/road/pose.hpp"
+
+namespace leanguard::road {
+
+struct LineGeometry {};
+
+struct ArcGeometry {
+  double curvature_1pm = 0.0;  // signed, > 0 left; 0 degenerates to a line
+};
+
+// Clothoid (Euler spiral): curvature varies linearly with arc length.
+struct SpiralGeometry {
+  double curvature_start_1pm = 0.0;
+  double curvature_end_1pm = 0.0;
+};
+
+// OpenDRIVE poly3 (deprecated in 1.6 but still in files): v(u) = a + b u + c u^2 + d u^3 in the
+// local frame of the start pose; s is the true arc length of that graph.
+struct Poly3Geometry {
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+};
+
+// OpenDRIVE paramPoly3: u(p), v(p) cubics in the local frame. p = s - s0 (arcLength) or
+// (s - s0) / length (normalized). As in OpenDRIVE, s maps to p linearly; curvature and its
+// derivative are the true geometric ones of the curve at that p.
+struct ParamPoly3Geometry {
+  double au = 0.0, bu = 1.0, cu = 0.0, du = 0.0;
+  double av = 0.0, bv = 0.0, cv = 0.0, dv = 0.0;
+  bool normalized = true;
+};
+
+using Geometry =
+    std::variant<LineGeometry, ArcGeometry, SpiralGeometry, Poly3Geometry, ParamPoly3Geometry>;
+
+class Segment {
+ public:
+  // Throws std::invalid_argument for a non-finite or non-positive length, non-finite
+  // coefficients, or a paramPoly3 whose parametric speed vanishes (heading undefined).
+  Segment(Pose2 start, double length_m, Geometry geometry);
+
+  // Exact point at local arc length s_local_m, clamped to [0, length].
+  CurvePoint evaluate(double s_local_m) const;
+
+  const Pose2& start() const { return start_; }
+  double length_m() const { return length_m_; }
+  const Geometry& geometry() const { return geometry_; }
+  Pose2 end_pose() const;
+  // Name of the geometry kind as in OpenDRIVE ("line", "arc", "spiral", "poly3", "paramPoly3").
+  const char* kind() const;
+
+ private:
+  Pose2 start_;
+  double length_m_;
+  Geometry geometry_;
+  double poly3_u_end_ = 0.0;  // poly3 only: the u at which the graph's arc length is length_m
+};
+
+}  // namespace leanguard::road
