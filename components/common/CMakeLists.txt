@@ -3,6 +3,9 @@ leanguard_library(leanguard_config
   SOURCES config/config_error.cpp config/yaml_reader.cpp
   PUBLIC_DEPS yaml-cpp)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
-  add_subdirectory(dds)
-endif()
+# leanguard_health: what a process counts about itself (no DDS).
+leanguard_library(leanguard_health
+  SOURCES health/health_counters.cpp health/percentile_window.cpp
+  PUBLIC_DEPS Threads::Threads)
+
+add_subdirectory(dds)

@@ -1,0 +1,207 @@
+#pragma once
+// Typed writers and readers of the wire types, with their QoS from the named XML profile of
+// the topic (topics.hpp). They count what they move in the process's HealthCounters and count
+// deadline misses through a listener that does nothing but increment (no work in callbacks).
+
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+#include "components/common/dds/clock.hpp"
+#include "components/common/dds/participant.hpp"
+#include "components/common/health/health_counters.hpp"
+
+namespace leanguard::dds {
+
+namespace detail {
+
+class WriterDeadlineCounter : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  explicit WriterDeadlineCounter(health::HealthCounters* counters) : counters_(counters) {}
+  void on_offered_deadline_missed(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status) override {
+    if (counters_)
+      counters_->deadline_misses += static_cast<std::uint64_t>(status.total_count_change);
+  }
+
+ private:
+  health::HealthCounters* counters_;
+};
+
+class ReaderDeadlineCounter : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit ReaderDeadlineCounter(health::HealthCounters* counters) : counters_(counters) {}
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
+    if (counters_)
+      counters_->deadline_misses += static_cast<std::uint64_t>(status.total_count_change);
+  }
+
+ private:
+  health::HealthCounters* counters_;
+};
+
+// Blocks on a status condition until `done()` holds or the timeout passes.
+template <class Entity, class Done>
+bool wait_for_status(Entity& entity, eprosima::fastdds::dds::StatusMask mask, Done done,
+                     std::chrono::milliseconds timeout) {
+  using namespace eprosima::fastdds::dds;
+  StatusCondition& condition = entity.get_statuscondition();
+  condition.set_enabled_statuses(mask);
+  WaitSet waitset;
+  waitset.attach_condition(condition);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return false;
+    ConditionSeq active;
+    const auto left_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+    waitset.wait(active, eprosima::fastrtps::Duration_t(
+                             static_cast<std::int32_t>(left_ns / 1'000'000'000),
+                             static_cast<std::uint32_t>(left_ns % 1'000'000'000)));
+  }
+  return true;
+}
+
+}  // namespace detail
+
+template <class T>
+class Writer {
+ public:
+  Writer(Participant& participant, health::HealthCounters* counters = nullptr)
+      : participant_(participant), listener_(counters), counters_(counters) {
+    const std::string profile = qos_profile_name<T>(participant.config().mode);
+    writer_ = participant.publisher().create_datawriter_with_profile(
+        &participant.topic<T>(), profile, &listener_,
+        eprosima::fastdds::dds::StatusMask::offered_deadline_missed());
+    if (writer_ == nullptr) {
+      throw SetupError(participant.config().profiles_file + ": cannot create a writer for " +
+                       std::string(TopicTraits<T>::topic_name) + " from data_writer profile '" +
+                       profile + "'");
+    }
+  }
+  ~Writer() { participant_.publisher().delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Stamps the sample's publish_stamp with the wall clocks (its sim_time_s is the caller's) and
+  // writes it. False when Fast DDS refused (for example a reliable writer blocked too long).
+  bool write(T& sample) {
+    auto& stamp = sample.header().publish_stamp();
+    stamp.monotonic_ns(monotonic_ns());
+    stamp.realtime_ns(realtime_ns());
+    const bool ok = writer_->write(&sample);
+    if (ok && counters_) ++counters_->samples_out;
+    return ok;
+  }
+
+  int matched_readers() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+  // Waits (on the writer's matched status, not by sleeping) until at least `count` readers match.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout) {
+    return detail::wait_for_status(
+        *writer_, eprosima::fastdds::dds::StatusMask::publication_matched(),
+        [&] { return matched_readers() >= count; }, timeout);
+  }
+
+  // Reliable writers: waits until every matched reader acknowledged every sample.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto ms = timeout.count();
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(ms / 1000),
+               static_cast<std::uint32_t>((ms % 1000) * 1'000'000))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
+  eprosima::fastdds::dds::DataWriter& get() { return *writer_; }
+
+ private:
+  Participant& participant_;
+  detail::WriterDeadlineCounter listener_;
+  health::HealthCounters* counters_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+template <class T>
+class Reader {
+ public:
+  Reader(Participant& participant, health::HealthCounters* counters = nullptr)
+      : participant_(participant), listener_(counters), counters_(counters) {
+    const std::string profile = qos_profile_name<T>(participant.config().mode);
+    reader_ = participant.subscriber().create_datareader_with_profile(
+        &participant.topic<T>(), profile, &listener_,
+        eprosima::fastdds::dds::StatusMask::requested_deadline_missed());
+    if (reader_ == nullptr) {
+      throw SetupError(participant.config().profiles_file + ": cannot create a reader for " +
+                       std::string(TopicTraits<T>::topic_name) + " from data_reader profile '" +
+                       profile + "'");
+    }
+    reader_->get_statuscondition().set_enabled_statuses(
+        eprosima::fastdds::dds::StatusMask::data_available());
+  }
+  ~Reader() { participant_.subscriber().delete_datareader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // Triggers while samples wait to be taken; attach it to an EventLoop.
+  eprosima::fastdds::dds::StatusCondition& data_condition() {
+    return reader_->get_statuscondition();
+  }
+
+  // Takes every waiting sample and calls handle(sample, info) for those carrying data.
+  // Returns how many samples with data were taken. No allocation for plain types.
+  template <class Handle>
+  std::size_t take_each(Handle&& handle) {
+    std::size_t taken = 0;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample_, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++taken;
+      if (counters_) ++counters_->samples_in;
+      handle(static_cast<const T&>(sample_),
+             static_cast<const eprosima::fastdds::dds::SampleInfo&>(info));
+    }
+    return taken;
+  }
+
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+  bool wait_for_writers(int count, std::chrono::milliseconds timeout) {
+    const bool ok = detail::wait_for_status(
+        *reader_, eprosima::fastdds::dds::StatusMask::subscription_matched(),
+        [&] { return matched_writers() >= count; }, timeout);
+    reader_->get_statuscondition().set_enabled_statuses(
+        eprosima::fastdds::dds::StatusMask::data_available());
+    return ok;
+  }
+
+  eprosima::fastdds::dds::DataReader& get() { return *reader_; }
+
+ private:
+  Participant& participant_;
+  detail::ReaderDeadlineCounter listener_;
+  health::HealthCounters* counters_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  T sample_;
+};
+
+}  // namespace leanguard::dds

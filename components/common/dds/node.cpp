@@ -1,0 +1,68 @@
+#include "components/common/dds/node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "components/common/dds/health_publisher.hpp"
+#include "components/common/dds/shutdown_signal.hpp"
+
+namespace leanguard::dds {
+namespace {
+
+// Keys every node's config file may carry.
+struct CommonNodeConfig {
+  double health_period_s = 0.5;
+};
+
+CommonNodeConfig read_node_config(const std::string& file, const NodeSpec& spec) {
+  CommonNodeConfig common;
+  if (file.empty()) return common;
+  auto map = config::YamlMap::load_file(file);
+  common.health_period_s = map.optional_double("health_period_s", common.health_period_s,
+                                               config::Bounds::closed(0.05, 60.0));
+  spec.read_config(map);
+  map.finish();
+  return common;
+}
+
+}  // namespace
+
+int run_node(int argc, char** argv, const NodeSpec& spec,
+             const std::function<void(NodeContext&)>& body) {
+  ShutdownSignal shutdown;  // first, before any thread exists
+  NodeCommandLine command_line(spec.name, spec.description);
+  spec.add_options(command_line.app());
+  if (auto exit_code = command_line.parse(argc, argv)) return *exit_code;
+  const NodeOptions& options = command_line.options();
+
+  try {
+    const CommonNodeConfig common = read_node_config(options.config_file, spec);
+    health::HealthCounters counters;
+    Participant participant(options.participant_config());
+    EventLoop loop;
+    shutdown.on_signal([&loop](int) { loop.request_stop(); });
+    HealthPublisher health(
+        participant, spec.name, counters,
+        std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
+    spdlog::info("joined domain {} with profile '{}' ({}), mode {}", options.domain_id,
+                 options.dds_profile, options.dds_profiles_file, to_string(options.mode));
+    NodeContext context{options, participant, counters, loop};
+    body(context);
+    counters.set_state(health::ProcessState::kStopping);
+    spdlog::info("stopping{}",
+                 shutdown.received() ? " on signal " + std::to_string(shutdown.received()) : "");
+  } catch (const config::ConfigError& e) {
+    std::cerr << spec.name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const SetupError& e) {
+    std::cerr << spec.name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << spec.name << ": fatal: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace leanguard::dds

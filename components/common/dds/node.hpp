@@ -1,0 +1,40 @@
+#pragma once
+// The frame every LeanGuard node main runs in, so that each main reads as a recipe of its own
+// endpoints and handlers:
+//   signals blocked -> flags parsed -> node config read (before anything starts) ->
+//   participant from the validated profile -> health at 2 Hz -> the node's body -> clean stop.
+// Exit codes: 0 after a clean stop (SIGINT/SIGTERM or the body returning), 2 for bad flags,
+// config files or DDS profiles (nothing was started), 1 for a failure while running.
+
+#include <functional>
+#include <string>
+
+#include "components/common/config/yaml_reader.hpp"
+#include "components/common/dds/event_loop.hpp"
+#include "components/common/dds/node_command_line.hpp"
+#include "components/common/dds/participant.hpp"
+#include "components/common/health/health_counters.hpp"
+
+namespace leanguard::dds {
+
+struct NodeSpec {
+  std::string name;         // process kind, also the health topic's component_name
+  std::string description;  // first line of --help
+  // Adds the node's own flags.
+  std::function<void(CLI::App&)> add_options = [](CLI::App&) {};
+  // Reads the node's own keys of its --config file (the common ones are read already); throw
+  // config::ConfigError, or call map.fail_at(), for bad values.
+  std::function<void(config::YamlMap&)> read_config = [](config::YamlMap&) {};
+};
+
+struct NodeContext {
+  const NodeOptions& options;
+  Participant& participant;
+  health::HealthCounters& counters;
+  EventLoop& loop;  // stopped by SIGINT/SIGTERM
+};
+
+int run_node(int argc, char** argv, const NodeSpec& spec,
+             const std::function<void(NodeContext&)>& body);
+
+}  // namespace leanguard::dds

@@ -1,0 +1,89 @@
+#include "components/common/dds/node_command_line.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <fastdds/dds/log/Log.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#ifndef LEANGUARD_SOURCE_CONFIG_DIR
+#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
+#endif
+
+namespace leanguard::dds {
+
+std::string default_profiles_file() {
+  if (const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); file && *file) return file;
+  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) {
+    return std::string(dir) + "/dds/leanguard_profiles.xml";
+  }
+  return std::string(LEANGUARD_SOURCE_CONFIG_DIR) + "/dds/leanguard_profiles.xml";
+}
+
+NodeCommandLine::NodeCommandLine(std::string program, std::string description)
+    : app_(std::move(description), std::move(program)) {
+  if (const char* domain = std::getenv("LEANGUARD_DOMAIN"); domain && *domain) {
+    // Validated like the flag: a bad environment value is a bad flag, not a silent 0.
+    app_.add_option("--domain", options_.domain_id, "DDS domain id (env LEANGUARD_DOMAIN)")
+        ->check(CLI::Range(0, 232))
+        ->envname("LEANGUARD_DOMAIN");
+  } else {
+    app_.add_option("--domain", options_.domain_id, "DDS domain id (env LEANGUARD_DOMAIN)")
+        ->check(CLI::Range(0, 232))
+        ->capture_default_str();
+  }
+  app_.add_option("--config", options_.config_file, "node parameters (YAML)")
+      ->check(CLI::ExistingFile);
+  options_.dds_profiles_file = default_profiles_file();
+  app_.add_option("--dds-profiles", options_.dds_profiles_file,
+                  "Fast DDS XML profiles file (default: FASTRTPS_DEFAULT_PROFILES_FILE or "
+                  "config/dds/leanguard_profiles.xml)")
+      ->capture_default_str();
+  app_.add_option("--dds-profile", options_.dds_profile,
+                  "participant profile in that file: localhost, lan, discovery_client, ...")
+      ->envname("LEANGUARD_DDS_PROFILE")
+      ->capture_default_str();
+  app_.add_option("--mode", mode_text_, "timing mode, picks the per-sample QoS profiles")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+  app_.add_option("--log-level", options_.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+}
+
+std::optional<int> NodeCommandLine::parse(int argc, char** argv) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app_.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app_.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << app_.get_name() << ": error: " << e.what() << "\n"
+              << "Run with --help for the list of flags.\n";
+    return 2;
+  }
+  options_.mode = mode_text_ == "lockstep" ? TimingMode::kLockstep : TimingMode::kRealtime;
+  // Only the file chosen here may shape the participant: stop Fast DDS from loading another
+  // one behind our back (its environment variable, or a DEFAULT_FASTRTPS_PROFILES.xml in the
+  // working directory).
+  unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
+  configure_logging(app_.get_name(), options_.log_level);
+  return std::nullopt;
+}
+
+void configure_logging(const std::string& program, const std::string& level) {
+  auto logger = spdlog::stderr_color_mt(program);
+  logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  logger->set_level(spdlog::level::from_str(level));
+  spdlog::set_default_logger(logger);
+  using eprosima::fastdds::dds::Log;
+  Log::SetVerbosity(logger->level() <= spdlog::level::debug ? Log::Warning : Log::Error);
+}
+
+}  // namespace leanguard::dds

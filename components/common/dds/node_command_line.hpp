@@ -1,0 +1,56 @@
+#pragma once
+// The flags every LeanGuard process shares (SYSTEM.md "Operations"), parsed with CLI11:
+//   --help  --config FILE  --domain N  --dds-profiles FILE  --dds-profile NAME
+//   --mode realtime|lockstep  --log-level LEVEL
+// Nodes add their own options to app() before parse(). Bad flags print one clear message
+// naming the flag and make the process exit 2.
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "components/common/dds/participant.hpp"
+
+namespace leanguard::dds {
+
+struct NodeOptions {
+  std::string config_file;  // node parameters (YAML); empty = defaults
+  int domain_id = 0;
+  std::string dds_profiles_file;
+  std::string dds_profile = "localhost";
+  TimingMode mode = TimingMode::kRealtime;
+  std::string log_level = "info";
+
+  ParticipantConfig participant_config() const {
+    return {domain_id, dds_profiles_file, dds_profile, mode};
+  }
+};
+
+// Where the profiles file is looked for when --dds-profiles is not given:
+// FASTRTPS_DEFAULT_PROFILES_FILE, then $LEANGUARD_CONFIG_DIR/dds/leanguard_profiles.xml, then
+// the config/ folder of the source tree this binary was built from.
+std::string default_profiles_file();
+
+class NodeCommandLine {
+ public:
+  NodeCommandLine(std::string program, std::string description);
+
+  CLI::App& app() { return app_; }
+
+  // Parses argv. Returns an exit code when the process must end now (0 after --help, 2 for
+  // bad flags, with the message printed), nothing when it may go on.
+  std::optional<int> parse(int argc, char** argv);
+
+  const NodeOptions& options() const { return options_; }
+
+ private:
+  CLI::App app_;
+  NodeOptions options_;
+  std::string mode_text_ = "realtime";
+};
+
+// spdlog's level from --log-level; Fast DDS's own log goes to warnings at debug and below.
+void configure_logging(const std::string& program, const std::string& level);
+
+}  // namespace leanguard::dds

@@ -1,0 +1,95 @@
+#include "components/common/dds/participant.hpp"
+
+#include <tinyxml2.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include <filesystem>
+#include <set>
+
+#include "components/common/dds/profile_policy.hpp"
+
+namespace leanguard::dds {
+namespace {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastdds::dds::DomainParticipantQos;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+}  // namespace
+
+void load_profiles_file(const std::string& path) {
+  static std::set<std::string> loaded;
+  const std::string canonical =
+      std::filesystem::exists(path) ? std::filesystem::canonical(path).string() : path;
+  if (loaded.count(canonical)) return;
+  if (!std::filesystem::is_regular_file(path)) {
+    throw SetupError(path + ": DDS profiles file not found");
+  }
+  tinyxml2::XMLDocument document;
+  if (document.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw SetupError(path + ":" + std::to_string(document.ErrorLineNum()) +
+                     ": DDS profiles file is not well-formed XML: " + document.ErrorStr());
+  }
+  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) !=
+      ReturnCode::RETCODE_OK) {
+    throw SetupError(path +
+                     ": Fast DDS rejected the profiles file (its parser's message is on stdout; "
+                     "an unknown element makes it reject the whole file)");
+  }
+  loaded.insert(canonical);
+}
+
+Participant::Participant(const ParticipantConfig& config) : config_(config) {
+  if (config.domain_id < 0 || config.domain_id > 232) {
+    throw SetupError("--domain: " + std::to_string(config.domain_id) +
+                     " is outside Fast DDS's domain range 0-232");
+  }
+  load_profiles_file(config.profiles_file);
+  auto* factory = DomainParticipantFactory::get_instance();
+  DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config.profile_name, qos) !=
+      ReturnCode::RETCODE_OK) {
+    throw SetupError(config.profiles_file + ": no participant profile named '" +
+                     config.profile_name + "'");
+  }
+  const auto problems = check_participant_qos(qos, required_scope(config.profile_name));
+  if (!problems.empty()) {
+    std::string text =
+        config.profiles_file + ": participant profile '" + config.profile_name + "' is refused:";
+    for (const auto& problem : problems) text += "\n  - it " + problem;
+    throw SetupError(text);
+  }
+  participant_ = factory->create_participant_with_profile(
+      static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), config.profile_name);
+  if (participant_ == nullptr) {
+    throw SetupError(config.profiles_file +
+                     ": Fast DDS could not create a participant from profile '" +
+                     config.profile_name + "' on domain " + std::to_string(config.domain_id));
+  }
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw SetupError("Fast DDS could not create the publisher or subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+eprosima::fastdds::dds::Topic& Participant::topic_for(const std::string& topic_name,
+                                                      eprosima::fastdds::dds::TypeSupport type) {
+  if (auto found = topics_.find(topic_name); found != topics_.end()) return *found->second;
+  if (type.register_type(participant_) != ReturnCode::RETCODE_OK) {
+    throw SetupError("cannot register type " + type.get_type_name());
+  }
+  auto* topic = participant_->create_topic(topic_name, type.get_type_name(),
+                                           eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw SetupError("cannot create topic " + topic_name);
+  topics_.emplace(topic_name, topic);
+  return *topic;
+}
+
+}  // namespace leanguard::dds

@@ -1,0 +1,61 @@
+#pragma once
+// The process's one DomainParticipant, created from a named profile of a validated Fast DDS XML
+// file, with one publisher and one subscriber. Owns the topics (one per wire type, registered on
+// first use). Every failure to set up is a SetupError naming the file and the profile.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <string>
+
+#include "components/common/dds/setup_error.hpp"
+#include "components/common/dds/topics.hpp"
+
+namespace leanguard::dds {
+
+struct ParticipantConfig {
+  int domain_id = 0;
+  std::string profiles_file;                // Fast DDS XML with LeanGuard's profiles
+  std::string profile_name = "localhost";   // participant profile in that file
+  TimingMode mode = TimingMode::kRealtime;  // picks the per-sample topics' QoS profiles
+};
+
+// Loads the profiles file into Fast DDS, after checking that it exists and is well-formed XML
+// (so that errors name file and line; Fast DDS itself only says "rejected"). Idempotent.
+void load_profiles_file(const std::string& path);
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantConfig& config);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant& get() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+  const ParticipantConfig& config() const { return config_; }
+
+  template <class T>
+  eprosima::fastdds::dds::Topic& topic() {
+    using Traits = TopicTraits<T>;
+    return topic_for(std::string(Traits::topic_name),
+                     eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType()));
+  }
+
+ private:
+  eprosima::fastdds::dds::Topic& topic_for(const std::string& topic_name,
+                                           eprosima::fastdds::dds::TypeSupport type);
+
+  ParticipantConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace leanguard::dds

@@ -1,0 +1,1 @@
+leanguard_executable(risk_estimator_node OUTPUT_NAME risk_estimator SOURCES risk_estimator_main.cpp DEPS leanguard_dds)

@@ -1,0 +1,1 @@
+leanguard_executable(road_map_node OUTPUT_NAME road_map SOURCES road_map_main.cpp DEPS leanguard_dds)

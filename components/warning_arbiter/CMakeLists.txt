@@ -1,0 +1,1 @@
+leanguard_executable(warning_arbiter_node OUTPUT_NAME warning_arbiter SOURCES warning_arbiter_main.cpp DEPS leanguard_dds)
