@@ -3,6 +3,6 @@
 leanguard_library(leanguard_road
   SOURCES
     segment.cpp spiral.cpp poly3.cpp param_poly3.cpp profile.cpp road.cpp
-    horizon.cpp map_matcher.cpp road_yaml.cpp
+    horizon.cpp map_matcher.cpp road_yaml.cpp opendrive.cpp
   PUBLIC_DEPS leanguard_config Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)

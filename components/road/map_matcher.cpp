@@ -8,6 +8,8 @@ namespace leanguard::road {
 namespace {
 
 constexpr double kFootTolerance_m = 1e-11;
+// A point exactly abeam an end has a residual of rounding size there: it is on the road.
+constexpr double kEndResidual_m = 1e-9;
 
 bool positive_finite(double v) {
   return std::isfinite(v) && v > 0.0;
@@ -93,6 +95,9 @@ bool MapMatcher::search(const Pose2& pose, double s_from, double s_to, bool glob
                   : s_from + span * static_cast<double>(i) / static_cast<double>(intervals);
     residual[i] = foot_residual(pose, grid[i]);
   }
+  for (double* end : {&residual.front(), &residual.back()}) {
+    if (std::abs(*end) <= kEndResidual_m) *end = 0.0;
+  }
   std::vector<Candidate> candidates;
   const auto add = [&](double s, OffMapReason reason) {
     for (const auto& c : candidates) {
@@ -100,7 +105,7 @@ bool MapMatcher::search(const Pose2& pose, double s_from, double s_to, bool glob
     }
     candidates.push_back(describe(pose, s, reason));
   };
-  if (s_from <= 0.0 && residual.front() < 0.0) add(0.0, OffMapReason::kBeforeStart);
+  if (s_from <= 0.0 && residual.front() < -kEndResidual_m) add(0.0, OffMapReason::kBeforeStart);
   for (std::size_t i = 0; i < intervals; ++i) {
     const double g0 = residual[i];
     const double g1 = residual[i + 1];
@@ -113,7 +118,7 @@ bool MapMatcher::search(const Pose2& pose, double s_from, double s_to, bool glob
         add(refine(pose, grid[i], grid[i + 1]), OffMapReason::kNone);
     }
   }
-  if (s_to >= length && residual.back() > 0.0) add(length, OffMapReason::kBeyondEnd);
+  if (s_to >= length && residual.back() > kEndResidual_m) add(length, OffMapReason::kBeyondEnd);
 
   bool found = false;
   double best_cost = 0.0;
