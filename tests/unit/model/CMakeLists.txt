@@ -5,3 +5,7 @@ leanguard_gtest(model_equations_tests SOURCES lagrangian_test.cpp DEPS leanguard
 foreach(t model_parameters_tests model_equations_tests)
   target_compile_definitions(${t} PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+leanguard_gtest(model_linearization_tests SOURCES linearization_test.cpp DEPS leanguard_model
+  LABELS model)
+target_compile_definitions(model_linearization_tests PRIVATE
+  LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

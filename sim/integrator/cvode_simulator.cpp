@@ -1,0 +1,269 @@
+#include "sim/integrator/cvode_simulator.hpp"
+
+#include <cvode/cvode_ls.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace leanguard::integrator {
+namespace {
+
+using model::kStateSize;
+
+enum RootIndex : int {
+  kRootRoll = 0,
+  kRootRearSlip,
+  kRootFrontBand,
+  kRootRearBand,
+  kRootFrontTimer,
+  kRootRearTimer,
+  kRootRoad,
+};
+
+void check(int flag, const char* call) {
+  if (flag < 0) {
+    throw std::runtime_error(std::string("CVODE: ") + call +
+                             " failed: " + CVodeGetReturnFlagName(flag));
+  }
+}
+
+template <class T>
+T* require(T* pointer, const char* what) {
+  if (pointer == nullptr) throw std::runtime_error(std::string("SUNDIALS: cannot create ") + what);
+  return pointer;
+}
+
+void copy_to(const model::StateVector& x, N_Vector v) {
+  std::copy(x.data(), x.data() + kStateSize, N_VGetArrayPointer(v));
+}
+
+model::StateVector copy_from(N_Vector v) {
+  return Eigen::Map<const model::StateVector>(N_VGetArrayPointer(v));
+}
+
+}  // namespace
+
+model::StateVector default_absolute_tolerances() {
+  model::StateVector atol;
+  atol << 1e-4, 1e-4, 1e-7,  // x, y [m], yaw [rad]
+      1e-7, 1e-7,            // roll, chest lean [rad]
+      1e-6, 1e-6, 1e-7,      // u, v [m/s], r [rad/s]
+      1e-6, 1e-6,            // roll and chest rates [rad/s]
+      1e-3, 1e-3;            // tyre forces [N]
+  return atol;
+}
+
+CvodeSimulator::CvodeSimulator(model::DipModel dip_model, const model::DipState& initial_state,
+                               double initial_time_s, CvodeSettings settings,
+                               LossOfControlLimits limits, RoadMarginFunction road_margin)
+    : model_(std::move(dip_model)),
+      settings_(std::move(settings)),
+      limits_(limits),
+      road_margin_(std::move(road_margin)),
+      state_(initial_state),
+      time_s_(initial_time_s) {
+  if (!(settings_.relative_tolerance > 0.0) || !(settings_.absolute_tolerances.minCoeff() > 0.0)) {
+    throw std::invalid_argument("CVODE tolerances must be positive");
+  }
+  if (!initial_state.to_vector().allFinite() || !std::isfinite(initial_time_s)) {
+    throw std::invalid_argument("initial state and time must be finite");
+  }
+  SUNContext raw_context = nullptr;
+  if (SUNContext_Create(nullptr, &raw_context) != 0) {
+    throw std::runtime_error("SUNDIALS: cannot create a context");
+  }
+  context_.reset(raw_context);
+  y_.reset(require(N_VNew_Serial(kStateSize, raw_context), "state vector"));
+  absolute_tolerances_.reset(require(N_VNew_Serial(kStateSize, raw_context), "tolerances"));
+  copy_to(initial_state.to_vector(), y_.get());
+  copy_to(settings_.absolute_tolerances, absolute_tolerances_.get());
+
+  cvode_.reset(require(CVodeCreate(CV_BDF, raw_context), "CVODE memory"));
+  void* cv = cvode_.get();
+  check(CVodeInit(cv, &CvodeSimulator::rhs_callback, initial_time_s, y_.get()), "CVodeInit");
+  check(CVodeSVtolerances(cv, settings_.relative_tolerance, absolute_tolerances_.get()),
+        "CVodeSVtolerances");
+  check(CVodeSetUserData(cv, this), "CVodeSetUserData");
+  jacobian_.reset(require(SUNDenseMatrix(kStateSize, kStateSize, raw_context), "dense matrix"));
+  linear_solver_.reset(
+      require(SUNLinSol_Dense(y_.get(), jacobian_.get(), raw_context), "dense linear solver"));
+  // Newton iteration is CVODE's default nonlinear solver; the dense Jacobian comes from
+  // CVODE's difference quotients.
+  check(CVodeSetLinearSolver(cv, linear_solver_.get(), jacobian_.get()), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(cv, settings_.max_steps_per_interval), "CVodeSetMaxNumSteps");
+  if (settings_.max_step_s > 0.0)
+    check(CVodeSetMaxStep(cv, settings_.max_step_s), "CVodeSetMaxStep");
+
+  const int root_count = road_margin_ ? 7 : 6;
+  check(CVodeRootInit(cv, root_count, &CvodeSimulator::root_callback), "CVodeRootInit");
+  // Safety margins fire only when falling through zero; the saturation band both ways.
+  std::array<int, 7> directions = {-1, -1, 0, 0, -1, -1, -1};
+  check(CVodeSetRootDirection(cv, directions.data()), "CVodeSetRootDirection");
+  check(CVodeSetNoInactiveRootWarn(cv), "CVodeSetNoInactiveRootWarn");
+  reset(initial_state, initial_time_s);
+}
+
+CvodeSimulator::~CvodeSimulator() = default;
+
+void CvodeSimulator::reset(const model::DipState& state, double time_s) {
+  state_ = state;
+  time_s_ = time_s;
+  copy_to(state.to_vector(), y_.get());
+  check(CVodeReInit(cvode_.get(), time_s, y_.get()), "CVodeReInit");
+  update_saturation_bands(state, time_s);
+  start_pending_ = true;
+}
+
+void CvodeSimulator::update_saturation_bands(const model::DipState& state, double time_s) {
+  const model::DipEvaluation e = model_.evaluate(state, inputs_);
+  const LossOfControlMargins m = loss_of_control_margins(state, inputs_, e, limits_);
+  front_band_entry_s_.reset();
+  rear_band_entry_s_.reset();
+  if (m.front_saturation >= 0.0) front_band_entry_s_ = time_s;
+  if (m.rear_saturation >= 0.0) rear_band_entry_s_ = time_s;
+}
+
+int CvodeSimulator::rhs_callback(double /*t*/, N_Vector y, N_Vector y_dot, void* user_data) {
+  return static_cast<CvodeSimulator*>(user_data)->rhs(y, y_dot);
+}
+
+int CvodeSimulator::root_callback(double t, N_Vector y, double* g, void* user_data) {
+  return static_cast<CvodeSimulator*>(user_data)->roots(t, y, g);
+}
+
+int CvodeSimulator::rhs(N_Vector y, N_Vector y_dot) {
+  // No exception may cross CVODE's C frames.
+  try {
+    const model::StateVector x = copy_from(y);
+    const model::StateVector dx = model_.derivative(x, inputs_);
+    if (!dx.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+    copy_to(dx, y_dot);
+    return 0;
+  } catch (...) {
+    return -1;
+  }
+}
+
+int CvodeSimulator::roots(double t, N_Vector y, double* g) {
+  try {
+    const model::DipState s = model::DipState::from_vector(copy_from(y));
+    const model::DipEvaluation e = model_.evaluate(s, inputs_);
+    const LossOfControlMargins m = loss_of_control_margins(s, inputs_, e, limits_);
+    g[kRootRoll] = m.roll_rad2;
+    g[kRootRearSlip] = m.rear_slip_rad2;
+    g[kRootFrontBand] = m.front_saturation;
+    g[kRootRearBand] = m.rear_saturation;
+    // Time left in the band before it counts as a slide; outside the band a constant positive.
+    const double d = limits_.saturation_duration_s;
+    g[kRootFrontTimer] = front_band_entry_s_ ? *front_band_entry_s_ + d - t : 1.0;
+    g[kRootRearTimer] = rear_band_entry_s_ ? *rear_band_entry_s_ + d - t : 1.0;
+    if (road_margin_) g[kRootRoad] = road_margin_(s);
+    for (int i = 0; i < (road_margin_ ? 7 : 6); ++i) {
+      if (!std::isfinite(g[i])) return -1;
+    }
+    return 0;
+  } catch (...) {
+    return -1;
+  }
+}
+
+void CvodeSimulator::record(const LossOfControlEvent& event,
+                            std::optional<LossOfControlEvent>& found) {
+  events_.push_back(event);
+  if (!found) found = event;
+}
+
+void CvodeSimulator::handle_roots(double time_s, std::optional<LossOfControlEvent>& found) {
+  std::array<int, 7> fired{};
+  check(CVodeGetRootInfo(cvode_.get(), fired.data()), "CVodeGetRootInfo");
+  if (fired[kRootFrontBand] > 0) front_band_entry_s_ = time_s;
+  if (fired[kRootFrontBand] < 0) front_band_entry_s_.reset();
+  if (fired[kRootRearBand] > 0) rear_band_entry_s_ = time_s;
+  if (fired[kRootRearBand] < 0) rear_band_entry_s_.reset();
+  if (fired[kRootRoll] != 0) {
+    record({LossOfControlKind::kLowside, SlideCause::kNone, time_s}, found);
+  }
+  if (fired[kRootFrontTimer] != 0) {
+    record({LossOfControlKind::kSlide, SlideCause::kFrontSaturated, time_s}, found);
+  }
+  if (fired[kRootRearTimer] != 0) {
+    record({LossOfControlKind::kSlide, SlideCause::kRearSaturated, time_s}, found);
+  }
+  if (fired[kRootRearSlip] != 0) {
+    record({LossOfControlKind::kSlide, SlideCause::kRearSlipAngle, time_s}, found);
+  }
+  if (road_margin_ && fired[kRootRoad] != 0) {
+    record({LossOfControlKind::kRoadDeparture, SlideCause::kNone, time_s}, found);
+  }
+}
+
+AdvanceResult CvodeSimulator::advance_to(double t_out_s, const model::DipInputs& inputs) {
+  if (!model::is_finite(inputs)) throw std::invalid_argument("inputs must be finite");
+  if (!(t_out_s >= time_s_)) {
+    throw std::invalid_argument("advance_to: output time " + std::to_string(t_out_s) +
+                                " is before the current time " + std::to_string(time_s_));
+  }
+  AdvanceResult result;
+  result.time_s = time_s_;
+  if (t_out_s == time_s_) return result;
+  inputs_ = inputs;
+  if (start_pending_) {
+    start_pending_ = false;
+    // Events already present at the start cannot be found as crossings.
+    const model::DipEvaluation e = model_.evaluate(state_, inputs_);
+    const LossOfControlMargins m = loss_of_control_margins(state_, inputs_, e, limits_);
+    if (m.roll_rad2 <= 0.0)
+      record({LossOfControlKind::kLowside, SlideCause::kNone, time_s_}, result.event);
+    if (road_margin_ && road_margin_(state_) <= 0.0) {
+      record({LossOfControlKind::kRoadDeparture, SlideCause::kNone, time_s_}, result.event);
+    }
+    if (result.event && settings_.stop_at_first_event) return result;
+  }
+  void* cv = cvode_.get();
+  // Never step past the end of the hold interval: the next interval has other inputs.
+  check(CVodeSetStopTime(cv, t_out_s), "CVodeSetStopTime");
+  while (true) {
+    double reached_s = time_s_;
+    const int flag = CVode(cv, t_out_s, y_.get(), &reached_s, CV_NORMAL);
+    if (flag < 0) {
+      throw std::runtime_error(std::string("CVODE failed at t = ") + std::to_string(reached_s) +
+                               " s: " + CVodeGetReturnFlagName(flag));
+    }
+    time_s_ = reached_s;
+    state_ = model::DipState::from_vector(copy_from(y_.get()));
+    result.time_s = time_s_;
+    if (flag == CV_ROOT_RETURN) {
+      handle_roots(reached_s, result.event);
+      if (result.event && settings_.stop_at_first_event) return result;
+      if (reached_s < t_out_s) continue;
+    }
+    break;
+  }
+  time_s_ = t_out_s;  // CV_TSTOP_RETURN lands on t_out exactly
+  result.time_s = time_s_;
+  return result;
+}
+
+std::optional<LossOfControlEvent> CvodeSimulator::first_event() const {
+  if (events_.empty()) return std::nullopt;
+  return events_.front();
+}
+
+IntegratorStatistics CvodeSimulator::statistics() const {
+  IntegratorStatistics s;
+  void* cv = cvode_.get();
+  long rhs = 0, jac_rhs = 0;
+  CVodeGetNumSteps(cv, &s.steps);
+  CVodeGetNumRhsEvals(cv, &rhs);
+  CVodeGetNumLinRhsEvals(cv, &jac_rhs);
+  CVodeGetNumJacEvals(cv, &s.jacobian_evaluations);
+  CVodeGetNumGEvals(cv, &s.root_evaluations);
+  s.rhs_evaluations = rhs + jac_rhs;
+  return s;
+}
+
+}  // namespace leanguard::integrator

@@ -1,0 +1,101 @@
+#pragma once
+// The plant integrator: SUNDIALS CVODE (BDF, Newton, dense direct linear solver) on the DIP
+// model, driven one output interval at a time. The inputs are held constant over each interval
+// (zero-order hold) and CVODE never steps past the interval's end (stop time), so the sampled
+// trajectory is that of the sampled-data system, whatever the internal step sizes are; only the
+// tolerances set its accuracy. Loss-of-control events (MODEL.md section 5) are located by
+// CVODE's root finding.
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "sim/integrator/loss_of_control.hpp"
+#include "sim/integrator/sundials_handles.hpp"
+#include "sim/model/dip_model.hpp"
+
+namespace leanguard::integrator {
+
+// Scales of the state components for the absolute tolerances (what "negligible" means for each).
+model::StateVector default_absolute_tolerances();
+
+struct CvodeSettings {
+  double relative_tolerance = 1e-7;
+  model::StateVector absolute_tolerances = default_absolute_tolerances();
+  double max_step_s = 0.0;              // 0: unlimited (CVODE chooses)
+  long max_steps_per_interval = 20000;  // CVodeSetMaxNumSteps
+  bool stop_at_first_event = false;     // advance_to returns at the event time
+};
+
+// Half the road width minus |lateral offset| for a state (positive on the road). Road geometry
+// lives in the road library; the caller supplies this. Must be continuous in the state.
+using RoadMarginFunction = std::function<double(const model::DipState&)>;
+
+struct AdvanceResult {
+  double time_s = 0.0;                      // reached: t_out, or the event time when stopping
+  std::optional<LossOfControlEvent> event;  // an event found during this call (the first one)
+};
+
+struct IntegratorStatistics {
+  long steps = 0;
+  long rhs_evaluations = 0;  // including those for difference-quotient Jacobians
+  long jacobian_evaluations = 0;
+  long root_evaluations = 0;
+};
+
+class CvodeSimulator {
+ public:
+  CvodeSimulator(model::DipModel model, const model::DipState& initial_state, double initial_time_s,
+                 CvodeSettings settings = {}, LossOfControlLimits limits = {},
+                 RoadMarginFunction road_margin = {});
+  ~CvodeSimulator();
+  CvodeSimulator(const CvodeSimulator&) = delete;
+  CvodeSimulator& operator=(const CvodeSimulator&) = delete;
+
+  // Integrates from time_s() to t_out_s with `inputs` held constant. Throws std::invalid_argument
+  // for non-finite inputs or t_out_s < time_s(), std::runtime_error when CVODE fails (the state
+  // stays at the last time reached).
+  AdvanceResult advance_to(double t_out_s, const model::DipInputs& inputs);
+
+  // Restarts from a new state (CVodeReInit); events found so far are kept.
+  void reset(const model::DipState& state, double time_s);
+
+  double time_s() const { return time_s_; }
+  const model::DipState& state() const { return state_; }
+  const model::DipModel& model() const { return model_; }
+  const std::vector<LossOfControlEvent>& events() const { return events_; }
+  std::optional<LossOfControlEvent> first_event() const;
+  IntegratorStatistics statistics() const;
+
+ private:
+  static int rhs_callback(double t, N_Vector y, N_Vector y_dot, void* user_data);
+  static int root_callback(double t, N_Vector y, double* g, void* user_data);
+  int rhs(N_Vector y, N_Vector y_dot);
+  int roots(double t, N_Vector y, double* g);
+  void update_saturation_bands(const model::DipState& state, double time_s);
+  void handle_roots(double time_s, std::optional<LossOfControlEvent>& found);
+  void record(const LossOfControlEvent& event, std::optional<LossOfControlEvent>& found);
+
+  model::DipModel model_;
+  CvodeSettings settings_;
+  LossOfControlLimits limits_;
+  RoadMarginFunction road_margin_;
+  model::DipInputs inputs_;
+  model::DipState state_;
+  double time_s_ = 0.0;
+  // Discrete state of the slide timers: since when each tyre has been in the saturation band.
+  std::optional<double> front_band_entry_s_;
+  std::optional<double> rear_band_entry_s_;
+  std::vector<LossOfControlEvent> events_;
+  bool start_pending_ = true;  // check for events already present at the first interval
+
+  // Declaration order is destruction order reversed: the context outlives everything using it.
+  sundials::Context context_;
+  sundials::Vector y_;
+  sundials::Vector absolute_tolerances_;
+  sundials::Matrix jacobian_;
+  sundials::LinearSolver linear_solver_;
+  sundials::CvodeMemory cvode_;
+};
+
+}  // namespace leanguard::integrator
