@@ -46,16 +46,16 @@ void Road::check_profiles() const {
   for (const auto* p : {&profiles_.mu_x, &profiles_.mu_y, &profiles_.speed_limit_mps}) {
     for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
   }
+  std::sort(samples.begin(), samples.end());  // report the first bad place along the road
   for (double s : samples) {
     const RoadSurface surface = this->surface(s);
-    if (!(surface.width_m > 0.0)) throw std::invalid_argument("lane width must be > 0" + at_s(s));
+    if (!(surface.width_m > 0.0)) throw InvalidRoad("lane width must be > 0" + at_s(s), s);
     if (!(surface.mu_x > 0.0 && surface.mu_x <= 2.0 && surface.mu_y > 0.0 && surface.mu_y <= 2.0))
-      throw std::invalid_argument("adhesion mu must lie in (0, 2]" + at_s(s));
-    if (!(surface.speed_limit_mps > 0.0))
-      throw std::invalid_argument("speed limit must be > 0" + at_s(s));
+      throw InvalidRoad("adhesion mu must lie in (0, 2]" + at_s(s), s);
+    if (!(surface.speed_limit_mps > 0.0)) throw InvalidRoad("speed limit must be > 0" + at_s(s), s);
     const double stretch = 1.0 - reference(s).curvature_1pm * surface.lane_offset_m;
     if (stretch < kMinLaneStretch)
-      throw std::invalid_argument("lane offset reaches the centre of curvature" + at_s(s));
+      throw InvalidRoad("lane offset reaches the centre of curvature" + at_s(s), s);
   }
 }
 

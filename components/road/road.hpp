@@ -5,6 +5,7 @@
 // bits (horizons rely on that).
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,22 @@ struct RoadSurface {
   double lane_offset_m = 0.0;
 };
 
+// A road whose profiles are invalid somewhere: carries the s so loaders can point at the
+// segment (or record) responsible.
+class InvalidRoad : public std::invalid_argument {
+ public:
+  InvalidRoad(const std::string& what, double s_m) : std::invalid_argument(what), s_m_(s_m) {}
+  double s_m() const { return s_m_; }
+
+ private:
+  double s_m_;
+};
+
 class Road {
  public:
-  // Throws std::invalid_argument: no segments, profile values out of range (width <= 0,
-  // mu outside (0, 2], speed limit <= 0), or a lane offset reaching the centre of curvature.
+  // Throws std::invalid_argument for no segments, and InvalidRoad for profile values out of
+  // range (width <= 0, mu outside (0, 2], speed limit <= 0) or a lane offset reaching the
+  // centre of curvature.
   Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles);
 
   const std::string& name() const { return name_; }

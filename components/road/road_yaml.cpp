@@ -1,5 +1,6 @@
 #include "components/road/road_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -209,8 +210,18 @@ Road read_road_yaml(YamlMap& doc) {
     patch.finish();
   }
   doc.finish();
+  std::vector<double> starts;
+  for (double at = 0.0; const auto& segment : segments) {
+    starts.push_back(at);
+    at += segment.length_m();
+  }
   try {
     return Road(name, std::move(segments), std::move(profiles));
+  } catch (const InvalidRoad& e) {
+    // Point at the segment where the road first goes wrong.
+    const auto it = std::upper_bound(starts.begin(), starts.end(), e.s_m());
+    const auto index = it == starts.begin() ? 0 : static_cast<std::size_t>(it - starts.begin()) - 1;
+    items[index].fail(e.what());
   } catch (const std::invalid_argument& e) {
     doc.fail_at("segments", e.what());
   }

@@ -1,0 +1,3 @@
+name: text
+segments:
+  - {type: line, length_m: ten}

@@ -1,0 +1,3 @@
+name: missing
+segments:
+  - {type: line}

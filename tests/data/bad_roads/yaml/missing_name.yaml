@@ -1,0 +1,3 @@
+description: no name
+segments:
+  - {type: line, length_m: 10}

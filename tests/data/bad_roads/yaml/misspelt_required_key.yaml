@@ -1,0 +1,4 @@
+name: unknown_key
+segments:
+  - type: line
+    lenght_m: 10

@@ -1,0 +1,4 @@
+name: negative
+segments:
+  - {type: line, length_m: 10}
+  - {type: line, length_m: -5}

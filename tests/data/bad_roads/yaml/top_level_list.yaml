@@ -1,0 +1,1 @@
+- {type: line, length_m: 10}
