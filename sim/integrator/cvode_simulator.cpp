@@ -45,6 +45,17 @@ model::StateVector copy_from(N_Vector v) {
   return Eigen::Map<const model::StateVector>(N_VGetArrayPointer(v));
 }
 
+bool same_inputs(const model::DipInputs& a, const model::DipInputs& b) {
+  return a.steer_rad == b.steer_rad &&
+         a.front_longitudinal_force_n == b.front_longitudinal_force_n &&
+         a.rear_longitudinal_force_n == b.rear_longitudinal_force_n &&
+         a.rider_torque_nm == b.rider_torque_nm && a.bank_rad == b.bank_rad &&
+         a.grade_rad == b.grade_rad && a.front_adhesion.mu_x == b.front_adhesion.mu_x &&
+         a.front_adhesion.mu_y == b.front_adhesion.mu_y &&
+         a.rear_adhesion.mu_x == b.rear_adhesion.mu_x &&
+         a.rear_adhesion.mu_y == b.rear_adhesion.mu_y;
+}
+
 }  // namespace
 
 model::StateVector default_absolute_tolerances() {
@@ -110,12 +121,17 @@ CvodeSimulator::CvodeSimulator(model::DipModel dip_model, const model::DipState&
 CvodeSimulator::~CvodeSimulator() = default;
 
 void CvodeSimulator::reset(const model::DipState& state, double time_s) {
+  if (cvode_) accumulate_statistics();
   state_ = state;
   time_s_ = time_s;
   copy_to(state.to_vector(), y_.get());
   check(CVodeReInit(cvode_.get(), time_s, y_.get()), "CVodeReInit");
-  update_saturation_bands(state, time_s);
   start_pending_ = true;
+}
+
+LossOfControlMargins CvodeSimulator::margins_now() const {
+  const model::DipEvaluation e = model_.evaluate(state_, inputs_);
+  return loss_of_control_margins(state_, inputs_, e, limits_);
 }
 
 void CvodeSimulator::update_saturation_bands(const model::DipState& state, double time_s) {
@@ -210,19 +226,46 @@ AdvanceResult CvodeSimulator::advance_to(double t_out_s, const model::DipInputs&
   AdvanceResult result;
   result.time_s = time_s_;
   if (t_out_s == time_s_) return result;
-  inputs_ = inputs;
   if (start_pending_) {
     start_pending_ = false;
+    inputs_ = inputs;
+    update_saturation_bands(state_, time_s_);
     // Events already present at the start cannot be found as crossings.
-    const model::DipEvaluation e = model_.evaluate(state_, inputs_);
-    const LossOfControlMargins m = loss_of_control_margins(state_, inputs_, e, limits_);
-    if (m.roll_rad2 <= 0.0)
+    const LossOfControlMargins m = margins_now();
+    if (m.roll_rad2 <= 0.0) {
       record({LossOfControlKind::kLowside, SlideCause::kNone, time_s_}, result.event);
+    }
+    if (m.rear_slip_rad2 <= 0.0) {
+      record({LossOfControlKind::kSlide, SlideCause::kRearSlipAngle, time_s_}, result.event);
+    }
     if (road_margin_ && road_margin_(state_) <= 0.0) {
       record({LossOfControlKind::kRoadDeparture, SlideCause::kNone, time_s_}, result.event);
     }
-    if (result.event && settings_.stop_at_first_event) return result;
+  } else if (!same_inputs(inputs, inputs_)) {
+    // A new hold value makes the right-hand side jump: restart the BDF history there (CVODE
+    // user guide, "discontinuities in the RHS") rather than letting the error test grind through
+    // it. The step size that worked before is a good first guess for the restart.
+    const LossOfControlMargins before = margins_now();
+    double last_step_s = 0.0;
+    CVodeGetLastStep(cvode_.get(), &last_step_s);
+    accumulate_statistics();
+    check(CVodeReInit(cvode_.get(), time_s_, y_.get()), "CVodeReInit");
+    if (last_step_s > 0.0) check(CVodeSetInitStep(cvode_.get(), last_step_s), "CVodeSetInitStep");
+    inputs_ = inputs;
+    // The jump itself may cross a threshold (bank pushes the true lean past the limit, a brake
+    // force moves a tyre into the saturation band); roots only see continuous crossings.
+    const LossOfControlMargins after = margins_now();
+    if (before.roll_rad2 > 0.0 && after.roll_rad2 <= 0.0) {
+      record({LossOfControlKind::kLowside, SlideCause::kNone, time_s_}, result.event);
+    }
+    if (before.front_saturation < 0.0 && after.front_saturation >= 0.0) {
+      front_band_entry_s_ = time_s_;
+    }
+    if (after.front_saturation < 0.0) front_band_entry_s_.reset();
+    if (before.rear_saturation < 0.0 && after.rear_saturation >= 0.0) rear_band_entry_s_ = time_s_;
+    if (after.rear_saturation < 0.0) rear_band_entry_s_.reset();
   }
+  if (result.event && settings_.stop_at_first_event) return result;
   void* cv = cvode_.get();
   // Never step past the end of the hold interval: the next interval has other inputs.
   check(CVodeSetStopTime(cv, t_out_s), "CVodeSetStopTime");
@@ -253,16 +296,24 @@ std::optional<LossOfControlEvent> CvodeSimulator::first_event() const {
   return events_.front();
 }
 
+void CvodeSimulator::accumulate_statistics() {
+  const IntegratorStatistics now = statistics();
+  finished_ = now;  // CVodeReInit zeroes CVODE's own counters
+}
+
 IntegratorStatistics CvodeSimulator::statistics() const {
-  IntegratorStatistics s;
+  IntegratorStatistics s = finished_;
   void* cv = cvode_.get();
-  long rhs = 0, jac_rhs = 0;
-  CVodeGetNumSteps(cv, &s.steps);
+  long steps = 0, rhs = 0, jac_rhs = 0, jacobians = 0, roots = 0;
+  CVodeGetNumSteps(cv, &steps);
   CVodeGetNumRhsEvals(cv, &rhs);
   CVodeGetNumLinRhsEvals(cv, &jac_rhs);
-  CVodeGetNumJacEvals(cv, &s.jacobian_evaluations);
-  CVodeGetNumGEvals(cv, &s.root_evaluations);
-  s.rhs_evaluations = rhs + jac_rhs;
+  CVodeGetNumJacEvals(cv, &jacobians);
+  CVodeGetNumGEvals(cv, &roots);
+  s.steps += steps;
+  s.rhs_evaluations += rhs + jac_rhs;
+  s.jacobian_evaluations += jacobians;
+  s.root_evaluations += roots;
   return s;
 }
 

@@ -57,7 +57,8 @@ class CvodeSimulator {
   // stays at the last time reached).
   AdvanceResult advance_to(double t_out_s, const model::DipInputs& inputs);
 
-  // Restarts from a new state (CVodeReInit); events found so far are kept.
+  // Restarts from a new state (CVodeReInit); events found so far are kept. Inputs that change
+  // from one interval to the next restart CVODE's history too (the RHS jumps there).
   void reset(const model::DipState& state, double time_s);
 
   double time_s() const { return time_s_; }
@@ -72,6 +73,8 @@ class CvodeSimulator {
   static int root_callback(double t, N_Vector y, double* g, void* user_data);
   int rhs(N_Vector y, N_Vector y_dot);
   int roots(double t, N_Vector y, double* g);
+  LossOfControlMargins margins_now() const;
+  void accumulate_statistics();
   void update_saturation_bands(const model::DipState& state, double time_s);
   void handle_roots(double time_s, std::optional<LossOfControlEvent>& found);
   void record(const LossOfControlEvent& event, std::optional<LossOfControlEvent>& found);
@@ -87,7 +90,9 @@ class CvodeSimulator {
   std::optional<double> front_band_entry_s_;
   std::optional<double> rear_band_entry_s_;
   std::vector<LossOfControlEvent> events_;
-  bool start_pending_ = true;  // check for events already present at the first interval
+  bool start_pending_ = true;
+  IntegratorStatistics finished_;  // counters of the CVODE runs before the last (re)init  // check
+                                   // for events already present at the first interval
 
   // Declaration order is destruction order reversed: the context outlives everything using it.
   sundials::Context context_;
