@@ -260,7 +260,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -268,6 +268,14 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="vehicle_state.lockstep">
@@ -286,7 +294,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -372,7 +380,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -380,6 +388,14 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="road_position.lockstep">
@@ -398,7 +414,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -484,7 +500,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -492,6 +508,14 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="risk.lockstep">
@@ -510,7 +534,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -596,7 +620,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -604,6 +628,14 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="plant_truth.lockstep">
@@ -622,7 +654,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -708,7 +740,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -716,6 +748,14 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="rider_command.lockstep">
@@ -734,7 +774,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -762,7 +802,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -770,6 +810,14 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="road_horizon">
@@ -789,7 +837,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -817,7 +865,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -831,6 +879,14 @@
           </period>
         </deadline>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="warning">
@@ -850,7 +906,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -884,7 +940,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>
@@ -903,6 +959,14 @@
           </announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="health">
@@ -922,7 +986,7 @@
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
-            <sec>1</sec>
+            <sec>5</sec>
             <nanosec>0</nanosec>
           </max_blocking_time>
         </reliability>

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 
 namespace leanguard::dds {
@@ -78,14 +79,23 @@ void HealthPublisher::publish(msg::HealthState state) {
 }
 
 void HealthPublisher::run() {
+  // Besides the period, a change of state is published at once (within one poll), so that a
+  // launcher waiting for RUNNING does not wait a whole period.
+  constexpr auto kStatePoll = std::chrono::milliseconds(20);
   auto next = std::chrono::steady_clock::now() + period_;
+  auto last_state = counters_.state();
   std::unique_lock lock(mutex_);
   while (!stopping_) {
-    if (wake_.wait_until(lock, next, [this] { return stopping_; })) break;
+    const auto wake = std::min(next, std::chrono::steady_clock::now() + kStatePoll);
+    if (wake_.wait_until(lock, wake, [this] { return stopping_; })) break;
+    const auto state = counters_.state();
+    const bool due = std::chrono::steady_clock::now() >= next;
+    if (!due && state == last_state) continue;
+    last_state = state;
     lock.unlock();
     publish_now();
     lock.lock();
-    next += period_;  // absolute schedule: no drift from publication time
+    if (due) next += period_;  // absolute schedule: no drift from publication time
   }
 }
 

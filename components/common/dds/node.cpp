@@ -29,13 +29,14 @@ CommonNodeConfig read_node_config(const std::string& file, const NodeSpec& spec)
 }  // namespace
 
 int run_node(int argc, char** argv, const NodeSpec& spec,
-             const std::function<void(NodeContext&)>& body) {
+             const std::function<int(NodeContext&)>& body) {
   ShutdownSignal shutdown;  // first, before any thread exists
   NodeCommandLine command_line(spec.name, spec.description);
   spec.add_options(command_line.app());
   if (auto exit_code = command_line.parse(argc, argv)) return *exit_code;
   const NodeOptions& options = command_line.options();
 
+  int exit_code = 0;
   try {
     const CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
@@ -48,7 +49,7 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     spdlog::info("joined domain {} with profile '{}' ({}), mode {}", options.domain_id,
                  options.dds_profile, options.dds_profiles_file, to_string(options.mode));
     NodeContext context{options, participant, counters, loop};
-    body(context);
+    exit_code = body(context);
     counters.set_state(health::ProcessState::kStopping);
     spdlog::info("stopping{}",
                  shutdown.received() ? " on signal " + std::to_string(shutdown.received()) : "");
@@ -62,7 +63,7 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     std::cerr << spec.name << ": fatal: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return exit_code;
 }
 
 }  // namespace leanguard::dds

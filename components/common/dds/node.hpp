@@ -3,7 +3,8 @@
 // endpoints and handlers:
 //   signals blocked -> flags parsed -> node config read (before anything starts) ->
 //   participant from the validated profile -> health at 2 Hz -> the node's body -> clean stop.
-// Exit codes: 0 after a clean stop (SIGINT/SIGTERM or the body returning), 2 for bad flags,
+// Exit codes: 0 after a clean stop (SIGINT/SIGTERM), the body's own code when it ends by
+// itself, 2 for bad flags,
 // config files or DDS profiles (nothing was started), 1 for a failure while running.
 
 #include <functional>
@@ -34,7 +35,9 @@ struct NodeContext {
   EventLoop& loop;  // stopped by SIGINT/SIGTERM
 };
 
+// `body` sets up the node's endpoints and handlers, runs node.loop and returns the exit code
+// for a run that ended by itself (0: success).
 int run_node(int argc, char** argv, const NodeSpec& spec,
-             const std::function<void(NodeContext&)>& body);
+             const std::function<int(NodeContext&)>& body);
 
 }  // namespace leanguard::dds

@@ -39,7 +39,9 @@ void load_profiles_file(const std::string& path) {
   loaded.insert(canonical);
 }
 
-Participant::Participant(const ParticipantConfig& config) : config_(config) {
+Participant::Participant(const ParticipantConfig& config,
+                         eprosima::fastdds::dds::DomainParticipantListener* listener)
+    : config_(config) {
   if (config.domain_id < 0 || config.domain_id > 232) {
     throw SetupError("--domain: " + std::to_string(config.domain_id) +
                      " is outside Fast DDS's domain range 0-232");
@@ -60,7 +62,8 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     throw SetupError(text);
   }
   participant_ = factory->create_participant_with_profile(
-      static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), config.profile_name);
+      static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), config.profile_name,
+      listener);
   if (participant_ == nullptr) {
     throw SetupError(config.profiles_file +
                      ": Fast DDS could not create a participant from profile '" +

@@ -4,6 +4,7 @@
 // first use). Every failure to set up is a SetupError naming the file and the profile.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -30,7 +31,9 @@ void load_profiles_file(const std::string& path);
 
 class Participant {
  public:
-  explicit Participant(const ParticipantConfig& config);
+  // `listener` (optional) hears discovery from the first moment; it must outlive the participant.
+  explicit Participant(const ParticipantConfig& config,
+                       eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

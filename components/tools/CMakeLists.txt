@@ -1,0 +1,1 @@
+leanguard_executable(health_monitor SOURCES health_monitor_main.cpp DEPS leanguard_dds)
