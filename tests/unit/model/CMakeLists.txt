@@ -9,3 +9,7 @@ leanguard_gtest(model_linearization_tests SOURCES linearization_test.cpp DEPS le
   LABELS model)
 target_compile_definitions(model_linearization_tests PRIVATE
   LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+leanguard_gtest(model_steady_turn_tests SOURCES steady_turn_test.cpp DEPS leanguard_model
+  LABELS model)
+target_compile_definitions(model_steady_turn_tests PRIVATE
+  LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
