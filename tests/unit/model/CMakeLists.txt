@@ -13,3 +13,6 @@ leanguard_gtest(model_steady_turn_tests SOURCES steady_turn_test.cpp DEPS leangu
   LABELS model)
 target_compile_definitions(model_steady_turn_tests PRIVATE
   LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+leanguard_gtest(model_tyre_tests SOURCES tyre_force_test.cpp DEPS leanguard_model LABELS model)
+target_compile_definitions(model_tyre_tests PRIVATE
+  LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
