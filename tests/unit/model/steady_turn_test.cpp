@@ -147,6 +147,8 @@ TEST(SteadyTurn, SportTourerWithTyreWidthAndWheelSpin) {
   EXPECT_NEAR(std::atan(std::pow(60.0 / 3.6, 2) / (kG * 60.0)) / kDeg, 25.3, 0.05);
   const Equilibrium example = steady_turn(model, 60.0 / 3.6, 60.0, false);
   EXPECT_NEAR(-example.state.roll_rad / kDeg, 29.0, 0.3);
+  std::cout << "[ sport_tourer R 60 m, 60 km/h: roll " << -example.state.roll_rad / kDeg
+            << " deg (MODEL.md: about 29.0) ]\n";
   for (const Turn& turn : kTurns) {
     const double u = turn.speed_kmh / 3.6;
     const Equilibrium e = steady_turn(model, u, turn.radius_m, false);  // rigid rider
