@@ -1,2 +1,18 @@
-# Integration tests: real executables in separate processes, through the launch scripts' helpers.
+# Integration tests: real executables in separate processes, driven by shell scripts that use
+# launch_scripts/lib/processes.sh (start and stop by PID, cleanup on exit). Each script is one
+# ctest test with a DDS domain of its own. Components register theirs in <component>.cmake.
 add_subdirectory(tools)
+set(scripts ${CMAKE_CURRENT_SOURCE_DIR})
+
+leanguard_script_test(node_flags ${scripts}/node_flags.sh TIMEOUT 300)
+leanguard_script_test(node_shutdown ${scripts}/node_shutdown.sh TIMEOUT 120)
+leanguard_script_test(state_roundtrip ${scripts}/state_roundtrip.sh TIMEOUT 180)
+leanguard_script_test(loopback_capture ${scripts}/loopback_capture.sh TIMEOUT 180)
+# The capture test watches the machine's interfaces for this test's ports only, but keep it
+# from overlapping the other network-heavy tests so its positive control is unambiguous.
+set_tests_properties(loopback_capture PROPERTIES RUN_SERIAL TRUE)
+
+file(GLOB component_tests ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(file ${component_tests})
+  include(${file})
+endforeach()

@@ -1,0 +1,73 @@
+# Process bookkeeping for launch scripts and integration tests (source it). Every process is
+# started through lg_start and stopped by its PID, never by name; an EXIT trap stops whatever
+# is still running, so an aborted script leaves nothing behind.
+#   lg_start NAME CMD...   start in the background, output to $LG_LOG_DIR/NAME.log; sets LG_LAST_PID
+#   lg_stop NAME           SIGTERM, wait up to LG_STOP_TIMEOUT_S (default 2) s, then SIGKILL; returns its exit code
+#   lg_stop_all            stop every process still running, last started first
+#   lg_wait NAME [S]       wait for a process to end by itself (timeout S, default 600); returns its exit code
+
+LG_LOG_DIR="${LG_LOG_DIR:-$(mktemp -d -t leanguard.XXXXXX)}"
+mkdir -p "$LG_LOG_DIR"
+declare -gA LG_PID=()
+declare -ga LG_ORDER=()
+declare -gA LG_STOP_MS=()
+LG_LAST_PID=""
+
+lg_start() {
+  local name="$1"
+  shift
+  "$@" > "$LG_LOG_DIR/$name.log" 2>&1 &
+  LG_LAST_PID=$!
+  LG_PID[$name]=$LG_LAST_PID
+  LG_ORDER+=("$name")
+}
+
+lg_running() { kill -0 "${LG_PID[$1]}" 2>/dev/null; }
+
+lg_now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
+
+lg_stop() {
+  local name="$1" pid="${LG_PID[$1]:-}" rc=0
+  [ -n "$pid" ] || return 0
+  local start
+  start=$(lg_now_ms)
+  kill -TERM "$pid" 2>/dev/null || true
+  local deadline=$(( start + ${LG_STOP_TIMEOUT_S:-2} * 1000 ))
+  while kill -0 "$pid" 2>/dev/null && [ "$(lg_now_ms)" -lt "$deadline" ]; do sleep 0.01; done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "lg_stop: $name (pid $pid) ignored SIGTERM for ${LG_STOP_TIMEOUT_S:-2} s; killing it" >&2
+    kill -KILL "$pid" 2>/dev/null || true
+  fi
+  wait "$pid" 2>/dev/null || rc=$?
+  LG_STOP_MS[$name]=$(( $(lg_now_ms) - start ))
+  unset "LG_PID[$name]"
+  return $rc
+}
+
+lg_wait() {
+  local name="$1" timeout_s="${2:-600}" pid="${LG_PID[$1]}" rc=0
+  local deadline=$(( $(lg_now_ms) + timeout_s * 1000 ))
+  while kill -0 "$pid" 2>/dev/null && [ "$(lg_now_ms)" -lt "$deadline" ]; do sleep 0.02; done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "lg_wait: $name (pid $pid) still running after $timeout_s s" >&2
+    lg_stop "$name" || true
+    return 124
+  fi
+  wait "$pid" 2>/dev/null || rc=$?
+  unset "LG_PID[$name]"
+  return $rc
+}
+
+lg_stop_all() {
+  local i status=0
+  for (( i=${#LG_ORDER[@]}-1; i>=0; i-- )); do
+    local name="${LG_ORDER[$i]}"
+    [ -n "${LG_PID[$name]:-}" ] || continue
+    lg_stop "$name" || status=$?
+  done
+  return $status
+}
+
+lg_log() { cat "$LG_LOG_DIR/$1.log"; }
+
+trap 'lg_stop_all >/dev/null 2>&1 || true' EXIT

@@ -1,0 +1,26 @@
+# Shared by the integration test scripts (source it): where the binaries are, the test's own
+# domain, process bookkeeping, and small assertions that count failures.
+set -uo pipefail
+LG_REPO="${LEANGUARD_SOURCE_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
+LG_BIN="${LEANGUARD_BIN_DIR:-$LG_REPO/build/bin}"
+export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-$(( 100 + $$ % 100 ))}"
+export SKIP_DEFAULT_XML_FILE=1
+source "$LG_REPO/launch_scripts/lib/processes.sh"
+
+LG_FAILURES=0
+LG_CHECKS=0
+lg_fail() { echo "FAIL: $*" >&2; LG_FAILURES=$((LG_FAILURES + 1)); }
+lg_pass() { echo "ok: $*"; }
+# lg_check DESCRIPTION COMMAND...: runs the command, counts a failure when it fails.
+lg_check() {
+  local what="$1"; shift
+  LG_CHECKS=$((LG_CHECKS + 1))
+  if "$@"; then lg_pass "$what"; else lg_fail "$what"; fi
+}
+# Prints the closing line ctest-independent tools read, and exits non-zero on any failure.
+lg_finish() {
+  lg_stop_all || true
+  echo "$((LG_CHECKS - LG_FAILURES)) passed, $LG_FAILURES failed"
+  [ "$LG_FAILURES" -eq 0 ]
+  exit $?
+}

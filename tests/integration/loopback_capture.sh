@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# No packet of a LeanGuard deployment on the default profile leaves 127.0.0.1: while the four
+# nodes, a health monitor and a data round trip run, tcpdump on every interface sees no packet
+# to this test's DDS ports off loopback and no multicast at all. Positive control: the same
+# capture on lo does see the deployment's discovery traffic, so an empty result means
+# something.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+if ! command -v tcpdump > /dev/null || ! tcpdump -D > /dev/null 2>&1; then
+  echo "tcpdump missing or not permitted here"
+  [ "${CI:-}" = true ] && exit 1   # in CI it is installed and we are root: a skip would hide a gap
+  exit 77
+fi
+
+# RTPS ports of domain d: 7400 + 250 d + offsets (< 250).
+first_port=$((7400 + 250 * LEANGUARD_DOMAIN))
+last_port=$((first_port + 249))
+off_loopback="(dst net 224.0.0.0/4 or (udp and portrange $first_port-$last_port)) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
+lg_start capture_any tcpdump -i any -n -U -w "$LG_LOG_DIR/any.pcap" "$off_loopback"
+lg_start capture_lo tcpdump -i lo -n -U -w "$LG_LOG_DIR/lo.pcap" "udp and portrange $first_port-$last_port"
+for capture in capture_any capture_lo; do
+  for _ in $(seq 100); do grep -q "listening on" "$LG_LOG_DIR/$capture.log" && break; sleep 0.05; done
+done
+
+expect=""
+for node in plant road_map risk_estimator warning_arbiter; do
+  lg_start "$node" "$LG_BIN/$node" --log-level warn
+  expect="$expect${expect:+,}$node@$LG_LAST_PID"
+done
+lg_start monitor "$LG_BIN/health_monitor" --expect "$expect" --timeout 20 --log-level warn
+lg_check "nodes up" lg_wait monitor 30
+lg_start receiver "$LG_BIN/state_receiver" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
+lg_start sender "$LG_BIN/state_sender" --mode lockstep --vehicles 2 --count 500 --log-level warn
+lg_check "round trip sent" lg_wait sender 60
+lg_check "round trip received" lg_wait receiver 60
+sleep 1.5   # let a few periodic announcements go out too
+for node in plant road_map risk_estimator warning_arbiter; do lg_check "$node stopped cleanly" lg_stop "$node"; done
+sleep 0.3
+lg_stop capture_any || true
+lg_stop capture_lo || true
+
+off_count=$(tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | wc -l)
+lo_count=$(tcpdump -r "$LG_LOG_DIR/lo.pcap" -n 2>/dev/null | wc -l)
+lg_check "no packet off loopback or to multicast (saw $off_count)" test "$off_count" -eq 0
+[ "$off_count" -eq 0 ] || tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | head -20 >&2
+lg_check "control: DDS traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
+lg_finish
