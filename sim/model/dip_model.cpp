@@ -15,6 +15,9 @@ constexpr double kRollingResistanceSpeedScale_mps = 0.5;
 // Lateral offsets a_i (toward -y, i.e. to the right for positive roll) and heights b_i of the two
 // CoGs above O, their first moments and the trigonometry they share (MODEL.md section 2:
 // p_i = (0, -a_i, b_i)).
+}  // namespace
+
+namespace detail {
 struct Pose {
   double s, c;                       // sin, cos of phi
   double st, ct;                     // of theta = phi + phi_r (absolute chest roll)
@@ -24,6 +27,18 @@ struct Pose {
   double first_moment_lateral_kgm;   // S = Mr a1 + Mc a2
   double first_moment_vertical_kgm;  // B = Mr b1 + Mc b2
 };
+
+struct MassMatrixTerms {
+  Matrix5 mass;
+  Matrix5 d_roll;   // dM/dphi
+  Matrix5 d_chest;  // dM/dphi_r
+};
+}  // namespace detail
+
+namespace {
+
+using detail::MassMatrixTerms;
+using detail::Pose;
 
 Pose pose_of(const VehicleParameters& p, double roll_rad, double chest_lean_rad) {
   Pose q{};
@@ -45,12 +60,6 @@ Pose pose_of(const VehicleParameters& p, double roll_rad, double chest_lean_rad)
   q.first_moment_vertical_kgm = p.main_body.mass_kg * q.b1 + p.chest.mass_kg * q.b2;
   return q;
 }
-
-struct MassMatrixTerms {
-  Matrix5 mass;
-  Matrix5 d_roll;   // dM/dphi
-  Matrix5 d_chest;  // dM/dphi_r
-};
 
 void set_symmetric(Matrix5& m, int i, int j, double value) {
   m(i, j) = value;
@@ -134,7 +143,12 @@ Matrix5 DipModel::mass_matrix(const DipState& state) const {
 
 Vector5 DipModel::bias_forces(const DipState& state, double bank_rad) const {
   const Pose q = pose_of(parameters_, state.roll_rad, state.chest_lean_rad);
-  const MassMatrixTerms t = mass_matrix_terms(parameters_, q, gyro_coefficient_kgm_, spin_mass_kg_);
+  return bias_forces_at(q, mass_matrix_terms(parameters_, q, gyro_coefficient_kgm_, spin_mass_kg_),
+                        state, bank_rad);
+}
+
+Vector5 DipModel::bias_forces_at(const Pose& q, const MassMatrixTerms& t, const DipState& state,
+                                 double bank_rad) const {
   const Vector5 w = generalized_velocities(state);
   const double u = state.speed_mps;
   const double v = state.lateral_speed_mps;
@@ -164,9 +178,10 @@ Vector5 DipModel::bias_forces(const DipState& state, double bank_rad) const {
   const double cd = std::cos(bank_rad);
   h[kRowRoll] -=
       kGravity_mps2 * (q.first_moment_vertical_kgm * sd + q.first_moment_lateral_kgm * cd);
-  const double theta_true = state.roll_rad + state.chest_lean_rad + bank_rad;
+  // sin(theta + phi_d) from the pose's theta terms.
+  const double sin_true_chest = q.st * cd + q.ct * sd;
   h[kRowChest] -= kGravity_mps2 * parameters_.chest.mass_kg * parameters_.chest.cog_above_joint_m *
-                  std::sin(theta_true);
+                  sin_true_chest;
   return h;
 }
 
@@ -177,9 +192,15 @@ double DipModel::combined_cog_height_m(const DipState& state) const {
 
 Eigen::Vector2d DipModel::normal_loads(const DipState& state, double bank_rad,
                                        double longitudinal_acceleration_mps2) const {
+  return loads_at(pose_of(parameters_, state.roll_rad, state.chest_lean_rad), bank_rad,
+                  longitudinal_acceleration_mps2);
+}
+
+Eigen::Vector2d DipModel::loads_at(const Pose& q, double bank_rad,
+                                   double longitudinal_acceleration_mps2) const {
   const double mass = parameters_.total_mass_kg();
   const double wheelbase = parameters_.wheelbase_m();
-  const double height = combined_cog_height_m(state);
+  const double height = q.first_moment_vertical_kgm / mass;
   const double static_g = kGravity_mps2 * std::cos(bank_rad);
   const double transfer = height * longitudinal_acceleration_mps2;
   return {mass * (static_g * parameters_.rear_contact_behind_m - transfer) / wheelbase,
@@ -221,34 +242,47 @@ TyreOutputs DipModel::tyre_outputs(const DipState& state, const DipInputs& input
 
 Vector5 DipModel::generalized_forces(const DipState& state, const DipInputs& inputs,
                                      double longitudinal_acceleration_mps2) const {
+  const Pose q = pose_of(parameters_, state.roll_rad, state.chest_lean_rad);
+  return generalized_forces_at(q, state, inputs, longitudinal_acceleration_mps2);
+}
+
+Vector5 DipModel::generalized_forces_at(const Pose& q, const DipState& state,
+                                        const DipInputs& inputs,
+                                        double longitudinal_acceleration_mps2) const {
   const VehicleParameters& p = parameters_;
   const double mass = p.total_mass_kg();
-  const Eigen::Vector2d loads =
-      normal_loads(state, inputs.bank_rad, longitudinal_acceleration_mps2);
-  const TyreOutputs front = tyre_outputs(state, inputs, true, loads[0]);
-  const TyreOutputs rear = tyre_outputs(state, inputs, false, loads[1]);
-  const double fyf = options_.tyre_forces ? front.lateral_force_n : 0.0;
-  const double fyr = options_.tyre_forces ? rear.lateral_force_n : 0.0;
+  const Eigen::Vector2d loads = loads_at(q, inputs.bank_rad, longitudinal_acceleration_mps2);
+  const double fxf = inputs.front_longitudinal_force_n;
+  const double fxr = inputs.rear_longitudinal_force_n;
+  double fyf = 0.0, fyr = 0.0, mx = 0.0, mz = 0.0;
+  if (options_.tyre_forces) {
+    fyf = state.front_lateral_force_n;
+    fyr = state.rear_lateral_force_n;
+    // The contact sits t sin(phi) toward the lean and t (1 - cos(phi)) below the roll axis.
+    mx = -p.front_tyre.crown_radius_m * (loads[0] * q.s - fyf * (1.0 - q.c)) -
+         p.rear_tyre.crown_radius_m * (loads[1] * q.s - fyr * (1.0 - q.c));
+    mz = -p.front_tyre.pneumatic_trail_m * fyf - p.rear_tyre.pneumatic_trail_m * fyr;
+  }
   const double cs = std::cos(inputs.steer_rad);
   const double sn = std::sin(inputs.steer_rad);
-  double drag_n = 0.0;
-  double rolling_n = 0.0;
-  if (options_.resistance) {
-    const double u = state.speed_mps;
-    drag_n = 0.5 * p.resistance.air_density_kgpm3 * p.resistance.drag_area_m2 * u * std::abs(u);
-    rolling_n = p.resistance.rolling_resistance_coeff * mass * kGravity_mps2 *
-                std::cos(inputs.bank_rad) * std::tanh(u / kRollingResistanceSpeedScale_mps);
-  }
-  const double front_lateral_n = front.longitudinal_force_n * sn + fyf * cs;
-  Vector5 q;
-  q[kRowX] = front.longitudinal_force_n * cs - fyf * sn + rear.longitudinal_force_n - drag_n -
-             rolling_n - mass * kGravity_mps2 * std::sin(inputs.grade_rad);
-  q[kRowY] = front_lateral_n + fyr - mass * kGravity_mps2 * std::sin(inputs.bank_rad);
-  q[kRowYaw] = p.front_contact_ahead_m * front_lateral_n - p.rear_contact_behind_m * fyr +
-               front.aligning_moment_nm + rear.aligning_moment_nm;
-  q[kRowRoll] = front.overturning_moment_nm + rear.overturning_moment_nm;
-  q[kRowChest] = inputs.rider_torque_nm;
-  return q;
+  const Eigen::Vector2d resistance = resistance_forces(state.speed_mps, inputs.bank_rad);
+  const double front_lateral_n = fxf * sn + fyf * cs;
+  Vector5 f;
+  f[kRowX] = fxf * cs - fyf * sn + fxr - resistance[0] - resistance[1] -
+             mass * kGravity_mps2 * std::sin(inputs.grade_rad);
+  f[kRowY] = front_lateral_n + fyr - mass * kGravity_mps2 * std::sin(inputs.bank_rad);
+  f[kRowYaw] = p.front_contact_ahead_m * front_lateral_n - p.rear_contact_behind_m * fyr + mz;
+  f[kRowRoll] = mx;
+  f[kRowChest] = inputs.rider_torque_nm;
+  return f;
+}
+
+Eigen::Vector2d DipModel::resistance_forces(double speed_mps, double bank_rad) const {
+  if (!options_.resistance) return Eigen::Vector2d::Zero();
+  const ResistanceParameters& r = parameters_.resistance;
+  return {0.5 * r.air_density_kgpm3 * r.drag_area_m2 * speed_mps * std::abs(speed_mps),
+          r.rolling_resistance_coeff * parameters_.total_mass_kg() * kGravity_mps2 *
+              std::cos(bank_rad) * std::tanh(speed_mps / kRollingResistanceSpeedScale_mps)};
 }
 
 Vector5 DipModel::right_hand_side(const DipState& state, const DipInputs& inputs,
@@ -261,13 +295,16 @@ DipEvaluation DipModel::evaluate(const DipState& state, const DipInputs& inputs)
   const double u = state.speed_mps;
   const double v = state.lateral_speed_mps;
   const double r = state.yaw_rate_radps;
-  const Eigen::LDLT<Matrix5> mass_ldlt(mass_matrix(state));
+  const Pose q = pose_of(parameters_, state.roll_rad, state.chest_lean_rad);
+  const MassMatrixTerms terms =
+      mass_matrix_terms(parameters_, q, gyro_coefficient_kgm_, spin_mass_kg_);
+  const Eigen::LDLT<Matrix5> mass_ldlt(terms.mass);
 
   // Q is affine in ax (only through the loads in the overturning moments): Q = q0 + b ax with
   // ax = u_dot - r v. Solving M a0 = q0 - h and M d = b gives ax = (a0_u - r v) / (1 - d_u).
-  const Vector5 h = bias_forces(state, inputs.bank_rad);
-  const Vector5 q0 = generalized_forces(state, inputs, 0.0);
-  const Vector5 b = generalized_forces(state, inputs, 1.0) - q0;
+  const Vector5 h = bias_forces_at(q, terms, state, inputs.bank_rad);
+  const Vector5 q0 = generalized_forces_at(q, state, inputs, 0.0);
+  const Vector5 b = generalized_forces_at(q, state, inputs, 1.0) - q0;
   const Vector5 a0 = mass_ldlt.solve(q0 - h);
   double ax = a0[kRowX] - r * v;
   if (b.squaredNorm() > 0.0) {
@@ -282,18 +319,13 @@ DipEvaluation DipModel::evaluate(const DipState& state, const DipInputs& inputs)
   e.generalized_forces = q0 + b * ax;
   e.accelerations = mass_ldlt.solve(e.generalized_forces - h);
   e.lateral_acceleration_mps2 = e.accelerations[kRowY] + u * r;
-  e.combined_cog_height_m = combined_cog_height_m(state);
-  const Eigen::Vector2d loads = normal_loads(state, inputs.bank_rad, ax);
+  e.combined_cog_height_m = q.first_moment_vertical_kgm / parameters_.total_mass_kg();
+  const Eigen::Vector2d loads = loads_at(q, inputs.bank_rad, ax);
   e.front = tyre_outputs(state, inputs, true, loads[0]);
   e.rear = tyre_outputs(state, inputs, false, loads[1]);
-  if (options_.resistance) {
-    const VehicleParameters& p = parameters_;
-    e.drag_force_n =
-        0.5 * p.resistance.air_density_kgpm3 * p.resistance.drag_area_m2 * u * std::abs(u);
-    e.rolling_resistance_n = p.resistance.rolling_resistance_coeff * p.total_mass_kg() *
-                             kGravity_mps2 * std::cos(inputs.bank_rad) *
-                             std::tanh(u / kRollingResistanceSpeedScale_mps);
-  }
+  const Eigen::Vector2d resistance = resistance_forces(u, inputs.bank_rad);
+  e.drag_force_n = resistance[0];
+  e.rolling_resistance_n = resistance[1];
 
   StateVector& dx = e.derivative;
   const double cy = std::cos(state.yaw_rad);

@@ -21,6 +21,11 @@ inline constexpr double kGravity_mps2 = 9.80665;
 using Vector5 = Eigen::Matrix<double, 5, 1>;
 using Matrix5 = Eigen::Matrix<double, 5, 5>;
 
+namespace detail {
+struct Pose;             // trigonometry and CoG offsets of one (phi, phi_r)
+struct MassMatrixTerms;  // M and its derivatives in phi and phi_r
+}  // namespace detail
+
 // Rows of M, f, Q and of the acceleration vector.
 enum GeneralizedIndex : int { kRowX = 0, kRowY, kRowYaw, kRowRoll, kRowChest };
 
@@ -103,6 +108,15 @@ class DipModel {
  private:
   TyreOutputs tyre_outputs(const DipState& state, const DipInputs& inputs, bool front,
                            double normal_load_n) const;
+  Vector5 bias_forces_at(const detail::Pose& pose, const detail::MassMatrixTerms& terms,
+                         const DipState& state, double bank_rad) const;
+  Vector5 generalized_forces_at(const detail::Pose& pose, const DipState& state,
+                                const DipInputs& inputs,
+                                double longitudinal_acceleration_mps2) const;
+  Eigen::Vector2d loads_at(const detail::Pose& pose, double bank_rad,
+                           double longitudinal_acceleration_mps2) const;
+  // Aerodynamic drag and rolling resistance (both >= 0 when moving forward).
+  Eigen::Vector2d resistance_forces(double speed_mps, double bank_rad) const;
 
   VehicleParameters parameters_;
   ModelOptions options_;
