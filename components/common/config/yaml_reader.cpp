@@ -229,6 +229,20 @@ std::vector<double> YamlMap::required_double_list(std::string_view key, Bounds b
   return values;
 }
 
+std::vector<std::string> YamlMap::optional_string_list(std::string_view key) {
+  read_keys_.emplace_back(key);
+  const YAML::Node node = child(key);
+  if (!node) return {};
+  if (!node.IsSequence())
+    fail_node(node, key, "expected a list of strings, found " + node_kind(node));
+  std::vector<std::string> values;
+  values.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    values.push_back(as_string(node[i], std::string(key) + "[" + std::to_string(i) + "]"));
+  }
+  return values;
+}
+
 YamlMap YamlMap::required_map(std::string_view key) {
   read_keys_.emplace_back(key);
   const YAML::Node node = child(key);

@@ -55,6 +55,8 @@ class YamlMap {
   std::string optional_choice(std::string_view key, std::string fallback,
                               const std::vector<std::string>& allowed);
   std::vector<double> required_double_list(std::string_view key, Bounds bounds = {});
+  // A list of scalars read as strings (ids); absent: empty.
+  std::vector<std::string> optional_string_list(std::string_view key);
 
   YamlMap required_map(std::string_view key);
   std::optional<YamlMap> optional_map(std::string_view key);

@@ -1,0 +1,74 @@
+#include "components/road_map/road_map_config.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "components/road/road_file.hpp"
+
+namespace leanguard::road_map {
+namespace {
+
+bool is_opendrive(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".xodr";
+}
+
+}  // namespace
+
+RoadMapNodeConfig default_road_map_config(const std::string& road_override,
+                                          std::size_t max_samples) {
+  RoadMapNodeConfig config;
+  config.road_file = road_override;
+  config.horizon.max_samples = max_samples;
+  return config;
+}
+
+RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& road_override,
+                                       std::size_t max_samples) {
+  RoadMapNodeConfig config = default_road_map_config(road_override, max_samples);
+
+  const std::string road_file = map.optional_string("road_file", "");
+  if (road_override.empty()) {
+    if (road_file.empty()) map.fail_at("road_file", "required key is missing (or give --road)");
+    // Relative to the config file, so a deployment's folder can move as a whole.
+    std::filesystem::path path(road_file);
+    if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
+    config.road_file = path.lexically_normal().string();
+    if (!std::filesystem::is_regular_file(config.road_file))
+      map.fail_at("road_file", "no such file: " + config.road_file);
+  }
+
+  config.selection.road_ids = map.optional_string_list("road_ids");
+  const bool lane_given = map.has("lane_id");
+  config.selection.lane_id = static_cast<int>(map.optional_int("lane_id", -1, -100, 100));
+  if (config.selection.lane_id == 0)
+    map.fail_at("lane_id", "lane 0 is the centre lane, which is never driven");
+  if (!is_opendrive(config.road_file)) {
+    // A selection that cannot apply is a mistake in the file, not something to ignore.
+    if (!config.selection.road_ids.empty())
+      map.fail_at("road_ids", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
+    if (lane_given)
+      map.fail_at("lane_id", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
+  }
+
+  config.horizon.ds_m =
+      map.optional_double("horizon_ds_m", config.horizon.ds_m, config::Bounds::closed(0.01, 100.0));
+  config.horizon.length_m =
+      map.optional_double("horizon_length_m", config.horizon.length_m, config::Bounds::positive());
+  try {
+    road::validate(config.horizon);
+  } catch (const std::invalid_argument& e) {
+    map.fail_at("horizon_length_m", e.what());
+  }
+  return config;
+}
+
+std::shared_ptr<const road::Road> load_configured_road(const RoadMapNodeConfig& config) {
+  if (config.road_file.empty()) {
+    throw config::ConfigError("", 0, 0, "road_file",
+                              "no road: give --road FILE or road_file in --config");
+  }
+  return std::make_shared<const road::Road>(
+      road::load_road_file(config.road_file, config.selection));
+}
+
+}  // namespace leanguard::road_map
