@@ -25,6 +25,7 @@ int run(int argc, char** argv) {
     node.counters.set_state(health::ProcessState::kRunning,
                             "no scenario loaded: publishes no state yet");
     node.loop.run();
+    return 0;
   });
 }
 

@@ -25,6 +25,7 @@ int run(int argc, char** argv) {
     node.counters.set_state(health::ProcessState::kRunning,
                             "risk model not loaded: publishes no assessment yet");
     node.loop.run();
+    return 0;
   });
 }
 

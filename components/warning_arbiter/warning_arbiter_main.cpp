@@ -20,6 +20,7 @@ int run(int argc, char** argv) {
     node.counters.set_state(health::ProcessState::kRunning,
                             "arbiter not configured: publishes no warning yet");
     node.loop.run();
+    return 0;
   });
 }
 
