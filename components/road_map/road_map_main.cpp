@@ -26,7 +26,7 @@
 namespace leanguard {
 namespace {
 
-constexpr std::size_t kMaxHorizonSamples = msg::HORIZON_MAX_SAMPLES;
+constexpr std::size_t max_horizon_samples = msg::HORIZON_MAX_SAMPLES;
 
 // The shipped node config, used when --config is not given: LEANGUARD_CONFIG_DIR first (an
 // installed deployment), then the source tree this binary was built from.
@@ -129,7 +129,7 @@ int run(int argc, char** argv) {
     }
   };
   spec.read_config = [&](config::YamlMap& map) {
-    node_config = road_map::read_road_map_config(map, road_override, kMaxHorizonSamples);
+    node_config = road_map::read_road_map_config(map, road_override, max_horizon_samples);
     // Loaded here, not in the body: a bad road must end the process before the participant
     // exists.
     road = road_map::load_configured_road(node_config);
@@ -137,7 +137,7 @@ int run(int argc, char** argv) {
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     if (!road) {  // no config file at all: only --road, default horizon
-      node_config = road_map::default_road_map_config(road_override, kMaxHorizonSamples);
+      node_config = road_map::default_road_map_config(road_override, max_horizon_samples);
       road = road_map::load_configured_road(node_config);
     }
     road_map::CoreConfig core_config;

@@ -14,10 +14,10 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -35,8 +35,8 @@
 namespace leanguard {
 namespace {
 
-constexpr std::uint32_t kInvalidVehicle = 900;  // only ever sends invalid states
-constexpr std::uint32_t kOffMapVehicle = 901;   // one state far beside the road
+constexpr std::uint32_t invalid_vehicle_id = 900;  // only ever sends invalid states
+constexpr std::uint32_t off_map_vehicle_id = 901;  // one state far beside the road
 
 struct Expected {
   double s_m = 0.0;
@@ -55,7 +55,7 @@ struct VehicleRun {
 };
 
 bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 bool same_sample(const msg::HorizonSample& a, const msg::HorizonSample& b) {
@@ -114,8 +114,8 @@ class Driver {
                            std::to_string(p.header().source_seq());
     latencies_us_.push_back(
         static_cast<double>(dds::monotonic_ns() - p.header().source_stamp().monotonic_ns()) * 1e-3);
-    if (p.vehicle_id() == kInvalidVehicle) return fail(id + ": answered an invalid state");
-    if (p.vehicle_id() == kOffMapVehicle) {
+    if (p.vehicle_id() == invalid_vehicle_id) return fail(id + ": answered an invalid state");
+    if (p.vehicle_id() == off_map_vehicle_id) {
       off_map_seen = true;
       const bool zeros = p.s_m() == 0.0 && p.lateral_offset_m() == 0.0 &&
                          p.heading_error_rad() == 0.0 && p.curvature_1pm() == 0.0 &&
@@ -339,16 +339,16 @@ int run(int argc, char** argv) {
 
     // Invalid states first (never answered), and one vehicle far beside the road.
     {
-      msg::VehicleState bad = driver.state(kInvalidVehicle, 1, 50.0, 0.0, 0.0);
+      msg::VehicleState bad = driver.state(invalid_vehicle_id, 1, 50.0, 0.0, 0.0);
       bad.x_m(std::numeric_limits<double>::quiet_NaN());
       states.write(bad);
-      bad = driver.state(kInvalidVehicle, 2, 50.0, 0.0, 0.0);
+      bad = driver.state(invalid_vehicle_id, 2, 50.0, 0.0, 0.0);
       bad.speed_mps(200.0);
       states.write(bad);
-      bad = driver.state(kInvalidVehicle, 3, 50.0, 0.0, 0.0);
+      bad = driver.state(invalid_vehicle_id, 3, 50.0, 0.0, 0.0);
       bad.roll_rad(-std::numeric_limits<double>::infinity());
       states.write(bad);
-      msg::VehicleState off = driver.state(kOffMapVehicle, 1, 50.0, 0.0, 0.0);
+      msg::VehicleState off = driver.state(off_map_vehicle_id, 1, 50.0, 0.0, 0.0);
       off.x_m(off.x_m() + 5000.0);  // far from every part of the road
       states.write(off);
       if (!wait_until([&] { return off_map_seen; }))
@@ -385,10 +385,15 @@ int run(int argc, char** argv) {
     std::uint64_t dropped = 0;
     std::uint32_t tracked = 0;
     msg::ComponentHealth last_health;
+    // Only a health sample published after the last answer counts: it holds the whole run.
+    const std::int64_t run_end_ns = dds::monotonic_ns();
+    bool fresh = false;
     const auto deadline = steady_clock::now() + seconds(5);
-    while (steady_clock::now() < deadline && !(dropped == 3 && tracked == vehicles + 1)) {
+    while (steady_clock::now() < deadline && !fresh) {
       health.take_each([&](const msg::ComponentHealth& h, const auto&) {
         if (std::string(h.component_name().c_str()) != "road_map") return;
+        if (h.header().publish_stamp().monotonic_ns() <= run_end_ns) return;
+        fresh = true;
         dropped = h.samples_dropped();
         tracked = h.vehicles();
         last_health = h;

@@ -3,8 +3,8 @@
 // samples dropped without touching the track, vehicles independent of each other.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -43,7 +43,7 @@ StateSample state_at(const road::Road& road, std::uint32_t vehicle, std::uint64_
 }
 
 bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 void expect_same_sample(const road::HorizonSample& a, const road::HorizonSample& b) {
