@@ -70,8 +70,8 @@ YamlMap YamlMap::load_string(const std::string& text, const std::string& file_na
   return YamlMap(root, file_name, "");
 }
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string key_path)
-    : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string key_path)
+    : node_(node), file_(std::move(file)), key_path_(std::move(key_path)) {}
 
 int YamlMap::line() const {
   return node_.Mark().is_null() ? 0 : node_.Mark().line + 1;
@@ -192,12 +192,12 @@ std::string YamlMap::required_string(std::string_view key) {
 std::string YamlMap::optional_string(std::string_view key, std::string fallback) {
   read_keys_.emplace_back(key);
   const YAML::Node node = child(key);
-  return node ? as_string(node, key) : fallback;
+  return node ? as_string(node, key) : std::move(fallback);
 }
 
 std::string YamlMap::required_choice(std::string_view key,
                                      const std::vector<std::string>& allowed) {
-  const std::string value = required_string(key);
+  std::string value = required_string(key);
   if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
     std::string list;
     for (const auto& option : allowed) list += (list.empty() ? "" : ", ") + option;

@@ -39,7 +39,7 @@ class YamlMap {
   // Parses text as if it were the named file (tests, embedded defaults).
   static YamlMap load_string(const std::string& text, const std::string& file_name);
 
-  YamlMap(YAML::Node node, std::string file, std::string key_path);
+  YamlMap(const YAML::Node& node, std::string file, std::string key_path);
 
   bool has(std::string_view key) const;
 

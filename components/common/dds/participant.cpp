@@ -83,7 +83,7 @@ Participant::~Participant() {
 }
 
 eprosima::fastdds::dds::Topic& Participant::topic_for(const std::string& topic_name,
-                                                      eprosima::fastdds::dds::TypeSupport type) {
+                                                      const eprosima::fastdds::dds::TypeSupport& type) {
   if (auto found = topics_.find(topic_name); found != topics_.end()) return *found->second;
   if (type.register_type(participant_) != ReturnCode::RETCODE_OK) {
     throw SetupError("cannot register type " + type.get_type_name());

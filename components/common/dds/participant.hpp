@@ -52,7 +52,7 @@ class Participant {
 
  private:
   eprosima::fastdds::dds::Topic& topic_for(const std::string& topic_name,
-                                           eprosima::fastdds::dds::TypeSupport type);
+                                           const eprosima::fastdds::dds::TypeSupport& type);
 
   ParticipantConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
