@@ -1,0 +1,175 @@
+#pragma once
+// The quasi-static balance of MODEL.md section 7 at one candidate roll, shared by the point
+// assessment and the preview (internal header). docs/risk.md derives every term from the
+// plant's equations (docs/model.md sections 3-4) with v = 0, r = kappa u, phi_ddot =
+// phi_r_ddot = 0: for a fixed roll the lateral, yaw and roll equations are linear in
+// (a_y, Fyf, Fyr) and are solved in closed form.
+
+#include <algorithm>
+#include <cmath>
+
+#include "components/risk/jet.hpp"
+#include "components/risk/risk.hpp"
+
+namespace leanguard::risk::detail {
+
+inline constexpr double kG = model::kGravity_mps2;
+// Search domain of every roll: beyond 80 deg the vehicle has capsized (MODEL.md section 5: 70).
+inline constexpr double kRollLimit_rad = 1.3962634015954636;
+// Largest reported E (zeta 10), as the plant's kMaxUtilization: a wheel without load.
+inline constexpr double kMaxEllipse = 100.0;
+
+// Everything of one operating point that does not depend on the roll.
+struct PointConstants {
+  const VehicleConstants* v = nullptr;
+  double ax = 0.0;       // longitudinal acceleration
+  double yaw_acc = 0.0;  // r_dot = dkappa/ds u^2 + kappa ax
+  double chest_rate = 0.0;
+  double sin_chest = 0.0, cos_chest = 1.0;
+  double sin_bank = 0.0, cos_bank = 1.0;
+  double mu_x = 1.0, mu_y = 1.0;
+  bool literal_spin = false;
+  bool brake_distribution = false;
+  double front_share = 0.0;  // of M ax on the front (brake distribution)
+};
+
+inline PointConstants point_constants(const RiskVehicle& vehicle, double speed_mps, double ax,
+                                      double curvature, double dcurvature_ds, double chest_lean,
+                                      double chest_rate, double bank, double mu_x, double mu_y,
+                                      const AssessmentOptions& options) {
+  PointConstants k;
+  k.v = &vehicle.constants();
+  k.ax = ax;
+  k.yaw_acc = dcurvature_ds * speed_mps * speed_mps + curvature * ax;
+  k.chest_rate = chest_rate;
+  k.sin_chest = std::sin(chest_lean);
+  k.cos_chest = std::cos(chest_lean);
+  k.sin_bank = std::sin(bank);
+  k.cos_bank = std::cos(bank);
+  k.mu_x = mu_x;
+  k.mu_y = mu_y;
+  k.literal_spin = options.wheel_spin == model::WheelSpinCoupling::kLiteralLagrangian;
+  k.brake_distribution = options.split == LongitudinalSplit::kBrakeDistribution;
+  // Driving goes to the rear, braking is shared: the plant's set_longitudinal_force rule.
+  k.front_share = ax >= 0.0 ? 0.0 : std::clamp(options.front_brake_share, 0.0, 1.0);
+  return k;
+}
+
+template <class T>
+struct Balance {
+  T ay;        // lateral acceleration v_dot + u r at which the roll is held
+  T fyf, fyr;  // lateral tyre forces
+  T fzf, fzr;  // normal loads with load transfer
+  T ef, er;    // friction-ellipse measures E (1 on the ellipse)
+  T fy_sum;    // Fyf + Fyr
+  double fxf = 0.0, fxr = 0.0;
+  double long_f = 0.0, long_r = 0.0;  // longitudinal parts (mu_long / mu_x)^2 of E
+};
+
+template <class T>
+T ellipse(const PointConstants& k, const T& fy, const T& fz, double fx, double& long_part) {
+  // No friction ellipse without load: report the cap (as the plant's friction_utilization).
+  if (!(value(fz) > 1e-9 * k.v->mass * kG)) {
+    long_part = kMaxEllipse;
+    return T{} + kMaxEllipse;
+  }
+  const T lat = fy / (fz * k.mu_y);
+  if (k.brake_distribution) {
+    const T lon = fx / (fz * k.mu_x);
+    const T e = lat * lat + lon * lon;
+    long_part = std::min(value(lon * lon), kMaxEllipse);
+    return value(e) > kMaxEllipse ? T{} + kMaxEllipse : e;
+  }
+  const double lon = k.ax / (kG * k.mu_x);  // the paper's mu_long = ax / g
+  long_part = std::min(lon * lon, kMaxEllipse);
+  const T e = lat * lat + lon * lon;
+  return value(e) > kMaxEllipse ? T{} + kMaxEllipse : e;
+}
+
+// The balance at roll phi with roll rate p, yaw rate r and speed u. r and u are separate
+// arguments (r = kappa u) so that a jet can carry d/dr and d/du|r; sin_chest / cos_chest so
+// that it can carry d/dphi_r. Rows (docs/risk.md section 2):
+//   lateral: Fyf + Fyr              = M a_y + C_L
+//   yaw:     lf' Fyf - lr' Fyr      = C_Y
+//   roll:    -B a_y - (1 - c)(tf Fyf + tr Fyr) = D_R
+template <class T>
+Balance<T> balance(const PointConstants& k, const T& phi, const T& p, const T& r, const T& u,
+                   const T& sr, const T& cr) {
+  const VehicleConstants& v = *k.v;
+  T s, c;
+  sin_cos(phi, s, c);
+  const T st = s * cr + c * sr;  // sin, cos of theta = phi + phi_r
+  const T ct = c * cr - s * sr;
+  const T a1 = v.h * s, b1 = v.h * c;
+  const T a2 = v.hc * s + v.lc * st, b2 = v.hc * c + v.lc * ct;
+  const T S = v.mr * a1 + v.mc * a2;  // lateral first moment
+  const T B = v.mr * b1 + v.mc * b2;  // vertical first moment
+  const T sc_chest = st * ct;
+  const T j_roll = 2.0 * (v.mr * a1 * b1 + v.mc * a2 * b2) + 2.0 * (v.iry - v.irz) * s * c +
+                   2.0 * (v.icy - v.icz) * sc_chest;                                 // dJ/dphi
+  const T j_chest = 2.0 * v.mc * v.lc * a2 * ct + 2.0 * (v.icy - v.icz) * sc_chest;  // dJ/dphi_r
+  const T J = v.mr * a1 * a1 + v.mc * a2 * a2 + v.iry * s * s + v.irz * c * c + v.icy * st * st +
+              v.icz * ct * ct;
+  const T x_yaw_roll = -v.irxz * c - v.icxz * ct;   // M_r,phi
+  const T x_yaw_roll_d = v.irxz * s + v.icxz * st;  // dM_r,phi/dphi
+  const double pr = k.chest_rate;
+  const T q2 = 2.0 * p * pr + pr * pr;  // chest-rate products
+
+  // Lateral: the leaned masses run on a smaller radius (S r^2), the roll and chest rates swing
+  // them (S p^2, Mc lc sin(theta) q2), the bank pulls O down the slope.
+  T c_lat = S * (r * r + p * p) + v.mc_lc * st * q2 + v.mass * kG * k.sin_bank;
+  if (k.literal_spin) c_lat = c_lat + r * (v.spin_mass * u + v.gyro * r * s);
+  // Yaw: S ax is the leaned CoG decelerating beside the contact line (MODEL.md section 7).
+  const T c_yaw = (S + v.gyro * s) * k.ax + J * k.yaw_acc + v.gyro * c * u * p +
+                  r * (j_roll * p + j_chest * pr) + x_yaw_roll_d * p * p + v.icxz * st * q2;
+  Balance<T> out;
+  out.fzf = (v.mass * kG * k.cos_bank * v.lr - B * k.ax) / v.wheelbase;
+  out.fzr = (v.mass * kG * k.cos_bank * v.lf + B * k.ax) / v.wheelbase;
+  // Roll: overturning moments of the loads (tyre width), yaw-acceleration product of inertia,
+  // chest-rate Coriolis, gyroscopic G u r cos(phi), centrifugal r^2 dJ/dphi / 2, gravity.
+  const T d_roll = -(v.tf * out.fzf + v.tr * out.fzr) * s - x_yaw_roll * k.yaw_acc +
+                   v.mc_hc_lc * sr * q2 + v.gyro * c * u * r + 0.5 * j_roll * r * r +
+                   kG * (B * k.sin_bank + S * k.cos_bank);
+  const T one_minus_c = 1.0 - c;
+  out.ay = -(d_roll + one_minus_c * (v.crown_weight * c_lat + v.crown_difference * c_yaw)) /
+           (B + one_minus_c * (v.crown_weight * v.mass));
+  out.fy_sum = v.mass * out.ay + c_lat;
+  out.fyf = (v.lr_arm * out.fy_sum + c_yaw) / v.arm_sum;
+  out.fyr = (v.lf_arm * out.fy_sum - c_yaw) / v.arm_sum;
+  const double fx_total = v.mass * k.ax;
+  if (k.brake_distribution) {
+    out.fxf = k.front_share * fx_total;
+    out.fxr = fx_total - out.fxf;
+  } else {
+    out.fxf = value(out.fzf) * k.ax / kG;
+    out.fxr = value(out.fzr) * k.ax / kG;
+  }
+  out.ef = ellipse(k, out.fyf, out.fzf, out.fxf, out.long_f);
+  out.er = ellipse(k, out.fyr, out.fzr, out.fxr, out.long_r);
+  return out;
+}
+
+inline Balance<double> balance_at(const PointConstants& k, double phi, double p, double r,
+                                  double u) {
+  return balance<double>(k, phi, p, r, u, k.sin_chest, k.cos_chest);
+}
+
+// phi_equ with its self-consistent roll rate (paper eq. 3), see solve_equilibrium in risk.cpp.
+struct Equilibrium {
+  double phi = 0.0;
+  double roll_rate = 0.0;
+  double ef = 0.0, er = 0.0;
+  double ay = 0.0;
+};
+
+Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
+                              double dcurvature_ds, double phi_guess, double rate_guess);
+
+double initial_roll(const VehicleConstants& v, double lateral_acceleration, double bank,
+                    double chest_lean);
+
+inline double utilization(double ellipse_value) {
+  return std::sqrt(std::clamp(ellipse_value, 0.0, kMaxEllipse));
+}
+
+}  // namespace leanguard::risk::detail

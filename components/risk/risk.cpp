@@ -1,0 +1,354 @@
+#include "components/risk/risk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "components/risk/balance.hpp"
+#include "components/risk/validation.hpp"
+
+namespace leanguard::risk {
+
+using detail::Balance;
+using detail::Jet;
+using detail::kRollLimit_rad;
+using detail::PointConstants;
+
+const char* to_string(RiskStatus status) {
+  switch (status) {
+    case RiskStatus::kOk:
+      return "ok";
+    case RiskStatus::kNoAdmissibleLean:
+      return "no_admissible_lean";
+    case RiskStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "invalid_input";
+}
+
+RiskVehicle::RiskVehicle(const model::VehicleParameters& parameters) : parameters_(parameters) {
+  const std::vector<model::ParameterProblem> problems = model::find_parameter_problems(parameters);
+  valid_ = problems.empty();
+  if (!valid_) {
+    problem_ = problems.front().key + ": " + problems.front().reason;
+    return;
+  }
+  const model::VehicleParameters& p = parameters_;
+  detail::VehicleConstants& k = constants_;
+  k.mr = p.main_body.mass_kg;
+  k.mc = p.chest.mass_kg;
+  k.mass = k.mr + k.mc;
+  k.h = p.main_body.cog_height_m;
+  k.hc = p.chest.joint_height_m;
+  k.lc = p.chest.cog_above_joint_m;
+  k.mc_lc = k.mc * k.lc;
+  k.mc_hc_lc = k.mc * k.hc * k.lc;
+  k.iry = p.main_body.inertia.yy_kgm2;
+  k.irz = p.main_body.inertia.zz_kgm2;
+  k.icy = p.chest.inertia.yy_kgm2;
+  k.icz = p.chest.inertia.zz_kgm2;
+  k.irxz = p.main_body.inertia.xz_kgm2;
+  k.icxz = p.chest.inertia.xz_kgm2;
+  k.lf = p.front_contact_ahead_m;
+  k.lr = p.rear_contact_behind_m;
+  k.wheelbase = k.lf + k.lr;
+  // The plant's yaw moment is lf Fyf - lr Fyr + Mzf + Mzr with Mz = -tp Fy (MODEL.md section 3):
+  // each lateral force acts a pneumatic trail behind its contact.
+  k.lf_arm = k.lf - p.front_tyre.pneumatic_trail_m;
+  k.lr_arm = k.lr + p.rear_tyre.pneumatic_trail_m;
+  k.arm_sum = k.lf_arm + k.lr_arm;
+  k.tf = p.front_tyre.crown_radius_m;
+  k.tr = p.rear_tyre.crown_radius_m;
+  k.crown_weight = (k.tf * k.lr_arm + k.tr * k.lf_arm) / k.arm_sum;
+  k.crown_difference = (k.tf - k.tr) / k.arm_sum;
+  for (const model::TyreParameters* tyre : {&p.front_tyre, &p.rear_tyre}) {
+    k.gyro += tyre->spin_inertia_kgm2 / tyre->rolling_radius_m;
+    k.spin_mass += tyre->spin_inertia_kgm2 / (tyre->rolling_radius_m * tyre->rolling_radius_m);
+  }
+}
+
+namespace detail {
+
+namespace {
+
+constexpr double kRollTolerance_rad = 1e-12;
+constexpr int kMaxNewton = 60;
+
+// Newton on F(phi) = a_y(phi) - kappa u^2 at a fixed roll rate p, safeguarded by the bracket
+// that the sign of F builds (a_y falls as the roll grows, so F > 0 means the root lies above).
+// Returns the root, and at the last iterate the rate the balance predicts (paper eq. 3).
+struct NewtonResult {
+  double phi = 0.0;
+  double next_rate = 0.0;
+  double ef = 0.0, er = 0.0, ay = 0.0;
+};
+
+NewtonResult newton_at_rate(const PointConstants& k, double speed, double curvature,
+                            double dcurvature_ds, double phi0, double rate) {
+  using J4 = Jet<4>;  // directions: phi, r, u (at fixed r), phi_r
+  const double target = curvature * speed * speed;
+  const J4 r = J4::variable(curvature * speed, 1);
+  const J4 u = J4::variable(speed, 2);
+  J4 sr = J4::constant(k.sin_chest);
+  J4 cr = J4::constant(k.cos_chest);
+  sr.d[3] = k.cos_chest;
+  cr.d[3] = -k.sin_chest;
+  const J4 p = J4::constant(rate);
+  double lo = -kRollLimit_rad, hi = kRollLimit_rad;
+  double phi = std::clamp(phi0, lo, hi);
+  NewtonResult out;
+  for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
+    const Balance<J4> b = balance<J4>(k, J4::variable(phi, 0), p, r, u, sr, cr);
+    const double f = b.ay.a - target;
+    const double f_phi = b.ay.d[0];
+    out.phi = phi;
+    out.ef = b.ef.a;
+    out.er = b.er.a;
+    out.ay = b.ay.a;
+    // Rate of phi_equ along the path by implicit differentiation of F = 0 (r = kappa u):
+    // dF/dkappa = u dF/dr - u^2, dF/du = kappa dF/dr + dF/du|r - 2 kappa u.
+    const double f_kappa = speed * b.ay.d[1] - speed * speed;
+    const double f_speed = curvature * b.ay.d[1] + b.ay.d[2] - 2.0 * curvature * speed;
+    const double f_chest = b.ay.d[3];
+    out.next_rate =
+        std::abs(f_phi) > 1e-9
+            ? -(f_kappa * dcurvature_ds * speed + f_speed * k.ax + f_chest * k.chest_rate) / f_phi
+            : 0.0;
+    if (f == 0.0) break;
+    if (f > 0.0) {
+      lo = phi;
+    } else {
+      hi = phi;
+    }
+    double next = f_phi < 0.0 ? phi - f / f_phi : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const double step = next - phi;
+    phi = next;
+    if (std::abs(step) < kRollTolerance_rad || hi - lo < kRollTolerance_rad) {
+      out.phi = phi;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// phi_equ and the roll rate p solved together: p enters the balance (S p^2, G u p cos(phi),
+// r dJ/dt ...) and is itself the rate of phi_equ along the path. Outer fixed point on p, inner
+// Newton on phi; both warm-started, so on a smooth horizon one or two evaluations per sample.
+Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
+                              double dcurvature_ds, double phi_guess, double rate_guess) {
+  double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
+  double phi = phi_guess;
+  NewtonResult n;
+  for (int outer = 0; outer < 12; ++outer) {
+    n = newton_at_rate(k, speed, curvature, dcurvature_ds, phi, rate);
+    phi = n.phi;
+    const double change = n.next_rate - rate;
+    rate = n.next_rate;
+    if (std::abs(change) <= 1e-9 * (1.0 + std::abs(rate))) break;
+  }
+  Equilibrium e;
+  e.phi = phi;
+  e.roll_rate = rate;
+  e.ef = n.ef;
+  e.er = n.er;
+  e.ay = n.ay;
+  return e;
+}
+
+namespace {
+
+// max(E_f, E_r) - 1 and its roll derivative at a fixed roll rate.
+struct Excess {
+  double value = 0.0;
+  double derivative = 0.0;
+};
+
+Excess excess(const PointConstants& k, double phi, double rate, double r, double u) {
+  using J1 = Jet<1>;
+  const Balance<J1> b =
+      balance<J1>(k, J1::variable(phi, 0), J1::constant(rate), J1::constant(r), J1::constant(u),
+                  J1::constant(k.sin_chest), J1::constant(k.cos_chest));
+  const J1& m = b.ef.a >= b.er.a ? b.ef : b.er;
+  return {m.a - 1.0, m.d[0]};
+}
+
+// Root of excess on [a, b] with excess(a) <= 0 < excess(b) (either orientation): Newton steps
+// kept inside the shrinking bracket, bisection when a step leaves it (rtsafe).
+double bracketed_root(const PointConstants& k, double a, double b, double rate, double r,
+                      double u) {
+  double inside = a, outside = b;  // excess <= 0 at inside, > 0 at outside
+  double x = 0.5 * (a + b);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const Excess e = excess(k, x, rate, r, u);
+    if (e.value <= 0.0) {
+      inside = x;
+    } else {
+      outside = x;
+    }
+    const double lo = std::min(inside, outside), hi = std::max(inside, outside);
+    double next = e.derivative != 0.0 ? x - e.value / e.derivative : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) < kRollTolerance_rad || hi - lo < kRollTolerance_rad) return next;
+    x = next;
+  }
+  return inside;
+}
+
+// The admissible interval's end on one side (direction +1: toward phi_max).
+double interval_end(const PointConstants& k, double anchor, double direction, double rate, double r,
+                    double u) {
+  const double limit = direction * kRollLimit_rad;
+  double inside = anchor;
+  for (double step = 0.12;; step += 0.12) {
+    double trial = anchor + direction * step;
+    const bool at_limit = direction * (trial - limit) >= 0.0;
+    if (at_limit) trial = limit;
+    if (excess(k, trial, rate, r, u).value > 0.0)
+      return bracketed_root(k, inside, trial, rate, r, u);
+    if (at_limit) return limit;  // grip beyond the search domain: the domain bounds it
+    inside = trial;
+  }
+}
+
+// Golden-section minimum of max(E_f, E_r) on [a, b] (only when the lateral-force zero is not
+// admissible: a yaw or bank demand can move the least-utilization roll away from it).
+double least_utilization_roll(const PointConstants& k, double a, double b, double rate, double r,
+                              double u) {
+  const double invphi = 0.6180339887498949;
+  double c = b - invphi * (b - a), d = a + invphi * (b - a);
+  double fc = excess(k, c, rate, r, u).value, fd = excess(k, d, rate, r, u).value;
+  for (int i = 0; i < 60 && b - a > 1e-10; ++i) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - invphi * (b - a);
+      fc = excess(k, c, rate, r, u).value;
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + invphi * (b - a);
+      fd = excess(k, d, rate, r, u).value;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Roll at which Fyf + Fyr = 0 (Newton with bisection fallback; the sum falls with the roll).
+double lateral_force_zero(const PointConstants& k, double guess, double rate, double r, double u) {
+  using J1 = Jet<1>;
+  double lo = -kRollLimit_rad, hi = kRollLimit_rad, phi = std::clamp(guess, lo, hi);
+  for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
+    const Balance<J1> b =
+        balance<J1>(k, J1::variable(phi, 0), J1::constant(rate), J1::constant(r), J1::constant(u),
+                    J1::constant(k.sin_chest), J1::constant(k.cos_chest));
+    const double f = b.fy_sum.a, df = b.fy_sum.d[0];
+    if (f == 0.0) return phi;
+    if (f > 0.0) {
+      lo = phi;
+    } else {
+      hi = phi;
+    }
+    double next = df < 0.0 ? phi - f / df : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - phi) < kRollTolerance_rad || hi - lo < kRollTolerance_rad) return next;
+    phi = next;
+  }
+  return phi;
+}
+
+}  // namespace
+
+// Newton start: the point-mass roll on a banked road, less the chest lean's first-order share
+// (MODEL.md section 3: phi + phi_r Mc lc / A = -a_y / g).
+double initial_roll(const VehicleConstants& v, double lateral_acceleration, double bank,
+                    double chest_lean) {
+  const double a = v.mr * v.h + v.mc * (v.hc + v.lc);
+  return std::atan2(-(lateral_acceleration + kG * std::sin(bank)), kG * std::cos(bank)) -
+         chest_lean * v.mc_lc / a;
+}
+
+}  // namespace detail
+
+RollEvaluation evaluate_roll(const RiskVehicle& vehicle, const OperatingPoint& point,
+                             double roll_rad, double roll_rate_radps,
+                             const AssessmentOptions& options) {
+  RollEvaluation e;
+  if (!vehicle.valid()) return e;
+  const PointConstants k = detail::point_constants(
+      vehicle, point.speed_mps, point.longitudinal_acceleration_mps2, point.curvature_1pm,
+      point.dcurvature_ds_1pm2, point.chest_lean_rad, point.chest_lean_rate_radps, point.bank_rad,
+      point.mu_x_max, point.mu_y_max, options);
+  const double r = point.curvature_1pm * point.speed_mps;
+  const Balance<double> b = detail::balance_at(k, roll_rad, roll_rate_radps, r, point.speed_mps);
+  e.roll_rad = roll_rad;
+  e.roll_rate_radps = roll_rate_radps;
+  e.yaw_rate_radps = r;
+  e.yaw_acceleration_radps2 = k.yaw_acc;
+  e.lateral_acceleration_mps2 = b.ay;
+  e.front_lateral_force_n = b.fyf;
+  e.rear_lateral_force_n = b.fyr;
+  e.front_normal_load_n = b.fzf;
+  e.rear_normal_load_n = b.fzr;
+  e.front_longitudinal_force_n = b.fxf;
+  e.rear_longitudinal_force_n = b.fxr;
+  e.front_ellipse = b.ef;
+  e.rear_ellipse = b.er;
+  return e;
+}
+
+RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& point,
+                           const AssessmentOptions& options) {
+  RollAssessment out;
+  if (!vehicle.valid() || !detail::is_valid(point) || !detail::is_valid(options)) return out;
+  const double u = point.speed_mps;
+  const double kappa = point.curvature_1pm;
+  const PointConstants k = detail::point_constants(
+      vehicle, u, point.longitudinal_acceleration_mps2, kappa, point.dcurvature_ds_1pm2,
+      point.chest_lean_rad, point.chest_lean_rate_radps, point.bank_rad, point.mu_x_max,
+      point.mu_y_max, options);
+  const double r = kappa * u;
+  out.lateral_acceleration_mps2 = kappa * u * u;
+
+  const detail::Equilibrium eq = detail::solve_equilibrium(
+      k, u, kappa, point.dcurvature_ds_1pm2,
+      detail::initial_roll(vehicle.constants(), out.lateral_acceleration_mps2, point.bank_rad,
+                           point.chest_lean_rad),
+      0.0);
+  out.phi_equ_rad = eq.phi;
+  out.roll_rate_radps = eq.roll_rate;
+  out.utilization_equ = {detail::utilization(eq.ef), detail::utilization(eq.er)};
+  const Balance<double> now = detail::balance_at(k, point.measured_roll_rad, eq.roll_rate, r, u);
+  out.utilization_measured = {detail::utilization(now.ef), detail::utilization(now.er)};
+
+  // The interval grows from the roll of least utilization: first where the lateral forces
+  // cancel, else (yaw or bank demand) the minimum of max(E_f, E_r) near it.
+  double anchor = detail::lateral_force_zero(k, -point.bank_rad, eq.roll_rate, r, u);
+  detail::Excess at_anchor = detail::excess(k, anchor, eq.roll_rate, r, u);
+  if (at_anchor.value > 0.0) {
+    anchor =
+        detail::least_utilization_roll(k, std::max(anchor - 0.35, -kRollLimit_rad),
+                                       std::min(anchor + 0.35, kRollLimit_rad), eq.roll_rate, r, u);
+    at_anchor = detail::excess(k, anchor, eq.roll_rate, r, u);
+  }
+  const Balance<double> least = detail::balance_at(k, anchor, eq.roll_rate, r, u);
+  out.longitudinal_demand_exceeds_ellipse = least.long_f > 1.0 || least.long_r > 1.0;
+  if (at_anchor.value > 0.0 || out.longitudinal_demand_exceeds_ellipse) {
+    out.status = RiskStatus::kNoAdmissibleLean;
+    out.phi_min_rad = out.phi_max_rad = anchor;
+    out.roll_margin_rad = -std::abs(point.measured_roll_rad - anchor);
+    return out;
+  }
+  out.phi_min_rad = detail::interval_end(k, anchor, -1.0, eq.roll_rate, r, u);
+  out.phi_max_rad = detail::interval_end(k, anchor, +1.0, eq.roll_rate, r, u);
+  out.roll_margin_rad = std::min(point.measured_roll_rad - out.phi_min_rad,
+                                 out.phi_max_rad - point.measured_roll_rad);
+  out.status = RiskStatus::kOk;
+  return out;
+}
+
+}  // namespace leanguard::risk

@@ -1,0 +1,213 @@
+#pragma once
+// The risk function of MODEL.md sections 7 and 8 (DIP paper sections III-IV) as a pure library:
+// value types in, value types out, no state, no DDS, no exceptions for any input. docs/risk.md
+// has the derivation as implemented.
+//
+//   assess_roll:  admissible roll interval [phi_min, phi_max], equilibrium roll phi_equ and
+//                 friction-ellipse utilization at one operating point (section 7).
+//   preview:      section 7 along the road ahead at the speed predicted with the current
+//                 longitudinal acceleration held (section 8).
+//   assess:       both, the unit the risk_estimator node publishes.
+
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "sim/model/dip_model.hpp"
+#include "sim/model/vehicle_parameters.hpp"
+
+namespace leanguard::risk {
+
+enum class RiskStatus {
+  kOk,
+  // The set where both friction ellipses hold is empty: typically the longitudinal demand alone
+  // exceeds an ellipse (RollAssessment::longitudinal_demand_exceeds_ellipse), else the yaw or
+  // bank demand leaves no roll at which both tyres have grip.
+  kNoAdmissibleLean,
+  // A non-finite or physically impossible input; the numbers of the result are zeros.
+  kInvalidInput,
+};
+
+const char* to_string(RiskStatus status);
+
+// How the longitudinal demand M ax is shared between the tyres (MODEL.md section 7 step 3).
+enum class LongitudinalSplit {
+  // The paper's: mu_long,f = mu_long,r = ax / g, i.e. each tyre carries its load's share.
+  kPaper,
+  // Fixed brake distribution: driving on the rear only, braking front_brake_share on the front
+  // (the plant's set_longitudinal_force rule); mu_long,i = Fx_i / Fz_i with the transferred loads.
+  kBrakeDistribution,
+};
+
+struct AssessmentOptions {
+  LongitudinalSplit split = LongitudinalSplit::kPaper;
+  double front_brake_share = 0.7;  // only with kBrakeDistribution, in [0, 1]
+  // Must match the plant's choice for the plant and the risk model to be one physics.
+  model::WheelSpinCoupling wheel_spin = model::WheelSpinCoupling::kAngularMomentumOnly;
+  // Safe speed in the preview: largest speed with max(zeta_f, zeta_r) <= this, in (0, 10].
+  double utilization_target = 1.0;
+};
+
+// Everything section 7 takes about one instant. Signs as MODEL.md section 1 (phi > 0 leans
+// right, kappa > 0 turns left, bank < 0 lowers the left side).
+struct OperatingPoint {
+  double speed_mps = 0.0;                       // u >= 0
+  double longitudinal_acceleration_mps2 = 0.0;  // ax, < 0 braking
+  double curvature_1pm = 0.0;                   // kappa of the path
+  double dcurvature_ds_1pm2 = 0.0;              // dkappa/ds
+  double chest_lean_rad = 0.0;                  // phi_r, relative to the main body
+  double chest_lean_rate_radps = 0.0;           // phi_r_dot
+  double bank_rad = 0.0;                        // phi_d
+  double mu_x_max = 1.0;                        // longitudinal adhesion limit (map or estimate)
+  double mu_y_max = 1.0;                        // lateral adhesion limit
+  double measured_roll_rad = 0.0;               // phi now, for the utilization now and the margin
+};
+
+namespace detail {
+// Parameter combinations of the section 7 equations, computed once per vehicle.
+struct VehicleConstants {
+  double mass = 0.0, mr = 0.0, mc = 0.0, h = 0.0, hc = 0.0, lc = 0.0;
+  double mc_lc = 0.0, mc_hc_lc = 0.0;
+  double iry = 0.0, irz = 0.0, icy = 0.0, icz = 0.0, irxz = 0.0, icxz = 0.0;
+  double lf = 0.0, lr = 0.0, wheelbase = 0.0;
+  // Yaw arms of the lateral forces with the aligning moments -tp Fy folded in.
+  double lf_arm = 0.0, lr_arm = 0.0, arm_sum = 0.0;
+  double tf = 0.0, tr = 0.0;
+  double crown_weight = 0.0;      // (tf lr_arm + tr lf_arm) / arm_sum
+  double crown_difference = 0.0;  // (tf - tr) / arm_sum
+  double gyro = 0.0, spin_mass = 0.0;
+};
+}  // namespace detail
+
+// The vehicle constants the risk model needs, taken once from the plant's parameter type.
+// Immutable; invalid parameters make every assessment return kInvalidInput.
+class RiskVehicle {
+ public:
+  explicit RiskVehicle(const model::VehicleParameters& parameters);
+  bool valid() const { return valid_; }
+  // First parameter problem (empty when valid).
+  const std::string& problem() const { return problem_; }
+  const model::VehicleParameters& parameters() const { return parameters_; }
+  double gyro_coefficient_kgm() const { return constants_.gyro; }  // G = sum i_w / R_w
+  double spin_mass_kg() const { return constants_.spin_mass; }     // m_w = sum i_w / R_w^2
+  const detail::VehicleConstants& constants() const { return constants_; }
+
+ private:
+  model::VehicleParameters parameters_;
+  bool valid_ = false;
+  std::string problem_;
+  detail::VehicleConstants constants_;
+};
+
+// The quasi-static state at one candidate roll (section 7 steps 1-4): v = 0, r = kappa u,
+// r_dot = dkappa/ds u^2 + kappa ax, phi_ddot = phi_r_ddot = 0, roll rate roll_rate_radps.
+struct RollEvaluation {
+  double roll_rad = 0.0;
+  double roll_rate_radps = 0.0;
+  double yaw_rate_radps = 0.0;
+  double yaw_acceleration_radps2 = 0.0;
+  double lateral_acceleration_mps2 = 0.0;  // a_y = v_dot + u r at which roll is held
+  double front_lateral_force_n = 0.0;      // Fyf, + left
+  double rear_lateral_force_n = 0.0;
+  double front_normal_load_n = 0.0;  // with load transfer, signed (negative: lifted)
+  double rear_normal_load_n = 0.0;
+  double front_longitudinal_force_n = 0.0;  // the split of M ax (paper: Fz_i ax / g)
+  double rear_longitudinal_force_n = 0.0;
+  double front_ellipse = 0.0;  // E_f = (Fy/Fz/mu_y)^2 + (mu_long/mu_x)^2, capped at 100
+  double rear_ellipse = 0.0;
+};
+
+// Section 7 at one roll with a given roll rate; no validation (call assess_roll for that).
+// Exposed for tests and tools: the plant-consistency and brute-force tests use it.
+RollEvaluation evaluate_roll(const RiskVehicle& vehicle, const OperatingPoint& point,
+                             double roll_rad, double roll_rate_radps,
+                             const AssessmentOptions& options = {});
+
+struct TyreUtilization {
+  double front = 0.0;  // zeta = sqrt(E), capped at 10 (an unloaded wheel)
+  double rear = 0.0;
+  double max() const { return front > rear ? front : rear; }
+};
+
+struct RollAssessment {
+  RiskStatus status = RiskStatus::kInvalidInput;
+  bool longitudinal_demand_exceeds_ellipse = false;
+  double phi_equ_rad = 0.0;  // a_y(phi_equ) = kappa u^2
+  // Admissible interval: connected set with E_f <= 1 and E_r <= 1 around the roll of least
+  // utilization. Empty (kNoAdmissibleLean): both equal that roll.
+  double phi_min_rad = 0.0;
+  double phi_max_rad = 0.0;
+  // phi_dot used in the quasi-static state (paper eq. 3): the rate of phi_equ along the path,
+  // (dphi_equ/dkappa) (dkappa/ds) u + (dphi_equ/du) ax + (dphi_equ/dphi_r) phi_r_dot.
+  double roll_rate_radps = 0.0;
+  double lateral_acceleration_mps2 = 0.0;  // kappa u^2, the path's requirement
+  TyreUtilization utilization_equ;
+  TyreUtilization utilization_measured;
+  // Distance from the measured roll to the nearer interval end, negative outside (or, when the
+  // interval is empty, minus the distance to the roll of least utilization).
+  double roll_margin_rad = 0.0;
+};
+
+RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& point,
+                           const AssessmentOptions& options = {});
+
+// One sample of the road ahead (the fields of road::HorizonSample the risk model needs;
+// components/risk/horizon_adapter.hpp converts a road::Horizon).
+struct HorizonPoint {
+  double s_m = 0.0;
+  double curvature_1pm = 0.0;
+  double dcurvature_ds_1pm2 = 0.0;
+  double bank_rad = 0.0;
+  double mu_x = 1.0;
+  double mu_y = 1.0;
+};
+
+struct PreviewState {
+  double s_m = 0.0;  // the vehicle's arc length on the horizon's s axis
+  double speed_mps = 0.0;
+  double longitudinal_acceleration_mps2 = 0.0;  // held over the horizon
+  double chest_lean_rad = 0.0;                  // held; its rate is taken as 0 ahead
+};
+
+struct PreviewResult {
+  RiskStatus status = RiskStatus::kInvalidInput;  // kOk or kInvalidInput (state or a sample)
+  std::size_t points_assessed = 0;  // samples at or ahead of s and reached before standstill
+  std::size_t invalid_points = 0;   // samples with non-finite or impossible values
+  // First sample with max(zeta_f, zeta_r) at phi_equ >= 1 under the predicted speed.
+  bool exceedance_found = false;
+  double exceedance_s_m = 0.0;
+  double exceedance_distance_m = 0.0;
+  double exceedance_time_s = 0.0;  // with ax held; +inf if the vehicle does not move
+  // Highest predicted utilization (the binding point) and where.
+  double peak_utilization = 0.0;
+  double peak_s_m = 0.0;
+  double peak_distance_m = 0.0;
+  double peak_predicted_speed_mps = 0.0;
+  // At the binding point, steady (ax = 0): largest speed with utilization <= the target
+  // (+inf when no speed up to kMaxSafeSpeed_mps reaches it, e.g. on a straight); and the
+  // constant deceleration (>= 0, braking) that brings the current speed to it there.
+  double safe_speed_mps = 0.0;
+  double required_deceleration_mps2 = 0.0;
+};
+
+inline constexpr double kMaxSafeSpeed_mps = 120.0;
+
+PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {});
+
+// The largest steady speed (ax = 0) at which max utilization at phi_equ stays <= target at a
+// point (curvature, dkappa/ds, bank, mu); +inf beyond kMaxSafeSpeed_mps, 0 if even standstill
+// exceeds it. guess_mps seeds the bracket.
+double safe_speed_mps(const RiskVehicle& vehicle, const HorizonPoint& point, double chest_lean_rad,
+                      double target, double guess_mps, const AssessmentOptions& options = {});
+
+struct RiskAssessment {
+  RollAssessment now;
+  PreviewResult ahead;
+};
+
+// Section 7 now plus section 8 ahead (the horizon's mu is used ahead; the point's mu now).
+RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {});
+
+}  // namespace leanguard::risk
