@@ -177,7 +177,8 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
         out.exceedance_time_s = u0 > 0.0 ? distance / u0 : (distance > 0.0 ? kInfinity : 0.0);
       }
     }
-    if (binding == nullptr || zeta > out.peak_utilization) {
+    // Ties (a constant-curvature arc) keep the first sample: the nearest binding point.
+    if (binding == nullptr || zeta > out.peak_utilization + 1e-9) {
       binding = &h;
       out.peak_utilization = zeta;
       out.peak_s_m = h.s_m;
