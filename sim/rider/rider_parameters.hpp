@@ -1,0 +1,92 @@
+#pragma once
+// Parameters of the virtual rider (MODEL.md section 6), loaded from config/riders/*.yaml.
+// docs/rider.md explains each loop and how the defaults were chosen.
+
+#include <string>
+#include <vector>
+
+#include "components/common/config/yaml_reader.hpp"
+
+namespace leanguard::rider {
+
+// Warning levels as RiderWarning carries them (MODEL.md section 9).
+enum class WarningLevel : int { kNone = 0, kLow = 1, kMedium = 2, kStrong = 3 };
+
+// Countersteering roll loop. The gains are scheduled on speed from the wanted roll dynamics:
+// with steer-to-lateral-acceleration u^2 / L and the roll balance B phi'' = A (g phi + a_y),
+//   K_phi(u) = L (omega^2 B / A + g) / u^2,   K_phidot(u) = 2 zeta omega B L / (A u^2),
+// i.e. both fall as 1 / u^2, which is the speed schedule of the paper's controller.
+struct RollControlParameters {
+  double natural_frequency_radps = 4.0;  // omega of the roll loop
+  double damping_ratio = 0.8;            // zeta of the roll loop
+  double min_schedule_speed_mps = 2.0;   // gains held below this (1/u^2 would explode)
+  double max_steer_rad = 0.6;            // steer saturation
+  // Optional corrections of the 1/u^2 law, multiplied onto K_phi and K_phidot and
+  // interpolated linearly in speed (held beyond the ends); empty: 1. At high speed the lateral
+  // dynamics (time constant M u / C_alpha) are slower than the roll loop and camber carries most
+  // of the lateral force, so the kinematic law u^2 / L overstates the steer authority there.
+  std::vector<double> schedule_speeds_mps;
+  std::vector<double> roll_gain_scale;
+  std::vector<double> roll_rate_gain_scale;
+};
+
+// Path following: desired curvature from the preview curvature plus feedback on lateral
+// offset and course error, turned into a desired roll.
+struct PathControlParameters {
+  double preview_time_s = 0.5;           // kappa_p is taken u * T_preview ahead
+  double min_preview_distance_m = 1.0;   // at very low speed
+  double natural_frequency_radps = 0.8;  // lateral-offset loop, well below the roll loop
+  double damping_ratio = 0.9;
+  double integral_rate_1ps = 0.2;      // integral action on the offset (0: none)
+  double max_integral_offset_m = 1.0;  // anti-windup bound of integral_rate * integral(e_y)
+  double max_roll_rad = 0.96;          // |phi_des| bound (55 deg)
+  bool tyre_width_correction = true;   // MODEL.md section 7 tyre width and wheel spin terms
+  bool chest_lean_correction = true;   // MODEL.md section 3 first-order chest lean effect
+};
+
+// PI speed control on the longitudinal acceleration, with a resistance and grade feedforward.
+struct SpeedControlParameters {
+  double proportional_gain_1ps = 0.8;  // m/s^2 per m/s of speed error
+  double integral_gain_1ps2 = 0.1;     // m/s^2 per m of integrated speed error
+  double max_acceleration_mps2 = 3.0;
+  double max_deceleration_mps2 = 7.0;
+  double front_brake_share = 0.7;  // share of braking force on the front wheel
+};
+
+// Chest-lean PD: Mrider = -k_c (phi_r - phi_r_cmd) - c_c phi_r_dot.
+struct ChestControlParameters {
+  double stiffness_nmprad = 3000.0;
+  double damping_nmsprad = 180.0;
+  double max_torque_nm = 400.0;
+};
+
+// Reaction to a warning: after reaction_time_s with the level at or above min_level, brake at
+// deceleration_mps2 until the level falls below min_level again.
+struct WarningReactionParameters {
+  bool enabled = true;
+  WarningLevel min_level = WarningLevel::kLow;
+  double reaction_time_s = 1.0;
+  double deceleration_mps2 = 4.0;
+  double min_speed_mps = 2.0;  // no braking below this (the rider does not stop on the road)
+};
+
+struct RiderParameters {
+  std::string name = "default";
+  RollControlParameters roll;
+  PathControlParameters path;
+  SpeedControlParameters speed;
+  ChestControlParameters chest;
+  WarningReactionParameters warning;
+};
+
+// Throws std::invalid_argument naming the field when a value is out of its range.
+void require_valid(const RiderParameters& parameters);
+
+// Schema-checked YAML: every key known, every value in range; config::ConfigError located at
+// the offending key ("file:line:col: key: reason").
+RiderParameters load_rider_parameters(const std::string& path);
+RiderParameters read_rider_parameters(config::YamlMap& doc);
+
+std::string level_name(WarningLevel level);
+
+}  // namespace leanguard::rider

@@ -1,0 +1,250 @@
+#include "sim/rider/virtual_rider.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "sim/model/dip_model.hpp"
+
+namespace leanguard::rider {
+namespace {
+
+constexpr double kG = model::kGravity_mps2;
+
+double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  if (xs.empty()) return 1.0;
+  if (x <= xs.front()) return ys.front();
+  if (x >= xs.back()) return ys.back();
+  std::size_t i = 1;
+  while (xs[i] < x) ++i;
+  return ys[i - 1] + (ys[i] - ys[i - 1]) * (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+}
+
+}  // namespace
+
+VirtualRider::VirtualRider(model::VehicleParameters vehicle, RiderParameters parameters,
+                           std::shared_ptr<const road::Road> road, Profile speed_profile_mps,
+                           Profile chest_lean_profile_rad)
+    : vehicle_(std::move(vehicle)),
+      parameters_(std::move(parameters)),
+      road_(std::move(road)),
+      speed_profile_(std::move(speed_profile_mps)),
+      chest_profile_(std::move(chest_lean_profile_rad)) {
+  if (!road_) throw std::invalid_argument("VirtualRider needs a road");
+  require_valid(parameters_);
+  model::require_valid(vehicle_);
+  const auto& p = vehicle_;
+  const double mr = p.main_body.mass_kg, mc = p.chest.mass_kg, h = p.main_body.cog_height_m;
+  const double hc = p.chest.joint_height_m, lc = p.chest.cog_above_joint_m;
+  first_moment_kgm_ = mr * h + mc * (hc + lc);
+  roll_inertia_kgm2_ = p.main_body.inertia.xx_kgm2 + p.chest.inertia.xx_kgm2 + mr * h * h +
+                       mc * (hc + lc) * (hc + lc);
+  const auto& f = p.front_tyre;
+  const auto& r = p.rear_tyre;
+  effective_mass_kg_ = p.total_mass_kg() +
+                       f.spin_inertia_kgm2 / (f.rolling_radius_m * f.rolling_radius_m) +
+                       r.spin_inertia_kgm2 / (r.rolling_radius_m * r.rolling_radius_m);
+  cog_height_m_ = p.upright_cog_height_m();
+  spin_ratio_ =
+      (f.spin_inertia_kgm2 / f.rolling_radius_m + r.spin_inertia_kgm2 / r.rolling_radius_m) /
+      (p.total_mass_kg() * cog_height_m_);
+  // Static loads are Lr / L on the front and Lf / L on the rear.
+  crown_radius_m_ =
+      (f.crown_radius_m * p.rear_contact_behind_m + r.crown_radius_m * p.front_contact_ahead_m) /
+      p.wheelbase_m();
+  chest_ratio_ = mc * lc / first_moment_kgm_;
+  front_force_authority_mps2_ =
+      f.cornering_stiffness_per_rad * kG * p.rear_contact_behind_m / p.wheelbase_m();
+}
+
+double VirtualRider::scheduled_speed(double speed_mps) const {
+  return std::max(std::abs(speed_mps), parameters_.roll.min_schedule_speed_mps);
+}
+
+double VirtualRider::steer_compliance(double u) const {
+  return vehicle_.wheelbase_m() / (u * u) + 1.0 / front_force_authority_mps2_;
+}
+
+double VirtualRider::roll_gain(double speed_mps) const {
+  const double u = scheduled_speed(speed_mps);
+  const double w = parameters_.roll.natural_frequency_radps;
+  const RollControlParameters& r = parameters_.roll;
+  return interpolate(r.schedule_speeds_mps, r.roll_gain_scale, u) *
+         (w * w * roll_inertia_kgm2_ / first_moment_kgm_ + kG) * steer_compliance(u);
+}
+
+double VirtualRider::roll_rate_gain(double speed_mps) const {
+  const double u = scheduled_speed(speed_mps);
+  const double w = parameters_.roll.natural_frequency_radps;
+  const RollControlParameters& r = parameters_.roll;
+  return interpolate(r.schedule_speeds_mps, r.roll_rate_gain_scale, u) * 2.0 * r.damping_ratio * w *
+         roll_inertia_kgm2_ / first_moment_kgm_ * steer_compliance(u);
+}
+
+double VirtualRider::roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
+                                double desired_roll_rad, double preview_curvature_1pm) const {
+  const double steer = vehicle_.wheelbase_m() * preview_curvature_1pm -
+                       roll_gain(speed_mps) * (roll_rad - desired_roll_rad) -
+                       roll_rate_gain(speed_mps) * roll_rate_radps;
+  return std::clamp(steer, -parameters_.roll.max_steer_rad, parameters_.roll.max_steer_rad);
+}
+
+double VirtualRider::steady_roll(double lateral_acceleration_mps2, double chest_lean_rad) const {
+  const double ay = lateral_acceleration_mps2;
+  double lean = 0.0;
+  if (parameters_.path.tyre_width_correction) {
+    // MODEL.md section 7: wheel spin scales the lean of the resultant, tyre width adds the
+    // contact point's walk toward the lean.
+    const double theta = std::atan(ay / kG * (1.0 + spin_ratio_));
+    const double t = crown_radius_m_;
+    lean = theta + std::asin(t * std::sin(theta) / (cog_height_m_ - t));
+  } else {
+    lean = std::atan(ay / kG);
+  }
+  double roll = -lean;  // left turn (a_y > 0) leans left: phi < 0
+  if (parameters_.path.chest_lean_correction) roll -= chest_ratio_ * chest_lean_rad;
+  return roll;
+}
+
+double VirtualRider::resistance_feedforward_n(double speed_mps, double bank_rad,
+                                              double grade_rad) const {
+  const auto& r = vehicle_.resistance;
+  const double m = vehicle_.total_mass_kg();
+  return 0.5 * r.air_density_kgpm3 * r.drag_area_m2 * speed_mps * std::abs(speed_mps) +
+         r.rolling_resistance_coeff * m * kG * std::cos(bank_rad) * std::tanh(speed_mps / 0.5) +
+         m * kG * std::sin(grade_rad);
+}
+
+RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
+                                   const LanePosition& lane, const RiderState& rider_state,
+                                   bool braking) const {
+  const PathControlParameters& path = parameters_.path;
+  RiderCommand c;
+  const double u = state.speed_mps;
+  const double us = scheduled_speed(u);
+  const double s = lane.s_m;
+  const road::RoadSurface surface = surface_at(*road_, s);
+
+  // Chest first: its target feeds the roll correction.
+  c.chest_lean_target_rad = chest_profile_.value(t_s, s);
+  const double torque =
+      -parameters_.chest.stiffness_nmprad * (state.chest_lean_rad - c.chest_lean_target_rad) -
+      parameters_.chest.damping_nmsprad * state.chest_lean_rate_radps;
+  c.rider_torque_nm =
+      std::clamp(torque, -parameters_.chest.max_torque_nm, parameters_.chest.max_torque_nm);
+
+  // Path: preview curvature plus second-order offset dynamics e_y'' + 2 zeta w e_y' + w^2 e_y
+  // (+ integral), e_y' = u sin(course error), turned into a curvature demand.
+  const double preview_m = std::max(u * path.preview_time_s, path.min_preview_distance_m);
+  c.preview_curvature_1pm = lane_point(*road_, s + preview_m).curvature_1pm;
+  const double course_error = lane.heading_error_rad + std::atan2(state.lateral_speed_mps, us);
+  const double w = path.natural_frequency_radps;
+  const double offset_rate = u * std::sin(course_error);
+  const double feedback_mps2 = w * w * lane.lateral_offset_m +
+                               path.integral_rate_1ps * w * w * rider_state.offset_integral_ms +
+                               2.0 * path.damping_ratio * w * offset_rate;
+  c.commanded_curvature_1pm = c.preview_curvature_1pm - feedback_mps2 / (us * us);
+  const double ay = c.commanded_curvature_1pm * u * u;
+  c.desired_roll_rad = std::clamp(steady_roll(ay, c.chest_lean_target_rad) - surface.bank_rad,
+                                  -path.max_roll_rad, path.max_roll_rad);
+  c.steer_rad = roll_steer(u, state.roll_rad, state.roll_rate_radps, c.desired_roll_rad,
+                           c.preview_curvature_1pm);
+
+  // Speed.
+  const SpeedControlParameters& sp = parameters_.speed;
+  c.target_speed_mps = speed_profile_.value(t_s, s);
+  c.braking_for_warning = braking;
+  double accel = 0.0;
+  if (braking) {
+    const WarningReactionParameters& wr = parameters_.warning;
+    accel = u > wr.min_speed_mps ? -wr.deceleration_mps2 : 0.0;
+  } else {
+    const double error = c.target_speed_mps - u;
+    accel = speed_profile_.rate(t_s, s, u) + sp.proportional_gain_1ps * error +
+            sp.integral_gain_1ps2 * rider_state.speed_error_integral_m;
+  }
+  const double limited = std::clamp(accel, -sp.max_deceleration_mps2, sp.max_acceleration_mps2);
+  c.acceleration_limited = limited != accel;
+  c.acceleration_command_mps2 = limited;
+  const double force = effective_mass_kg_ * limited +
+                       resistance_feedforward_n(u, surface.bank_rad, surface.grade_rad);
+  model::DipInputs split;
+  model::set_longitudinal_force(split, force, sp.front_brake_share);
+  c.front_longitudinal_force_n = split.front_longitudinal_force_n;
+  c.rear_longitudinal_force_n = split.rear_longitudinal_force_n;
+  return c;
+}
+
+RiderState VirtualRider::state_rate(const model::DipState& state, const LanePosition& lane,
+                                    const RiderCommand& c, const RiderState& rider_state) const {
+  RiderState rate;
+  const double error = c.target_speed_mps - state.speed_mps;
+  // Conditional integration: no integration while braking for a warning, nor while the limit
+  // is active and the error would push further into it.
+  const bool into_limit =
+      c.acceleration_limited && ((c.acceleration_command_mps2 > 0.0) == (error > 0.0));
+  rate.speed_error_integral_m = (c.braking_for_warning || into_limit) ? 0.0 : error;
+  const PathControlParameters& path = parameters_.path;
+  const double bound =
+      path.integral_rate_1ps > 0.0 ? path.max_integral_offset_m / path.integral_rate_1ps : 0.0;
+  const bool saturated = std::abs(rider_state.offset_integral_ms) >= bound &&
+                         (rider_state.offset_integral_ms > 0.0) == (lane.lateral_offset_m > 0.0);
+  rate.offset_integral_ms =
+      (path.integral_rate_1ps > 0.0 && !saturated) ? lane.lateral_offset_m : 0.0;
+  return rate;
+}
+
+model::DipInputs VirtualRider::plant_inputs(const RiderCommand& c, const LanePosition& lane) const {
+  model::DipInputs in = road_contact_inputs(*road_, vehicle_, lane.s_m);
+  in.steer_rad = c.steer_rad;
+  in.front_longitudinal_force_n = c.front_longitudinal_force_n;
+  in.rear_longitudinal_force_n = c.rear_longitudinal_force_n;
+  in.rider_torque_nm = c.rider_torque_nm;
+  return in;
+}
+
+LanePosition VirtualRider::locate(const model::DipState& state) const {
+  return locate_on_lane(*road_, state.x_m, state.y_m, state.yaw_rad, s_guess_m_);
+}
+
+model::DipInputs VirtualRider::step(double t_s, const model::DipState& state) {
+  last_lane_ = locate(state);
+  s_guess_m_ = last_lane_.s_m;
+  last_state_ = state;
+  last_command_ = command(t_s, state, last_lane_, rider_state_, braking_for_warning(t_s));
+  return plant_inputs(last_command_, last_lane_);
+}
+
+void VirtualRider::advance(double dt_s) {
+  const RiderState rate = state_rate(last_state_, last_lane_, last_command_, rider_state_);
+  rider_state_.speed_error_integral_m += dt_s * rate.speed_error_integral_m;
+  rider_state_.offset_integral_ms += dt_s * rate.offset_integral_ms;
+  const PathControlParameters& path = parameters_.path;
+  if (path.integral_rate_1ps > 0.0) {
+    const double bound = path.max_integral_offset_m / path.integral_rate_1ps;
+    rider_state_.offset_integral_ms = std::clamp(rider_state_.offset_integral_ms, -bound, bound);
+  }
+}
+
+void VirtualRider::set_warning_level(WarningLevel level, double t_s) {
+  const WarningReactionParameters& wr = parameters_.warning;
+  if (static_cast<int>(level) >= static_cast<int>(wr.min_level)) {
+    if (!warning_since_s_) warning_since_s_ = t_s;
+  } else {
+    warning_since_s_.reset();
+  }
+}
+
+bool VirtualRider::braking_for_warning(double t_s) const {
+  const WarningReactionParameters& wr = parameters_.warning;
+  return wr.enabled && warning_since_s_ && t_s - *warning_since_s_ >= wr.reaction_time_s;
+}
+
+void VirtualRider::reset(const RiderState& state, double s_guess_m) {
+  rider_state_ = state;
+  s_guess_m_ = s_guess_m;
+  warning_since_s_.reset();
+}
+
+}  // namespace leanguard::rider

@@ -1,0 +1,128 @@
+#pragma once
+// The virtual rider of MODEL.md section 6, riding the TRUE road (road library):
+//   steer   delta = L kappa_p - K_phi(u) (phi - phi_des) - K_phidot(u) phi_dot   (countersteer)
+//   phi_des = -lean(kappa_cmd u^2) - phi_d - chest correction,
+//             kappa_cmd = kappa_p - (w^2 e_y + w_i w^2 int(e_y) + 2 zeta w u e_chi) / u^2
+//   speed   PI on the acceleration to the scenario's speed profile, limits, feedforward of
+//           drag, rolling resistance and grade; brake/drive split into the two tyre forces
+//   chest   Mrider = -k_c (phi_r - phi_r_cmd) - c_c phi_r_dot
+//   warning after reaction_time_s at or above min_level: brake at the configured deceleration
+//           until the level drops.
+// The laws are pure functions of (time, plant state, lane position, rider state); the class
+// also offers a sampled, stateful use (step / advance) for the batch runner and the plant node.
+// docs/rider.md has the derivation of the gain schedule and the tuning.
+
+#include <memory>
+#include <optional>
+
+#include "components/road/road.hpp"
+#include "sim/model/dip_inputs.hpp"
+#include "sim/model/dip_state.hpp"
+#include "sim/model/vehicle_parameters.hpp"
+#include "sim/rider/lane_tracking.hpp"
+#include "sim/rider/profile.hpp"
+#include "sim/rider/rider_parameters.hpp"
+
+namespace leanguard::rider {
+
+// The rider's own continuous states (integrators).
+struct RiderState {
+  double speed_error_integral_m = 0.0;  // integral of (u_ref - u) dt
+  double offset_integral_ms = 0.0;      // integral of e_y dt
+  static constexpr int kSize = 2;
+};
+
+struct RiderCommand {
+  double steer_rad = 0.0;
+  double front_longitudinal_force_n = 0.0;
+  double rear_longitudinal_force_n = 0.0;
+  double rider_torque_nm = 0.0;
+  // What the rider aimed at (traces, tests).
+  double desired_roll_rad = 0.0;
+  double preview_curvature_1pm = 0.0;
+  double commanded_curvature_1pm = 0.0;
+  double target_speed_mps = 0.0;
+  double acceleration_command_mps2 = 0.0;
+  double chest_lean_target_rad = 0.0;
+  bool braking_for_warning = false;
+  bool acceleration_limited = false;  // the acceleration command hit a limit (anti-windup)
+};
+
+class VirtualRider {
+ public:
+  // Throws std::invalid_argument for invalid rider parameters or a null road.
+  VirtualRider(model::VehicleParameters vehicle, RiderParameters parameters,
+               std::shared_ptr<const road::Road> road, Profile speed_profile_mps,
+               Profile chest_lean_profile_rad = Profile(0.0));
+
+  // ---- pure laws ----
+  RiderCommand command(double t_s, const model::DipState& state, const LanePosition& lane,
+                       const RiderState& rider_state, bool braking_for_warning) const;
+  // Time derivative of the rider's integrators under `command` (conditional integration).
+  RiderState state_rate(const model::DipState& state, const LanePosition& lane,
+                        const RiderCommand& command, const RiderState& rider_state) const;
+  // Roll loop alone: the steer for a wanted roll (roll-step tests use it without the path).
+  double roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
+                    double desired_roll_rad, double preview_curvature_1pm) const;
+  double roll_gain(double speed_mps) const;       // K_phi(u), rad of steer per rad of roll
+  double roll_rate_gain(double speed_mps) const;  // K_phidot(u), rad per rad/s
+  // Roll (from the road normal, bank excluded) that holds lateral acceleration a_y with chest
+  // lean chest_lean_rad, per the rider's corrections (MODEL.md sections 3 and 7).
+  double steady_roll(double lateral_acceleration_mps2, double chest_lean_rad) const;
+  // Plant inputs: the road's (bank, grade, true adhesion at the contacts) plus the command.
+  model::DipInputs plant_inputs(const RiderCommand& command, const LanePosition& lane) const;
+
+  // ---- sampled, stateful use ----
+  // Locates the vehicle (tracking s from the previous sample), computes the command for time
+  // t_s and returns the full plant inputs to hold until the next sample.
+  model::DipInputs step(double t_s, const model::DipState& state);
+  // Advances the integrators over the hold interval just ridden (forward Euler on the rates
+  // of the last step, the same discretization a sampled controller has).
+  void advance(double dt_s);
+  // Current warning level (RiderWarning); the reaction starts reaction_time_s after the level
+  // first reaches min_level and ends when it falls below.
+  void set_warning_level(WarningLevel level, double t_s);
+  bool braking_for_warning(double t_s) const;
+  // Position on the lane of a state, tracked from the last sample's s (no state change).
+  LanePosition locate(const model::DipState& state) const;
+  void reset(const RiderState& state, double s_guess_m);
+
+  const RiderState& rider_state() const { return rider_state_; }
+  const RiderCommand& last_command() const { return last_command_; }
+  const LanePosition& last_lane() const { return last_lane_; }
+  const RiderParameters& parameters() const { return parameters_; }
+  const road::Road& road() const { return *road_; }
+  const std::shared_ptr<const road::Road>& road_ptr() const { return road_; }
+  const model::VehicleParameters& vehicle() const { return vehicle_; }
+
+ private:
+  double scheduled_speed(double speed_mps) const;
+  // Steer per lateral acceleration, rad / (m/s^2): kinematic L / u^2 at low speed, the front
+  // tyre's immediate slip force (C_f delta / M) as the limit at high speed.
+  double steer_compliance(double scheduled_speed_mps) const;
+  double resistance_feedforward_n(double speed_mps, double bank_rad, double grade_rad) const;
+
+  model::VehicleParameters vehicle_;
+  RiderParameters parameters_;
+  std::shared_ptr<const road::Road> road_;
+  Profile speed_profile_;
+  Profile chest_profile_;
+  // Vehicle constants the laws use (MODEL.md section 3 notation).
+  double first_moment_kgm_ = 0.0;            // A = Mr h + Mc (hc + lc)
+  double roll_inertia_kgm2_ = 0.0;           // B11
+  double effective_mass_kg_ = 0.0;           // M plus the wheels' spin inertia / R_w^2
+  double spin_ratio_ = 0.0;                  // sum(i_w / R_w) / (M hG)
+  double crown_radius_m_ = 0.0;              // static-load weighted t
+  double cog_height_m_ = 0.0;                // hG upright
+  double chest_ratio_ = 0.0;                 // Mc lc / A
+  double front_force_authority_mps2_ = 0.0;  // C_f / M = k_alpha,f g Lr / L, per rad of steer
+
+  RiderState rider_state_;
+  double s_guess_m_ = 0.0;
+  RiderCommand last_command_;
+  LanePosition last_lane_;
+  model::DipState last_state_;
+  std::optional<double> warning_since_s_;
+};
+
+}  // namespace leanguard::rider
