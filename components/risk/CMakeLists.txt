@@ -2,3 +2,7 @@
 leanguard_library(leanguard_risk
   SOURCES risk.cpp preview.cpp
   PUBLIC_DEPS leanguard_model Eigen3::Eigen)
+# The balance is evaluated some 10^3 times per assessment through small forward-mode jets;
+# -O3 lets GCC unroll and vectorize the jet arithmetic (measured: about 1.5x on the bench).
+# -fno-math-errno: sqrt inline, sin/cos fused into sincos; the library never reads errno.
+target_compile_options(leanguard_risk PRIVATE -O3 -fno-math-errno)

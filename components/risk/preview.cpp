@@ -142,7 +142,8 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
 
   const double u0 = state.speed_mps;
   const double ax = state.longitudinal_acceleration_mps2;
-  double phi = 0.0, rate = 0.0;
+  double phi = 0.0, rate = 0.0, phi_prev = 0.0, rate_prev = 0.0;
+  int assessed_before = 0;
   bool warm = false;
   const HorizonPoint* binding = nullptr;
   for (const HorizonPoint& h : horizon) {
@@ -161,10 +162,17 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
                                  state.chest_lean_rad);
       warm = true;
     }
-    const detail::Equilibrium e =
-        detail::solve_equilibrium(k, u, h.curvature_1pm, h.dcurvature_ds_1pm2, phi, rate);
+    // Warm start: linear extrapolation from the two previous samples (exact on a clothoid to
+    // first order), so that one Newton evaluation usually suffices.
+    const double phi_start = assessed_before >= 2 ? 2.0 * phi - phi_prev : phi;
+    const double rate_start = assessed_before >= 2 ? 2.0 * rate - rate_prev : rate;
+    const detail::Equilibrium e = detail::solve_equilibrium(
+        k, u, h.curvature_1pm, h.dcurvature_ds_1pm2, phi_start, rate_start);
+    phi_prev = phi;
+    rate_prev = rate;
     phi = e.phi;
     rate = e.roll_rate;
+    ++assessed_before;
     ++out.points_assessed;
     const double zeta = detail::utilization(std::max(e.ef, e.er));
     if (!out.exceedance_found && zeta >= 1.0) {

@@ -72,19 +72,25 @@ namespace detail {
 namespace {
 
 constexpr double kRollTolerance_rad = 1e-12;
+// Newton on phi converges quadratically (the balance is smooth, |F''/F'| = O(1)): a step below
+// this leaves an error of order step^2, far below the 1e-10 rad the results need.
+constexpr double kNewtonAcceptStep_rad = 1e-6;
 constexpr int kMaxNewton = 60;
 
-// Newton on F(phi) = a_y(phi) - kappa u^2 at a fixed roll rate p, safeguarded by the bracket
-// that the sign of F builds (a_y falls as the roll grows, so F > 0 means the root lies above).
-// Returns the root, and at the last iterate the rate the balance predicts (paper eq. 3).
-struct NewtonResult {
-  double phi = 0.0;
-  double next_rate = 0.0;
-  double ef = 0.0, er = 0.0, ay = 0.0;
-};
+}  // namespace
 
-NewtonResult newton_at_rate(const PointConstants& k, double speed, double curvature,
-                            double dcurvature_ds, double phi0, double rate) {
+// phi_equ and the roll rate p solved together. p enters the balance (S p^2, G u p cos(phi),
+// r dJ/dt ...) and is itself the rate of phi_equ along the path (paper eq. 3), obtained by
+// implicit differentiation of F(phi) = a_y(phi) - kappa u^2 = 0 with r = kappa u:
+//   dF/dkappa = u dF/dr - u^2,  dF/du = kappa dF/dr + dF/du|r - 2 kappa u,
+//   p = -(dF/dkappa dkappa/ds u + dF/du ax + dF/dphi_r phi_r_dot) / dF/dphi.
+// One jet evaluation per iteration gives F and all four derivatives; each iteration takes a
+// Newton step in phi and updates p (a contraction: p reacts to phi at second order). The
+// Newton step is safeguarded by the bracket that the sign of F builds while p is settled (a_y
+// falls as the roll grows, so F > 0 means the root lies above). Warm-started from the previous
+// horizon sample this takes one or two evaluations.
+Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
+                              double dcurvature_ds, double phi_guess, double rate_guess) {
   using J4 = Jet<4>;  // directions: phi, r, u (at fixed r), phi_r
   const double target = curvature * speed * speed;
   const J4 r = J4::variable(curvature * speed, 1);
@@ -93,68 +99,51 @@ NewtonResult newton_at_rate(const PointConstants& k, double speed, double curvat
   J4 cr = J4::constant(k.cos_chest);
   sr.d[3] = k.cos_chest;
   cr.d[3] = -k.sin_chest;
-  const J4 p = J4::constant(rate);
+  double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
   double lo = -kRollLimit_rad, hi = kRollLimit_rad;
-  double phi = std::clamp(phi0, lo, hi);
-  NewtonResult out;
+  double phi = std::clamp(std::isfinite(phi_guess) ? phi_guess : 0.0, lo, hi);
+  Equilibrium e;
   for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
-    const Balance<J4> b = balance<J4>(k, J4::variable(phi, 0), p, r, u, sr, cr);
+    const Balance<J4> b = balance<J4>(k, J4::variable(phi, 0), J4::constant(rate), r, u, sr, cr);
     const double f = b.ay.a - target;
     const double f_phi = b.ay.d[0];
-    out.phi = phi;
-    out.ef = b.ef.a;
-    out.er = b.er.a;
-    out.ay = b.ay.a;
-    // Rate of phi_equ along the path by implicit differentiation of F = 0 (r = kappa u):
-    // dF/dkappa = u dF/dr - u^2, dF/du = kappa dF/dr + dF/du|r - 2 kappa u.
     const double f_kappa = speed * b.ay.d[1] - speed * speed;
     const double f_speed = curvature * b.ay.d[1] + b.ay.d[2] - 2.0 * curvature * speed;
     const double f_chest = b.ay.d[3];
-    out.next_rate =
+    const double next_rate =
         std::abs(f_phi) > 1e-9
             ? -(f_kappa * dcurvature_ds * speed + f_speed * k.ax + f_chest * k.chest_rate) / f_phi
             : 0.0;
-    if (f == 0.0) break;
-    if (f > 0.0) {
-      lo = phi;
-    } else {
-      hi = phi;
+    e.phi = phi;
+    e.ef = b.ef.a;
+    e.er = b.er.a;
+    e.ay = b.ay.a;
+    // p moves phi_equ only through second-order terms (about 0.05 rad per rad/s at most), so
+    // 1e-7 rad/s leaves phi_equ within 1e-8 rad.
+    const bool rate_settled = std::abs(next_rate - rate) <= 1e-7 * (1.0 + std::abs(rate));
+    rate = next_rate;
+    e.roll_rate = rate;
+    if (rate_settled) {  // the sign of F refers to the final balance only once p is settled
+      if (f > 0.0) {
+        lo = phi;
+      } else if (f < 0.0) {
+        hi = phi;
+      }
     }
+    if (f == 0.0 && rate_settled) break;
     double next = f_phi < 0.0 ? phi - f / f_phi : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = next - phi;
     phi = next;
-    if (std::abs(step) < kRollTolerance_rad || hi - lo < kRollTolerance_rad) {
-      out.phi = phi;
+    if (rate_settled && (std::abs(step) < kNewtonAcceptStep_rad || hi - lo < kRollTolerance_rad)) {
+      // Carry E and a_y to the accepted root to first order: error O(step^2).
+      e.phi = phi;
+      e.ef = std::min(b.ef.a + b.ef.d[0] * step, kMaxEllipse);
+      e.er = std::min(b.er.a + b.er.d[0] * step, kMaxEllipse);
+      e.ay = b.ay.a + f_phi * step;
       break;
     }
   }
-  return out;
-}
-
-}  // namespace
-
-// phi_equ and the roll rate p solved together: p enters the balance (S p^2, G u p cos(phi),
-// r dJ/dt ...) and is itself the rate of phi_equ along the path. Outer fixed point on p, inner
-// Newton on phi; both warm-started, so on a smooth horizon one or two evaluations per sample.
-Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
-                              double dcurvature_ds, double phi_guess, double rate_guess) {
-  double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
-  double phi = phi_guess;
-  NewtonResult n;
-  for (int outer = 0; outer < 12; ++outer) {
-    n = newton_at_rate(k, speed, curvature, dcurvature_ds, phi, rate);
-    phi = n.phi;
-    const double change = n.next_rate - rate;
-    rate = n.next_rate;
-    if (std::abs(change) <= 1e-9 * (1.0 + std::abs(rate))) break;
-  }
-  Equilibrium e;
-  e.phi = phi;
-  e.roll_rate = rate;
-  e.ef = n.ef;
-  e.er = n.er;
-  e.ay = n.ay;
   return e;
 }
 

@@ -1,0 +1,154 @@
+// One full risk assessment (section 7 now + section 8 over a 300-point horizon) on the
+// sport-tourer: median and p99 wall time, against a brute-force scan baseline measured in the
+// same run (E_f, E_r and a_y on a 0.05 deg roll grid with linear interpolation, i.e. the 0.01
+// deg accuracy the tests ask for, at the current point and at every horizon sample).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "components/risk/risk.hpp"
+#include "sim/model/vehicle_parameters_yaml.hpp"
+
+namespace lr = leanguard::risk;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// Straight, clothoid entry, 80 m arc, clothoid exit: a country-road bend, ds = 1 m.
+std::vector<lr::HorizonPoint> bend() {
+  std::vector<lr::HorizonPoint> h;
+  for (int k = 0; k < 300; ++k) {
+    lr::HorizonPoint p;
+    p.s_m = k;
+    const double s = k, kappa = 1.0 / 80.0;
+    if (s < 60.0) {
+      p.curvature_1pm = 0.0;
+    } else if (s < 120.0) {
+      p.curvature_1pm = kappa * (s - 60.0) / 60.0;
+      p.dcurvature_ds_1pm2 = kappa / 60.0;
+    } else if (s < 220.0) {
+      p.curvature_1pm = kappa;
+    } else if (s < 280.0) {
+      p.curvature_1pm = kappa * (280.0 - s) / 60.0;
+      p.dcurvature_ds_1pm2 = -kappa / 60.0;
+    }
+    p.bank_rad = -0.02;
+    p.mu_x = p.mu_y = 0.7;
+    h.push_back(p);
+  }
+  return h;
+}
+
+struct Stats {
+  double median_us, p99_us;
+};
+
+Stats stats(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  return {t[t.size() / 2], t[static_cast<std::size_t>(0.99 * static_cast<double>(t.size() - 1))]};
+}
+
+// The baseline: every root by scanning.
+double scan_assessment(const lr::RiskVehicle& v, const lr::OperatingPoint& now,
+                       const std::vector<lr::HorizonPoint>& h) {
+  const double step = 0.05 * kDeg, limit = 80.0 * kDeg;
+  auto scan_point = [&](const lr::OperatingPoint& p, bool interval) {
+    const double target = p.curvature_1pm * p.speed_mps * p.speed_mps;
+    double prev_phi = -limit, prev_f = 0.0, prev_g = 0.0, equ = 0.0, lo = 0.0, hi = 0.0, util = 0.0;
+    bool inside = false;
+    for (double phi = -limit; phi <= limit; phi += step) {
+      const lr::RollEvaluation e = lr::evaluate_roll(v, p, phi, 0.0);
+      const double f = e.lateral_acceleration_mps2 - target;
+      const double g = std::max(e.front_ellipse, e.rear_ellipse) - 1.0;
+      if (phi > -limit) {
+        if (prev_f > 0.0 && f <= 0.0) {
+          equ = prev_phi + step * prev_f / (prev_f - f);
+          util = std::sqrt(1.0 + prev_g + (g - prev_g) * (equ - prev_phi) / step);
+        }
+        if (interval && !inside && prev_g > 0.0 && g <= 0.0) {
+          lo = prev_phi + step * prev_g / (prev_g - g);
+          inside = true;
+        }
+        if (interval && inside && prev_g <= 0.0 && g > 0.0)
+          hi = prev_phi + step * prev_g / (prev_g - g);
+      }
+      prev_phi = phi;
+      prev_f = f;
+      prev_g = g;
+    }
+    return equ + lo + hi + util;
+  };
+  double sink = scan_point(now, true);
+  for (const lr::HorizonPoint& x : h) {
+    lr::OperatingPoint p = now;
+    const double u_sq =
+        now.speed_mps * now.speed_mps + 2.0 * now.longitudinal_acceleration_mps2 * x.s_m;
+    p.speed_mps = std::sqrt(std::max(u_sq, 0.0));
+    p.curvature_1pm = x.curvature_1pm;
+    p.dcurvature_ds_1pm2 = x.dcurvature_ds_1pm2;
+    p.bank_rad = x.bank_rad;
+    p.mu_x_max = x.mu_x;
+    p.mu_y_max = x.mu_y;
+    p.chest_lean_rate_radps = 0.0;
+    sink += scan_point(p, false);
+  }
+  return sink;
+}
+
+}  // namespace
+
+int main() {
+  const lr::RiskVehicle v(leanguard::model::load_vehicle_parameters(
+      std::string(LEANGUARD_SOURCE_DIR) + "/config/vehicles/sport_tourer.yaml"));
+  const std::vector<lr::HorizonPoint> h = bend();
+  lr::OperatingPoint now;
+  now.speed_mps = 22.0;
+  now.longitudinal_acceleration_mps2 = -0.8;
+  now.curvature_1pm = 0.004;
+  now.dcurvature_ds_1pm2 = 1e-4;
+  now.chest_lean_rad = -0.05;
+  now.chest_lean_rate_radps = 0.02;
+  now.bank_rad = -0.02;
+  now.mu_x_max = now.mu_y_max = 0.7;
+  now.measured_roll_rad = -0.12;
+
+  volatile double sink = 0.0;
+  std::vector<double> fast;
+  for (int i = 0; i < 3000; ++i) {
+    const auto t0 = Clock::now();
+    const lr::RiskAssessment a = lr::assess(v, now, 0.0, h);
+    const auto t1 = Clock::now();
+    sink = sink + a.now.phi_max_rad + a.ahead.safe_speed_mps;
+    if (i >= 100) fast.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  std::vector<double> slow;
+  for (int i = 0; i < 12; ++i) {
+    const auto t0 = Clock::now();
+    sink = sink + scan_assessment(v, now, h);
+    const auto t1 = Clock::now();
+    if (i >= 2) slow.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  const lr::RiskAssessment a = lr::assess(v, now, 0.0, h);
+  const Stats f = stats(fast), s = stats(slow);
+  std::printf(
+      "risk assessment + 300-point preview (sport_tourer): median %.1f us, p99 %.1f us "
+      "(%zu runs)\n",
+      f.median_us, f.p99_us, fast.size());
+  std::printf("brute-force scan baseline (0.05 deg grid): median %.0f us, p99 %.0f us (%zu runs)\n",
+              s.median_us, s.p99_us, slow.size());
+  std::printf("speed-up: %.0fx (median)\n", s.median_us / f.median_us);
+  std::printf(
+      "result: phi_equ %.3f deg, [%.2f, %.2f] deg, peak util %.3f at %.0f m, safe %.2f "
+      "km/h, decel %.2f m/s^2, %zu points\n",
+      a.now.phi_equ_rad / kDeg, a.now.phi_min_rad / kDeg, a.now.phi_max_rad / kDeg,
+      a.ahead.peak_utilization, a.ahead.peak_s_m, a.ahead.safe_speed_mps * 3.6,
+      a.ahead.required_deceleration_mps2, a.ahead.points_assessed);
+  std::printf("vehicles served at 200 Hz by one core (median): %.0f\n",
+              1e6 / (200.0 * f.median_us));
+  return sink == 12345.678 ? 1 : 0;
+}
