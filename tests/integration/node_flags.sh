@@ -12,9 +12,22 @@ cat > "$work/falls_back.xml" <<'XML'
 <participant profile_name="falls_back"><rtps><name>x</name></rtps></participant>
 </profiles></dds>
 XML
-printf 'health_period_s: 0.5\nhelth_period_s: 1\n' > "$work/unknown_key.yaml"
-printf 'health_period_s: -1\n' > "$work/out_of_range.yaml"
-printf 'health_period_s: [1, 2\n' > "$work/syntax.yaml"
+# A node's own required keys come first in its config files, so that the common keys' errors
+# are what is being tested; the expected lines count them.
+config_prefix() {
+  case "$1" in
+    road_map) echo "road_file: $LG_REPO/config/roads/mountain_pass.yaml" ;;
+  esac
+}
+write_configs() {
+  local node="$1" prefix
+  prefix="$(config_prefix "$node")"
+  prefix_lines=0
+  [ -n "$prefix" ] && prefix_lines=1
+  { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: 0.5\nhelth_period_s: 1\n'; } > "$work/unknown_key.yaml"
+  { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: -1\n'; } > "$work/out_of_range.yaml"
+  { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: [1, 2\n'; } > "$work/syntax.yaml"
+}
 
 # expect_rejection NODE EXPECTED_TEXT ARGS...: exit 2, EXPECTED_TEXT on stderr, quickly.
 expect_rejection() {
@@ -32,6 +45,7 @@ expect_rejection() {
 }
 
 for node in plant road_map risk_estimator warning_arbiter; do
+  write_configs "$node"
   expect_rejection "$node" "--bogus" --bogus
   expect_rejection "$node" "stray" stray
   expect_rejection "$node" "--domain" --domain 999
@@ -39,8 +53,8 @@ for node in plant road_map risk_estimator warning_arbiter; do
   expect_rejection "$node" "--mode" --mode fast
   expect_rejection "$node" "--log-level" --log-level loud
   expect_rejection "$node" "--config" --config "$work/does_not_exist.yaml"
-  expect_rejection "$node" "unknown_key.yaml:2:1: helth_period_s: unknown key" --config "$work/unknown_key.yaml"
-  expect_rejection "$node" "out_of_range.yaml:1:18: health_period_s:" --config "$work/out_of_range.yaml"
+  expect_rejection "$node" "unknown_key.yaml:$((prefix_lines + 2)):1: helth_period_s: unknown key" --config "$work/unknown_key.yaml"
+  expect_rejection "$node" "out_of_range.yaml:$((prefix_lines + 1)):18: health_period_s:" --config "$work/out_of_range.yaml"
   expect_rejection "$node" "syntax.yaml:" --config "$work/syntax.yaml"
   expect_rejection "$node" "$work/missing.xml: DDS profiles file not found" --dds-profiles "$work/missing.xml"
   expect_rejection "$node" "$work/broken.xml:4:" --dds-profiles "$work/broken.xml"
