@@ -1,0 +1,123 @@
+#include "sim/scenario/scenario.hpp"
+
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "components/common/config/yaml_reader.hpp"
+#include "components/road/road_file.hpp"
+#include "sim/model/vehicle_parameters_yaml.hpp"
+
+namespace leanguard::scenario {
+namespace {
+
+using config::Bounds;
+using config::YamlMap;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kKph = 1.0 / 3.6;
+
+std::string resolve(const YamlMap& doc, const std::string& key, const std::string& relative) {
+  std::filesystem::path p(relative);
+  if (p.is_relative()) p = std::filesystem::path(doc.file()).parent_path() / p;
+  if (!std::filesystem::exists(p)) doc.fail_at(key, "file not found: " + p.string());
+  return p.lexically_normal().string();
+}
+
+// A speed given as speed_kph or speed_mps (exactly one).
+double read_speed(YamlMap& map) {
+  const bool kph = map.has("speed_kph"), mps = map.has("speed_mps");
+  if (kph == mps) map.fail("needs exactly one of speed_kph, speed_mps");
+  if (kph) return map.required_double("speed_kph", Bounds::closed(0.0, 300.0)) * kKph;
+  return map.required_double("speed_mps", Bounds::closed(0.0, 85.0));
+}
+
+enum class ProfileKind { kSpeed, kChestLean };
+
+rider::Profile read_profile(YamlMap& map, ProfileKind kind) {
+  const std::string along = map.required_choice("along", {"distance", "time"});
+  const rider::ProfileAxis axis =
+      along == "distance" ? rider::ProfileAxis::kDistance : rider::ProfileAxis::kTime;
+  const char* abscissa = axis == rider::ProfileAxis::kDistance ? "s_m" : "t_s";
+  std::vector<rider::ProfilePoint> points;
+  std::vector<YamlMap> items = map.required_map_list("points");
+  if (items.empty()) map.fail_at("points", "needs at least one point");
+  for (YamlMap& item : items) {
+    rider::ProfilePoint point;
+    point.at = item.required_double(abscissa, Bounds::non_negative());
+    if (kind == ProfileKind::kSpeed) {
+      point.value = read_speed(item);
+    } else {
+      point.value = item.required_double("lean_deg", Bounds::closed(-45.0, 45.0)) * kDeg;
+    }
+    if (!points.empty() && !(point.at > points.back().at)) {
+      item.fail_at(abscissa, "must be larger than the previous point's");
+    }
+    points.push_back(point);
+    item.finish();
+  }
+  map.finish();
+  return rider::Profile(axis, std::move(points));
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  YamlMap doc = YamlMap::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name = doc.required_string("name");
+  doc.optional_string("description", "");
+  s.vehicle_file = resolve(doc, "vehicle", doc.required_string("vehicle"));
+  s.road_file = resolve(doc, "road", doc.required_string("road"));
+  s.rider_file = resolve(doc, "rider", doc.required_string("rider"));
+  {
+    YamlMap initial = doc.required_map("initial");
+    s.initial_s_m = initial.required_double("s_m", Bounds::non_negative());
+    s.initial_lateral_offset_m =
+        initial.optional_double("lateral_offset_m", 0.0, Bounds::closed(-5.0, 5.0));
+    s.initial_speed_mps = read_speed(initial);
+    if (s.initial_speed_mps < 1.0) initial.fail("speed must be at least 1 m/s (riding model)");
+    initial.finish();
+  }
+  {
+    YamlMap profile = doc.required_map("speed_profile");
+    s.speed_profile_mps = read_profile(profile, ProfileKind::kSpeed);
+  }
+  if (auto profile = doc.optional_map("chest_lean_profile")) {
+    s.chest_lean_profile_rad = read_profile(*profile, ProfileKind::kChestLean);
+  }
+  s.duration_s = doc.required_double("duration_s", {0.0, 3600.0, false, true});
+  s.output_rate_hz = doc.required_double("output_rate_hz", Bounds::closed(1.0, 10000.0));
+  if (auto tol = doc.optional_map("tolerances")) {
+    s.relative_tolerance =
+        tol->optional_double("relative", s.relative_tolerance, Bounds::closed(1e-12, 1e-2));
+    s.absolute_tolerance_scale =
+        tol->optional_double("absolute_scale", 1.0, Bounds::closed(1e-6, 1e6));
+    tol->finish();
+  }
+  s.stop_at_first_event = doc.optional_bool("stop_at_first_event", true);
+  doc.finish();
+
+  // The named files, each reporting its own located errors.
+  s.vehicle = model::load_vehicle_parameters(s.vehicle_file);
+  s.road = std::make_shared<const road::Road>(road::load_road_file(s.road_file));
+  s.rider = rider::load_rider_parameters(s.rider_file);
+  if (s.initial_s_m > s.road->length_m()) {
+    YamlMap again = YamlMap::load_file(path);
+    again.required_map("initial").fail_at(
+        "s_m", "beyond the road's end (" + std::to_string(s.road->length_m()) + " m)");
+  }
+  return s;
+}
+
+integrator::CvodeSettings cvode_settings(const Scenario& scenario) {
+  integrator::CvodeSettings settings;
+  settings.relative_tolerance = scenario.relative_tolerance;
+  settings.absolute_tolerances =
+      integrator::default_absolute_tolerances() * scenario.absolute_tolerance_scale;
+  return settings;
+}
+
+}  // namespace leanguard::scenario
