@@ -7,7 +7,3 @@ leanguard_library(leanguard_road_map
 
 leanguard_executable(road_map_node OUTPUT_NAME road_map SOURCES road_map_main.cpp
   DEPS leanguard_road_map leanguard_dds)
-# Where the node finds its shipped config when --config is not given (LEANGUARD_CONFIG_DIR
-# overrides at run time).
-target_compile_definitions(road_map_node PRIVATE
-  LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")

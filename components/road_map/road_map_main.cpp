@@ -6,8 +6,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -18,24 +16,11 @@
 #include "components/road_map/road_map_core.hpp"
 #include "leanguard_idl/RoadHorizon.h"
 
-#ifndef LEANGUARD_SOURCE_CONFIG_DIR
-#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
-#endif
-
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
 namespace {
 
 constexpr std::size_t max_horizon_samples = msg::HORIZON_MAX_SAMPLES;
-
-// The shipped node config, used when --config is not given: LEANGUARD_CONFIG_DIR first (an
-// installed deployment), then the source tree this binary was built from.
-std::string default_config_file() {
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) {
-    return std::string(dir) + "/nodes/road_map.yaml";
-  }
-  return std::string(LEANGUARD_SOURCE_CONFIG_DIR) + "/nodes/road_map.yaml";
-}
 
 road_map::StateSample to_sample(const msg::VehicleState& s) {
   road_map::StateSample out;
@@ -115,18 +100,13 @@ int run(int argc, char** argv) {
   road_map::RoadMapNodeConfig node_config;
   std::shared_ptr<const road::Road> road;
 
-  dds::NodeSpec spec{"road_map", "LeanGuard road map: map matching and road horizon"};
+  dds::NodeSpec spec{"road_map", "LeanGuard road map: map matching and road horizon",
+                     "nodes/road_map.yaml"};
   spec.add_options = [&](CLI::App& app) {
     app.add_option("--road", road_override,
                    "road file (LeanGuard YAML or OpenDRIVE .xodr); overrides the config's "
                    "road_file")
         ->check(CLI::ExistingFile);
-    // Without --config the shipped node config applies, so that `road_map` alone serves the
-    // default road; it is read like any --config file, before anything starts.
-    const std::string fallback = default_config_file();
-    if (std::filesystem::is_regular_file(fallback)) {
-      app.get_option("--config")->run_callback_for_default()->default_val(fallback);
-    }
   };
   spec.read_config = [&](config::YamlMap& map) {
     node_config = road_map::read_road_map_config(map, road_override, max_horizon_samples);
@@ -136,10 +116,6 @@ int run(int argc, char** argv) {
   };
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
-    if (!road) {  // no config file at all: only --road, default horizon
-      node_config = road_map::default_road_map_config(road_override, max_horizon_samples);
-      road = road_map::load_configured_road(node_config);
-    }
     road_map::CoreConfig core_config;
     core_config.horizon = node_config.horizon;
     road_map::RoadMapCore core(road, core_config);

@@ -31,7 +31,7 @@ CommonNodeConfig read_node_config(const std::string& file, const NodeSpec& spec)
 int run_node(int argc, char** argv, const NodeSpec& spec,
              const std::function<int(NodeContext&)>& body) {
   ShutdownSignal shutdown;  // first, before any thread exists
-  NodeCommandLine command_line(spec.name, spec.description);
+  NodeCommandLine command_line(spec.name, spec.description, spec.default_config);
   spec.add_options(command_line.app());
   if (auto exit_code = command_line.parse(argc, argv)) return *exit_code;
   const NodeOptions& options = command_line.options();

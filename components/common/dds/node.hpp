@@ -21,6 +21,9 @@ namespace leanguard::dds {
 struct NodeSpec {
   std::string name;         // process kind, also the health topic's component_name
   std::string description;  // first line of --help
+  // The node's shipped config, relative to config/ ("nodes/road_map.yaml"), which --config
+  // defaults to; empty when the node has no config file of its own.
+  std::string default_config = "";
   // Adds the node's own flags.
   std::function<void(CLI::App&)> add_options = [](CLI::App&) {};
   // Reads the node's own keys of its --config file (the common ones are read already); throw

@@ -14,15 +14,18 @@
 
 namespace leanguard::dds {
 
-std::string default_profiles_file() {
-  if (const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); file && *file) return file;
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) {
-    return std::string(dir) + "/dds/leanguard_profiles.xml";
-  }
-  return std::string(LEANGUARD_SOURCE_CONFIG_DIR) + "/dds/leanguard_profiles.xml";
+std::string config_dir() {
+  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) return dir;
+  return LEANGUARD_SOURCE_CONFIG_DIR;
 }
 
-NodeCommandLine::NodeCommandLine(std::string program, std::string description)
+std::string default_profiles_file() {
+  if (const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); file && *file) return file;
+  return config_dir() + "/dds/leanguard_profiles.xml";
+}
+
+NodeCommandLine::NodeCommandLine(std::string program, std::string description,
+                                 std::string default_config)
     : app_(std::move(description), std::move(program)) {
   if (const char* domain = std::getenv("LEANGUARD_DOMAIN"); domain && *domain) {
     // Validated like the flag: a bad environment value is a bad flag, not a silent 0.
@@ -34,8 +37,13 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description)
         ->check(CLI::Range(0, 232))
         ->capture_default_str();
   }
-  app_.add_option("--config", options_.config_file, "node parameters (YAML)")
-      ->check(CLI::ExistingFile);
+  auto* config = app_.add_option("--config", options_.config_file, "node parameters (YAML)")
+                     ->check(CLI::ExistingFile);
+  if (!default_config.empty()) {
+    // The shipped node config applies without --config: read and checked like a given one.
+    options_.config_file = config_dir() + "/" + default_config;
+    config->capture_default_str();
+  }
   options_.dds_profiles_file = default_profiles_file();
   app_.add_option("--dds-profiles", options_.dds_profiles_file,
                   "Fast DDS XML profiles file (default: FASTRTPS_DEFAULT_PROFILES_FILE or "

@@ -27,6 +27,10 @@ struct NodeOptions {
   }
 };
 
+// LeanGuard's config/ folder: $LEANGUARD_CONFIG_DIR (an installed deployment), else the
+// config/ folder of the source tree this binary was built from.
+std::string config_dir();
+
 // Where the profiles file is looked for when --dds-profiles is not given:
 // FASTRTPS_DEFAULT_PROFILES_FILE, then $LEANGUARD_CONFIG_DIR/dds/leanguard_profiles.xml, then
 // the config/ folder of the source tree this binary was built from.
@@ -34,7 +38,9 @@ std::string default_profiles_file();
 
 class NodeCommandLine {
  public:
-  NodeCommandLine(std::string program, std::string description);
+  // default_config: a node config file relative to config_dir() that --config defaults to
+  // (empty: no default, the node runs on built-in defaults without --config).
+  NodeCommandLine(std::string program, std::string description, std::string default_config = "");
 
   CLI::App& app() { return app_; }
 
