@@ -1,1 +1,14 @@
-leanguard_executable(risk_estimator_node OUTPUT_NAME risk_estimator SOURCES risk_estimator_main.cpp DEPS leanguard_dds)
+# leanguard_risk_estimator: the node's logic (validation, per-vehicle join of state, position
+# and horizon, the risk library's answer as the wire's content) and its node config, pure C++
+# on plain value types, so that the batch runner computes the same bits in-process. The node
+# main only converts between it and the wire types.
+leanguard_library(leanguard_risk_estimator
+  SOURCES risk_estimator_core.cpp risk_estimator_config.cpp
+  PUBLIC_DEPS leanguard_risk leanguard_config)
+
+leanguard_executable(risk_estimator_node OUTPUT_NAME risk_estimator SOURCES risk_estimator_main.cpp
+  DEPS leanguard_risk_estimator leanguard_dds)
+# Where the node finds its shipped config when --config is not given (LEANGUARD_CONFIG_DIR
+# overrides at run time).
+target_compile_definitions(risk_estimator_node PRIVATE
+  LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")

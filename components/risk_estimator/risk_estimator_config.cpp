@@ -1,0 +1,89 @@
+#include "components/risk_estimator/risk_estimator_config.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "sim/model/vehicle_parameters_yaml.hpp"
+
+namespace leanguard::risk_estimator {
+namespace {
+
+using VehicleCache = std::map<std::string, std::shared_ptr<const risk::RiskVehicle>>;
+
+// A vehicle file named at `key` of `map`: relative to the config file's folder, so that a
+// deployment's folder can move as a whole. Problems inside the file are reported by the
+// vehicle reader at their own line; a missing file at the key that names it.
+std::shared_ptr<const risk::RiskVehicle> load_vehicle_at(config::YamlMap& map,
+                                                         const std::string& key,
+                                                         const std::string& fallback,
+                                                         std::string& resolved,
+                                                         VehicleCache& cache) {
+  const std::string named = map.optional_string(key, "");
+  if (named.empty() && fallback.empty()) map.fail_at(key, "required key is missing");
+  std::filesystem::path path(named.empty() ? fallback : named);
+  if (!named.empty() && path.is_relative())
+    path = std::filesystem::path(map.file()).parent_path() / path;
+  resolved = path.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(resolved)) {
+    if (named.empty()) {
+      throw config::ConfigError(map.file(), map.line(), map.column(), key,
+                                "default vehicle file not found: " + resolved);
+    }
+    map.fail_at(key, "no such file: " + resolved);
+  }
+  if (auto it = cache.find(resolved); it != cache.end()) return it->second;
+  auto vehicle =
+      std::make_shared<const risk::RiskVehicle>(model::load_vehicle_parameters(resolved));
+  if (!vehicle->valid()) map.fail_at(key, resolved + ": " + vehicle->problem());
+  cache.emplace(resolved, vehicle);
+  return vehicle;
+}
+
+}  // namespace
+
+RiskEstimatorNodeConfig default_risk_estimator_config(const std::string& default_vehicle_file) {
+  config::YamlMap empty = config::YamlMap::load_string("{}", "(defaults)");
+  return read_risk_estimator_config(empty, default_vehicle_file);
+}
+
+RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
+                                                   const std::string& default_vehicle_file) {
+  RiskEstimatorNodeConfig config;
+  CoreConfig& core = config.core;
+  VehicleCache cache;
+  core.vehicle =
+      load_vehicle_at(map, "vehicle_file", default_vehicle_file, config.vehicle_file, cache);
+  for (config::YamlMap& item : map.optional_map_list("vehicle_overrides")) {
+    const auto id = static_cast<std::uint32_t>(
+        item.required_int("vehicle_id", 0, std::numeric_limits<std::uint32_t>::max()));
+    if (config.override_files.count(id))
+      item.fail_at("vehicle_id", "vehicle " + std::to_string(id) + " is overridden twice");
+    std::string resolved;
+    core.vehicle_overrides[id] = load_vehicle_at(item, "vehicle_file", "", resolved, cache);
+    config.override_files[id] = resolved;
+    item.finish();
+  }
+
+  core.preview_length_m = map.optional_double("preview_length_m", core.preview_length_m,
+                                              config::Bounds{0.0, 1000.0, false, true});
+  core.options.utilization_target =
+      map.optional_double("utilization_target", core.options.utilization_target,
+                          config::Bounds{0.0, 10.0, false, true});
+  const std::string split =
+      map.optional_choice("longitudinal_split", "paper", {"paper", "brake_distribution"});
+  core.options.split = split == "paper" ? risk::LongitudinalSplit::kPaper
+                                        : risk::LongitudinalSplit::kBrakeDistribution;
+  const bool share_given = map.has("front_brake_share");
+  core.options.front_brake_share = map.optional_double(
+      "front_brake_share", core.options.front_brake_share, config::Bounds::closed(0.0, 1.0));
+  // A setting that cannot apply is a mistake in the file, not something to ignore.
+  if (share_given && core.options.split == risk::LongitudinalSplit::kPaper)
+    map.fail_at("front_brake_share", "applies to longitudinal_split: brake_distribution only");
+  core.join_buffer_size = static_cast<std::size_t>(
+      map.optional_int("join_buffer_size", static_cast<long long>(core.join_buffer_size), 1, 1024));
+  return config;
+}
+
+}  // namespace leanguard::risk_estimator

@@ -1,0 +1,20 @@
+# risk_estimator node parameters (components/risk_estimator/risk_estimator_config.hpp,
+# docs/risk_estimator.md).
+health_period_s: 0.5
+# Vehicle parameters (MODEL.md section 10), relative to this file's folder.
+vehicle_file: ../vehicles/sport_tourer.yaml
+# Other vehicles by vehicle_id, e.g.
+# vehicle_overrides:
+#   - vehicle_id: 2
+#     vehicle_file: ../vehicles/scooter.yaml
+# MODEL.md section 8: the window ahead. road_map's horizon (300 m, renewed at half use) always
+# covers 150 m ahead of the vehicle, except before the road's end (HORIZON_SHORT).
+preview_length_m: 150.0
+# Safe speed: the largest speed at which the binding point's utilization stays <= this.
+utilization_target: 1.0
+# How M ax is shared between the tyres: paper (mu_long,f = mu_long,r = ax / g) or
+# brake_distribution (driving on the rear, braking front_brake_share on the front).
+longitudinal_split: paper
+# front_brake_share: 0.7   # brake_distribution only
+# Unmatched VehicleStates / RoadPositions kept per vehicle while their partner is on its way.
+join_buffer_size: 8
