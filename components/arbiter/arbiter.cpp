@@ -1,0 +1,341 @@
+#include "components/arbiter/arbiter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace leanguard::arbiter {
+namespace {
+
+int rank(Level level) {
+  return static_cast<int>(level);
+}
+
+bool on_scale(Level level) {
+  return level != Level::kUnavailable;
+}
+
+// The highest zone whose condition `reaches` holds.
+template <class Reaches>
+Level zone(const Thresholds& t, Reaches reaches) {
+  if (reaches(t.strong)) return Level::kStrong;
+  if (reaches(t.medium)) return Level::kMedium;
+  if (reaches(t.low)) return Level::kLow;
+  return Level::kNone;
+}
+
+bool preview_usable(HorizonStatus status) {
+  // A short horizon (the road ends) is still the map's truth about what lies ahead.
+  return status == HorizonStatus::kOk || status == HorizonStatus::kShort;
+}
+
+void check_level(const LevelThresholds& l, const std::string& name) {
+  if (!std::isfinite(l.utilization) || !(l.utilization > 0.0))
+    throw std::invalid_argument(name + ".utilization must be finite and > 0");
+  if (!std::isfinite(l.exceedance_time_s) || l.exceedance_time_s < 0.0)
+    throw std::invalid_argument(name + ".exceedance_time_s must be finite and >= 0");
+  if (!std::isfinite(l.required_decel_mps2) || !(l.required_decel_mps2 > 0.0))
+    throw std::invalid_argument(name + ".required_decel_mps2 must be finite and > 0");
+}
+
+void check_time(double value, const char* name, bool positive) {
+  if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be finite and " +
+                                (positive ? "> 0" : ">= 0"));
+  }
+}
+
+}  // namespace
+
+const char* to_string(Level level) {
+  switch (level) {
+    case Level::kNone:
+      return "NONE";
+    case Level::kLow:
+      return "LOW";
+    case Level::kMedium:
+      return "MEDIUM";
+    case Level::kStrong:
+      return "STRONG";
+    case Level::kUnavailable:
+      return "UNAVAILABLE";
+  }
+  return "?";
+}
+
+const char* to_string(Cause cause) {
+  switch (cause) {
+    case Cause::kNone:
+      return "none";
+    case Cause::kCurrentLean:
+      return "current_lean";
+    case Cause::kCurveAhead:
+      return "curve_ahead";
+    case Cause::kLongitudinalDemand:
+      return "longitudinal_demand";
+  }
+  return "?";
+}
+
+const char* to_string(UnavailableReason reason) {
+  switch (reason) {
+    case UnavailableReason::kNone:
+      return "none";
+    case UnavailableReason::kRiskMissing:
+      return "risk_missing";
+    case UnavailableReason::kStateMissing:
+      return "state_missing";
+    case UnavailableReason::kHorizonMissing:
+      return "horizon_missing";
+    case UnavailableReason::kInvalidInput:
+      return "invalid_input";
+  }
+  return "?";
+}
+
+const char* to_string(DropReason reason) {
+  switch (reason) {
+    case DropReason::kNone:
+      return "none";
+    case DropReason::kNonFinite:
+      return "non-finite value";
+    case DropReason::kOutOfRange:
+      return "out of range";
+  }
+  return "?";
+}
+
+void validate(const ArbiterConfig& config) {
+  const Thresholds& t = config.thresholds;
+  check_level(t.low, "low");
+  check_level(t.medium, "medium");
+  check_level(t.strong, "strong");
+  // Concentric zones: each stronger level asks for more utilization, a nearer exceedance and
+  // harder braking, or a weaker level could never be shown.
+  if (!(t.low.utilization < t.medium.utilization && t.medium.utilization < t.strong.utilization))
+    throw std::invalid_argument("utilization thresholds must increase from low to strong");
+  if (!(t.low.exceedance_time_s > t.medium.exceedance_time_s &&
+        t.medium.exceedance_time_s > t.strong.exceedance_time_s))
+    throw std::invalid_argument("exceedance times must decrease from low to strong");
+  if (!(t.low.required_decel_mps2 < t.medium.required_decel_mps2 &&
+        t.medium.required_decel_mps2 < t.strong.required_decel_mps2))
+    throw std::invalid_argument("required decelerations must increase from low to strong");
+  check_time(t.min_on_time_s, "min_on_time_s", false);
+  check_time(t.hold_s, "hold_s", false);
+  check_time(t.longitudinal_lean_max_rad, "longitudinal_lean_max_rad", false);
+  check_time(config.supervision.risk_deadline_s, "risk_deadline_s", true);
+  check_time(config.supervision.state_deadline_s, "state_deadline_s", true);
+}
+
+bool same_message(const Warning& a, const Warning& b) {
+  return a.level == b.level && a.cause == b.cause && a.reason == b.reason;
+}
+
+const char* find_invalid_field(const Assessment& a, DropReason* reason) {
+  struct Field {
+    const char* name;
+    double value;
+    bool inf_ok;  // +inf documented by the risk library
+    double max;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Utilization is capped at 10 by the risk library (a wheel without load); 100 leaves room.
+  const Field fields[] = {
+      {"sim_time_s", a.sim_time_s, false, kInf},
+      {"phi_equ_rad", std::fabs(a.phi_equ_rad), false, 3.141592653589793},
+      {"util_equ_front", a.util_equ_front, false, 100.0},
+      {"util_equ_rear", a.util_equ_rear, false, 100.0},
+      {"util_now_front", a.util_now_front, false, 100.0},
+      {"util_now_rear", a.util_now_rear, false, 100.0},
+      {"exceed_distance_m", a.exceed_distance_m, false, 1.0e7},
+      {"exceed_time_s", a.exceed_time_s, true, kInf},
+      {"peak_util", a.peak_util, false, 100.0},
+      {"peak_distance_m", a.peak_distance_m, false, 1.0e7},
+      {"safe_speed_mps", a.safe_speed_mps, true, kInf},
+      {"required_decel_mps2", a.required_decel_mps2, true, kInf},
+      {"speed_mps", a.speed_mps, false, 150.0},
+  };
+  for (const Field& f : fields) {
+    const bool finite = std::isfinite(f.value);
+    if (!finite && !(f.inf_ok && f.value == kInf)) {
+      if (reason) *reason = DropReason::kNonFinite;
+      return f.name;
+    }
+    // Every field here is a magnitude, a distance ahead or a time ahead: never negative.
+    if (f.value < 0.0 || (finite && f.value > f.max)) {
+      if (reason) *reason = DropReason::kOutOfRange;
+      return f.name;
+    }
+  }
+  if (reason) *reason = DropReason::kNone;
+  return nullptr;
+}
+
+RawDecision classify(const Assessment& a, const Thresholds& t) {
+  if (a.status == RiskStatus::kInvalidInput)
+    return {Level::kUnavailable, Cause::kNone, UnavailableReason::kInvalidInput};
+  // Braking or accelerating harder than the ellipse allows even upright: no lean is safe.
+  if (a.status == RiskStatus::kNoAdmissibleLean)
+    return {Level::kStrong, Cause::kLongitudinalDemand, UnavailableReason::kNone};
+
+  const double util_now =
+      std::max({a.util_now_front, a.util_now_rear, a.util_equ_front, a.util_equ_rear});
+  const Level now_level =
+      zone(t, [&](const LevelThresholds& l) { return util_now >= l.utilization; });
+  const Cause now_cause = std::fabs(a.phi_equ_rad) < t.longitudinal_lean_max_rad
+                              ? Cause::kLongitudinalDemand
+                              : Cause::kCurrentLean;
+
+  if (!preview_usable(a.horizon_status)) {
+    // Without a horizon only the present can be judged: a present danger is still shown (with
+    // the reason, so the rider's display can say the preview is off); otherwise UNAVAILABLE,
+    // because NONE would claim the road ahead is fine.
+    if (now_level == Level::kNone)
+      return {Level::kUnavailable, Cause::kNone, UnavailableReason::kHorizonMissing};
+    return {now_level, now_cause, UnavailableReason::kHorizonMissing};
+  }
+
+  const Level time_level =
+      a.exceedance_ahead
+          ? zone(t,
+                 [&](const LevelThresholds& l) { return a.exceed_time_s <= l.exceedance_time_s; })
+          : Level::kNone;
+  const Level decel_level = zone(
+      t, [&](const LevelThresholds& l) { return a.required_decel_mps2 >= l.required_decel_mps2; });
+  const Level ahead_level = rank(time_level) >= rank(decel_level) ? time_level : decel_level;
+
+  // Ties go to the present: it needs the rider's action first.
+  if (rank(now_level) >= rank(ahead_level)) {
+    return {now_level, now_level == Level::kNone ? Cause::kNone : now_cause,
+            UnavailableReason::kNone};
+  }
+  return {ahead_level, Cause::kCurveAhead, UnavailableReason::kNone};
+}
+
+Arbiter::Arbiter(ArbiterConfig config) : config_(config) {
+  validate(config_);
+}
+
+const Warning* Arbiter::current(std::uint32_t vehicle_id) const {
+  auto it = vehicles_.find(vehicle_id);
+  return it == vehicles_.end() ? nullptr : &it->second.warning;
+}
+
+void Arbiter::set_level(Track& track, Level level, Cause cause, double now_s, double sim_s) {
+  Warning& w = track.warning;
+  if (level != w.level) {
+    ++w.level_changes;
+    w.level = level;
+    w.level_since_s = sim_s;
+    track.level_began_now_s = now_s;
+  }
+  w.cause = cause;
+  track.below = false;
+}
+
+Warning Arbiter::decide(const Assessment& a, double now_s) {
+  auto [it, inserted] = vehicles_.try_emplace(a.vehicle_id);
+  Track& track = it->second;
+  Warning& w = track.warning;
+  if (inserted) {
+    w.vehicle_id = a.vehicle_id;
+    w.level_since_s = a.sim_time_s;
+    track.level_began_now_s = now_s;
+  }
+  if (inserted || a.seq > track.last_seq) {
+    track.last_seq = a.seq;
+    track.last_advance_now_s = now_s;
+  }
+  track.last_input_now_s = now_s;
+  track.last_input_sim_s = a.sim_time_s;
+  w.source_seq = a.seq;
+  w.source_sim_time_s = a.sim_time_s;
+
+  RawDecision raw = classify(a, config_.thresholds);
+  if (now_s - track.last_advance_now_s > config_.supervision.state_deadline_s) {
+    // Assessments still come, but of a state that no longer advances: they describe the past.
+    raw = {Level::kUnavailable, Cause::kNone, UnavailableReason::kStateMissing};
+  }
+
+  const double sim_s = a.sim_time_s;
+  if (raw.level == Level::kUnavailable) {
+    set_level(track, Level::kUnavailable, Cause::kNone, now_s, sim_s);
+  } else if (!on_scale(w.level) || rank(raw.level) >= rank(w.level)) {
+    // Recovery from UNAVAILABLE and escalation are immediate; the same level refreshes its
+    // cause and ends any pending de-escalation.
+    set_level(track, raw.level, raw.cause, now_s, sim_s);
+  } else {
+    // The inputs ask for less: remember the most they asked for while waiting.
+    if (!track.below) {
+      track.below = true;
+      track.below_since_now_s = now_s;
+      track.below_peak = raw.level;
+      track.below_peak_cause = raw.cause;
+    } else if (rank(raw.level) > rank(track.below_peak)) {
+      track.below_peak = raw.level;
+      track.below_peak_cause = raw.cause;
+    }
+    const Thresholds& t = config_.thresholds;
+    if (now_s - track.below_since_now_s >= t.hold_s &&
+        now_s - track.level_began_now_s >= t.min_on_time_s) {
+      set_level(track, track.below_peak, track.below_peak_cause, now_s, sim_s);
+      if (rank(raw.level) < rank(w.level)) {
+        // Still lower than the new level: a further step waits for its own hold.
+        track.below = true;
+        track.below_since_now_s = now_s;
+        track.below_peak = raw.level;
+        track.below_peak_cause = raw.cause;
+      }
+    }
+  }
+  w.reason = w.level == Level::kUnavailable || raw.reason == UnavailableReason::kHorizonMissing
+                 ? raw.reason
+                 : UnavailableReason::kNone;
+
+  // Advice from the newest assessment, whenever it has a usable preview.
+  w.recommended_speed_mps = 0.0;
+  w.binding_distance_m = 0.0;
+  w.time_to_binding_s = 0.0;
+  if (w.level != Level::kUnavailable && preview_usable(a.horizon_status) &&
+      a.status == RiskStatus::kOk) {
+    if (std::isfinite(a.safe_speed_mps)) w.recommended_speed_mps = a.safe_speed_mps;
+    if (a.exceedance_ahead) {
+      // Where the grip runs out is the point to get ready for.
+      w.binding_distance_m = a.exceed_distance_m;
+      if (std::isfinite(a.exceed_time_s)) w.time_to_binding_s = a.exceed_time_s;
+    } else if (a.peak_util > 0.0) {
+      w.binding_distance_m = a.peak_distance_m;
+      if (a.speed_mps > 0.0) w.time_to_binding_s = a.peak_distance_m / a.speed_mps;
+    }
+  }
+  return w;
+}
+
+std::vector<Warning> Arbiter::supervise(double now_s) {
+  std::vector<Warning> changed;
+  for (auto& [id, track] : vehicles_) {
+    UnavailableReason reason = UnavailableReason::kNone;
+    if (now_s - track.last_input_now_s > config_.supervision.risk_deadline_s) {
+      reason = UnavailableReason::kRiskMissing;
+    } else if (now_s - track.last_advance_now_s > config_.supervision.state_deadline_s) {
+      reason = UnavailableReason::kStateMissing;
+    } else {
+      continue;
+    }
+    Warning& w = track.warning;
+    if (w.level == Level::kUnavailable && w.reason == reason) continue;
+    // The simulation time the vehicle would have reached: the level_since_s of the silence.
+    const double sim_s = track.last_input_sim_s + (now_s - track.last_input_now_s);
+    set_level(track, Level::kUnavailable, Cause::kNone, now_s, sim_s);
+    w.reason = reason;
+    w.recommended_speed_mps = 0.0;
+    w.binding_distance_m = 0.0;
+    w.time_to_binding_s = 0.0;
+    changed.push_back(w);
+  }
+  return changed;
+}
+
+}  // namespace leanguard::arbiter

@@ -1,0 +1,175 @@
+#pragma once
+// The warning arbiter's logic without DDS (MODEL.md section 9, docs/arbiter.md): one state
+// machine per vehicle turns each risk assessment into a rider warning level NONE, LOW, MEDIUM,
+// STRONG, or UNAVAILABLE when its inputs are missing, stale or invalid.
+//
+// Nothing here reads a clock: every call takes the arbiter's time `now_s` explicitly. The node
+// passes the assessment's simulation time in lockstep mode (so that a lockstep run and the
+// single-process batch runner decide bit for bit alike) and CLOCK_MONOTONIC in realtime mode
+// (so that hold times and supervision deadlines are the rider's seconds). Plain value types in
+// and out; the node converts to and from the wire types.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace leanguard::arbiter {
+
+// Same order as msg::WarningLevel: NONE < LOW < MEDIUM < STRONG; UNAVAILABLE is outside the
+// scale.
+enum class Level { kNone, kLow, kMedium, kStrong, kUnavailable };
+enum class Cause { kNone, kCurrentLean, kCurveAhead, kLongitudinalDemand };
+enum class UnavailableReason { kNone, kRiskMissing, kStateMissing, kHorizonMissing, kInvalidInput };
+// Mirrors msg::RiskStatus and msg::HorizonStatus.
+enum class RiskStatus { kOk, kNoAdmissibleLean, kInvalidInput };
+enum class HorizonStatus { kOk, kMissing, kStale, kShort };
+
+const char* to_string(Level level);
+const char* to_string(Cause cause);
+const char* to_string(UnavailableReason reason);
+
+// The fields of a RiskAssessment the arbiter uses.
+struct Assessment {
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t seq = 0;    // source_seq: the VehicleState assessed
+  double sim_time_s = 0.0;  // that state's simulation time
+  RiskStatus status = RiskStatus::kOk;
+  HorizonStatus horizon_status = HorizonStatus::kOk;
+  double phi_equ_rad = 0.0;
+  double util_equ_front = 0.0;
+  double util_equ_rear = 0.0;
+  double util_now_front = 0.0;
+  double util_now_rear = 0.0;
+  bool exceedance_ahead = false;
+  double exceed_distance_m = 0.0;
+  double exceed_time_s = 0.0;  // +inf allowed: the vehicle does not move
+  double peak_util = 0.0;
+  double peak_distance_m = 0.0;
+  double safe_speed_mps = 0.0;       // +inf allowed: no speed reaches the target (straight)
+  double required_decel_mps2 = 0.0;  // +inf allowed: at the binding point and too fast
+  // Optional (0 = unknown): the vehicle's speed, for the time to a binding point that is not
+  // an exceedance (the assessment carries the time only for the exceedance).
+  double speed_mps = 0.0;
+};
+
+// One zone of MODEL.md section 9: a level applies when any of its conditions holds.
+struct LevelThresholds {
+  double utilization = 0.0;          // max current utilization >= this [-]
+  double exceedance_time_s = 0.0;    // predicted exceedance within this time [s]
+  double required_decel_mps2 = 0.0;  // deceleration needed to reach the safe speed >= this
+};
+
+struct Thresholds {
+  LevelThresholds low{0.60, 5.0, 2.0};
+  LevelThresholds medium{0.75, 3.0, 3.5};
+  LevelThresholds strong{0.90, 1.5, 5.0};
+  // A level is shown at least this long once it began, whatever the inputs do [s].
+  double min_on_time_s = 1.5;
+  // The inputs must justify a lower level for this long before the level drops [s].
+  double hold_s = 1.0;
+  // A current-utilization trigger at a lean below this is blamed on braking/acceleration
+  // (nearly upright, the lateral part of the ellipse is small) [rad].
+  double longitudinal_lean_max_rad = 0.1;
+};
+
+struct Supervision {
+  // UNAVAILABLE (RISK_MISSING) once a vehicle's last assessment is older than this [s].
+  double risk_deadline_s = 0.1;
+  // UNAVAILABLE (STATE_MISSING) once assessments keep arriving but their source_seq has not
+  // advanced for this long: the VehicleState behind them stopped [s].
+  double state_deadline_s = 0.2;
+};
+
+struct ArbiterConfig {
+  Thresholds thresholds;
+  Supervision supervision;
+};
+
+// Throws std::invalid_argument naming the first inconsistent value (non-monotonic levels,
+// negative times, non-finite numbers).
+void validate(const ArbiterConfig& config);
+
+// What the rider is told for one vehicle (the RiderWarning message's content).
+struct Warning {
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t source_seq = 0;  // the assessment decided on (0: none)
+  double source_sim_time_s = 0.0;
+  Level level = Level::kNone;
+  Cause cause = Cause::kNone;
+  // Non-NONE with level UNAVAILABLE: why. Non-NONE (HORIZON_MISSING) with another level: the
+  // preview is unavailable and the level comes from the current state alone.
+  UnavailableReason reason = UnavailableReason::kNone;
+  double recommended_speed_mps = 0.0;  // 0: no advice
+  double binding_distance_m = 0.0;     // 0: none
+  double time_to_binding_s = 0.0;      // 0: none
+  double level_since_s = 0.0;          // simulation time at which the level began
+  std::uint32_t level_changes = 0;
+};
+
+// Whether a is what b tells the rider (level, cause, reason): the node publishes on change.
+bool same_message(const Warning& a, const Warning& b);
+
+enum class DropReason { kNone, kNonFinite, kOutOfRange };
+const char* to_string(DropReason reason);
+
+// Checks one assessment; returns the first offending field's name, or nullptr when it is
+// valid. Infinities are accepted where the risk library documents them (exceed_time_s,
+// safe_speed_mps, required_decel_mps2), NaN nowhere.
+const char* find_invalid_field(const Assessment& assessment, DropReason* reason = nullptr);
+
+// The level the thresholds give one assessment, before hysteresis (exposed for tests/tools).
+struct RawDecision {
+  Level level = Level::kNone;
+  Cause cause = Cause::kNone;
+  UnavailableReason reason = UnavailableReason::kNone;
+};
+RawDecision classify(const Assessment& assessment, const Thresholds& thresholds);
+
+class Arbiter {
+ public:
+  // Throws std::invalid_argument for an invalid config.
+  explicit Arbiter(ArbiterConfig config);
+
+  // Decides on one (valid: see find_invalid_field) assessment at arbiter time now_s and returns
+  // the vehicle's warning. Escalation is immediate; a lower level only after hold_s and once
+  // the current level has been on for min_on_time_s.
+  Warning decide(const Assessment& assessment, double now_s);
+
+  // Input supervision at arbiter time now_s: every vehicle whose assessments (or the states
+  // behind them) stopped for longer than their deadline turns UNAVAILABLE. Returns the
+  // warnings that changed (in vehicle id order).
+  std::vector<Warning> supervise(double now_s);
+
+  // The current warning of every tracked vehicle, in vehicle id order (heartbeats).
+  template <class F>
+  void for_each_warning(F&& f) const {
+    for (const auto& [id, track] : vehicles_) f(track.warning);
+  }
+  const Warning* current(std::uint32_t vehicle_id) const;
+  std::size_t vehicle_count() const { return vehicles_.size(); }
+  void forget(std::uint32_t vehicle_id) { vehicles_.erase(vehicle_id); }
+  const ArbiterConfig& config() const { return config_; }
+
+ private:
+  struct Track {
+    Warning warning;
+    double level_began_now_s = 0.0;  // arbiter time at which the displayed level began
+    bool below = false;              // the inputs have asked for less since below_since_now_s
+    double below_since_now_s = 0.0;
+    Level below_peak = Level::kNone;  // highest level asked for since then
+    Cause below_peak_cause = Cause::kNone;
+    double last_input_now_s = 0.0;    // arbiter time of the newest assessment
+    double last_input_sim_s = 0.0;    // its simulation time
+    double last_advance_now_s = 0.0;  // arbiter time at which source_seq last advanced
+    std::uint64_t last_seq = 0;
+  };
+
+  void set_level(Track& track, Level level, Cause cause, double now_s, double sim_s);
+
+  ArbiterConfig config_;
+  // Ordered, so that supervise() and heartbeats visit vehicles in a reproducible order.
+  std::map<std::uint32_t, Track> vehicles_;
+};
+
+}  // namespace leanguard::arbiter

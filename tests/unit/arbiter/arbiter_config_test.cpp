@@ -1,0 +1,206 @@
+// The thresholds file and the node config: the shipped files load with MODEL.md's defaults,
+// and every mistake (unknown key, non-monotonic zones, negative times, heartbeat at or above
+// the QoS deadline, missing file) is rejected located at its key.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/config_error.hpp"
+
+namespace leanguard::arbiter {
+namespace {
+
+const std::string kSource = LEANGUARD_TEST_SOURCE_DIR;
+const std::string kName = "thresholds.yaml";
+
+const std::string kGood =
+    "low:\n"
+    "  utilization: 0.6\n"
+    "  exceedance_time_s: 5.0\n"
+    "  required_decel_mps2: 2.0\n"
+    "medium:\n"
+    "  utilization: 0.75\n"
+    "  exceedance_time_s: 3.0\n"
+    "  required_decel_mps2: 3.5\n"
+    "strong:\n"
+    "  utilization: 0.9\n"
+    "  exceedance_time_s: 1.5\n"
+    "  required_decel_mps2: 5.0\n";
+
+Thresholds read(const std::string& text) {
+  auto map = config::YamlMap::load_string(text, kName);
+  Thresholds t = read_thresholds(map);
+  map.finish();
+  return t;
+}
+
+config::ConfigError error_of(const std::string& text) {
+  try {
+    read(text);
+  } catch (const config::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return config::ConfigError("", 0, 0, "", "");
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ArbiterConfig, ShippedThresholdsAreModelDefaults) {
+  const Thresholds t = load_thresholds_file(kSource + "/config/risk.yaml");
+  EXPECT_EQ(t.low.utilization, 0.60);
+  EXPECT_EQ(t.low.exceedance_time_s, 5.0);
+  EXPECT_EQ(t.medium.utilization, 0.75);
+  EXPECT_EQ(t.medium.exceedance_time_s, 3.0);
+  EXPECT_EQ(t.strong.utilization, 0.90);
+  EXPECT_EQ(t.strong.exceedance_time_s, 1.5);
+  EXPECT_EQ(t.strong.required_decel_mps2, 5.0);
+  EXPECT_EQ(t.hold_s, 1.0);
+  EXPECT_EQ(t.min_on_time_s, 1.5);
+  // The library's built-in defaults are the same numbers.
+  const Thresholds d;
+  EXPECT_EQ(d.low.utilization, t.low.utilization);
+  EXPECT_EQ(d.medium.required_decel_mps2, t.medium.required_decel_mps2);
+  EXPECT_EQ(d.strong.exceedance_time_s, t.strong.exceedance_time_s);
+}
+
+TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {
+  auto map = config::YamlMap::load_file(kSource + "/config/nodes/warning_arbiter.yaml");
+  map.optional_double("health_period_s", 0.5);  // a common key, read by run_node
+  const ArbiterNodeConfig c = read_arbiter_node_config(map);
+  map.finish();
+  EXPECT_EQ(c.thresholds_file, kSource + "/config/risk.yaml");
+  EXPECT_EQ(c.heartbeat_period_s, 0.1);
+  EXPECT_LT(c.heartbeat_period_s, kWarningDeadline_s);
+  EXPECT_EQ(c.arbiter.supervision.risk_deadline_s, 0.1);
+  EXPECT_EQ(c.arbiter.supervision.state_deadline_s, 0.2);
+  EXPECT_EQ(c.arbiter.thresholds.medium.utilization, 0.75);
+}
+
+TEST(ArbiterConfig, ReadsEveryKey) {
+  const Thresholds t =
+      read(kGood + "min_on_time_s: 0.25\nhold_s: 0.5\nlongitudinal_lean_max_rad: 0.2\n");
+  EXPECT_EQ(t.medium.required_decel_mps2, 3.5);
+  EXPECT_EQ(t.min_on_time_s, 0.25);
+  EXPECT_EQ(t.hold_s, 0.5);
+  EXPECT_EQ(t.longitudinal_lean_max_rad, 0.2);
+}
+
+TEST(ArbiterConfig, UnknownKeyIsLocated) {
+  auto e = error_of(kGood + "hold_time_s: 1.0\n");
+  EXPECT_EQ(e.line(), 13);
+  EXPECT_EQ(e.key(), "hold_time_s");
+  EXPECT_NE(e.reason().find("unknown key"), std::string::npos) << e.what();
+  e = error_of(replace(kGood, "  required_decel_mps2: 3.5\n",
+                       "  required_decel_mps2: 3.5\n  colour: red\n"));
+  EXPECT_EQ(e.line(), 9);
+  EXPECT_EQ(e.key(), "medium.colour");
+}
+
+TEST(ArbiterConfig, NonMonotonicThresholdsAreLocated) {
+  auto e = error_of(replace(kGood, "utilization: 0.75", "utilization: 0.55"));
+  EXPECT_EQ(e.file(), kName);
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.key(), "medium.utilization");
+  EXPECT_NE(e.reason().find("above low.utilization (0.6)"), std::string::npos) << e.what();
+  e = error_of(replace(kGood, "exceedance_time_s: 1.5", "exceedance_time_s: 3.0"));
+  EXPECT_EQ(e.line(), 11);
+  EXPECT_EQ(e.key(), "strong.exceedance_time_s");
+  EXPECT_NE(e.reason().find("below medium.exceedance_time_s (3)"), std::string::npos) << e.what();
+  e = error_of(replace(kGood, "required_decel_mps2: 5.0", "required_decel_mps2: 3.0"));
+  EXPECT_EQ(e.line(), 12);
+  EXPECT_EQ(e.key(), "strong.required_decel_mps2");
+}
+
+TEST(ArbiterConfig, NegativeTimesAreLocated) {
+  auto e = error_of(kGood + "hold_s: -0.5\n");
+  EXPECT_EQ(e.line(), 13);
+  EXPECT_EQ(e.key(), "hold_s");
+  e = error_of(kGood + "min_on_time_s: -1\n");
+  EXPECT_EQ(e.key(), "min_on_time_s");
+  e = error_of(replace(kGood, "exceedance_time_s: 5.0", "exceedance_time_s: -5.0"));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "low.exceedance_time_s");
+}
+
+TEST(ArbiterConfig, MissingAndMistypedValuesAreLocated) {
+  auto e = error_of(replace(kGood, "  utilization: 0.9\n", ""));
+  EXPECT_EQ(e.key(), "strong.utilization");
+  EXPECT_NE(e.reason().find("missing"), std::string::npos) << e.what();
+  e = error_of(replace(kGood, "utilization: 0.6", "utilization: high"));
+  EXPECT_EQ(e.line(), 2);
+  e = error_of(replace(kGood, "utilization: 0.9", "utilization: 12"));
+  EXPECT_EQ(e.key(), "strong.utilization");
+  e = error_of("low: 1\n");
+  EXPECT_EQ(e.key(), "low");
+}
+
+ArbiterNodeConfig read_node(const std::string& text) {
+  // Parsed as if it lived in config/nodes/, so the relative thresholds path resolves like the
+  // shipped one.
+  auto map = config::YamlMap::load_string(text, kSource + "/config/nodes/test_arbiter.yaml");
+  ArbiterNodeConfig c = read_arbiter_node_config(map);
+  map.finish();
+  return c;
+}
+
+config::ConfigError node_error_of(const std::string& text) {
+  try {
+    read_node(text);
+  } catch (const config::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return config::ConfigError("", 0, 0, "", "");
+}
+
+TEST(ArbiterNodeConfig, KeysAndBounds) {
+  const ArbiterNodeConfig c = read_node(
+      "risk_thresholds_file: ../risk.yaml\nheartbeat_period_s: 0.2\nrisk_deadline_s: 0.3\n"
+      "state_deadline_s: 0.4\n");
+  EXPECT_EQ(c.thresholds_file, kSource + "/config/risk.yaml");
+  EXPECT_EQ(c.heartbeat_period_s, 0.2);
+  EXPECT_EQ(c.arbiter.supervision.risk_deadline_s, 0.3);
+  EXPECT_EQ(c.arbiter.supervision.state_deadline_s, 0.4);
+  // Without a thresholds file: MODEL.md's defaults.
+  EXPECT_EQ(read_node("heartbeat_period_s: 0.05\n").arbiter.thresholds.low.utilization, 0.6);
+
+  auto e = node_error_of("heartbeat_period_s: 0.5\n");  // at the QoS deadline
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.key(), "heartbeat_period_s");
+  e = node_error_of("risk_deadline_s: 0\n");
+  EXPECT_EQ(e.key(), "risk_deadline_s");
+  e = node_error_of("state_deadline_s: -1\n");
+  EXPECT_EQ(e.key(), "state_deadline_s");
+  e = node_error_of("risk_thresholds_file: no_such.yaml\n");
+  EXPECT_EQ(e.key(), "risk_thresholds_file");
+  EXPECT_NE(e.reason().find("no such file"), std::string::npos) << e.what();
+}
+
+TEST(ArbiterNodeConfig, BadThresholdsFileIsLocatedInThatFile) {
+  const std::string bad =
+      (std::filesystem::path(testing::TempDir()) / "arbiter_bad_thresholds.yaml")
+          .lexically_normal()
+          .string();
+  {
+    FILE* f = std::fopen(bad.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    const std::string text = replace(kGood, "utilization: 0.9", "utilization: 0.7");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  const auto e = node_error_of("risk_thresholds_file: " + bad + "\n");
+  EXPECT_EQ(e.file(), bad);
+  EXPECT_EQ(e.line(), 10);
+  EXPECT_EQ(e.key(), "strong.utilization");
+}
+
+}  // namespace
+}  // namespace leanguard::arbiter

@@ -1,0 +1,474 @@
+// Every transition of the arbiter's state machine (docs/arbiter.md): the zones, escalation at
+// once, hold before de-escalation, minimum on-time, each cause, UNAVAILABLE for each missing or
+// invalid input and recovery, and determinism (same inputs and times -> identical outputs).
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "components/arbiter/arbiter.hpp"
+
+namespace leanguard::arbiter {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDt = 0.01;  // 100 Hz
+
+// A calm assessment: leaning 0.3 rad, low utilization, nothing ahead.
+Assessment calm(std::uint64_t seq, std::uint32_t vehicle = 1) {
+  Assessment a;
+  a.vehicle_id = vehicle;
+  a.seq = seq;
+  a.sim_time_s = kDt * static_cast<double>(seq);
+  a.phi_equ_rad = 0.3;
+  a.util_equ_front = a.util_equ_rear = 0.3;
+  a.util_now_front = a.util_now_rear = 0.3;
+  a.peak_util = 0.4;
+  a.peak_distance_m = 80.0;
+  a.safe_speed_mps = 25.0;
+  a.speed_mps = 20.0;
+  return a;
+}
+
+// calm() for vehicle 1, as a plain function of the seq.
+Assessment quiet(std::uint64_t seq) {
+  return calm(seq);
+}
+
+Assessment with_util(Assessment a, double util) {
+  a.util_now_front = util;
+  return a;
+}
+
+Assessment with_exceedance(Assessment a, double time_s) {
+  a.exceedance_ahead = true;
+  a.exceed_time_s = time_s;
+  a.exceed_distance_m = 20.0 * time_s;
+  return a;
+}
+
+Thresholds defaults() {
+  return {};
+}
+
+ArbiterConfig config(double hold_s = 1.0, double min_on_s = 1.5) {
+  ArbiterConfig c;
+  c.thresholds.hold_s = hold_s;
+  c.thresholds.min_on_time_s = min_on_s;
+  return c;
+}
+
+// Feeds calm-based assessments from seq `from` to `to` (inclusive) with `make`, at their own
+// simulation time; returns the last warning.
+template <class Make>
+Warning feed(Arbiter& arbiter, std::uint64_t from, std::uint64_t to, Make make) {
+  Warning w;
+  for (std::uint64_t k = from; k <= to; ++k) {
+    const Assessment a = make(k);
+    w = arbiter.decide(a, a.sim_time_s);
+  }
+  return w;
+}
+
+TEST(ArbiterClassify, ZonesOfUtilization) {
+  const Thresholds t = defaults();
+  EXPECT_EQ(classify(with_util(calm(1), 0.59), t).level, Level::kNone);
+  EXPECT_EQ(classify(with_util(calm(1), 0.60), t).level, Level::kLow);
+  EXPECT_EQ(classify(with_util(calm(1), 0.75), t).level, Level::kMedium);
+  EXPECT_EQ(classify(with_util(calm(1), 0.90), t).level, Level::kStrong);
+  // Every one of the four utilizations counts.
+  Assessment a = calm(1);
+  a.util_equ_rear = 0.8;
+  EXPECT_EQ(classify(a, t).level, Level::kMedium);
+  a = calm(1);
+  a.util_now_rear = 0.95;
+  EXPECT_EQ(classify(a, t).level, Level::kStrong);
+  EXPECT_EQ(classify(calm(1), t).cause, Cause::kNone);
+}
+
+TEST(ArbiterClassify, ZonesOfExceedanceTime) {
+  const Thresholds t = defaults();
+  EXPECT_EQ(classify(with_exceedance(calm(1), 5.1), t).level, Level::kNone);
+  EXPECT_EQ(classify(with_exceedance(calm(1), 5.0), t).level, Level::kLow);
+  EXPECT_EQ(classify(with_exceedance(calm(1), 3.0), t).level, Level::kMedium);
+  EXPECT_EQ(classify(with_exceedance(calm(1), 1.5), t).level, Level::kStrong);
+  EXPECT_EQ(classify(with_exceedance(calm(1), 0.0), t).level, Level::kStrong);
+  // A vehicle that does not move never reaches it.
+  EXPECT_EQ(classify(with_exceedance(calm(1), kInf), t).level, Level::kNone);
+  // The time counts only with an exceedance ahead.
+  Assessment a = calm(1);
+  a.exceed_time_s = 1.0;
+  EXPECT_EQ(classify(a, t).level, Level::kNone);
+}
+
+TEST(ArbiterClassify, ZonesOfRequiredDeceleration) {
+  const Thresholds t = defaults();
+  Assessment a = calm(1);
+  a.required_decel_mps2 = 1.9;
+  EXPECT_EQ(classify(a, t).level, Level::kNone);
+  a.required_decel_mps2 = 2.0;
+  EXPECT_EQ(classify(a, t).level, Level::kLow);
+  a.required_decel_mps2 = 3.5;
+  EXPECT_EQ(classify(a, t).level, Level::kMedium);
+  a.required_decel_mps2 = 5.0;
+  EXPECT_EQ(classify(a, t).level, Level::kStrong);
+  a.required_decel_mps2 = kInf;  // at the binding point and too fast
+  EXPECT_EQ(classify(a, t).level, Level::kStrong);
+  EXPECT_EQ(classify(a, t).cause, Cause::kCurveAhead);
+}
+
+TEST(ArbiterClassify, EachCause) {
+  const Thresholds t = defaults();
+  EXPECT_EQ(classify(with_util(calm(1), 0.8), t).cause, Cause::kCurrentLean);
+  EXPECT_EQ(classify(with_exceedance(calm(1), 2.0), t).cause, Cause::kCurveAhead);
+  // Upright and near the ellipse: the braking/acceleration uses the grip.
+  Assessment upright = with_util(calm(1), 0.8);
+  upright.phi_equ_rad = 0.05;
+  EXPECT_EQ(classify(upright, t).cause, Cause::kLongitudinalDemand);
+  upright.phi_equ_rad = -0.05;
+  EXPECT_EQ(classify(upright, t).cause, Cause::kLongitudinalDemand);
+  // No admissible lean at all: STRONG, longitudinal.
+  Assessment over = calm(1);
+  over.status = RiskStatus::kNoAdmissibleLean;
+  EXPECT_EQ(classify(over, t).level, Level::kStrong);
+  EXPECT_EQ(classify(over, t).cause, Cause::kLongitudinalDemand);
+  // The higher trigger names the cause; a tie goes to the present.
+  EXPECT_EQ(classify(with_exceedance(with_util(calm(1), 0.65), 1.0), t).cause, Cause::kCurveAhead);
+  EXPECT_EQ(classify(with_exceedance(with_util(calm(1), 0.95), 4.0), t).cause, Cause::kCurrentLean);
+  EXPECT_EQ(classify(with_exceedance(with_util(calm(1), 0.8), 2.0), t).cause, Cause::kCurrentLean);
+}
+
+TEST(ArbiterClassify, InvalidInputAndMissingHorizon) {
+  const Thresholds t = defaults();
+  Assessment invalid = calm(1);
+  invalid.status = RiskStatus::kInvalidInput;
+  EXPECT_EQ(classify(invalid, t).level, Level::kUnavailable);
+  EXPECT_EQ(classify(invalid, t).reason, UnavailableReason::kInvalidInput);
+  for (HorizonStatus h : {HorizonStatus::kMissing, HorizonStatus::kStale}) {
+    Assessment a = with_exceedance(calm(1), 1.0);  // a stale preview is not believed
+    a.horizon_status = h;
+    EXPECT_EQ(classify(a, t).level, Level::kUnavailable);
+    EXPECT_EQ(classify(a, t).reason, UnavailableReason::kHorizonMissing);
+    // A present danger is still shown, with the reason.
+    a = with_util(a, 0.8);
+    EXPECT_EQ(classify(a, t).level, Level::kMedium);
+    EXPECT_EQ(classify(a, t).reason, UnavailableReason::kHorizonMissing);
+  }
+  Assessment short_horizon = with_exceedance(calm(1), 1.0);
+  short_horizon.horizon_status = HorizonStatus::kShort;  // the road ends: still the map's truth
+  EXPECT_EQ(classify(short_horizon, t).level, Level::kStrong);
+}
+
+TEST(Arbiter, EscalatesAtOnce) {
+  Arbiter arbiter(config());
+  EXPECT_EQ(feed(arbiter, 1, 50, quiet).level, Level::kNone);
+  Warning w = arbiter.decide(with_util(calm(51), 0.65), calm(51).sim_time_s);
+  EXPECT_EQ(w.level, Level::kLow);
+  EXPECT_EQ(w.level_since_s, calm(51).sim_time_s);
+  EXPECT_EQ(w.level_changes, 1u);
+  // Straight past MEDIUM to STRONG within the LOW's minimum on-time.
+  w = arbiter.decide(with_util(calm(52), 0.95), calm(52).sim_time_s);
+  EXPECT_EQ(w.level, Level::kStrong);
+  EXPECT_EQ(w.cause, Cause::kCurrentLean);
+  EXPECT_EQ(w.level_changes, 2u);
+  EXPECT_EQ(w.source_seq, 52u);
+}
+
+TEST(Arbiter, HoldsBeforeDeEscalating) {
+  Arbiter arbiter(config(/*hold_s=*/1.0, /*min_on_s=*/0.0));
+  feed(arbiter, 1, 100, [](std::uint64_t k) { return with_util(calm(k), 0.8); });  // MEDIUM
+  // Calm from seq 101 (t = 1.01 s): MEDIUM stays for the hold ...
+  Warning w = feed(arbiter, 101, 200, quiet);  // t = 2.00 s: 0.99 s of calm
+  EXPECT_EQ(w.level, Level::kMedium);
+  EXPECT_EQ(w.cause, Cause::kCurrentLean);
+  // ... and drops once the hold has passed (the exact boundary sample is left out: 1.0 s
+  // of 0.01 s steps is not exact in binary).
+  w = feed(arbiter, 201, 202, quiet);
+  EXPECT_EQ(w.level, Level::kNone);
+  EXPECT_EQ(w.cause, Cause::kNone);
+  EXPECT_GE(w.level_since_s, calm(201).sim_time_s);
+  EXPECT_EQ(w.level_changes, 2u);
+}
+
+TEST(Arbiter, HoldRestartsWhenTheInputsReturn) {
+  Arbiter arbiter(config(1.0, 0.0));
+  feed(arbiter, 1, 10, [](std::uint64_t k) { return with_util(calm(k), 0.8); });
+  feed(arbiter, 11, 90, quiet);                                                    // 0.8 s calm
+  feed(arbiter, 91, 91, [](std::uint64_t k) { return with_util(calm(k), 0.8); });  // MEDIUM again
+  Warning w = feed(arbiter, 92, 190, quiet);  // 0.98 s since the first calm after the blip
+  EXPECT_EQ(w.level, Level::kMedium);
+  w = feed(arbiter, 191, 193, quiet);
+  EXPECT_EQ(w.level, Level::kNone);
+}
+
+TEST(Arbiter, DeEscalatesToTheHighestLevelAskedForDuringTheHold) {
+  Arbiter arbiter(config(1.0, 0.0));
+  feed(arbiter, 1, 10, [](std::uint64_t k) { return with_util(calm(k), 0.95); });  // STRONG
+  // One LOW among the calm: STRONG goes to LOW first, then NONE after a hold of its own.
+  feed(arbiter, 11, 20, quiet);
+  feed(arbiter, 21, 21, [](std::uint64_t k) { return with_util(calm(k), 0.65); });
+  Warning w = feed(arbiter, 22, 110, quiet);  // t = 1.10: 0.99 s since seq 11 (t = 0.11)
+  EXPECT_EQ(w.level, Level::kStrong);
+  w = feed(arbiter, 111, 112, quiet);
+  EXPECT_EQ(w.level, Level::kLow);
+  EXPECT_EQ(w.cause, Cause::kCurrentLean);
+  w = feed(arbiter, 113, 210, quiet);  // < 1 s after the step to LOW
+  EXPECT_EQ(w.level, Level::kLow);
+  w = feed(arbiter, 211, 214, quiet);
+  EXPECT_EQ(w.level, Level::kNone);
+  EXPECT_EQ(w.level_changes, 3u);
+}
+
+TEST(Arbiter, MinimumOnTime) {
+  // Hold 0.2 s, on-time 1.0 s: a short STRONG still shows for 1 s.
+  Arbiter arbiter(config(0.2, 1.0));
+  feed(arbiter, 1, 10, quiet);
+  Warning w = arbiter.decide(with_util(calm(11), 0.95), calm(11).sim_time_s);  // t = 0.11
+  EXPECT_EQ(w.level, Level::kStrong);
+  w = feed(arbiter, 12, 110, quiet);  // t = 1.10: on for 0.99 s, hold long passed
+  EXPECT_EQ(w.level, Level::kStrong);
+  w = feed(arbiter, 111, 112, quiet);  // t = 1.12: on for 1.01 s
+  EXPECT_EQ(w.level, Level::kNone);
+}
+
+TEST(Arbiter, NoHysteresisMeansImmediateDrop) {
+  Arbiter arbiter(config(0.0, 0.0));
+  EXPECT_EQ(arbiter.decide(with_util(calm(1), 0.8), 0.01).level, Level::kMedium);
+  EXPECT_EQ(arbiter.decide(calm(2), 0.02).level, Level::kNone);
+}
+
+TEST(Arbiter, CausesOnTheWarning) {
+  Arbiter arbiter(config(0.0, 0.0));
+  EXPECT_EQ(arbiter.decide(with_util(calm(1), 0.8), 0.01).cause, Cause::kCurrentLean);
+  EXPECT_EQ(arbiter.decide(with_exceedance(calm(2), 2.0), 0.02).cause, Cause::kCurveAhead);
+  Assessment braking = with_util(calm(3), 0.8);
+  braking.phi_equ_rad = 0.0;
+  EXPECT_EQ(arbiter.decide(braking, 0.03).cause, Cause::kLongitudinalDemand);
+  Assessment over = calm(4);
+  over.status = RiskStatus::kNoAdmissibleLean;
+  const Warning w = arbiter.decide(over, 0.04);
+  EXPECT_EQ(w.level, Level::kStrong);
+  EXPECT_EQ(w.cause, Cause::kLongitudinalDemand);
+}
+
+TEST(Arbiter, AdviceAndBindingPoint) {
+  Arbiter arbiter(config());
+  // Exceedance ahead: the binding point is where the grip runs out.
+  Warning w = arbiter.decide(with_exceedance(calm(1), 2.5), 0.01);
+  EXPECT_EQ(w.recommended_speed_mps, 25.0);
+  EXPECT_EQ(w.binding_distance_m, 50.0);
+  EXPECT_EQ(w.time_to_binding_s, 2.5);
+  // No exceedance: the peak-utilization point, timed at the current speed.
+  w = arbiter.decide(calm(2), 0.02);
+  EXPECT_EQ(w.binding_distance_m, 80.0);
+  EXPECT_EQ(w.time_to_binding_s, 4.0);
+  // Speed unknown: no time; safe speed infinite (a straight): no advice.
+  Assessment a = calm(3);
+  a.speed_mps = 0.0;
+  a.safe_speed_mps = kInf;
+  w = arbiter.decide(a, 0.03);
+  EXPECT_EQ(w.time_to_binding_s, 0.0);
+  EXPECT_EQ(w.recommended_speed_mps, 0.0);
+}
+
+TEST(Arbiter, UnavailableWhenAssessmentsStopAndRecovery) {
+  ArbiterConfig c = config();
+  c.supervision.risk_deadline_s = 0.1;
+  Arbiter arbiter(c);
+  feed(arbiter, 1, 100, [](std::uint64_t k) { return with_util(calm(k), 0.8); });  // t = 1.00
+  EXPECT_TRUE(arbiter.supervise(1.09).empty());  // within the deadline: still fine
+  const std::vector<Warning> changed = arbiter.supervise(1.1001);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].level, Level::kUnavailable);
+  EXPECT_EQ(changed[0].reason, UnavailableReason::kRiskMissing);
+  EXPECT_EQ(changed[0].source_seq, 100u);  // the last assessment decided on
+  EXPECT_EQ(changed[0].recommended_speed_mps, 0.0);
+  EXPECT_NEAR(changed[0].level_since_s, 1.1001, 1e-12);
+  EXPECT_TRUE(arbiter.supervise(1.5).empty());  // reported once, not again
+  EXPECT_EQ(arbiter.current(1)->level, Level::kUnavailable);
+  // Inputs return: the level they ask for at once, no hold (UNAVAILABLE is not on the scale).
+  Warning w = arbiter.decide(calm(151), 1.51);
+  EXPECT_EQ(w.level, Level::kNone);
+  EXPECT_EQ(w.reason, UnavailableReason::kNone);
+  w = arbiter.decide(with_util(calm(152), 0.65), 1.52);
+  EXPECT_EQ(w.level, Level::kLow);
+}
+
+TEST(Arbiter, OnlyTheSilentVehicleTurnsUnavailable) {
+  Arbiter arbiter(config());
+  for (std::uint64_t k = 1; k <= 50; ++k) {
+    arbiter.decide(calm(k, 1), kDt * static_cast<double>(k));
+    arbiter.decide(calm(k, 2), kDt * static_cast<double>(k));
+  }
+  for (std::uint64_t k = 51; k <= 80; ++k) arbiter.decide(calm(k, 1), kDt * static_cast<double>(k));
+  const std::vector<Warning> changed = arbiter.supervise(0.80);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].vehicle_id, 2u);
+  EXPECT_EQ(arbiter.current(1)->level, Level::kNone);
+}
+
+TEST(Arbiter, UnavailableWhenTheStateBehindStopsAndRecovery) {
+  ArbiterConfig c = config();
+  c.supervision.state_deadline_s = 0.2;
+  Arbiter arbiter(c);
+  feed(arbiter, 1, 10, quiet);
+  // The same state assessed again and again (seq 10): fine until the state deadline ...
+  Warning w;
+  for (int i = 1; i <= 19; ++i) w = arbiter.decide(calm(10), 0.10 + kDt * i);  // t = 0.29
+  EXPECT_EQ(w.level, Level::kNone);
+  w = arbiter.decide(calm(10), 0.31);
+  EXPECT_EQ(w.level, Level::kUnavailable);
+  EXPECT_EQ(w.reason, UnavailableReason::kStateMissing);
+  // ... and supervise() sees it too, without another assessment.
+  Arbiter other(c);
+  feed(other, 1, 10, quiet);
+  other.decide(calm(10), 0.25);
+  const auto changed = other.supervise(0.31);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].reason, UnavailableReason::kStateMissing);
+  // The state advances again: recovered.
+  w = arbiter.decide(calm(11), 0.32);
+  EXPECT_EQ(w.level, Level::kNone);
+  EXPECT_EQ(w.reason, UnavailableReason::kNone);
+}
+
+TEST(Arbiter, RiskMissingOutranksStateMissing) {
+  ArbiterConfig c = config();
+  c.supervision.risk_deadline_s = 0.1;
+  c.supervision.state_deadline_s = 0.05;
+  Arbiter arbiter(c);
+  arbiter.decide(calm(1), 0.0);
+  ASSERT_EQ(arbiter.supervise(0.06).at(0).reason, UnavailableReason::kStateMissing);
+  ASSERT_EQ(arbiter.supervise(0.11).at(0).reason, UnavailableReason::kRiskMissing);
+}
+
+TEST(Arbiter, InvalidInputAndMissingHorizonAndRecovery) {
+  Arbiter arbiter(config());
+  feed(arbiter, 1, 10, [](std::uint64_t k) { return with_util(calm(k), 0.8); });
+  Assessment invalid = calm(11);
+  invalid.status = RiskStatus::kInvalidInput;
+  Warning w = arbiter.decide(invalid, 0.11);
+  EXPECT_EQ(w.level, Level::kUnavailable);  // at once, not held
+  EXPECT_EQ(w.reason, UnavailableReason::kInvalidInput);
+  Assessment no_horizon = calm(12);
+  no_horizon.horizon_status = HorizonStatus::kMissing;
+  w = arbiter.decide(no_horizon, 0.12);
+  EXPECT_EQ(w.level, Level::kUnavailable);
+  EXPECT_EQ(w.reason, UnavailableReason::kHorizonMissing);
+  EXPECT_EQ(w.level_changes, 2u);  // NONE->MEDIUM, MEDIUM->UNAVAILABLE; the reason changed only
+  EXPECT_EQ(arbiter.decide(calm(13), 0.13).level, Level::kNone);
+}
+
+TEST(Arbiter, SameMessageComparesWhatTheRiderSees) {
+  Warning a, b;
+  EXPECT_TRUE(same_message(a, b));
+  b.recommended_speed_mps = 3.0;
+  EXPECT_TRUE(same_message(a, b));
+  b.cause = Cause::kCurveAhead;
+  EXPECT_FALSE(same_message(a, b));
+}
+
+TEST(ArbiterValidation, RejectsCorruptSamples) {
+  EXPECT_EQ(find_invalid_field(calm(1)), nullptr);
+  Assessment a = calm(1);
+  a.safe_speed_mps = kInf;
+  a.required_decel_mps2 = kInf;
+  a.exceed_time_s = kInf;
+  EXPECT_EQ(find_invalid_field(a), nullptr);  // documented infinities
+
+  DropReason reason = DropReason::kNone;
+  a = calm(1);
+  a.util_now_front = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_STREQ(find_invalid_field(a, &reason), "util_now_front");
+  EXPECT_EQ(reason, DropReason::kNonFinite);
+  a = calm(1);
+  a.safe_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_STREQ(find_invalid_field(a, &reason), "safe_speed_mps");
+  a = calm(1);
+  a.sim_time_s = kInf;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "sim_time_s");
+  a = calm(1);
+  a.required_decel_mps2 = -kInf;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "required_decel_mps2");
+  a = calm(1);
+  a.exceed_distance_m = -1.0;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "exceed_distance_m");
+  EXPECT_EQ(reason, DropReason::kOutOfRange);
+  a = calm(1);
+  a.peak_util = 1000.0;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "peak_util");
+}
+
+TEST(ArbiterValidation, RejectsInconsistentConfig) {
+  EXPECT_NO_THROW(Arbiter{ArbiterConfig{}});
+  ArbiterConfig c;
+  c.thresholds.medium.utilization = 0.5;
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.thresholds.strong.exceedance_time_s = 4.0;
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.thresholds.hold_s = -1.0;
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.supervision.risk_deadline_s = 0.0;
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+}
+
+bool same_bits(const Warning& a, const Warning& b) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return a.vehicle_id == b.vehicle_id && a.source_seq == b.source_seq &&
+         bits(a.source_sim_time_s) == bits(b.source_sim_time_s) && a.level == b.level &&
+         a.cause == b.cause && a.reason == b.reason &&
+         bits(a.recommended_speed_mps) == bits(b.recommended_speed_mps) &&
+         bits(a.binding_distance_m) == bits(b.binding_distance_m) &&
+         bits(a.time_to_binding_s) == bits(b.time_to_binding_s) &&
+         bits(a.level_since_s) == bits(b.level_since_s) && a.level_changes == b.level_changes;
+}
+
+TEST(Arbiter, DeterministicForTheSameInputs) {
+  // A random ride of 3 vehicles with gaps, stalls, invalid and horizon-less samples, run twice.
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> util(0.0, 1.1);
+  std::uniform_real_distribution<double> ahead(0.0, 8.0);
+  std::uniform_int_distribution<int> event(0, 49);
+  std::vector<Assessment> inputs;
+  for (std::uint64_t k = 1; k <= 3000; ++k) {
+    for (std::uint32_t v = 1; v <= 3; ++v) {
+      const int e = event(rng);
+      if (e == 0 && v == 3) continue;  // a missing sample
+      Assessment a = calm(k, v);
+      a.util_now_front = util(rng);
+      if (e < 20) a = with_exceedance(a, ahead(rng));
+      a.required_decel_mps2 = ahead(rng) - 2.0 > 0.0 ? ahead(rng) - 2.0 : 0.0;
+      if (e == 1) a.status = RiskStatus::kInvalidInput;
+      if (e == 2) a.horizon_status = HorizonStatus::kMissing;
+      if (e == 3) a.seq = k > 1 ? k - 1 : k;
+      inputs.push_back(a);
+    }
+  }
+  const auto run = [&] {
+    Arbiter arbiter(config(0.5, 0.8));
+    std::vector<Warning> out;
+    for (const Assessment& a : inputs) {
+      out.push_back(arbiter.decide(a, a.sim_time_s));
+      for (const Warning& w : arbiter.supervise(a.sim_time_s)) out.push_back(w);
+    }
+    return out;
+  };
+  const std::vector<Warning> first = run();
+  const std::vector<Warning> second = run();
+  ASSERT_EQ(first.size(), second.size());
+  std::size_t levels_seen[5] = {};
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    ASSERT_TRUE(same_bits(first[i], second[i])) << "output " << i;
+    ++levels_seen[static_cast<int>(first[i].level)];
+  }
+  for (std::size_t n : levels_seen) EXPECT_GT(n, 0u);  // every level was exercised
+}
+
+}  // namespace
+}  // namespace leanguard::arbiter
