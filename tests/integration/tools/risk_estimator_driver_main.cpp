@@ -1,0 +1,556 @@
+// risk_estimator_driver: drives a real risk_estimator process (lockstep QoS) and checks its
+// answers. Plays the plant and road_map for several vehicles at once: VehicleStates at known
+// operating points, RoadPositions with the road library's quantities at known s, and
+// RoadHorizons cut by the road library (a new one at half use, as road_map does). Odd vehicles
+// send the position before the state and a new horizon after the position that names it, so
+// that the node's join and its wait for the named horizon are exercised. Checks:
+//   - every state gets exactly one RiskAssessment: same vehicle and seq, source stamp = the
+//     state's publish stamp (with the state's sim time), every number equal to the risk
+//     library's answer computed here for the same values, to the bit; HORIZON_OK / SHORT as
+//     the horizon covers the preview or not;
+//   - a vehicle whose positions name no horizon, or a horizon that does not cover it, gets
+//     HORIZON_MISSING / HORIZON_STALE with zero preview fields;
+//   - invalid states, positions and horizons get no assessment, and the node's health shows
+//     them (and the partners they orphaned) in samples_dropped.
+// Exit 0 when every check passed, 1 otherwise.
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/common/dds/clock.hpp"
+#include "components/common/dds/endpoints.hpp"
+#include "components/common/dds/node.hpp"
+#include "components/risk/horizon_adapter.hpp"
+#include "components/risk/risk.hpp"
+#include "components/road/horizon.hpp"
+#include "components/road/road_file.hpp"
+#include "leanguard_idl/RiskAssessment.h"
+#include "leanguard_idl/RoadHorizon.h"
+#include "leanguard_idl/RoadPosition.h"
+#include "leanguard_idl/VehicleState.h"
+#include "sim/model/vehicle_parameters_yaml.hpp"
+
+namespace leanguard {
+namespace {
+
+constexpr std::uint32_t kMarksVehicle = 50;     // missing, stale and short horizons
+constexpr std::uint32_t kInvalidVehicle = 900;  // invalid samples, then one valid pair
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// What the node must publish for one state: computed here from the same values.
+struct Expected {
+  msg::Stamp source_stamp;
+  bool answered = false;
+  bool expect_answer = true;
+  msg::RiskStatus status = msg::RISK_INVALID_INPUT;
+  msg::HorizonStatus horizon_status = msg::HORIZON_MISSING;
+  double mu_x = 0.0, mu_y = 0.0;
+  risk::RiskAssessment library;  // the library's own answer
+};
+
+struct VehicleRun {
+  double s0_m = 0.0;
+  double step_m = 0.0;
+  double speed_mps = 0.0;
+  bool position_first = false;
+  std::uint64_t horizon_seq = 0;
+  road::Horizon horizon;  // the newest sent
+  std::map<std::uint64_t, Expected> states;
+};
+
+class Driver {
+ public:
+  Driver(const road::Road& road, double preview_m) : road_(road), preview_m_(preview_m) {}
+
+  int failures() const { return failures_; }
+  std::size_t assessments() const { return assessments_; }
+  std::size_t bits_compared() const { return bits_compared_; }
+  std::vector<double>& latencies_us() { return latencies_us_; }
+  std::map<int, std::size_t>& horizon_marks() { return horizon_marks_; }
+
+  void fail(const std::string& what) {
+    if (++failures_ <= 30) std::fprintf(stderr, "risk_estimator_driver: FAIL: %s\n", what.c_str());
+  }
+
+  static msg::VehicleState state(std::uint32_t vehicle, std::uint64_t seq, double speed_mps,
+                                 double roll_rad) {
+    msg::VehicleState st;
+    st.vehicle_id(vehicle);
+    st.header().source_seq(seq);
+    const double t = 0.01 * static_cast<double>(seq);
+    st.header().source_stamp(dds::stamp_now(t));
+    st.header().publish_stamp().sim_time_s(t);
+    st.speed_mps(speed_mps);
+    st.ax_mps2(-0.4 + 0.1 * std::sin(t));
+    st.ay_mps2(1.0);
+    st.roll_rad(roll_rad);
+    st.roll_rate_radps(0.02);
+    st.chest_lean_rad(0.05 * std::sin(3.0 * t));
+    st.chest_lean_rate_radps(0.15 * std::cos(3.0 * t));
+    st.yaw_rate_radps(0.1);
+    return st;
+  }
+
+  msg::RoadPosition position(std::uint32_t vehicle, std::uint64_t seq, double s_m,
+                             std::uint64_t horizon_seq) const {
+    const road::HorizonSample at = road::horizon_sample(road_, s_m);
+    msg::RoadPosition p;
+    p.vehicle_id(vehicle);
+    p.header().source_seq(seq);
+    p.status(msg::MATCH_ON_MAP);
+    p.s_m(s_m);
+    p.curvature_1pm(at.curvature_1pm);
+    p.dcurvature_1pm2(at.dcurvature_ds_1pm2);
+    p.bank_rad(at.bank_rad);
+    p.grade_rad(at.grade_rad);
+    p.mu_x_map(at.mu_x);
+    p.mu_y_map(at.mu_y);
+    p.speed_limit_mps(at.speed_limit_mps);
+    p.road_width_m(at.width_m);
+    p.horizon_seq(horizon_seq);
+    return p;
+  }
+
+  static msg::RoadHorizon to_wire(std::uint32_t vehicle, std::uint64_t horizon_seq,
+                                  const road::Horizon& h, double road_length_m) {
+    msg::RoadHorizon out;
+    out.vehicle_id(vehicle);
+    out.horizon_seq(horizon_seq);
+    out.first_index(h.first_index);
+    out.ds_m(h.ds_m);
+    out.road_length_m(road_length_m);
+    for (const road::HorizonSample& in : h.samples) {
+      msg::HorizonSample o;
+      o.curvature_1pm(in.curvature_1pm);
+      o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
+      o.bank_rad(in.bank_rad);
+      o.grade_rad(in.grade_rad);
+      o.mu_x_map(in.mu_x);
+      o.mu_y_map(in.mu_y);
+      o.speed_limit_mps(in.speed_limit_mps);
+      o.road_width_m(in.width_m);
+      out.samples().push_back(o);
+    }
+    return out;
+  }
+
+  // The risk library's answer for a state at a position with a horizon (nullptr: none
+  // named), written from MODEL.md / the IDL independently of the node's code.
+  Expected expect(const risk::RiskVehicle& vehicle, const msg::VehicleState& st,
+                  const msg::RoadPosition& p, const road::Horizon* h) const {
+    Expected e;
+    e.source_stamp = st.header().publish_stamp();
+    e.source_stamp.sim_time_s(st.header().source_stamp().sim_time_s());
+    risk::OperatingPoint op;
+    op.speed_mps = st.speed_mps();
+    op.longitudinal_acceleration_mps2 = st.ax_mps2();
+    op.curvature_1pm = p.curvature_1pm();
+    op.dcurvature_ds_1pm2 = p.dcurvature_1pm2();
+    op.chest_lean_rad = st.chest_lean_rad();
+    op.chest_lean_rate_radps = st.chest_lean_rate_radps();
+    op.bank_rad = p.bank_rad();
+    op.mu_x_max = p.mu_x_map();
+    op.mu_y_max = p.mu_y_map();
+    op.measured_roll_rad = st.roll_rad();
+    const double s = p.s_m();
+    bool preview = false;
+    if (h == nullptr) {
+      e.horizon_status = msg::HORIZON_MISSING;
+    } else if (h->samples.empty() || s < h->s_begin_m() || s > h->s_end_m()) {
+      e.horizon_status = msg::HORIZON_STALE;
+    } else {
+      e.horizon_status = h->s_end_m() < s + preview_m_ ? msg::HORIZON_SHORT : msg::HORIZON_OK;
+      preview = true;
+    }
+    if (preview) {
+      std::vector<risk::HorizonPoint> window;
+      for (const road::HorizonSample& x : h->samples) {
+        if (x.s_m >= s && x.s_m <= s + preview_m_) window.push_back(risk::to_horizon_point(x));
+      }
+      e.library = risk::assess(vehicle, op, s, window);
+    } else {
+      e.library.now = risk::assess_roll(vehicle, op);
+    }
+    switch (e.library.now.status) {
+      case risk::RiskStatus::kOk:
+        e.status = msg::RISK_OK;
+        break;
+      case risk::RiskStatus::kNoAdmissibleLean:
+        e.status = msg::RISK_NO_ADMISSIBLE_LEAN;
+        break;
+      case risk::RiskStatus::kInvalidInput:
+        e.status = msg::RISK_INVALID_INPUT;
+        break;
+    }
+    if (!preview) e.library.ahead = risk::PreviewResult{};
+    e.mu_x = op.mu_x_max;
+    e.mu_y = op.mu_y_max;
+    return e;
+  }
+
+  void check(const msg::RiskAssessment& a, std::map<std::uint32_t, VehicleRun>& runs) {
+    const std::string id = "vehicle " + std::to_string(a.vehicle_id()) + " seq " +
+                           std::to_string(a.header().source_seq());
+    latencies_us_.push_back(
+        static_cast<double>(dds::monotonic_ns() - a.header().source_stamp().monotonic_ns()) * 1e-3);
+    auto run = runs.find(a.vehicle_id());
+    if (run == runs.end()) return fail(id + ": unknown vehicle");
+    auto it = run->second.states.find(a.header().source_seq());
+    if (it == run->second.states.end()) return fail(id + ": no such state was sent");
+    Expected& e = it->second;
+    if (!e.expect_answer) return fail(id + ": assessed an invalid sample");
+    if (e.answered) return fail(id + ": assessed twice");
+    e.answered = true;
+    ++assessments_;
+    ++horizon_marks_[static_cast<int>(a.horizon_status())];
+    const auto& src = a.header().source_stamp();
+    if (src.monotonic_ns() != e.source_stamp.monotonic_ns() ||
+        src.realtime_ns() != e.source_stamp.realtime_ns() ||
+        src.sim_time_s() != e.source_stamp.sim_time_s()) {
+      fail(id + ": source_stamp is not the state's publish stamp");
+    }
+    if (a.status() != e.status) fail(id + ": status " + std::to_string(a.status()));
+    if (a.horizon_status() != e.horizon_status) {
+      fail(id + ": horizon_status " + std::to_string(a.horizon_status()) + " expected " +
+           std::to_string(e.horizon_status));
+    }
+    const risk::RollAssessment& now = e.library.now;
+    const risk::PreviewResult& ahead = e.library.ahead;
+    const bool valid = e.status != msg::RISK_INVALID_INPUT;
+    const bool found = valid && ahead.exceedance_found;
+    // The wire carries no infinity: the node's documented caps (docs/risk_estimator.md).
+    const auto cap = [](double x, double c) { return std::isfinite(x) ? x : c; };
+    const bool previewed =
+        valid && (e.horizon_status == msg::HORIZON_OK || e.horizon_status == msg::HORIZON_SHORT);
+    const double expected[] = {
+        valid ? e.mu_x : 0.0,
+        valid ? e.mu_y : 0.0,
+        valid ? now.phi_equ_rad : 0.0,
+        valid ? now.phi_min_rad : 0.0,
+        valid ? now.phi_max_rad : 0.0,
+        valid ? now.utilization_equ.front : 0.0,
+        valid ? now.utilization_equ.rear : 0.0,
+        valid ? now.utilization_measured.front : 0.0,
+        valid ? now.utilization_measured.rear : 0.0,
+        valid ? now.roll_margin_rad : 0.0,
+        found ? ahead.exceedance_distance_m : 0.0,
+        found ? cap(ahead.exceedance_time_s, 1.0e6) : 0.0,
+        previewed ? ahead.peak_utilization : 0.0,
+        previewed ? ahead.peak_distance_m : 0.0,
+        previewed ? cap(ahead.safe_speed_mps, risk::kMaxSafeSpeed_mps) : 0.0,
+        previewed ? cap(ahead.required_deceleration_mps2, 1.0e3) : 0.0,
+    };
+    const double got[] = {
+        a.mu_x_map(),      a.mu_y_map(),        a.phi_equ_rad(),       a.phi_min_rad(),
+        a.phi_max_rad(),   a.util_equ_front(),  a.util_equ_rear(),     a.util_now_front(),
+        a.util_now_rear(), a.margin_rad(),      a.exceed_distance_m(), a.exceed_time_s(),
+        a.peak_util(),     a.peak_distance_m(), a.safe_speed_mps(),    a.required_decel_mps2()};
+    const char* names[] = {
+        "mu_x_map",      "mu_y_map",        "phi_equ_rad",       "phi_min_rad",
+        "phi_max_rad",   "util_equ_front",  "util_equ_rear",     "util_now_front",
+        "util_now_rear", "margin_rad",      "exceed_distance_m", "exceed_time_s",
+        "peak_util",     "peak_distance_m", "safe_speed_mps",    "required_decel_mps2"};
+    for (std::size_t i = 0; i < std::size(got); ++i) {
+      if (!std::isfinite(got[i])) fail(id + ": " + names[i] + " is not finite");
+      if (!same_bits(got[i], expected[i])) {
+        char text[160];
+        std::snprintf(text, sizeof text, ": %s %.17g expected %.17g", names[i], got[i],
+                      expected[i]);
+        fail(id + text);
+      }
+      ++bits_compared_;
+    }
+    if (a.exceedance_ahead() != (previewed && found)) fail(id + ": exceedance_ahead");
+    if (previewed && found) ++exceedances_;
+  }
+
+  std::size_t exceedances() const { return exceedances_; }
+
+ private:
+  const road::Road& road_;
+  double preview_m_;
+  int failures_ = 0;
+  std::size_t assessments_ = 0;
+  std::size_t bits_compared_ = 0;
+  std::size_t exceedances_ = 0;
+  std::vector<double> latencies_us_;
+  std::map<int, std::size_t> horizon_marks_;
+};
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+int run(int argc, char** argv) {
+  std::string road_file;
+  std::string vehicle_file;
+  std::string override_file;
+  std::uint32_t override_id = 0;
+  std::uint32_t vehicles = 2;
+  std::uint64_t samples = 300;
+  double preview_m = 150.0;
+  double timeout_s = 10.0;
+  dds::NodeSpec spec{"risk_estimator_driver",
+                     "test tool: drives risk_estimator and checks its answers"};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--road", road_file, "the road the vehicles ride")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--vehicle-file", vehicle_file, "the node's vehicle_file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--override-id", override_id, "a vehicle_id of the node's vehicle_overrides");
+    app.add_option("--override-file", override_file, "its vehicle_file")->check(CLI::ExistingFile);
+    app.add_option("--vehicles", vehicles, "vehicles driven at once")->check(CLI::Range(1u, 8u));
+    app.add_option("--samples", samples, "states per vehicle")->check(CLI::Range(4ull, 100000ull));
+    app.add_option("--preview", preview_m, "the node's preview_length_m");
+    app.add_option("--timeout", timeout_s, "seconds to wait for each answer");
+  };
+  return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
+    using namespace std::chrono;
+    const road::Road road = road::load_road_file(road_file);
+    const risk::RiskVehicle default_vehicle(model::load_vehicle_parameters(vehicle_file));
+    std::unique_ptr<risk::RiskVehicle> override_vehicle;
+    if (!override_file.empty()) {
+      override_vehicle =
+          std::make_unique<risk::RiskVehicle>(model::load_vehicle_parameters(override_file));
+    }
+    const auto vehicle_for = [&](std::uint32_t id) -> const risk::RiskVehicle& {
+      return override_vehicle && id == override_id ? *override_vehicle : default_vehicle;
+    };
+    road::HorizonConfig horizon_config;  // road_map's default: 1 m grid, 300 m
+    Driver driver(road, preview_m);
+    std::map<std::uint32_t, VehicleRun> runs;
+    for (std::uint32_t v = 1; v <= vehicles; ++v) {
+      VehicleRun r;
+      r.step_m = 0.5 + 0.4 * static_cast<double>(v);
+      r.speed_mps = 14.0 + 3.0 * static_cast<double>(v);
+      r.position_first = v % 2 == 1;
+      // The last vehicle rides into the road's end (short horizons).
+      r.s0_m = v == vehicles ? road.length_m() - 2.0 - r.step_m * static_cast<double>(samples)
+                             : 5.0 + (road.length_m() - 400.0) * static_cast<double>(v - 1) /
+                                         static_cast<double>(vehicles);
+      r.s0_m = std::max(r.s0_m, 1.0);
+      runs.emplace(v, std::move(r));
+    }
+    runs.emplace(kMarksVehicle, VehicleRun{});
+    runs.emplace(kInvalidVehicle, VehicleRun{});
+
+    dds::Writer<msg::VehicleState> states(node.participant, &node.counters);
+    dds::Writer<msg::RoadPosition> positions(node.participant, &node.counters);
+    dds::Writer<msg::RoadHorizon> horizons(node.participant, &node.counters);
+    dds::Reader<msg::RiskAssessment> assessments(node.participant, &node.counters);
+    dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
+    node.counters.set_state(health::ProcessState::kRunning);
+    if (!states.wait_for_readers(1, seconds(20)) || !positions.wait_for_readers(1, seconds(20)) ||
+        !horizons.wait_for_readers(1, seconds(20)) ||
+        !assessments.wait_for_writers(1, seconds(20))) {
+      std::fprintf(stderr, "risk_estimator_driver: risk_estimator did not match within 20 s\n");
+      return 1;
+    }
+    eprosima::fastdds::dds::WaitSet waitset;
+    waitset.attach_condition(assessments.data_condition());
+    const auto take_all = [&] {
+      assessments.take_each(
+          [&](const msg::RiskAssessment& a, const auto&) { driver.check(a, runs); });
+    };
+    const auto wait_until = [&](auto done) {
+      const auto deadline = steady_clock::now() + duration<double>(timeout_s);
+      take_all();
+      while (!done()) {
+        if (steady_clock::now() > deadline || node.loop.stop_requested()) return false;
+        eprosima::fastdds::dds::ConditionSeq active;
+        waitset.wait(active, eprosima::fastrtps::Duration_t(0, 50'000'000));
+        take_all();
+      }
+      return true;
+    };
+    const auto answered = [&](std::uint32_t vehicle, std::uint64_t seq) {
+      return runs.at(vehicle).states.at(seq).answered;
+    };
+    // Sends one state/position pair (the horizon, if any, is the caller's) and records what
+    // the node must answer.
+    const auto send_pair = [&](msg::VehicleState st, msg::RoadPosition p, const road::Horizon* h,
+                               bool position_first, bool expect_answer) {
+      VehicleRun& r = runs.at(st.vehicle_id());
+      const std::uint64_t seq = st.header().source_seq();
+      if (position_first && !positions.write(p)) driver.fail("write refused");
+      if (!states.write(st)) driver.fail("write refused");
+      if (!position_first && !positions.write(p)) driver.fail("write refused");
+      Expected e = driver.expect(vehicle_for(st.vehicle_id()), st, p, h);
+      e.expect_answer = expect_answer;
+      r.states[seq] = e;
+    };
+
+    // 1. Invalid samples of every kind: dropped and counted, never assessed. Each orphans its
+    // partner, which the valid pair 4 makes stale: 3 invalid + 3 orphans + 1 horizon = 7.
+    {
+      const std::uint32_t v = kInvalidVehicle;
+      msg::VehicleState st = Driver::state(v, 1, 15.0, 0.1);
+      st.speed_mps(kNaN);
+      send_pair(st, driver.position(v, 1, 50.0, 0), nullptr, false, false);
+      msg::RoadPosition p = driver.position(v, 2, 51.0, 0);
+      p.mu_y_map(kInf);
+      send_pair(Driver::state(v, 2, 15.0, 0.1), p, nullptr, false, false);
+      st = Driver::state(v, 3, 15.0, 0.1);
+      st.speed_mps(500.0);
+      send_pair(st, driver.position(v, 3, 52.0, 0), nullptr, true, false);
+      msg::RoadHorizon bad =
+          Driver::to_wire(v, 1, road::build_horizon(road, 50.0), road.length_m());
+      bad.samples()[10].mu_x_map(kNaN);
+      if (!horizons.write(bad)) driver.fail("write refused");
+      send_pair(Driver::state(v, 4, 15.0, 0.1), driver.position(v, 4, 53.0, 0), nullptr, false,
+                true);
+      if (!wait_until([&] { return answered(v, 4); }))
+        driver.fail("no assessment for the valid pair after the invalid samples");
+    }
+
+    // 2. Horizon marks: none named (MISSING), one that does not cover the vehicle (STALE),
+    // one that ends before the preview (SHORT).
+    {
+      const std::uint32_t v = kMarksVehicle;
+      send_pair(Driver::state(v, 1, 20.0, 0.05), driver.position(v, 1, 400.0, 0), nullptr, false,
+                true);
+      const road::Horizon h = road::build_horizon(road, 100.0, horizon_config);
+      msg::RoadHorizon wire = Driver::to_wire(v, 1, h, road.length_m());
+      if (!horizons.write(wire)) driver.fail("write refused");
+      send_pair(Driver::state(v, 2, 20.0, 0.05), driver.position(v, 2, 450.0, 1), &h, false, true);
+      send_pair(Driver::state(v, 3, 20.0, 0.05), driver.position(v, 3, 300.0, 1), &h, true, true);
+      if (!wait_until([&] { return answered(v, 1) && answered(v, 2) && answered(v, 3); }))
+        driver.fail("horizon marks: assessments missing");
+    }
+
+    // 3. The ride: every vehicle one step at a time, new horizons at half use.
+    std::size_t horizons_sent = 0;
+    for (std::uint64_t k = 1; k <= samples && !node.loop.stop_requested(); ++k) {
+      for (auto& [vehicle, r] : runs) {
+        if (vehicle == kMarksVehicle || vehicle == kInvalidVehicle) continue;
+        const double s = r.s0_m + r.step_m * static_cast<double>(k - 1);
+        const bool renew =
+            r.horizon_seq == 0 ||
+            (!r.horizon.reaches_road_end &&
+             s >= r.horizon.s_begin_m() + 0.5 * (r.horizon.s_end_m() - r.horizon.s_begin_m()));
+        msg::RoadHorizon wire;
+        if (renew) {
+          r.horizon = road::build_horizon(road, s, horizon_config);
+          wire = Driver::to_wire(vehicle, ++r.horizon_seq, r.horizon, road.length_m());
+          ++horizons_sent;
+          // road_map's order (horizon first) for even vehicles; after the position for odd
+          // ones, so that the node has to wait for the horizon the position names.
+          if (!r.position_first && !horizons.write(wire)) driver.fail("write refused");
+        }
+        const double curvature = road::horizon_sample(road, s).curvature_1pm;
+        // A roll near the steady-state one, so utilizations are those of a real ride.
+        const double roll = -std::atan(curvature * r.speed_mps * r.speed_mps / 9.81) +
+                            0.03 * std::sin(static_cast<double>(k) / 7.0);
+        send_pair(Driver::state(vehicle, k, r.speed_mps, roll),
+                  driver.position(vehicle, k, s, r.horizon_seq), &r.horizon, r.position_first,
+                  true);
+        if (renew && r.position_first && !horizons.write(wire)) driver.fail("write refused");
+      }
+      const bool all = wait_until([&] {
+        for (const auto& [vehicle, r] : runs) {
+          if (vehicle == kMarksVehicle || vehicle == kInvalidVehicle) continue;
+          if (!r.states.at(k).answered) return false;
+        }
+        return true;
+      });
+      if (!all) {
+        driver.fail("step " + std::to_string(k) + ": assessments missing after " +
+                    std::to_string(timeout_s) + " s");
+        break;
+      }
+    }
+    // A late duplicate or an assessment of an invalid sample would show here.
+    std::this_thread::sleep_for(milliseconds(300));
+    take_all();
+
+    // The node's own account: the invalid samples and their orphans were counted, every
+    // vehicle is tracked.
+    std::uint64_t dropped = 0;
+    std::uint32_t tracked = 0;
+    msg::ComponentHealth last_health;
+    const std::int64_t run_end_ns = dds::monotonic_ns();
+    bool fresh = false;
+    const auto deadline = steady_clock::now() + seconds(5);
+    while (steady_clock::now() < deadline && !fresh) {
+      health.take_each([&](const msg::ComponentHealth& h, const auto&) {
+        if (std::string(h.component_name().c_str()) != "risk_estimator") return;
+        if (h.header().publish_stamp().monotonic_ns() <= run_end_ns) return;
+        fresh = true;
+        dropped = h.samples_dropped();
+        tracked = h.vehicles();
+        last_health = h;
+      });
+      std::this_thread::sleep_for(milliseconds(50));
+    }
+    if (!fresh) driver.fail("no health sample from risk_estimator after the run");
+    if (dropped != 7)
+      driver.fail("risk_estimator reports " + std::to_string(dropped) + " dropped, expected 7");
+    if (tracked != vehicles + 2) {
+      driver.fail("risk_estimator reports " + std::to_string(tracked) + " vehicles, expected " +
+                  std::to_string(vehicles + 2));
+    }
+    std::size_t expected_answers = 0;
+    for (const auto& [vehicle, r] : runs) {
+      for (const auto& [seq, e] : r.states) {
+        if (e.expect_answer) ++expected_answers;
+        if (e.expect_answer && !e.answered) {
+          driver.fail("vehicle " + std::to_string(vehicle) + " seq " + std::to_string(seq) +
+                      ": never assessed");
+        }
+      }
+    }
+    if (driver.assessments() != expected_answers) {
+      driver.fail(std::to_string(driver.assessments()) + " assessments for " +
+                  std::to_string(expected_answers) + " valid states");
+    }
+    auto& marks = driver.horizon_marks();
+    if (!marks[msg::HORIZON_MISSING] || !marks[msg::HORIZON_STALE] || !marks[msg::HORIZON_SHORT] ||
+        !marks[msg::HORIZON_OK]) {
+      driver.fail("not every horizon status was seen");
+    }
+    std::printf(
+        "risk_estimator_driver: %u vehicles x %llu states + marks + invalid -> %zu assessments "
+        "(%zu numbers identical to the risk library, %zu with an exceedance ahead), %zu "
+        "horizons; horizon OK/MISSING/STALE/SHORT %zu/%zu/%zu/%zu\n",
+        vehicles, static_cast<unsigned long long>(samples), driver.assessments(),
+        driver.bits_compared(), driver.exceedances(), horizons_sent, marks[msg::HORIZON_OK],
+        marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE], marks[msg::HORIZON_SHORT]);
+    const auto& lat = driver.latencies_us();
+    std::printf(
+        "risk_estimator_driver: state publish -> assessment received p50 %.0f us, p99 %.0f us, "
+        "max %.0f us (%zu); node-side latency p50/p99/max %.0f/%.0f/%.0f us; node dropped %llu, "
+        "vehicles %u\n",
+        percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0), lat.size(),
+        last_health.latency_p50_us(), last_health.latency_p99_us(), last_health.latency_max_us(),
+        static_cast<unsigned long long>(dropped), tracked);
+    std::printf("risk_estimator_driver: %d failures\n", driver.failures());
+    return driver.failures() == 0 ? 0 : 1;
+  });
+}
+
+}  // namespace
+}  // namespace leanguard
+
+int main(int argc, char** argv) {
+  return leanguard::run(argc, argv);
+}
