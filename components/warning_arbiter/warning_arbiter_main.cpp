@@ -1,25 +1,183 @@
-// warning_arbiter: MODEL.md section 9 plus hysteresis and input supervision (SYSTEM.md).
-// Subscribes RiskAssessment; publishes RiderWarning. The arbiter state machine lands with the
-// arbiter issue; until then the node joins the domain with all of its endpoints, counts its
-// inputs and publishes its health, and publishes no warning it did not decide.
+// warning_arbiter: MODEL.md section 9 plus hysteresis and input supervision (SYSTEM.md,
+// docs/arbiter.md). Subscribes RiskAssessment (every vehicle); publishes RiderWarning per
+// vehicle: in lockstep mode one decision per assessment (the plant waits for the warning of
+// its step), in realtime mode on change; in both a heartbeat per vehicle every
+// heartbeat_period_s, and UNAVAILABLE as soon as a vehicle's inputs stop. All logic is in
+// arbiter::Arbiter (components/arbiter); this file converts wire types, picks the clock and
+// wires the endpoints.
+//   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep] ...
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "components/arbiter/arbiter.hpp"
+#include "components/arbiter/arbiter_config.hpp"
+#include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/warning_arbiter/arbiter_wire.hpp"
+
+#ifndef LEANGUARD_SOURCE_CONFIG_DIR
+#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
+#endif
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
 namespace {
 
+// The shipped node config, used when --config is not given: LEANGUARD_CONFIG_DIR first (an
+// installed deployment), then the source tree this binary was built from.
+std::string default_config_file() {
+  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) {
+    return std::string(dir) + "/nodes/warning_arbiter.yaml";
+  }
+  return std::string(LEANGUARD_SOURCE_CONFIG_DIR) + "/nodes/warning_arbiter.yaml";
+}
+
+double seconds_of(std::int64_t ns) {
+  return static_cast<double>(ns) * 1e-9;
+}
+
+// What was last published for one vehicle, and the provenance of the assessment decided on.
+struct VehicleOut {
+  msg::SampleHeader source;  // header of the newest assessment decided on
+  arbiter::Warning sent;
+  bool ever_sent = false;
+  std::int64_t sent_monotonic_ns = 0;
+};
+
 int run(int argc, char** argv) {
-  const dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels"};
-  return dds::run_node(argc, argv, spec, [](dds::NodeContext& node) {
+  arbiter::ArbiterNodeConfig node_config;
+
+  dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels"};
+  spec.add_options = [&](CLI::App& app) {
+    // Without --config the shipped node config applies (and through it config/risk.yaml); it
+    // is read like any --config file, before anything starts.
+    const std::string fallback = default_config_file();
+    if (std::filesystem::is_regular_file(fallback)) {
+      app.get_option("--config")->run_callback_for_default()->default_val(fallback);
+    }
+  };
+  spec.read_config = [&](config::YamlMap& map) {
+    node_config = arbiter::read_arbiter_node_config(map);
+  };
+
+  return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
+    arbiter::Arbiter core(node_config.arbiter);
+    const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;
+    const auto heartbeat_ns = static_cast<std::int64_t>(node_config.heartbeat_period_s * 1e9);
+
     dds::Reader<msg::RiskAssessment> assessments(node.participant, &node.counters);
     dds::Writer<msg::RiderWarning> warnings(node.participant, &node.counters);
+    msg::RiderWarning wire;
+    std::map<std::uint32_t, VehicleOut> out;
+    std::uint64_t write_failures = 0;
+    double newest_sim_s = 0.0;  // lockstep: the simulation clock, from the assessments
 
-    node.loop.on_condition(assessments.data_condition(),
-                           [&] { assessments.take_each([](const auto&, const auto&) {}); });
-    node.counters.set_state(health::ProcessState::kRunning,
-                            "arbiter not configured: publishes no warning yet");
-    node.loop.run();
+    const auto publish = [&](const arbiter::Warning& w, bool heartbeat) {
+      VehicleOut& o = out[w.vehicle_id];
+      arbiter_wire::to_rider_warning(w, heartbeat, wire);
+      wire.header(o.source);
+      wire.header().publish_stamp().sim_time_s(w.source_sim_time_s);
+      if (!warnings.write(wire)) ++write_failures;
+      o.sent = w;
+      o.ever_sent = true;
+      o.sent_monotonic_ns = dds::monotonic_ns();
+    };
+    const auto publish_changes = [&](double now_s) {
+      for (const arbiter::Warning& w : core.supervise(now_s)) {
+        spdlog::warn("vehicle {}: {} ({}) at sim time {:.3f} s", w.vehicle_id,
+                     arbiter::to_string(w.level), arbiter::to_string(w.reason), w.level_since_s);
+        publish(w, false);
+      }
+    };
+
+    // Invalid samples: dropped, counted, reported (rate-limited), DEGRADED for 2 s after.
+    auto last_drop = std::chrono::steady_clock::time_point::min();
+    bool degraded = false;
+    const auto drop = [&](const msg::RiskAssessment& a, const char* field, const char* why) {
+      const auto dropped = ++node.counters.samples_dropped;
+      if (dropped <= 10 || dropped % 1000 == 0) {
+        spdlog::warn("dropped assessment vehicle {} seq {}: {} in {} ({} dropped so far)",
+                     a.vehicle_id(), a.header().source_seq(), why, field, dropped);
+      }
+      last_drop = std::chrono::steady_clock::now();
+      if (!degraded) {
+        degraded = true;
+        node.counters.set_state(health::ProcessState::kDegraded,
+                                "dropping invalid RiskAssessment samples");
+      }
+    };
+
+    node.loop.on_condition(assessments.data_condition(), [&] {
+      assessments.take_each([&](const msg::RiskAssessment& in, const auto&) {
+        const auto converted = arbiter_wire::to_assessment(in);
+        if (!converted) return drop(in, "status", "enum out of range");
+        arbiter::DropReason reason = arbiter::DropReason::kNone;
+        if (const char* field = arbiter::find_invalid_field(*converted, &reason))
+          return drop(in, field, arbiter::to_string(reason));
+
+        // Lockstep decides on simulation time (bit-identical to the batch runner); realtime
+        // on the monotonic clock (hold times and deadlines in the rider's seconds).
+        const double now_s = lockstep ? converted->sim_time_s : seconds_of(dds::monotonic_ns());
+        out[in.vehicle_id()].source = in.header();
+        const arbiter::Warning w = core.decide(*converted, now_s);
+        const VehicleOut& o = out[in.vehicle_id()];
+        if (lockstep || !o.ever_sent || !arbiter::same_message(w, o.sent)) publish(w, false);
+        node.counters.latency_us.record(
+            static_cast<double>(dds::monotonic_ns() - in.header().source_stamp().monotonic_ns()) *
+            1e-3);
+        if (lockstep) {
+          newest_sim_s = std::max(newest_sim_s, converted->sim_time_s);
+          publish_changes(newest_sim_s);
+        }
+      });
+      node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
+    });
+
+    node.loop.on_wake([&] {
+      const std::int64_t now_ns = dds::monotonic_ns();
+      // Lockstep supervision runs on simulation time only (see above): a stalled simulation
+      // is the plant's bounded wait to report, not a warning.
+      if (!lockstep) publish_changes(seconds_of(now_ns));
+      core.for_each_warning([&](const arbiter::Warning& w) {
+        const VehicleOut& o = out[w.vehicle_id];
+        if (now_ns - o.sent_monotonic_ns >= heartbeat_ns) publish(w, true);
+      });
+      if (degraded && std::chrono::steady_clock::now() - last_drop > std::chrono::seconds(2)) {
+        degraded = false;
+        node.counters.set_state(health::ProcessState::kRunning, "deciding");
+      }
+    });
+
+    node.counters.set_state(health::ProcessState::kRunning, "deciding");
+    spdlog::info(
+        "thresholds {} (LOW {}/{} s/{} m/s2, MEDIUM {}/{} s/{} m/s2, STRONG {}/{} s/{} m/s2), "
+        "hold {} s, min on {} s, heartbeat {} s, deadlines risk {} s state {} s",
+        node_config.thresholds_file.empty() ? "built-in" : node_config.thresholds_file,
+        node_config.arbiter.thresholds.low.utilization,
+        node_config.arbiter.thresholds.low.exceedance_time_s,
+        node_config.arbiter.thresholds.low.required_decel_mps2,
+        node_config.arbiter.thresholds.medium.utilization,
+        node_config.arbiter.thresholds.medium.exceedance_time_s,
+        node_config.arbiter.thresholds.medium.required_decel_mps2,
+        node_config.arbiter.thresholds.strong.utilization,
+        node_config.arbiter.thresholds.strong.exceedance_time_s,
+        node_config.arbiter.thresholds.strong.required_decel_mps2,
+        node_config.arbiter.thresholds.hold_s, node_config.arbiter.thresholds.min_on_time_s,
+        node_config.heartbeat_period_s, node_config.arbiter.supervision.risk_deadline_s,
+        node_config.arbiter.supervision.state_deadline_s);
+    // Wake often enough that a deadline or a heartbeat is late by at most a quarter of it.
+    const double tick_s =
+        std::min(node_config.heartbeat_period_s, node_config.arbiter.supervision.risk_deadline_s) /
+        4.0;
+    node.loop.run(std::chrono::nanoseconds(static_cast<std::int64_t>(tick_s * 1e9)));
+    if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     return 0;
   });
 }
