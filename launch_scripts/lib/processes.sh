@@ -6,7 +6,11 @@
 #   lg_stop_all            stop every process still running, last started first
 #   lg_wait NAME [S]       wait for a process to end by itself (timeout S, default 600); returns its exit code
 
-LG_LOG_DIR="${LG_LOG_DIR:-$(mktemp -d -t leanguard.XXXXXX)}"
+LG_LOG_DIR_OWNED=0
+if [ -z "${LG_LOG_DIR:-}" ]; then
+  LG_LOG_DIR="$(mktemp -d -t leanguard.XXXXXX)"
+  LG_LOG_DIR_OWNED=1   # a folder of our own: removed by lg_cleanup_logs when all went well
+fi
 mkdir -p "$LG_LOG_DIR"
 declare -gA LG_PID=()
 declare -ga LG_ORDER=()
@@ -69,5 +73,11 @@ lg_stop_all() {
 }
 
 lg_log() { cat "$LG_LOG_DIR/$1.log"; }
+
+# Removes the log folder if this script created it (kept when LG_KEEP_LOGS is set).
+lg_cleanup_logs() {
+  [ "$LG_LOG_DIR_OWNED" = 1 ] && [ -z "${LG_KEEP_LOGS:-}" ] && rm -rf "$LG_LOG_DIR"
+  return 0
+}
 
 trap 'lg_stop_all >/dev/null 2>&1 || true' EXIT

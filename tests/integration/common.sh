@@ -21,6 +21,10 @@ lg_check() {
 lg_finish() {
   lg_stop_all || true
   echo "$((LG_CHECKS - LG_FAILURES)) passed, $LG_FAILURES failed"
-  [ "$LG_FAILURES" -eq 0 ]
-  exit $?
+  if [ "$LG_FAILURES" -eq 0 ]; then
+    lg_cleanup_logs
+    exit 0
+  fi
+  echo "logs kept in $LG_LOG_DIR" >&2
+  exit 1
 }

@@ -1,0 +1,1 @@
+leanguard_executable(recorder SOURCES recorder_main.cpp DEPS leanguard_dds leanguard_wire)

@@ -1,0 +1,130 @@
+// recorder: subscribes to every LeanGuard topic and writes one CSV per topic into --out DIR
+// (vehicle_state.csv, road_position.csv, road_horizon.csv one row per horizon sample, risk.csv,
+// warning.csv, plant_truth.csv, rider_command.csv, health.csv), so that a run can be replayed,
+// plotted and diffed. Works against any DDS stack publishing these topics with LeanGuard's IDL.
+// Column names carry their units; doubles keep every bit (%.17g).
+//   recorder --out DIR [--mode realtime|lockstep] [--domain N] ...   (until SIGINT/SIGTERM)
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/common/dds/endpoints.hpp"
+#include "components/common/dds/node.hpp"
+#include "components/wire/csv_writer.hpp"
+#include "components/wire/wire_fields.hpp"
+
+namespace leanguard {
+namespace {
+
+// One recorded topic: its reader and its file, the header written before any sample.
+template <class T>
+class TopicRecording {
+ public:
+  TopicRecording(dds::Participant& participant, health::HealthCounters& counters,
+                 const std::filesystem::path& file)
+      : reader_(participant, &counters), csv_(file.string()) {
+    T prototype;
+    if constexpr (std::is_same_v<T, msg::RoadHorizon>) {
+      prototype.samples().resize(1);
+      csv_.write_header_once([&](auto&& v) { wire::visit_fields(prototype, 0, v); });
+    } else {
+      csv_.write_header_once([&](auto&& v) { wire::visit_fields(prototype, v); });
+    }
+  }
+
+  void attach(dds::EventLoop& loop) {
+    loop.on_condition(reader_.data_condition(), [this] { take(); });
+  }
+
+  void take() {
+    reader_.take_each([this](const T& sample, const auto&) {
+      if constexpr (std::is_same_v<T, msg::RoadHorizon>) {
+        for (std::size_t i = 0; i < sample.samples().size(); ++i) {
+          csv_.write_row([&](auto&& v) { wire::visit_fields(sample, i, v); });
+        }
+      } else {
+        csv_.write_row([&](auto&& v) { wire::visit_fields(sample, v); });
+      }
+    });
+  }
+
+  void flush() { csv_.flush(); }
+  std::size_t rows() const { return csv_.rows(); }
+
+ private:
+  dds::Reader<T> reader_;
+  wire::CsvWriter csv_;
+};
+
+int run(int argc, char** argv) {
+  std::string out_dir;
+  dds::NodeSpec spec{"recorder", "LeanGuard recorder: every topic to one CSV file each"};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--out", out_dir, "folder for the CSV files (created if missing)")->required();
+  };
+  return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
+    const std::filesystem::path dir(out_dir);
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (error) throw dds::SetupError("--out: cannot create " + out_dir + ": " + error.message());
+
+    auto& p = node.participant;
+    auto& c = node.counters;
+    TopicRecording<msg::VehicleState> states(p, c, dir / "vehicle_state.csv");
+    TopicRecording<msg::RoadPosition> positions(p, c, dir / "road_position.csv");
+    TopicRecording<msg::RoadHorizon> horizons(p, c, dir / "road_horizon.csv");
+    TopicRecording<msg::RiskAssessment> risks(p, c, dir / "risk.csv");
+    TopicRecording<msg::RiderWarning> warnings(p, c, dir / "warning.csv");
+    TopicRecording<msg::PlantTruth> truths(p, c, dir / "plant_truth.csv");
+    TopicRecording<msg::RiderCommand> commands(p, c, dir / "rider_command.csv");
+    TopicRecording<msg::ComponentHealth> healths(p, c, dir / "health.csv");
+    states.attach(node.loop);
+    positions.attach(node.loop);
+    horizons.attach(node.loop);
+    risks.attach(node.loop);
+    warnings.attach(node.loop);
+    truths.attach(node.loop);
+    commands.attach(node.loop);
+    healths.attach(node.loop);
+    const auto flush_all = [&] {
+      states.flush();
+      positions.flush();
+      horizons.flush();
+      risks.flush();
+      warnings.flush();
+      truths.flush();
+      commands.flush();
+      healths.flush();
+    };
+    node.loop.on_wake(flush_all);  // at least every 100 ms: a killed recorder loses little
+
+    node.counters.set_state(health::ProcessState::kRunning, "recording to " + out_dir);
+    node.loop.run();
+    // Whatever is still queued when the stop came is written too.
+    states.take();
+    positions.take();
+    horizons.take();
+    risks.take();
+    warnings.take();
+    truths.take();
+    commands.take();
+    healths.take();
+    flush_all();
+    spdlog::info(
+        "recorded {} states, {} positions, {} horizon samples, {} assessments, {} warnings, "
+        "{} truths, {} commands, {} health samples into {}",
+        states.rows(), positions.rows(), horizons.rows(), risks.rows(), warnings.rows(),
+        truths.rows(), commands.rows(), healths.rows(), out_dir);
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace leanguard
+
+int main(int argc, char** argv) {
+  return leanguard::run(argc, argv);
+}
