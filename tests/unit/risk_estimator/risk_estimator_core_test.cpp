@@ -11,7 +11,10 @@
 #include <random>
 #include <vector>
 
+#include "components/risk/horizon_adapter.hpp"
 #include "components/risk_estimator/risk_estimator_core.hpp"
+#include "components/risk_estimator/road_inputs.hpp"
+#include "components/road/road_file.hpp"
 #include "sim/model/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
@@ -545,6 +548,35 @@ TEST(RiskEstimatorCore, NeverANonFiniteNumberOut) {
   EXPECT_GT(outputs, 1000u);
   EXPECT_GT(ok, 500u);
   EXPECT_GT(core.drops().total(), 100u);
+}
+
+}  // namespace
+}  // namespace leanguard::risk_estimator
+
+namespace leanguard::risk_estimator {
+namespace {
+
+TEST(RiskEstimatorRoadInputs, WindowIsTheRoadHorizonToTheBit) {
+  // The core recomputes s from the grid index: it must equal the road library's own s_m.
+  const road::Road road = road::load_road_file(kSource + "/config/roads/mountain_pass.yaml");
+  const road::Horizon h = road::build_horizon(road, 733.4);
+  const HorizonInput in = to_horizon_input(3, 7, h, road.length_m());
+  const PreviewWindow w = preview_window(&in, 733.4, 150.0);
+  ASSERT_EQ(w.status, HorizonStatus::kOk);
+  ASSERT_EQ(w.points.size(), 150u);
+  std::size_t matched = 0;
+  for (const risk::HorizonPoint& p : w.points) {
+    for (const road::HorizonSample& s : h.samples) {
+      if (!same_bits(s.s_m, p.s_m)) continue;
+      const risk::HorizonPoint q = risk::to_horizon_point(s);
+      EXPECT_TRUE(same_bits(q.curvature_1pm, p.curvature_1pm) &&
+                  same_bits(q.dcurvature_ds_1pm2, p.dcurvature_ds_1pm2) &&
+                  same_bits(q.bank_rad, p.bank_rad) && same_bits(q.mu_x, p.mu_x) &&
+                  same_bits(q.mu_y, p.mu_y));
+      ++matched;
+    }
+  }
+  EXPECT_EQ(matched, w.points.size());
 }
 
 }  // namespace
