@@ -51,7 +51,19 @@ printf 'vehicle_file: vehicles/sport_tourer.yaml\nvehicle_overrides:\n  - vehicl
 drive own "--config $WORK/deploy/own.yaml" \
   "--vehicle-file $SPORT --override-id 2 --override-file $SCOOTER --preview 80 --vehicles 2 --samples 200"
 
-# 3. Bad configs and vehicle files: exit 2, one located message, nothing started.
+# 3. The real road_map in the loop: the driver sends states only; every assessment must equal
+# the library's answer for road_map's position and the horizon it names (lockstep).
+ROAD_MAP="$LG_BIN/road_map"
+if [ -x "$ROAD_MAP" ]; then
+  lg_start loop.road_map "$ROAD_MAP" --mode lockstep --road "$ROAD"
+  drive loop "" "--vehicle-file $SPORT --vehicles 2 --samples 300 --road-map-loop"
+  rc=0; lg_stop loop.road_map || rc=$?
+  lg_check "loop: road_map stops with exit 0 (got $rc)" test "$rc" -eq 0
+else
+  echo "skipping the road_map loop: $ROAD_MAP not built"
+fi
+
+# 4. Bad configs and vehicle files: exit 2, one located message, nothing started.
 # bad NAME EXPECTED_MESSAGE_REGEX ARGS...
 bad() {
   local name="$1" pattern="$2"

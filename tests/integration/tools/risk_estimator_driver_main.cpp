@@ -23,8 +23,10 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "components/common/dds/clock.hpp"
@@ -45,6 +47,9 @@ namespace {
 
 constexpr std::uint32_t kMarksVehicle = 50;     // missing, stale and short horizons
 constexpr std::uint32_t kInvalidVehicle = 900;  // invalid samples, then one valid pair
+// With road_map in the loop: states until the first assessment, because the driver cannot see
+// whether road_map's writers have matched risk_estimator's readers (volatile topics).
+constexpr std::uint32_t kWarmUpVehicle = 77;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -308,6 +313,7 @@ int run(int argc, char** argv) {
   std::uint64_t samples = 300;
   double preview_m = 150.0;
   double timeout_s = 10.0;
+  bool road_map_loop = false;
   dds::NodeSpec spec{"risk_estimator_driver",
                      "test tool: drives risk_estimator and checks its answers"};
   spec.add_options = [&](CLI::App& app) {
@@ -323,6 +329,9 @@ int run(int argc, char** argv) {
     app.add_option("--samples", samples, "states per vehicle")->check(CLI::Range(4ull, 100000ull));
     app.add_option("--preview", preview_m, "the node's preview_length_m");
     app.add_option("--timeout", timeout_s, "seconds to wait for each answer");
+    app.add_flag("--road-map-loop", road_map_loop,
+                 "a real road_map answers the states: send states only, check the node "
+                 "against the positions and horizons road_map published");
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     using namespace std::chrono;
@@ -359,16 +368,70 @@ int run(int argc, char** argv) {
     dds::Writer<msg::RoadHorizon> horizons(node.participant, &node.counters);
     dds::Reader<msg::RiskAssessment> assessments(node.participant, &node.counters);
     dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
+    // With road_map in the loop: what it answered, to compute the expected assessments from.
+    std::optional<dds::Reader<msg::RoadPosition>> map_positions;
+    std::optional<dds::Reader<msg::RoadHorizon>> map_horizons;
+    std::map<std::pair<std::uint32_t, std::uint64_t>, msg::RoadPosition> seen_positions;
+    std::map<std::pair<std::uint32_t, std::uint64_t>, road::Horizon> seen_horizons;
+    std::vector<msg::RiskAssessment> held;  // checked once road_map's answers are all in
+    std::map<std::pair<std::uint32_t, std::uint64_t>, msg::VehicleState> sent_states;
+    bool warmed_up = false;
+    std::uint64_t warm_up_states = 0;
+    if (road_map_loop) {
+      map_positions.emplace(node.participant, &node.counters);
+      map_horizons.emplace(node.participant, &node.counters);
+      runs.erase(kMarksVehicle);
+      runs.erase(kInvalidVehicle);
+    }
     node.counters.set_state(health::ProcessState::kRunning);
-    if (!states.wait_for_readers(1, seconds(20)) || !positions.wait_for_readers(1, seconds(20)) ||
-        !horizons.wait_for_readers(1, seconds(20)) ||
-        !assessments.wait_for_writers(1, seconds(20))) {
-      std::fprintf(stderr, "risk_estimator_driver: risk_estimator did not match within 20 s\n");
+    // States are not transient local: every reader (and, in the loop, road_map's writers)
+    // must be matched before the first one is sent.
+    const int state_readers = road_map_loop ? 2 : 1;
+    const bool map_matched = !road_map_loop || (map_positions->wait_for_writers(1, seconds(20)) &&
+                                                map_horizons->wait_for_writers(1, seconds(20)));
+    if (!states.wait_for_readers(state_readers, seconds(20)) ||
+        !positions.wait_for_readers(1, seconds(20)) || !horizons.wait_for_readers(1, seconds(20)) ||
+        !assessments.wait_for_writers(1, seconds(20)) || !map_matched) {
+      std::fprintf(stderr, "risk_estimator_driver: the nodes did not match within 20 s\n");
       return 1;
     }
     eprosima::fastdds::dds::WaitSet waitset;
     waitset.attach_condition(assessments.data_condition());
     const auto take_all = [&] {
+      if (road_map_loop) {
+        map_positions->take_each([&](const msg::RoadPosition& p, const auto&) {
+          seen_positions[{p.vehicle_id(), p.header().source_seq()}] = p;
+        });
+        map_horizons->take_each([&](const msg::RoadHorizon& h, const auto&) {
+          road::Horizon r;
+          r.ds_m = h.ds_m();
+          r.first_index = h.first_index();
+          for (std::size_t i = 0; i < h.samples().size(); ++i) {
+            const msg::HorizonSample& x = h.samples()[i];
+            road::HorizonSample o;
+            o.s_m = static_cast<double>(h.first_index() + static_cast<std::int64_t>(i)) * h.ds_m();
+            o.curvature_1pm = x.curvature_1pm();
+            o.dcurvature_ds_1pm2 = x.dcurvature_1pm2();
+            o.bank_rad = x.bank_rad();
+            o.mu_x = x.mu_x_map();
+            o.mu_y = x.mu_y_map();
+            r.samples.push_back(o);
+          }
+          seen_horizons[{h.vehicle_id(), h.horizon_seq()}] = std::move(r);
+        });
+        assessments.take_each([&](const msg::RiskAssessment& a, const auto&) {
+          if (a.vehicle_id() == kWarmUpVehicle) {
+            warmed_up = true;
+            return;
+          }
+          runs.at(a.vehicle_id()).states[a.header().source_seq()].answered = true;
+          driver.latencies_us().push_back(
+              static_cast<double>(dds::monotonic_ns() - a.header().source_stamp().monotonic_ns()) *
+              1e-3);
+          held.push_back(a);
+        });
+        return;
+      }
       assessments.take_each(
           [&](const msg::RiskAssessment& a, const auto&) { driver.check(a, runs); });
     };
@@ -402,7 +465,7 @@ int run(int argc, char** argv) {
 
     // 1. Invalid samples of every kind: dropped and counted, never assessed. Each orphans its
     // partner, which the valid pair 4 makes stale: 3 invalid + 3 orphans + 1 horizon = 7.
-    {
+    if (!road_map_loop) {
       const std::uint32_t v = kInvalidVehicle;
       msg::VehicleState st = Driver::state(v, 1, 15.0, 0.1);
       st.speed_mps(kNaN);
@@ -425,7 +488,7 @@ int run(int argc, char** argv) {
 
     // 2. Horizon marks: none named (MISSING), one that does not cover the vehicle (STALE),
     // one that ends before the preview (SHORT).
-    {
+    if (!road_map_loop) {
       const std::uint32_t v = kMarksVehicle;
       send_pair(Driver::state(v, 1, 20.0, 0.05), driver.position(v, 1, 400.0, 0), nullptr, false,
                 true);
@@ -436,6 +499,21 @@ int run(int argc, char** argv) {
       send_pair(Driver::state(v, 3, 20.0, 0.05), driver.position(v, 3, 300.0, 1), &h, true, true);
       if (!wait_until([&] { return answered(v, 1) && answered(v, 2) && answered(v, 3); }))
         driver.fail("horizon marks: assessments missing");
+    }
+
+    if (road_map_loop) {
+      const road::CurvePoint lane = road.lane(10.0);
+      for (std::uint64_t k = 1; k <= 100 && !warmed_up; ++k) {
+        msg::VehicleState st = Driver::state(kWarmUpVehicle, k, 10.0, 0.0);
+        st.x_m(lane.x_m);
+        st.y_m(lane.y_m);
+        st.yaw_rad(lane.heading_rad);
+        states.write(st);
+        ++warm_up_states;
+        const auto until = steady_clock::now() + milliseconds(100);
+        wait_until([&] { return warmed_up || steady_clock::now() > until; });
+      }
+      if (!warmed_up) driver.fail("no assessment of the warm-up vehicle within 10 s");
     }
 
     // 3. The ride: every vehicle one step at a time, new horizons at half use.
@@ -449,7 +527,7 @@ int run(int argc, char** argv) {
             (!r.horizon.reaches_road_end &&
              s >= r.horizon.s_begin_m() + 0.5 * (r.horizon.s_end_m() - r.horizon.s_begin_m()));
         msg::RoadHorizon wire;
-        if (renew) {
+        if (renew && !road_map_loop) {
           r.horizon = road::build_horizon(road, s, horizon_config);
           wire = Driver::to_wire(vehicle, ++r.horizon_seq, r.horizon, road.length_m());
           ++horizons_sent;
@@ -461,10 +539,23 @@ int run(int argc, char** argv) {
         // A roll near the steady-state one, so utilizations are those of a real ride.
         const double roll = -std::atan(curvature * r.speed_mps * r.speed_mps / 9.81) +
                             0.03 * std::sin(static_cast<double>(k) / 7.0);
+        if (road_map_loop) {
+          // On the lane centre at s: road_map matches it and answers with position and horizon.
+          const road::CurvePoint lane = road.lane(s);
+          msg::VehicleState st = Driver::state(vehicle, k, r.speed_mps, roll);
+          st.x_m(lane.x_m);
+          st.y_m(lane.y_m);
+          st.yaw_rad(lane.heading_rad);
+          if (!states.write(st)) driver.fail("write refused");
+          sent_states[{vehicle, k}] = st;
+          r.states[k] = Expected{};
+          continue;
+        }
         send_pair(Driver::state(vehicle, k, r.speed_mps, roll),
                   driver.position(vehicle, k, s, r.horizon_seq), &r.horizon, r.position_first,
                   true);
-        if (renew && r.position_first && !horizons.write(wire)) driver.fail("write refused");
+        if (renew && !road_map_loop && r.position_first && !horizons.write(wire))
+          driver.fail("write refused");
       }
       const bool all = wait_until([&] {
         for (const auto& [vehicle, r] : runs) {
@@ -482,6 +573,26 @@ int run(int argc, char** argv) {
     // A late duplicate or an assessment of an invalid sample would show here.
     std::this_thread::sleep_for(milliseconds(300));
     take_all();
+    if (road_map_loop) {
+      // Expected from what road_map said: the position of each state and the horizon it names.
+      for (auto& [key, st] : sent_states) {
+        auto p = seen_positions.find(key);
+        if (p == seen_positions.end()) {
+          driver.fail("road_map gave no position for vehicle " + std::to_string(key.first) +
+                      " seq " + std::to_string(key.second));
+          continue;
+        }
+        auto h = seen_horizons.find({key.first, p->second.horizon_seq()});
+        const road::Horizon* horizon = h == seen_horizons.end() ? nullptr : &h->second;
+        if (!horizon) driver.fail("road_map's named horizon never arrived");
+        runs.at(key.first).states[key.second] =
+            driver.expect(vehicle_for(key.first), st, p->second, horizon);
+      }
+      // Latency was taken on arrival; check() runs now and must not add its own.
+      const std::size_t on_arrival = driver.latencies_us().size();
+      for (const msg::RiskAssessment& a : held) driver.check(a, runs);
+      driver.latencies_us().resize(on_arrival);
+    }
 
     // The node's own account: the invalid samples and their orphans were counted, every
     // vehicle is tracked.
@@ -503,11 +614,16 @@ int run(int argc, char** argv) {
       std::this_thread::sleep_for(milliseconds(50));
     }
     if (!fresh) driver.fail("no health sample from risk_estimator after the run");
-    if (dropped != 7)
-      driver.fail("risk_estimator reports " + std::to_string(dropped) + " dropped, expected 7");
-    if (tracked != vehicles + 2) {
+    // In the loop only the warm-up's first states may have lost their positions.
+    const std::uint64_t expected_dropped = road_map_loop ? 0 : 7;
+    const std::uint32_t expected_vehicles = road_map_loop ? vehicles + 1 : vehicles + 2;
+    if (road_map_loop ? dropped >= warm_up_states : dropped != expected_dropped) {
+      driver.fail("risk_estimator reports " + std::to_string(dropped) + " dropped, expected " +
+                  std::to_string(expected_dropped));
+    }
+    if (tracked != expected_vehicles) {
       driver.fail("risk_estimator reports " + std::to_string(tracked) + " vehicles, expected " +
-                  std::to_string(vehicles + 2));
+                  std::to_string(expected_vehicles));
     }
     std::size_t expected_answers = 0;
     for (const auto& [vehicle, r] : runs) {
@@ -524,15 +640,17 @@ int run(int argc, char** argv) {
                   std::to_string(expected_answers) + " valid states");
     }
     auto& marks = driver.horizon_marks();
-    if (!marks[msg::HORIZON_MISSING] || !marks[msg::HORIZON_STALE] || !marks[msg::HORIZON_SHORT] ||
-        !marks[msg::HORIZON_OK]) {
+    if (road_map_loop ? marks[msg::HORIZON_OK] == 0
+                      : (!marks[msg::HORIZON_MISSING] || !marks[msg::HORIZON_STALE] ||
+                         !marks[msg::HORIZON_SHORT] || !marks[msg::HORIZON_OK])) {
       driver.fail("not every horizon status was seen");
     }
     std::printf(
-        "risk_estimator_driver: %u vehicles x %llu states + marks + invalid -> %zu assessments "
+        "risk_estimator_driver: %u vehicles x %llu states%s -> %zu assessments "
         "(%zu numbers identical to the risk library, %zu with an exceedance ahead), %zu "
         "horizons; horizon OK/MISSING/STALE/SHORT %zu/%zu/%zu/%zu\n",
-        vehicles, static_cast<unsigned long long>(samples), driver.assessments(),
+        vehicles, static_cast<unsigned long long>(samples),
+        road_map_loop ? " via road_map" : " + marks + invalid", driver.assessments(),
         driver.bits_compared(), driver.exceedances(), horizons_sent, marks[msg::HORIZON_OK],
         marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE], marks[msg::HORIZON_SHORT]);
     const auto& lat = driver.latencies_us();
