@@ -8,7 +8,3 @@ leanguard_library(leanguard_risk_estimator
 
 leanguard_executable(risk_estimator_node OUTPUT_NAME risk_estimator SOURCES risk_estimator_main.cpp
   DEPS leanguard_risk_estimator leanguard_dds)
-# Where the node finds its shipped config when --config is not given (LEANGUARD_CONFIG_DIR
-# overrides at run time).
-target_compile_definitions(risk_estimator_node PRIVATE
-  LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")

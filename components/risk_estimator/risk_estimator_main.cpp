@@ -6,8 +6,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -21,22 +19,12 @@
 #include "leanguard_idl/RoadPosition.h"
 #include "leanguard_idl/VehicleState.h"
 
-#ifndef LEANGUARD_SOURCE_CONFIG_DIR
-#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
-#endif
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
 namespace {
 
 namespace re = risk_estimator;
-
-// The shipped config folder: LEANGUARD_CONFIG_DIR first (an installed deployment), then the
-// source tree this binary was built from.
-std::string config_dir() {
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) return dir;
-  return LEANGUARD_SOURCE_CONFIG_DIR;
-}
 
 re::Stamp to_stamp(const msg::Stamp& s) {
   return {s.sim_time_s(), s.monotonic_ns(), s.realtime_ns()};
@@ -157,19 +145,13 @@ void to_message(const re::Assessment& a, msg::RiskAssessment& out) {
 }
 
 int run(int argc, char** argv) {
-  const std::string default_vehicle = config_dir() + "/vehicles/sport_tourer.yaml";
+  const std::string default_vehicle = dds::config_dir() + "/vehicles/sport_tourer.yaml";
   std::optional<re::RiskEstimatorNodeConfig> node_config;
 
+  // Without --config the shipped node config applies.
   dds::NodeSpec spec{"risk_estimator",
-                     "LeanGuard risk estimator: admissible roll interval and preview"};
-  spec.add_options = [&](CLI::App& app) {
-    // Without --config the shipped node config applies; it is read like any --config file,
-    // before anything starts.
-    const std::string fallback = config_dir() + "/nodes/risk_estimator.yaml";
-    if (std::filesystem::is_regular_file(fallback)) {
-      app.get_option("--config")->run_callback_for_default()->default_val(fallback);
-    }
-  };
+                     "LeanGuard risk estimator: admissible roll interval and preview",
+                     "nodes/risk_estimator.yaml"};
   spec.read_config = [&](config::YamlMap& map) {
     // Vehicles are loaded here, not in the body: a bad file must end the process before the
     // participant exists.

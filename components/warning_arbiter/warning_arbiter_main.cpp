@@ -10,8 +10,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <string>
 
@@ -22,22 +20,9 @@
 #include "components/common/dds/node.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
 
-#ifndef LEANGUARD_SOURCE_CONFIG_DIR
-#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
-#endif
-
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
 namespace {
-
-// The shipped node config, used when --config is not given: LEANGUARD_CONFIG_DIR first (an
-// installed deployment), then the source tree this binary was built from.
-std::string default_config_file() {
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) {
-    return std::string(dir) + "/nodes/warning_arbiter.yaml";
-  }
-  return std::string(LEANGUARD_SOURCE_CONFIG_DIR) + "/nodes/warning_arbiter.yaml";
-}
 
 double seconds_of(std::int64_t ns) {
   return static_cast<double>(ns) * 1e-9;
@@ -54,15 +39,9 @@ struct VehicleOut {
 int run(int argc, char** argv) {
   arbiter::ArbiterNodeConfig node_config;
 
-  dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels"};
-  spec.add_options = [&](CLI::App& app) {
-    // Without --config the shipped node config applies (and through it config/risk.yaml); it
-    // is read like any --config file, before anything starts.
-    const std::string fallback = default_config_file();
-    if (std::filesystem::is_regular_file(fallback)) {
-      app.get_option("--config")->run_callback_for_default()->default_val(fallback);
-    }
-  };
+  // Without --config the shipped node config applies (and through it config/risk.yaml).
+  dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels",
+                     "nodes/warning_arbiter.yaml"};
   spec.read_config = [&](config::YamlMap& map) {
     node_config = arbiter::read_arbiter_node_config(map);
   };

@@ -17,6 +17,7 @@ XML
 config_prefix() {
   case "$1" in
     road_map) echo "road_file: $LG_REPO/config/roads/mountain_pass.yaml" ;;
+    plant) echo "scenario_file: $LG_REPO/config/scenarios/default.yaml" ;;
   esac
 }
 write_configs() {
