@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,6 +57,18 @@ bool same_inputs(const model::DipInputs& a, const model::DipInputs& b) {
          a.rear_adhesion.mu_y == b.rear_adhesion.mu_y;
 }
 
+// Whether a root function changes sign (or touches zero) between two values: CVODE would report
+// such a jump as a root just after the jump, so it needs a restart (and an explicit check).
+bool crosses(double before, double after) {
+  return before == 0.0 || after == 0.0 || ((before < 0.0) != (after < 0.0));
+}
+
+bool any_crossing(const LossOfControlMargins& a, const LossOfControlMargins& b) {
+  return crosses(a.roll_rad2, b.roll_rad2) || crosses(a.rear_slip_rad2, b.rear_slip_rad2) ||
+         crosses(a.front_saturation, b.front_saturation) ||
+         crosses(a.rear_saturation, b.rear_saturation);
+}
+
 }  // namespace
 
 model::StateVector default_absolute_tolerances() {
@@ -90,6 +103,7 @@ CvodeSimulator::CvodeSimulator(model::DipModel dip_model, const model::DipState&
   context_.reset(raw_context);
   y_.reset(require(N_VNew_Serial(kStateSize, raw_context), "state vector"));
   absolute_tolerances_.reset(require(N_VNew_Serial(kStateSize, raw_context), "tolerances"));
+  scratch_.reset(require(N_VNew_Serial(kStateSize, raw_context), "scratch vector"));
   copy_to(initial_state.to_vector(), y_.get());
   copy_to(settings_.absolute_tolerances, absolute_tolerances_.get());
 
@@ -102,9 +116,10 @@ CvodeSimulator::CvodeSimulator(model::DipModel dip_model, const model::DipState&
   jacobian_.reset(require(SUNDenseMatrix(kStateSize, kStateSize, raw_context), "dense matrix"));
   linear_solver_.reset(
       require(SUNLinSol_Dense(y_.get(), jacobian_.get(), raw_context), "dense linear solver"));
-  // Newton iteration is CVODE's default nonlinear solver; the dense Jacobian comes from
-  // CVODE's difference quotients.
+  // Newton iteration is CVODE's default nonlinear solver. The dense Jacobian is CVODE's own
+  // difference quotient, computed here so that it can be cached across restarts.
   check(CVodeSetLinearSolver(cv, linear_solver_.get(), jacobian_.get()), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(cv, &CvodeSimulator::jacobian_callback), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(cv, settings_.max_steps_per_interval), "CVodeSetMaxNumSteps");
   if (settings_.max_step_s > 0.0)
     check(CVodeSetMaxStep(cv, settings_.max_step_s), "CVodeSetMaxStep");
@@ -127,6 +142,8 @@ void CvodeSimulator::reset(const model::DipState& state, double time_s) {
   copy_to(state.to_vector(), y_.get());
   check(CVodeReInit(cvode_.get(), time_s, y_.get()), "CVodeReInit");
   start_pending_ = true;
+  jacobian_cache_valid_ = false;  // a new state: nothing to reuse
+  served_cached_since_restart_ = false;
 }
 
 LossOfControlMargins CvodeSimulator::margins_now() const {
@@ -151,6 +168,84 @@ int CvodeSimulator::root_callback(double t, N_Vector y, double* g, void* user_da
   return static_cast<CvodeSimulator*>(user_data)->roots(t, y, g);
 }
 
+int CvodeSimulator::jacobian_callback(double t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
+                                      void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/,
+                                      N_Vector /*tmp3*/) {
+  return static_cast<CvodeSimulator*>(user_data)->jacobian(t, y, fy, jacobian);
+}
+
+int CvodeSimulator::jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix jacobian) {
+  try {
+    void* cv = cvode_.get();
+    long steps = 0;
+    CVodeGetNumSteps(cv, &steps);
+    // CVODE asks right after every re-initialization (no steps taken yet), although the
+    // matrix has barely changed over one 5 ms interval. A second request before the first
+    // step means Newton failed with the cached matrix: compute a fresh one then.
+    if (steps == 0 && jacobian_cache_valid_ && !served_cached_since_restart_ &&
+        std::abs(t - jacobian_cache_t_) <= settings_.jacobian_reuse_s) {
+      std::copy(jacobian_cache_.data(), jacobian_cache_.data() + kStateSize * kStateSize,
+                SUNDenseMatrix_Data(jacobian));
+      served_cached_since_restart_ = true;
+      ++reused_jacobians_;
+      return 0;
+    }
+    // CVODE's own dense difference quotient (cvLsDenseDQJac): forward differences with the
+    // increment sqrt(uround) |y_j|, bounded below by a multiple of the error weight.
+    N_Vector weights = scratch_.get();
+    check(CVodeGetErrWeights(cv, weights), "CVodeGetErrWeights");
+    double h = 0.0;
+    CVodeGetCurrentStep(cv, &h);
+    const Eigen::Map<const model::StateVector> w(N_VGetArrayPointer(weights));
+    const Eigen::Map<const model::StateVector> f0(N_VGetArrayPointer(fy));
+    const double uround = std::numeric_limits<double>::epsilon();
+    const double srur = std::sqrt(uround);
+    const double fnorm = std::sqrt((f0.cwiseProduct(w)).squaredNorm() / kStateSize);
+    const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * kStateSize * fnorm : 1.0;
+    model::StateVector x = copy_from(y);
+    for (int j = 0; j < kStateSize; ++j) {
+      const double saved = x[j];
+      const double inc = std::max(srur * std::abs(saved), min_inc / w[j]);
+      x[j] = saved + inc;
+      const model::StateVector f = model_.derivative(x, inputs_);
+      x[j] = saved;
+      if (!f.allFinite()) return 1;
+      jacobian_cache_.col(j) = (f - f0) / inc;
+    }
+    jacobian_rhs_evaluations_ += kStateSize;
+    jacobian_cache_t_ = t;
+    jacobian_cache_valid_ = true;
+    // Eigen's default storage is column-major, as SUNDIALS' dense matrix.
+    std::copy(jacobian_cache_.data(), jacobian_cache_.data() + kStateSize * kStateSize,
+              SUNDenseMatrix_Data(jacobian));
+    return 0;
+  } catch (...) {
+    return -1;
+  }
+}
+
+bool CvodeSimulator::history_survives(double span_s, const model::DipEvaluation& after) {
+  if (!(settings_.history_jump_threshold > 0.0)) return false;
+  void* cv = cvode_.get();
+  double t_cur = 0.0;
+  CVodeGetCurrentTime(cv, &t_cur);
+  // After a root return CVODE's history reaches beyond the time reached: restart.
+  if (t_cur != time_s_) return false;
+  double h = 0.0;
+  CVodeGetCurrentStep(cv, &h);
+  h = std::min(std::abs(h), span_s);
+  // The history's idea of y' at t (its interpolating polynomial) against the new f: the local
+  // error the jump adds to the next step is about h times their difference.
+  N_Vector scratch = scratch_.get();
+  if (CVodeGetDky(cv, time_s_, 1, scratch) < 0) return false;
+  const model::StateVector history_rate = copy_from(scratch);
+  check(CVodeGetErrWeights(cv, scratch), "CVodeGetErrWeights");
+  const model::StateVector weights = copy_from(scratch);
+  const double jump = std::sqrt(
+      ((after.derivative - history_rate).cwiseProduct(weights)).squaredNorm() / kStateSize);
+  return h * jump <= settings_.history_jump_threshold;
+}
+
 int CvodeSimulator::rhs(N_Vector y, N_Vector y_dot) {
   // No exception may cross CVODE's C frames.
   try {
@@ -169,6 +264,9 @@ int CvodeSimulator::roots(double t, N_Vector y, double* g) {
     const model::DipState s = model::DipState::from_vector(copy_from(y));
     const model::DipEvaluation e = model_.evaluate(s, inputs_);
     const LossOfControlMargins m = loss_of_control_margins(s, inputs_, e, limits_);
+    root_cache_t_ = t;
+    root_cache_y_ = s.to_vector();
+    root_cache_margins_ = m;
     g[kRootRoll] = m.roll_rad2;
     g[kRootRearSlip] = m.rear_slip_rad2;
     g[kRootFrontBand] = m.front_saturation;
@@ -242,28 +340,47 @@ AdvanceResult CvodeSimulator::advance_to(double t_out_s, const model::DipInputs&
       record({LossOfControlKind::kRoadDeparture, SlideCause::kNone, time_s_}, result.event);
     }
   } else if (!same_inputs(inputs, inputs_)) {
-    // A new hold value makes the right-hand side jump: restart the BDF history there (CVODE
-    // user guide, "discontinuities in the RHS") rather than letting the error test grind through
-    // it. The step size that worked before is a good first guess for the restart.
-    const LossOfControlMargins before = margins_now();
-    double last_step_s = 0.0;
-    CVodeGetLastStep(cvode_.get(), &last_step_s);
-    accumulate_statistics();
-    check(CVodeReInit(cvode_.get(), time_s_, y_.get()), "CVodeReInit");
-    if (last_step_s > 0.0) check(CVodeSetInitStep(cvode_.get(), last_step_s), "CVodeSetInitStep");
-    inputs_ = inputs;
-    // The jump itself may cross a threshold (bank pushes the true lean past the limit, a brake
-    // force moves a tyre into the saturation band); roots only see continuous crossings.
-    const LossOfControlMargins after = margins_now();
-    if (before.roll_rad2 > 0.0 && after.roll_rad2 <= 0.0) {
-      record({LossOfControlKind::kLowside, SlideCause::kNone, time_s_}, result.event);
+    // The margins with the old inputs at this instant: usually the root function's last call.
+    const LossOfControlMargins before =
+        (root_cache_t_ == time_s_ && root_cache_y_ == state_.to_vector()) ? root_cache_margins_
+                                                                          : margins_now();
+    const model::DipEvaluation after_evaluation = model_.evaluate(state_, inputs);
+    const LossOfControlMargins after =
+        loss_of_control_margins(state_, inputs, after_evaluation, limits_);
+    if (!any_crossing(before, after) && history_survives(t_out_s - time_s_, after_evaluation)) {
+      // A small jump (a smooth rider's new steer, 5 ms later): CVODE's error test absorbs it
+      // and keeps order, step size and Jacobian.
+      inputs_ = inputs;
+      ++kept_histories_;
+    } else {
+      // A large jump: restart the BDF history here (CVODE user guide, "discontinuities in the
+      // RHS") rather than letting the error test grind through it. The step size that worked
+      // before is a good first guess for the restart.
+      double last_step_s = 0.0;
+      CVodeGetLastStep(cvode_.get(), &last_step_s);
+      accumulate_statistics();
+      check(CVodeReInit(cvode_.get(), time_s_, y_.get()), "CVodeReInit");
+      if (last_step_s > 0.0) {
+        check(CVodeSetInitStep(cvode_.get(), last_step_s), "CVodeSetInitStep");
+      }
+      ++restarts_;
+      served_cached_since_restart_ = false;
+      inputs_ = inputs;
+      // The jump itself may cross a threshold (bank pushes the true lean past the limit, a
+      // brake force moves a tyre into the saturation band); roots only see continuous
+      // crossings.
+      if (before.roll_rad2 > 0.0 && after.roll_rad2 <= 0.0) {
+        record({LossOfControlKind::kLowside, SlideCause::kNone, time_s_}, result.event);
+      }
+      if (before.front_saturation < 0.0 && after.front_saturation >= 0.0) {
+        front_band_entry_s_ = time_s_;
+      }
+      if (after.front_saturation < 0.0) front_band_entry_s_.reset();
+      if (before.rear_saturation < 0.0 && after.rear_saturation >= 0.0) {
+        rear_band_entry_s_ = time_s_;
+      }
+      if (after.rear_saturation < 0.0) rear_band_entry_s_.reset();
     }
-    if (before.front_saturation < 0.0 && after.front_saturation >= 0.0) {
-      front_band_entry_s_ = time_s_;
-    }
-    if (after.front_saturation < 0.0) front_band_entry_s_.reset();
-    if (before.rear_saturation < 0.0 && after.rear_saturation >= 0.0) rear_band_entry_s_ = time_s_;
-    if (after.rear_saturation < 0.0) rear_band_entry_s_.reset();
   }
   if (result.event && settings_.stop_at_first_event) return result;
   void* cv = cvode_.get();
@@ -297,11 +414,10 @@ std::optional<LossOfControlEvent> CvodeSimulator::first_event() const {
 }
 
 void CvodeSimulator::accumulate_statistics() {
-  const IntegratorStatistics now = statistics();
-  finished_ = now;  // CVodeReInit zeroes CVODE's own counters
+  finished_ = cvode_counters();  // CVodeReInit zeroes CVODE's own counters
 }
 
-IntegratorStatistics CvodeSimulator::statistics() const {
+IntegratorStatistics CvodeSimulator::cvode_counters() const {
   IntegratorStatistics s = finished_;
   void* cv = cvode_.get();
   long steps = 0, rhs = 0, jac_rhs = 0, jacobians = 0, roots = 0;
@@ -314,6 +430,16 @@ IntegratorStatistics CvodeSimulator::statistics() const {
   s.rhs_evaluations += rhs + jac_rhs;
   s.jacobian_evaluations += jacobians;
   s.root_evaluations += roots;
+  return s;
+}
+
+IntegratorStatistics CvodeSimulator::statistics() const {
+  IntegratorStatistics s = cvode_counters();
+  s.rhs_evaluations += jacobian_rhs_evaluations_;  // our own difference quotients
+  s.jacobian_evaluations -= reused_jacobians_;     // served from the cache: no work
+  s.restarts = restarts_;
+  s.kept_histories = kept_histories_;
+  s.reused_jacobians = reused_jacobians_;
   return s;
 }
 

@@ -6,6 +6,7 @@
 // tolerances set its accuracy. Loss-of-control events (MODEL.md section 5) are located by
 // CVODE's root finding.
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -25,6 +26,18 @@ struct CvodeSettings {
   double max_step_s = 0.0;              // 0: unlimited (CVODE chooses)
   long max_steps_per_interval = 20000;  // CVodeSetMaxNumSteps
   bool stop_at_first_event = false;     // advance_to returns at the event time
+  // A new hold value makes the right-hand side jump. When h * |f_new - f_history| (CVODE's
+  // weighted RMS norm, h the next step, f_history the derivative of BDF's interpolant) is at
+  // most this, the jump's error on the next step is within what the local error test allows,
+  // and CVODE keeps its history (order, step size, Jacobian): its error test still checks that
+  // step, so accuracy stays set by the tolerances. Above it (a step input, or tight tolerances)
+  // CVODE is re-initialized at the interval start, as repeated error-test failures would
+  // follow otherwise. 0: always re-initialize.
+  double history_jump_threshold = 1.0;
+  // After a re-initialization CVODE asks for a new Jacobian; one computed within this much
+  // simulated time is reused instead (it only steers Newton's iteration, not the accuracy; a
+  // Newton failure with it gets a fresh one). 0: always a fresh difference quotient.
+  double jacobian_reuse_s = 0.05;
 };
 
 // Half the road width minus |lateral offset| for a state (positive on the road). Road geometry
@@ -41,6 +54,9 @@ struct IntegratorStatistics {
   long rhs_evaluations = 0;  // including those for difference-quotient Jacobians
   long jacobian_evaluations = 0;
   long root_evaluations = 0;
+  long restarts = 0;          // CVodeReInit calls at input changes
+  long kept_histories = 0;    // input changes integrated through without a restart
+  long reused_jacobians = 0;  // restart Jacobians served from the cache
 };
 
 class CvodeSimulator {
@@ -71,10 +87,16 @@ class CvodeSimulator {
  private:
   static int rhs_callback(double t, N_Vector y, N_Vector y_dot, void* user_data);
   static int root_callback(double t, N_Vector y, double* g, void* user_data);
+  static int jacobian_callback(double t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
+                               void* user_data, N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
+  int jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix jacobian);
+  // Whether CVODE's history may carry on through the switch to `inputs` at time_s_.
+  bool history_survives(double span_s, const model::DipEvaluation& after);
   int rhs(N_Vector y, N_Vector y_dot);
   int roots(double t, N_Vector y, double* g);
   LossOfControlMargins margins_now() const;
   void accumulate_statistics();
+  IntegratorStatistics cvode_counters() const;
   void update_saturation_bands(const model::DipState& state, double time_s);
   void handle_roots(double time_s, std::optional<LossOfControlEvent>& found);
   void record(const LossOfControlEvent& event, std::optional<LossOfControlEvent>& found);
@@ -91,13 +113,27 @@ class CvodeSimulator {
   std::optional<double> rear_band_entry_s_;
   std::vector<LossOfControlEvent> events_;
   bool start_pending_ = true;
-  IntegratorStatistics finished_;  // counters of the CVODE runs before the last (re)init  // check
-                                   // for events already present at the first interval
+  IntegratorStatistics finished_;  // counters of the CVODE runs before the last (re)init
+  long restarts_ = 0;
+  long kept_histories_ = 0;
+  long reused_jacobians_ = 0;
+  long jacobian_rhs_evaluations_ = 0;
+  // Margins of the last root-function call, with the state and time they belong to: at a
+  // stop time they are the "before" margins of the next input change (saves an evaluation).
+  double root_cache_t_ = 0.0;
+  model::StateVector root_cache_y_ = model::StateVector::Constant(std::nan(""));
+  LossOfControlMargins root_cache_margins_;
+  // Jacobian cache (row-major copy of the last difference-quotient Jacobian).
+  Eigen::Matrix<double, model::kStateSize, model::kStateSize> jacobian_cache_;
+  double jacobian_cache_t_ = 0.0;
+  bool jacobian_cache_valid_ = false;
+  bool served_cached_since_restart_ = false;
 
   // Declaration order is destruction order reversed: the context outlives everything using it.
   sundials::Context context_;
   sundials::Vector y_;
   sundials::Vector absolute_tolerances_;
+  sundials::Vector scratch_;  // error weights, then the history's derivative
   sundials::Matrix jacobian_;
   sundials::LinearSolver linear_solver_;
   sundials::CvodeMemory cvode_;
