@@ -1,0 +1,236 @@
+// bare_chain: the baseline of the end-to-end latency benchmark. The same hops as LeanGuard's
+// critical path (plant -VehicleState-> road_map -RoadPosition-> risk_estimator
+// -RiskAssessment-> warning_arbiter, which publishes a RiderWarning), with the same wire types
+// (so the same sample sizes), the same transports and QoS profiles, but plain Fast DDS: each
+// relay republishes from its listener callback, with no LeanGuard layer, no validation and no
+// computation. What LeanGuard adds on top of this is its own cost.
+//   bare_chain --stage source --rate 200 --count 12000     (publishes VehicleState)
+//   bare_chain --stage map | risk                           (relays)
+//   bare_chain --stage arbiter --count 12000 --out lat.txt  (ends the chain, records latency)
+#include <time.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "leanguard_idl/RiderWarningPubSubTypes.h"
+#include "leanguard_idl/RiskAssessmentPubSubTypes.h"
+#include "leanguard_idl/RoadPositionPubSubTypes.h"
+#include "leanguard_idl/VehicleStatePubSubTypes.h"
+
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = leanguard::msg;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) {
+  g_stop = true;
+}
+
+std::int64_t now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+struct Options {
+  std::string stage;
+  std::string profiles;
+  int domain = 0;
+  double rate_hz = 200.0;
+  long count = 12000;
+  std::string out;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  if (const char* d = std::getenv("LEANGUARD_DOMAIN")) o.domain = std::atoi(d);
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const std::string value = argv[i + 1];
+    if (key == "--stage")
+      o.stage = value;
+    else if (key == "--dds-profiles")
+      o.profiles = value;
+    else if (key == "--domain")
+      o.domain = std::atoi(value.c_str());
+    else if (key == "--rate")
+      o.rate_hz = std::atof(value.c_str());
+    else if (key == "--count")
+      o.count = std::atol(value.c_str());
+    else if (key == "--out")
+      o.out = value;
+    else {
+      std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
+      std::exit(2);
+    }
+  }
+  if (o.stage.empty() || o.profiles.empty()) {
+    std::fprintf(stderr, "bare_chain: --stage and --dds-profiles are required\n");
+    std::exit(2);
+  }
+  return o;
+}
+
+// The plain Fast DDS recipe: participant, publisher, subscriber, topics from profiles.
+struct Dds {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+
+  Dds(const Options& o) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    factory->load_XML_profiles_file(o.profiles);
+    participant = factory->create_participant_with_profile(o.domain, "localhost");
+    if (!participant) std::exit(1);
+    publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  }
+  ~Dds() {
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+  template <class PubSub>
+  fdds::Topic* topic(const std::string& name) {
+    fdds::TypeSupport type(new PubSub());
+    type.register_type(participant);
+    return participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  }
+};
+
+// Takes In, stamps Out with In's provenance and writes it: one hop.
+template <class In, class Out>
+class Relay : public fdds::DataReaderListener {
+ public:
+  Relay(fdds::DataWriter* writer, std::vector<std::int64_t>* latencies_ns = nullptr)
+      : writer_(writer), latencies_ns_(latencies_ns) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&in_, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      out_.vehicle_id(in_.vehicle_id());
+      out_.header().source_seq(in_.header().source_seq());
+      // The origin's publication time travels along the chain, as LeanGuard's source_stamp.
+      const bool from_state = std::is_same_v<In, msg::VehicleState>;
+      out_.header().source_stamp(from_state ? in_.header().publish_stamp()
+                                            : in_.header().source_stamp());
+      const std::int64_t t = now_ns();
+      out_.header().publish_stamp().monotonic_ns(t);
+      writer_->write(&out_);
+      if (latencies_ns_) latencies_ns_->push_back(t - out_.header().source_stamp().monotonic_ns());
+      ++received;
+    }
+  }
+  std::atomic<long> received{0};
+
+ private:
+  fdds::DataWriter* writer_;
+  std::vector<std::int64_t>* latencies_ns_;
+  In in_;
+  Out out_;
+};
+
+template <class In, class Out, class InPubSub, class OutPubSub>
+int relay(const Options& o, const char* in_topic, const char* out_topic, const char* in_qos,
+          const char* out_qos, bool last) {
+  Dds dds(o);
+  auto* writer =
+      dds.publisher->create_datawriter_with_profile(dds.topic<OutPubSub>(out_topic), out_qos);
+  std::vector<std::int64_t> latencies;
+  latencies.reserve(static_cast<std::size_t>(o.count));
+  Relay<In, Out> listener(writer, last ? &latencies : nullptr);
+  auto* reader = dds.subscriber->create_datareader_with_profile(dds.topic<InPubSub>(in_topic),
+                                                                in_qos, &listener);
+  const auto start = std::chrono::steady_clock::now();
+  // Relays run until killed; the last stage until it saw the whole run (or a generous timeout).
+  while ((!last && !g_stop) ||
+         (last && !g_stop && listener.received < o.count &&
+          std::chrono::steady_clock::now() - start <
+              std::chrono::seconds(static_cast<long>(static_cast<double>(o.count) / o.rate_hz) +
+                                   60))) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  dds.subscriber->delete_datareader(reader);
+  if (!o.out.empty()) {
+    std::ofstream out(o.out);
+    for (auto ns : latencies) out << ns << "\n";
+  }
+  std::printf("bare_chain: %ld samples through the chain\n", static_cast<long>(listener.received));
+  return 0;
+}
+
+int source(const Options& o) {
+  Dds dds(o);
+  auto* writer = dds.publisher->create_datawriter_with_profile(
+      dds.topic<msg::VehicleStatePubSubType>("bare/vehicle_state"), "vehicle_state.realtime");
+  // Wait until the first relay matched (like the plant waits for its readers).
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
+    writer->get_publication_matched_status(matched);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // let the rest of the chain match
+  msg::VehicleState state;
+  state.vehicle_id(1);
+  const auto period_ns = static_cast<std::int64_t>(1e9 / o.rate_hz);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (long k = 1; k <= o.count; ++k) {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1'000'000'000) {
+      next.tv_nsec -= 1'000'000'000;
+      ++next.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    state.header().source_seq(static_cast<std::uint64_t>(k));
+    state.header().publish_stamp().monotonic_ns(now_ns());
+    writer->write(&state);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
+  if (o.stage == "source") return source(o);
+  if (o.stage == "map") {
+    return relay<msg::VehicleState, msg::RoadPosition, msg::VehicleStatePubSubType,
+                 msg::RoadPositionPubSubType>(o, "bare/vehicle_state", "bare/road_position",
+                                              "vehicle_state.realtime", "road_position.realtime",
+                                              false);
+  }
+  if (o.stage == "risk") {
+    return relay<msg::RoadPosition, msg::RiskAssessment, msg::RoadPositionPubSubType,
+                 msg::RiskAssessmentPubSubType>(o, "bare/road_position", "bare/risk",
+                                                "road_position.realtime", "risk.realtime", false);
+  }
+  if (o.stage == "arbiter") {
+    return relay<msg::RiskAssessment, msg::RiderWarning, msg::RiskAssessmentPubSubType,
+                 msg::RiderWarningPubSubType>(o, "bare/risk", "bare/warning", "risk.realtime",
+                                              "warning", true);
+  }
+  std::fprintf(stderr, "bare_chain: --stage must be source, map, risk or arbiter\n");
+  return 2;
+}
