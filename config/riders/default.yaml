@@ -8,13 +8,16 @@ roll_control:
   min_schedule_speed_mps: 2.0    # below this the 1/u^2 gains are held
   max_steer_deg: 30.0
   # Multipliers on the model-based schedule (docs/rider.md). Above ~25 m/s the open-loop weave
-  # (v, r, phi_dot at 2 Hz) goes unstable; more roll-rate gain damps it. Tuned with the
-  # closed-loop eigenvalues of all three shipped vehicles (rider_tests): every eigenvalue has
-  # real part <= -0.155 (the speed PI's own pole) from 3 to 60 m/s.
+  # (v, r, phi_dot at 2 Hz) goes unstable; more roll-rate gain damps it. Rate gain alone
+  # overdamps the roll loop (a real pole near -1.2 1/s at 30 m/s: 2 s to settle), so the roll
+  # gain rises with it from 25 m/s: slowest roll-loop pole <= -2.5 1/s at 30-40 m/s for
+  # every shipped vehicle (stiffer gains at 20-25 m/s trip the steady-turn tests' grip). Tuned with the closed-loop eigenvalues (rider_tests): every eigenvalue has real
+  # part <= -0.155 (the speed PI's own pole) from 3 to 60 m/s; 2 deg roll steps settle within
+  # 1.5 s at 10-40 m/s.
   schedule:
-    speeds_mps: [15.0, 25.0, 40.0, 60.0]
-    roll_gain_scale: [1.0, 1.0, 1.5, 2.0]
-    roll_rate_gain_scale: [1.0, 3.0, 5.0, 8.0]
+    speeds_mps: [15.0, 25.0, 30.0, 40.0, 60.0]
+    roll_gain_scale: [1.0, 1.0, 6.0, 6.0, 2.0]
+    roll_rate_gain_scale: [1.0, 3.0, 8.0, 8.0, 8.0]
 path_control:
   preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0

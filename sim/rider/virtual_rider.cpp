@@ -90,6 +90,14 @@ double VirtualRider::roll_steer(double speed_mps, double roll_rad, double roll_r
   return std::clamp(steer, -parameters_.roll.max_steer_rad, parameters_.roll.max_steer_rad);
 }
 
+double VirtualRider::chest_torque(double chest_lean_rad, double chest_lean_rate_radps,
+                                  double target_rad) const {
+  const ChestControlParameters& chest = parameters_.chest;
+  const double torque = -chest.stiffness_nmprad * (chest_lean_rad - target_rad) -
+                        chest.damping_nmsprad * chest_lean_rate_radps;
+  return std::clamp(torque, -chest.max_torque_nm, chest.max_torque_nm);
+}
+
 double VirtualRider::steady_roll(double lateral_acceleration_mps2, double chest_lean_rad) const {
   const double ay = lateral_acceleration_mps2;
   double lean = 0.0;
@@ -128,11 +136,8 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
 
   // Chest first: its target feeds the roll correction.
   c.chest_lean_target_rad = chest_profile_.value(t_s, s);
-  const double torque =
-      -parameters_.chest.stiffness_nmprad * (state.chest_lean_rad - c.chest_lean_target_rad) -
-      parameters_.chest.damping_nmsprad * state.chest_lean_rate_radps;
   c.rider_torque_nm =
-      std::clamp(torque, -parameters_.chest.max_torque_nm, parameters_.chest.max_torque_nm);
+      chest_torque(state.chest_lean_rad, state.chest_lean_rate_radps, c.chest_lean_target_rad);
 
   // Path: preview curvature plus second-order offset dynamics e_y'' + 2 zeta w e_y' + w^2 e_y
   // (+ integral), e_y' = u sin(course error), turned into a curvature demand.

@@ -64,6 +64,9 @@ class VirtualRider {
   // Roll loop alone: the steer for a wanted roll (roll-step tests use it without the path).
   double roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
                     double desired_roll_rad, double preview_curvature_1pm) const;
+  // Chest-lean PD torque toward target_rad, clamped to the rider's strength (the chest alone is
+  // an inverted pendulum on the main body: about +5.6 1/s unstable without it).
+  double chest_torque(double chest_lean_rad, double chest_lean_rate_radps, double target_rad) const;
   double roll_gain(double speed_mps) const;       // K_phi(u), rad of steer per rad of roll
   double roll_rate_gain(double speed_mps) const;  // K_phidot(u), rad per rad/s
   // Roll (from the road normal, bank excluded) that holds lateral acceleration a_y with chest
