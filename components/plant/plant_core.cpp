@@ -1,0 +1,130 @@
+#include "components/plant/plant_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace leanguard::plant {
+namespace {
+
+constexpr double kGravity_mps2 = 9.80665;
+
+// "" when finite and within [lo, hi], else the reason.
+std::string check(const char* field, double value, double lo, double hi) {
+  if (!std::isfinite(value)) return std::string(field) + ": not finite";
+  if (value < lo || value > hi) {
+    return std::string(field) + ": " + std::to_string(value) + " outside [" + std::to_string(lo) +
+           ", " + std::to_string(hi) + "]";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string invalid_field(const WarningSample& w) {
+  if (w.level < 0 || w.level > 4) return "level: " + std::to_string(w.level) + " is no level";
+  for (const std::string& problem :
+       {check("recommended_speed_mps", w.recommended_speed_mps, 0.0, kMaxSpeed_mps),
+        check("binding_distance_m", w.binding_distance_m, 0.0, 1e6),
+        check("time_to_binding_s", w.time_to_binding_s, 0.0, 1e6),
+        check("level_since_s", w.level_since_s, 0.0, 1e7)}) {
+    if (!problem.empty()) return problem;
+  }
+  return {};
+}
+
+std::string invalid_field(const CommandSample& c) {
+  for (const std::string& problem :
+       {check("steer_rad", c.steer_rad, -kMaxSteerCommand_rad, kMaxSteerCommand_rad),
+        check("longitudinal_accel_mps2", c.longitudinal_accel_mps2, -kMaxAccelCommand_mps2,
+              kMaxAccelCommand_mps2),
+        check("chest_lean_cmd_rad", c.chest_lean_cmd_rad, -kMaxChestCommand_rad,
+              kMaxChestCommand_rad),
+        check("valid_for_s", c.valid_for_s, 0.0, kMaxCommandValidity_s)}) {
+    if (!problem.empty()) return problem;
+  }
+  if (!(c.valid_for_s > 0.0)) return "valid_for_s: must be positive";
+  return {};
+}
+
+rider::WarningLevel rider_level(int wire_level) {
+  switch (wire_level) {
+    case 1:
+      return rider::WarningLevel::kLow;
+    case 2:
+      return rider::WarningLevel::kMedium;
+    case 3:
+      return rider::WarningLevel::kStrong;
+    default:
+      return rider::WarningLevel::kNone;
+  }
+}
+
+ExternalRider::ExternalRider(model::VehicleParameters vehicle, rider::ChestControlParameters chest,
+                             double front_brake_share, double max_steer_rad)
+    : vehicle_(std::move(vehicle)),
+      chest_(chest),
+      front_brake_share_(front_brake_share),
+      max_steer_rad_(max_steer_rad) {
+  const auto& f = vehicle_.front_tyre;
+  const auto& r = vehicle_.rear_tyre;
+  // The wheels' spin inertia resists acceleration too: M + sum(i_w / R_w^2).
+  effective_mass_kg_ = vehicle_.total_mass_kg() +
+                       f.spin_inertia_kgm2 / (f.rolling_radius_m * f.rolling_radius_m) +
+                       r.spin_inertia_kgm2 / (r.rolling_radius_m * r.rolling_radius_m);
+}
+
+void ExternalRider::accept(const CommandSample& command, double received_sim_time_s) {
+  command_ = command;
+  received_s_ = received_sim_time_s;
+}
+
+bool ExternalRider::fresh(double sim_time_s) const {
+  return command_ && sim_time_s - received_s_ <= command_->valid_for_s;
+}
+
+model::DipInputs ExternalRider::apply(const model::DipInputs& inputs, const model::DipState& state,
+                                      double sim_time_s) const {
+  model::DipInputs out = inputs;
+  if (!fresh(sim_time_s)) return out;
+  const CommandSample& c = *command_;
+  if (c.override_steer) out.steer_rad = std::clamp(c.steer_rad, -max_steer_rad_, max_steer_rad_);
+  if (c.override_longitudinal) {
+    const auto& res = vehicle_.resistance;
+    const double m = vehicle_.total_mass_kg();
+    const double u = state.speed_mps;
+    const double resistance_n = 0.5 * res.air_density_kgpm3 * res.drag_area_m2 * u * std::abs(u) +
+                                res.rolling_resistance_coeff * m * kGravity_mps2 *
+                                    std::cos(inputs.bank_rad) * std::tanh(u / 0.5) +
+                                m * kGravity_mps2 * std::sin(inputs.grade_rad);
+    model::set_longitudinal_force(
+        out, effective_mass_kg_ * c.longitudinal_accel_mps2 + resistance_n, front_brake_share_);
+  }
+  if (c.override_chest) {
+    const double torque = -chest_.stiffness_nmprad * (state.chest_lean_rad - c.chest_lean_cmd_rad) -
+                          chest_.damping_nmsprad * state.chest_lean_rate_radps;
+    out.rider_torque_nm = std::clamp(torque, -chest_.max_torque_nm, chest_.max_torque_nm);
+  }
+  return out;
+}
+
+bool WarningGate::settle(const WarningSample& sample) {
+  const auto it = pending_.find(sample.vehicle_id);
+  if (it == pending_.end() || it->second != sample.seq) return false;
+  pending_.erase(it);
+  return true;
+}
+
+std::string WarningGate::describe_pending() const {
+  std::string out;
+  for (const auto& [vehicle, seq] : pending_) {
+    if (!out.empty()) out += ", ";
+    out += "vehicle " + std::to_string(vehicle) + " seq " + std::to_string(seq);
+  }
+  return out;
+}
+
+double DeadlineSchedule::lateness_us(long k, std::int64_t woke_ns) const {
+  return static_cast<double>(std::max<std::int64_t>(0, woke_ns - deadline_ns(k))) * 1e-3;
+}
+
+}  // namespace leanguard::plant

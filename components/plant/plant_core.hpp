@@ -1,0 +1,125 @@
+#pragma once
+// The plant node's own logic, pure C++ on plain value types (no DDS types; the node main
+// converts): validation of what arrives from the bus, the external rider's per-channel
+// overrides while fresh, the lockstep hand-shake bookkeeping and the realtime loop's
+// absolute-deadline arithmetic. The simulation itself is scenario::ScenarioStepper, shared
+// with the batch runner so that both step the plant alike.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "sim/model/dip_inputs.hpp"
+#include "sim/model/dip_state.hpp"
+#include "sim/model/vehicle_parameters.hpp"
+#include "sim/rider/rider_parameters.hpp"
+
+namespace leanguard::plant {
+
+// RiderWarning's fields the plant uses, as plain values. level: the IDL enum's ordinal
+// (0 NONE, 1 LOW, 2 MEDIUM, 3 STRONG, 4 UNAVAILABLE).
+struct WarningSample {
+  std::uint32_t vehicle_id = 0;
+  std::uint64_t seq = 0;
+  int level = 0;
+  double recommended_speed_mps = 0.0;
+  double binding_distance_m = 0.0;
+  double time_to_binding_s = 0.0;
+  double level_since_s = 0.0;
+};
+
+// RiderCommand as plain values.
+struct CommandSample {
+  std::uint32_t vehicle_id = 0;
+  bool override_steer = false;
+  bool override_longitudinal = false;
+  bool override_chest = false;
+  double steer_rad = 0.0;
+  double longitudinal_accel_mps2 = 0.0;
+  double chest_lean_cmd_rad = 0.0;
+  double valid_for_s = 0.0;
+};
+
+// Limits beyond which a bus sample is not physical (or not safe to ride): dropped, counted.
+inline constexpr double kMaxSteerCommand_rad = 1.0;
+inline constexpr double kMaxAccelCommand_mps2 = 15.0;   // beyond any tyre's grip
+inline constexpr double kMaxChestCommand_rad = 0.7854;  // 45 deg, the scenario profiles' bound
+inline constexpr double kMaxCommandValidity_s = 10.0;
+inline constexpr double kMaxSpeed_mps = 85.0;  // the scenario loader's speed bound
+
+// Empty when the sample is valid, else the first offending field with the reason.
+std::string invalid_field(const WarningSample& sample);
+std::string invalid_field(const CommandSample& sample);
+
+// What the virtual rider reacts to: UNAVAILABLE says nothing about the road, so it counts as
+// no warning (the rider is not told to brake by a missing input).
+rider::WarningLevel rider_level(int wire_level);
+
+// The external rider of one vehicle: the newest valid command, overriding each flagged
+// channel of the virtual rider's inputs until valid_for_s after its reception (simulation
+// time, which is wall time in realtime mode and deterministic in lockstep mode).
+class ExternalRider {
+ public:
+  ExternalRider(model::VehicleParameters vehicle, rider::ChestControlParameters chest,
+                double front_brake_share, double max_steer_rad);
+
+  // Precondition: invalid_field(command) is empty.
+  void accept(const CommandSample& command, double received_sim_time_s);
+  bool fresh(double sim_time_s) const;
+  // `inputs` with the fresh command's channels replaced:
+  //   steer: the commanded angle, limited to the rider's steer saturation;
+  //   longitudinal: the force for the demanded acceleration on the effective (spin-including)
+  //     mass plus drag, rolling resistance and grade, split drive-rear / brake-shared;
+  //   chest: the rider's chest PD to the commanded lean.
+  model::DipInputs apply(const model::DipInputs& inputs, const model::DipState& state,
+                         double sim_time_s) const;
+  long overridden_samples() const { return overridden_samples_; }
+  void count_override() { ++overridden_samples_; }
+
+ private:
+  model::VehicleParameters vehicle_;
+  rider::ChestControlParameters chest_;
+  double front_brake_share_;
+  double max_steer_rad_;
+  double effective_mass_kg_;
+  std::optional<CommandSample> command_;
+  double received_s_ = 0.0;
+  long overridden_samples_ = 0;
+};
+
+// Lockstep: which vehicles still owe the warning for the state just published.
+class WarningGate {
+ public:
+  void expect(std::uint32_t vehicle_id, std::uint64_t seq) { pending_[vehicle_id] = seq; }
+  // True when `sample` answers a pending state (same vehicle and seq); it is then settled.
+  bool settle(const WarningSample& sample);
+  bool open() const { return pending_.empty(); }
+  // "vehicle 1 seq 42, vehicle 2 seq 42" for the timeout message.
+  std::string describe_pending() const;
+
+ private:
+  std::map<std::uint32_t, std::uint64_t> pending_;
+};
+
+// Realtime pacing on absolute deadlines: deadline k = start + k * period, never "now +
+// period", so lateness never accumulates into drift.
+class DeadlineSchedule {
+ public:
+  DeadlineSchedule(std::int64_t start_ns, std::int64_t period_ns)
+      : start_ns_(start_ns), period_ns_(period_ns) {}
+  std::int64_t deadline_ns(long k) const {
+    return start_ns_ + static_cast<std::int64_t>(k) * period_ns_;
+  }
+  // Wake-up lateness of period k, in microseconds (>= 0 in practice; negative clamps to 0).
+  double lateness_us(long k, std::int64_t woke_ns) const;
+  // Period k overran: its work began only after the deadline of period k + 1.
+  bool overrun(long k, std::int64_t woke_ns) const { return woke_ns >= deadline_ns(k + 1); }
+  std::int64_t period_ns() const { return period_ns_; }
+
+ private:
+  std::int64_t start_ns_;
+  std::int64_t period_ns_;
+};
+
+}  // namespace leanguard::plant

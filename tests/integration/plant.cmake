@@ -1,0 +1,7 @@
+# plant node: the real executable against a stand-in for the rest of the pipeline (answers
+# every state with a warning of the same seq, records the states), compared with the batch
+# runner; realtime pacing, lockstep timeout, bad input, SIGTERM. Included by
+# tests/integration/CMakeLists.txt.
+leanguard_executable(plant_driver SOURCES ${CMAKE_CURRENT_LIST_DIR}/tools/plant_driver_main.cpp
+  DEPS leanguard_dds)
+leanguard_script_test(plant_node ${CMAKE_CURRENT_SOURCE_DIR}/plant_node.sh TIMEOUT 300)
