@@ -22,4 +22,6 @@ speed_profile:
     - {s_m: 1010.0, speed_kph: 50.0}
 duration_s: 60.0
 output_rate_hz: 200.0
-tolerances: {relative: 1.0e-6, absolute_scale: 1.0}
+# rtol 3e-5: the roll trajectory stays within 0.017 deg of a tight (1e-9) reference, a third of
+# the 0.05 deg accuracy budget, at ~700x real time (bench/batch, docs/model.md integrator notes).
+tolerances: {relative: 3.0e-5, absolute_scale: 1.0}
