@@ -1,0 +1,1 @@
+leanguard_gtest(wire_tests SOURCES trace_columns_test.cpp DEPS leanguard_wire)
