@@ -1,12 +1,12 @@
 # Paper study (MODEL.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
 # Paper vehicle (t = 0, i_w = 0), paper rider (speed-scheduled roll controller, chest held upright
 # relative to the vehicle: Mrider = 0 in the steady turn, no warning reaction). Starts 40 m before
-# a left bend entered at s = 100 m (left turn: roll < 0, MODEL.md section 1).
-# fig. 4 (adhesion): 35 km/h on the R 60 m bend, mu_max = 0.6 (map and true).
+# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, MODEL.md section 1).
+# fig. 4 (adhesion): 35 km/h into the R 60 m bend through a 40 m clothoid (s 100-140 m), mu_max = 0.6 (map and true).
 name: paper_fig4_mu06
-description: "fig. 4: 35 km/h, R 60 m, mu 0.6"
+description: "fig. 4: 35 km/h, clothoid into R 60 m, mu 0.6"
 vehicle: ../../vehicles/paper.yaml
-road: roads/r60_mu06.yaml
+road: roads/clothoid_r60_mu06.yaml
 rider: rider.yaml
 initial: {s_m: 60.0, speed_kph: 35.0}
 speed_profile:

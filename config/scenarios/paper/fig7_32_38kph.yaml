@@ -1,21 +1,21 @@
 # Paper study (MODEL.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
 # Paper vehicle (t = 0, i_w = 0), paper rider (speed-scheduled roll controller, chest held upright
 # relative to the vehicle: Mrider = 0 in the steady turn, no warning reaction). Starts 40 m before
-# a left bend entered at s = 100 m (left turn: roll < 0, MODEL.md section 1).
+# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, MODEL.md section 1).
 # fig. 7 (speed change in the curve): 32 km/h held into the bend, then a small speed change
-# to 38 km/h between s = 170 and 200 m (inside the bend), held to the end; mu 0.3.
+# to 38 km/h between s = 190 and 220 m (inside the bend), held to the end; mu 0.3.
 name: paper_fig7_32_38kph
-description: "fig. 7: 32 -> 38 km/h in the R 60 m bend, mu 0.3"
+description: "fig. 7: 32 -> 38 km/h in the bend (clothoid into R 60 m), mu 0.3"
 vehicle: ../../vehicles/paper.yaml
-road: roads/r60_mu03.yaml
+road: roads/clothoid_r60_mu03.yaml
 rider: rider.yaml
 initial: {s_m: 60.0, speed_kph: 32.0}
 speed_profile:
   along: distance
   points:
     - {s_m: 0.0, speed_kph: 32.0}
-    - {s_m: 170.0, speed_kph: 32.0}
-    - {s_m: 200.0, speed_kph: 38.0}
-duration_s: 23.0
+    - {s_m: 190.0, speed_kph: 32.0}
+    - {s_m: 220.0, speed_kph: 38.0}
+duration_s: 24.0
 output_rate_hz: 100.0
 tolerances: {relative: 3.0e-5, absolute_scale: 1.0}

@@ -1,13 +1,13 @@
 # Paper study (MODEL.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
 # Paper vehicle (t = 0, i_w = 0), paper rider (speed-scheduled roll controller, chest held upright
 # relative to the vehicle: Mrider = 0 in the steady turn, no warning reaction). Starts 40 m before
-# a left bend entered at s = 100 m (left turn: roll < 0, MODEL.md section 1).
+# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, MODEL.md section 1).
 # fig. 8 (rider's chest): chest leaned 2 deg into the (left) turn, lean_deg = -2 (MODEL.md
 # sign rule), ramped in between s = 65 and 90 m, before the bend; 35 km/h, mu 0.3.
 name: paper_fig8_chest2deg
-description: "fig. 8: chest 2 deg into the turn, 35 km/h, R 60 m, mu 0.3"
+description: "fig. 8: chest 2 deg into the turn, 35 km/h, clothoid into R 60 m, mu 0.3"
 vehicle: ../../vehicles/paper.yaml
-road: roads/r60_mu03.yaml
+road: roads/clothoid_r60_mu03.yaml
 rider: rider.yaml
 initial: {s_m: 60.0, speed_kph: 35.0}
 speed_profile:

@@ -1,4 +1,4 @@
-# Paper study fig. 6 "clothoid entry" (docs/paper_studies.md): config/roads/clothoid_entry_r60.yaml
+# Paper studies figs. 4-6 (clothoid entry) (docs/paper_studies.md): config/roads/clothoid_entry_r60.yaml
 # with mu 0.4: 40 m clothoids (s 100-140 m and 288.5-328.5 m) around a 141.8 deg arc of R 60 m.
 name: clothoid_r60_mu04
 description: "straight 100 m, clothoid 40 m, left arc R 60 m over 141.8 deg, clothoid 40 m, straight 100 m, mu 0.4"
