@@ -125,8 +125,10 @@ lg_check "fig8: the measured |roll| decreases too (${r[*]} deg)" holds "a > b &&
 e=(); l=(); g=(); ab=()
 for b in 3 0 m5 m10; do
   x="$(vmean fig9_bank$b phi_equ_rad)"; y="$(vmean fig9_bank$b phi_min_rad)"; z="$(vmean fig9_bank$b bank_rad)"
+  h="$(vmean fig9_bank$b phi_max_rad)"
   e+=("$(abs "$x")"); l+=("$(abs "$y")")
-  g+=("$(awk -v a="$x" -v b="$y" 'BEGIN { printf "%.4f", a - b }')")
+  # margin to the nearer end (at -10 deg the bend needs a slight outward lean relative to the road)
+  g+=("$(awk -v a="$x" -v b="$y" -v c="$h" 'BEGIN { m = a - b; if (c - a < m) m = c - a; printf "%.4f", m }')")
   ab+=("$(abs "$(awk -v a="$y" -v b="$z" 'BEGIN { print a + b }')")")
 done
 echo "fig9 banks +3/0/-5/-10 deg: |phi_equ| rel. road ${e[*]}; |phi_min| rel. road ${l[*]}; margin ${g[*]}; |phi_min + bank| (from vertical) ${ab[*]} deg"
