@@ -1,0 +1,570 @@
+// trace_merge: a distributed run's trace.csv from the recorder's CSVs (docs/operations.md).
+// Joins vehicle_state, road_position, plant_truth, risk and warning by (vehicle_id, source_seq)
+// and writes the batch runner's columns (scenario::kTraceColumns, kExtraTraceColumns, then
+// wire::risk_column_names() and wire::warning_column_names()). The risk and warning cells are
+// parsed back into msg::RiskAssessment / msg::RiderWarning (every field re-formatted and checked
+// against the recorded text, so the round trip is exact) and formatted by
+// components/wire/trace_columns.hpp, the same code the batch runner uses.
+//   trace_merge --recorded DIR --out trace.csv [--mode lockstep|realtime] [--summary FILE]
+//               [--plot-data FILE]
+// Prints the summary (warning level changes with lead times, loss-of-control events, missing
+// samples). Exit 0 done, 1 unreadable or inconsistent recording, 2 bad flags.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "components/wire/trace_columns.hpp"
+#include "components/wire/wire_fields.hpp"
+#include "sim/scenario/batch_run.hpp"
+
+namespace leanguard {
+namespace {
+
+// One recorded CSV: header and rows of cells (the recorder writes no quoted cells on the topics
+// read here).
+struct Table {
+  std::string path;
+  std::vector<std::string> names;
+  std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t column(const std::string& name) const {
+    const auto it = index.find(name);
+    if (it == index.end()) throw std::runtime_error(path + ": no column '" + name + "'");
+    return it->second;
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream stream(line);
+  while (std::getline(stream, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+Table read_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  Table t;
+  t.path = path;
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty (no header)");
+  t.names = split(line);
+  for (std::size_t i = 0; i < t.names.size(); ++i) t.index[t.names[i]] = i;
+  std::size_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    auto cells = split(line);
+    // A recorder killed mid-write may leave a short last line: reported, not guessed.
+    if (cells.size() != t.names.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " +
+                               std::to_string(cells.size()) + " cells, header has " +
+                               std::to_string(t.names.size()));
+    }
+    t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+double parse_double(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    throw std::runtime_error(what + ": '" + text + "' is not a number");
+  }
+  return value;
+}
+
+std::int64_t parse_int(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    throw std::runtime_error(what + ": '" + text + "' is not an integer");
+  }
+  return static_cast<std::int64_t>(value);
+}
+
+std::uint64_t parse_uint(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE) {
+    throw std::runtime_error(what + ": '" + text + "' is not an unsigned integer");
+  }
+  return static_cast<std::uint64_t>(value);
+}
+
+template <class E>
+E parse_enum(const std::string& text, int count, const std::string& what) {
+  for (int i = 0; i < count; ++i) {
+    const auto value = static_cast<E>(i);
+    if (wire::to_string(value) == text) return value;
+  }
+  throw std::runtime_error(what + ": '" + text + "' is not a known enum name");
+}
+
+// One row of a table, read by column name, with the place named in every error.
+class Row {
+ public:
+  Row(const Table& table, std::size_t row) : table_(table), row_(row) {}
+  const std::string& cell(const std::string& name) const {
+    return table_.rows[row_][table_.column(name)];
+  }
+  std::string where(const std::string& name) const {
+    return table_.path + ":" + std::to_string(row_ + 2) + ": " + name;
+  }
+  double d(const std::string& name) const { return parse_double(cell(name), where(name)); }
+  std::int64_t i(const std::string& name) const { return parse_int(cell(name), where(name)); }
+  std::uint64_t u(const std::string& name) const { return parse_uint(cell(name), where(name)); }
+  std::uint32_t u32(const std::string& name) const {
+    const std::uint64_t value = u(name);
+    if (value > UINT32_MAX) throw std::runtime_error(where(name) + ": out of range");
+    return static_cast<std::uint32_t>(value);
+  }
+  bool b(const std::string& name) const {
+    const std::string& text = cell(name);
+    if (text != "0" && text != "1") throw std::runtime_error(where(name) + ": not 0/1");
+    return text == "1";
+  }
+  template <class E>
+  E e(const std::string& name, int count) const {
+    return parse_enum<E>(cell(name), count, where(name));
+  }
+
+ private:
+  const Table& table_;
+  std::size_t row_;
+};
+
+void read_stamp(const Row& r, const std::string& prefix, msg::Stamp& stamp) {
+  stamp.sim_time_s(r.d(prefix + "_sim_time_s"));
+  stamp.monotonic_ns(r.i(prefix + "_monotonic_ns"));
+  stamp.realtime_ns(r.i(prefix + "_realtime_ns"));
+}
+
+void read_header(const Row& r, msg::SampleHeader& h) {
+  h.source_seq(r.u("source_seq"));
+  read_stamp(r, "source", h.source_stamp());
+  read_stamp(r, "publish", h.publish_stamp());
+}
+
+// The recorder's formatting of one value (csv_writer.cpp), for the round-trip check.
+template <class T>
+std::string recorded_text(const T& value) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return value ? "1" : "0";
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return wire::format_double(static_cast<double>(value));
+  } else if constexpr (std::is_integral_v<T>) {
+    return std::to_string(value);
+  } else {
+    return std::string(value);
+  }
+}
+
+// Every field of the parsed sample, formatted as the recorder does, equals the recorded cell.
+template <class Msg>
+void check_round_trip(const Msg& sample, const Row& r) {
+  wire::visit_fields(sample, [&](const std::string& name, const auto& value) {
+    if (recorded_text(value) != r.cell(name)) {
+      throw std::runtime_error(r.where(name) + ": parsed back as '" + recorded_text(value) +
+                               "', recorded '" + r.cell(name) + "'");
+    }
+  });
+}
+
+msg::RiskAssessment read_risk(const Row& r) {
+  msg::RiskAssessment a;
+  a.vehicle_id(r.u32("vehicle_id"));
+  read_header(r, a.header());
+  a.status(r.e<msg::RiskStatus>("status", 3));
+  a.horizon_status(r.e<msg::HorizonStatus>("horizon_status", 4));
+  a.mu_x_map(r.d("mu_x_map"));
+  a.mu_y_map(r.d("mu_y_map"));
+  a.phi_equ_rad(r.d("phi_equ_rad"));
+  a.phi_min_rad(r.d("phi_min_rad"));
+  a.phi_max_rad(r.d("phi_max_rad"));
+  a.util_equ_front(r.d("util_equ_front"));
+  a.util_equ_rear(r.d("util_equ_rear"));
+  a.util_now_front(r.d("util_now_front"));
+  a.util_now_rear(r.d("util_now_rear"));
+  a.margin_rad(r.d("margin_rad"));
+  a.exceedance_ahead(r.b("exceedance_ahead"));
+  a.exceed_distance_m(r.d("exceed_distance_m"));
+  a.exceed_time_s(r.d("exceed_time_s"));
+  a.peak_util(r.d("peak_util"));
+  a.peak_distance_m(r.d("peak_distance_m"));
+  a.safe_speed_mps(r.d("safe_speed_mps"));
+  a.required_decel_mps2(r.d("required_decel_mps2"));
+  check_round_trip(a, r);
+  return a;
+}
+
+msg::RiderWarning read_warning(const Row& r) {
+  msg::RiderWarning w;
+  w.vehicle_id(r.u32("vehicle_id"));
+  read_header(r, w.header());
+  w.level(r.e<msg::WarningLevel>("level", 5));
+  w.cause(r.e<msg::WarningCause>("cause", 4));
+  w.unavailable_reason(r.e<msg::UnavailableReason>("unavailable_reason", 5));
+  w.recommended_speed_mps(r.d("recommended_speed_mps"));
+  w.binding_distance_m(r.d("binding_distance_m"));
+  w.time_to_binding_s(r.d("time_to_binding_s"));
+  w.level_since_s(r.d("level_since_s"));
+  w.level_changes(r.u32("level_changes"));
+  w.heartbeat(r.b("heartbeat"));
+  check_round_trip(w, r);
+  return w;
+}
+
+using Key = std::pair<std::uint32_t, std::uint64_t>;  // (vehicle_id, source_seq)
+
+Key key_of(const Row& r) {
+  return {r.u32("vehicle_id"), r.u("source_seq")};
+}
+
+// Row index of each (vehicle, seq); a repeated key keeps the last row (the newest sample).
+std::map<Key, std::size_t> index_rows(const Table& t) {
+  std::map<Key, std::size_t> index;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) index[key_of(Row(t, i))] = i;
+  return index;
+}
+
+// The batch trace's event cell (integrator::kind_name) for PlantTruth's first event.
+std::string event_name(const std::string& loc) {
+  if (loc == "LOC_CAPSIZE") return "lowside";
+  if (loc == "LOC_SLIDE_FRONT" || loc == "LOC_SLIDE_REAR") return "slide";
+  if (loc == "LOC_ROAD_DEPARTURE") return "road_departure";
+  return "";
+}
+
+int level_number(msg::WarningLevel level) {
+  switch (level) {
+    case msg::WARNING_NONE:
+      return 0;
+    case msg::WARNING_LOW:
+      return 1;
+    case msg::WARNING_MEDIUM:
+      return 2;
+    case msg::WARNING_STRONG:
+      return 3;
+    case msg::WARNING_UNAVAILABLE:
+      return -1;
+  }
+  return -1;
+}
+
+std::string fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"trace_merge: trace.csv from a recorder's CSVs (batch runner's columns)"};
+  std::string recorded, out, summary_path, plot_path, mode = "lockstep";
+  bool print_columns = false;
+  app.add_option("--recorded", recorded, "the recorder's --out folder");
+  app.add_option("--out", out, "trace.csv to write");
+  app.add_flag("--print-risk-warning-columns", print_columns,
+               "print the risk and warning column names (comma separated) and exit");
+  app.add_option("--mode", mode, "the run's timing mode")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--summary", summary_path, "also write the summary here");
+  app.add_option("--plot-data", plot_path, "numeric columns for gnuplot (whitespace separated)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (print_columns) {
+    std::string line;
+    for (const auto* names : {&wire::risk_column_names(), &wire::warning_column_names()}) {
+      for (const auto& n : *names) line += (line.empty() ? "" : ",") + n;
+    }
+    std::cout << line << '\n';
+    return 0;
+  }
+  if (recorded.empty() || out.empty()) {
+    std::cerr << "trace_merge: --recorded and --out are required (try --help)\n";
+    return 2;
+  }
+  const bool realtime = mode == "realtime";
+
+  const Table states = read_table(recorded + "/vehicle_state.csv");
+  const Table positions = read_table(recorded + "/road_position.csv");
+  const Table truths = read_table(recorded + "/plant_truth.csv");
+  const Table risks = read_table(recorded + "/risk.csv");
+  const Table warnings_table = read_table(recorded + "/warning.csv");
+
+  const auto position_of = index_rows(positions);
+  const auto truth_of = index_rows(truths);
+  std::map<Key, msg::RiskAssessment> risk_of;
+  for (std::size_t i = 0; i < risks.rows.size(); ++i) {
+    const Row r(risks, i);
+    risk_of[key_of(r)] = read_risk(r);
+  }
+  // Decisions (heartbeats are liveliness, not part of the trace).
+  std::map<Key, msg::RiderWarning> warning_of;
+  std::size_t heartbeats = 0;
+  for (std::size_t i = 0; i < warnings_table.rows.size(); ++i) {
+    const Row r(warnings_table, i);
+    msg::RiderWarning w = read_warning(r);
+    if (w.heartbeat()) {
+      ++heartbeats;
+      continue;
+    }
+    warning_of[key_of(r)] = w;
+  }
+
+  // Columns: the batch runner's, then the risk and warning cells (unless already among them).
+  std::vector<std::string> columns = scenario::kTraceColumns;
+  columns.insert(columns.end(), scenario::kExtraTraceColumns.begin(),
+                 scenario::kExtraTraceColumns.end());
+  const auto add_missing = [&](const std::vector<std::string>& names) {
+    for (const auto& n : names) {
+      if (std::find(columns.begin(), columns.end(), n) == columns.end()) columns.push_back(n);
+    }
+  };
+  add_missing(wire::risk_column_names());
+  add_missing(wire::warning_column_names());
+
+  // State rows by (vehicle, seq).
+  std::map<Key, std::size_t> state_rows = index_rows(states);
+  const std::vector<std::string> state_columns = {"x_m",
+                                                  "y_m",
+                                                  "yaw_rad",
+                                                  "speed_mps",
+                                                  "lateral_speed_mps",
+                                                  "yaw_rate_radps",
+                                                  "ax_mps2",
+                                                  "roll_rad",
+                                                  "roll_rate_radps",
+                                                  "chest_lean_rad",
+                                                  "chest_lean_rate_radps",
+                                                  "steer_rad"};
+  const std::vector<std::string> position_columns = {"s_m", "lateral_offset_m", "curvature_1pm",
+                                                     "dcurvature_1pm2", "bank_rad"};
+
+  std::ofstream trace(out);
+  if (!trace) throw std::runtime_error(out + ": cannot write");
+  for (std::size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
+  trace << '\n';
+  std::ofstream plot;
+  if (!plot_path.empty()) {
+    plot.open(plot_path);
+    if (!plot) throw std::runtime_error(plot_path + ": cannot write");
+    plot << "# vehicle t_s x_m y_m roll_deg phi_min_deg phi_max_deg util_front util_rear "
+            "util_now_max util_equ_max speed_kph recommended_kph level\n";
+  }
+
+  std::ostringstream summary;
+  std::size_t n_states = 0, miss_position = 0, miss_risk = 0, miss_warning = 0;
+  std::size_t own_warning = 0, off_map = 0;
+  std::uint32_t vehicle = UINT32_MAX;
+  std::string last_event;
+  std::optional<msg::RiderWarning> in_force;  // realtime: the decision in force
+  int last_level = -2;
+  int max_level = 0;
+  std::optional<double> first_strong_s;
+  std::vector<std::string> events;
+  std::vector<std::string> unknown_columns;
+
+  for (const auto& [key, state_index] : state_rows) {
+    const Row s(states, state_index);
+    if (key.first != vehicle) {
+      vehicle = key.first;
+      in_force.reset();
+      last_level = -2;
+      last_event.clear();
+    }
+    ++n_states;
+    const auto pos_it = position_of.find(key);
+    const auto truth_it = truth_of.find(key);
+    const auto risk_it = risk_of.find(key);
+    const auto warn_it = warning_of.find(key);
+    std::optional<Row> pos, truth;
+    if (pos_it != position_of.end()) pos.emplace(positions, pos_it->second);
+    if (truth_it != truth_of.end()) truth.emplace(truths, truth_it->second);
+    if (!pos) ++miss_position;
+    if (pos && pos->cell("status") != "MATCH_ON_MAP") ++off_map;
+    if (risk_it == risk_of.end()) ++miss_risk;
+    const msg::RiderWarning* warning = nullptr;
+    if (warn_it != warning_of.end()) {
+      ++own_warning;
+      in_force = warn_it->second;
+      warning = &warn_it->second;
+    } else if (realtime) {
+      // Realtime publishes on change: the decision in force, newest with seq <= this state's.
+      auto it = warning_of.upper_bound(key);
+      if (it != warning_of.begin()) {
+        --it;
+        if (it->first.first == key.first) warning = &it->second;
+      }
+    }
+    // A state lacks a decision when none answers its seq (lockstep) or when the arbiter had
+    // nothing to decide on for it or no decision is in force (realtime).
+    if (warning == nullptr || (realtime && risk_it == risk_of.end())) ++miss_warning;
+
+    std::string event;
+    if (truth) {
+      const std::string& loc = truth->cell("first_event");
+      const std::string name = event_name(loc);
+      if (!name.empty() && last_event.empty()) {
+        event = name;
+        std::string line = "loss of control: vehicle " + std::to_string(key.first) + " " + loc +
+                           " at t = " + fixed(truth->d("first_event_time_s"), 3) + " s";
+        if (first_strong_s) {
+          line += " (first STRONG warning " +
+                  fixed(truth->d("first_event_time_s") - *first_strong_s, 3) + " s before)";
+        } else {
+          line += " (no STRONG warning before it)";
+        }
+        events.push_back(line);
+      }
+      last_event = name.empty() ? last_event : name;
+    }
+
+    std::vector<std::string> risk_cells, warning_cells;
+    if (risk_it != risk_of.end()) risk_cells = wire::risk_cells(risk_it->second);
+    if (warning != nullptr) warning_cells = wire::warning_cells(*warning);
+
+    std::map<std::string, std::string> cells;
+    cells["t_s"] = s.cell("source_sim_time_s");
+    for (const auto& c : state_columns) cells[c] = s.cell(c);
+    for (const auto& c : position_columns) cells[c] = pos ? pos->cell(c) : "";
+    if (truth) {
+      cells["mu_x_true"] = truth->cell("front_mu_x_true");
+      cells["mu_y_true"] = truth->cell("front_mu_y_true");
+      cells["util_front"] = truth->cell("front_utilization");
+      cells["util_rear"] = truth->cell("rear_utilization");
+      cells["front_force_n"] = truth->cell("front_longitudinal_force_n");
+      cells["rear_force_n"] = truth->cell("rear_longitudinal_force_n");
+    }
+    cells["event"] = event;
+    for (const char* c : {"desired_roll_rad", "target_speed_mps", "rider_torque_nm"}) cells[c] = "";
+    for (std::size_t i = 0; i < wire::risk_column_names().size(); ++i) {
+      cells[wire::risk_column_names()[i]] = risk_cells.empty() ? "" : risk_cells[i];
+    }
+    for (std::size_t i = 0; i < wire::warning_column_names().size(); ++i) {
+      cells[wire::warning_column_names()[i]] = warning_cells.empty() ? "" : warning_cells[i];
+    }
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const auto it = cells.find(columns[i]);
+      if (it == cells.end() && std::find(unknown_columns.begin(), unknown_columns.end(),
+                                         columns[i]) == unknown_columns.end()) {
+        unknown_columns.push_back(columns[i]);
+      }
+      trace << (i ? "," : "") << (it == cells.end() ? std::string() : it->second);
+    }
+    trace << '\n';
+
+    const double t = s.d("source_sim_time_s");
+    const double speed = s.d("speed_mps");
+    if (warning != nullptr) {
+      const int level = level_number(warning->level());
+      max_level = std::max(max_level, level);
+      if (level == 3 && !first_strong_s) first_strong_s = t;
+      if (level != last_level) {
+        double lead = warning->time_to_binding_s();
+        if (lead <= 0.0 && speed > 0.0) lead = warning->binding_distance_m() / speed;
+        summary << "warning: vehicle " << key.first << " t = " << fixed(t, 3) << " s  "
+                << wire::to_string(warning->level()) << "  " << wire::to_string(warning->cause());
+        if (warning->level() == msg::WARNING_UNAVAILABLE) {
+          summary << "  " << wire::to_string(warning->unavailable_reason());
+        }
+        if (warning->binding_distance_m() > 0.0) {
+          summary << "  lead " << fixed(lead, 2) << " s before the binding point ("
+                  << fixed(warning->binding_distance_m(), 1) << " m ahead, recommended "
+                  << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h)";
+        } else {
+          summary << "  no binding point ahead";
+        }
+        summary << '\n';
+        last_level = level;
+      }
+    }
+    if (plot.is_open()) {
+      const double deg = 180.0 / M_PI;
+      const auto* a = risk_it != risk_of.end() ? &risk_it->second : nullptr;
+      const auto nan = std::string("NaN");
+      const auto num = [](double v) { return wire::format_double(v); };
+      plot << key.first << ' ' << num(t) << ' ' << s.cell("x_m") << ' ' << s.cell("y_m") << ' '
+           << num(s.d("roll_rad") * deg) << ' ' << (a ? num(a->phi_min_rad() * deg) : nan) << ' '
+           << (a ? num(a->phi_max_rad() * deg) : nan) << ' '
+           << (truth ? truth->cell("front_utilization") : nan) << ' '
+           << (truth ? truth->cell("rear_utilization") : nan) << ' '
+           << (a ? num(std::max(a->util_now_front(), a->util_now_rear())) : nan) << ' '
+           << (a ? num(std::max(a->util_equ_front(), a->util_equ_rear())) : nan) << ' '
+           << num(speed * 3.6) << ' '
+           << (warning && warning->recommended_speed_mps() > 0.0
+                   ? num(warning->recommended_speed_mps() * 3.6)
+                   : nan)
+           << ' ' << (warning ? std::to_string(level_number(warning->level())) : nan) << '\n';
+    }
+  }
+  if (!trace) throw std::runtime_error(out + ": write failed");
+
+  const auto pct = [&](std::size_t n) {
+    return n_states ? fixed(100.0 * static_cast<double>(n) / static_cast<double>(n_states), 3)
+                    : std::string("0");
+  };
+  std::ostringstream head;
+  head << "states: " << n_states << " (" << mode << ")\n";
+  head << "missing: position " << miss_position << " (" << pct(miss_position) << " %), assessment "
+       << miss_risk << " (" << pct(miss_risk) << " %), warning " << miss_warning << " ("
+       << pct(miss_warning) << " %)\n";
+  head << "warning decisions: " << own_warning << " answering their own seq, " << heartbeats
+       << " heartbeats skipped\n";
+  if (off_map) head << "off the map: " << off_map << " positions\n";
+  const char* level_names[] = {"WARNING_NONE", "WARNING_LOW", "WARNING_MEDIUM", "WARNING_STRONG"};
+  head << "max warning level: " << level_names[std::clamp(max_level, 0, 3)] << '\n';
+  if (first_strong_s) head << "first STRONG warning at t = " << fixed(*first_strong_s, 3) << " s\n";
+  std::string text = head.str() + summary.str();
+  for (const auto& e : events) text += e + '\n';
+  if (events.empty()) text += "loss of control: none\n";
+  for (const auto& c : unknown_columns) {
+    text += "note: column '" + c + "' has no distributed source; left empty\n";
+  }
+  std::cout << text;
+  if (!summary_path.empty()) {
+    std::ofstream file(summary_path);
+    file << text;
+    if (!file) throw std::runtime_error(summary_path + ": cannot write");
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace leanguard
+
+int main(int argc, char** argv) {
+  try {
+    return leanguard::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trace_merge: %s\n", e.what());
+    return 1;
+  }
+}

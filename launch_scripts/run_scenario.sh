@@ -1,0 +1,206 @@
+#!/usr/bin/env bash
+# run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots]
+# Runs one scenario through the four processes plus a recorder (docs/operations.md):
+# road_map (--road: the scenario's road), risk_estimator (the scenario's vehicle),
+# warning_arbiter and the recorder (DIR/recorded) are started (PIDs in DIR/pids.txt) and awaited RUNNING
+# (health_monitor), then the plant; when the plant has finished the others are stopped by PID
+# with SIGTERM. Writes DIR/trace.csv (trace_merge: the batch runner's columns), DIR/summary.txt
+# (printed too) and PNG plots (gnuplot), logs in DIR/logs.
+# Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
+# (default build/bin; launch_scripts/build.sh is run when one is missing).
+# Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments; 1 otherwise.
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+usage() { sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
+
+scenario="" mode=lockstep out="" plots=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --mode) [ $# -ge 2 ] || die2 "--mode needs a value"; mode="$2"; shift 2 ;;
+    --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
+    --no-plots) plots=0; shift ;;
+    -h|--help) usage; exit 0 ;;
+    -*) die2 "unknown option '$1' (try --help)" ;;
+    *) [ -z "$scenario" ] || die2 "one scenario only (got '$scenario' and '$1')"; scenario="$1"; shift ;;
+  esac
+done
+[ -n "$scenario" ] || { usage >&2; exit 2; }
+case "$mode" in lockstep|realtime) ;; *) die2 "--mode: '$mode' is neither lockstep nor realtime" ;; esac
+[ -f "$scenario" ] || die2 "$scenario: no such scenario file"
+scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+scenario_dir="$(dirname "$scenario")"
+
+# A top-level scalar key of the scenario file (quotes and trailing comments removed).
+scenario_key() {
+  sed -n "s/^$1:[[:space:]]*//p" "$scenario" | head -n 1 | sed -e 's/[[:space:]]#.*$//' \
+    -e 's/^"\(.*\)"[[:space:]]*$/\1/' -e "s/^'\(.*\)'[[:space:]]*$/\1/" -e 's/[[:space:]]*$//'
+}
+# A path from the scenario file, made absolute (relative paths resolve against its folder).
+scenario_path() {
+  local p
+  p="$(scenario_key "$1")"
+  [ -n "$p" ] || die2 "$scenario: no '$1' key"
+  case "$p" in /*) ;; *) p="$scenario_dir/$p" ;; esac
+  [ -f "$p" ] || die2 "$scenario: $1: no such file $p"
+  echo "$(cd "$(dirname "$p")" && pwd)/$(basename "$p")"
+}
+name="$(scenario_key name)"
+[ -n "$name" ] || name="$(basename "$scenario" .yaml)"
+vehicle="$(scenario_path vehicle)"
+road="$(scenario_path road)"
+duration="$(scenario_key duration_s)"
+out="${out:-$repo/out/$name}"
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+
+build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
+bin="${LEANGUARD_BIN_DIR:-$build_dir/bin}"
+for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge; do
+  if [ ! -x "$bin/$exe" ]; then
+    echo "run_scenario.sh: $bin/$exe missing; building" >&2
+    LEANGUARD_BUILD_DIR="$build_dir" "$repo/launch_scripts/build.sh" >&2
+    break
+  fi
+done
+
+export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
+export SKIP_DEFAULT_XML_FILE=1
+rm -rf "$out/recorded" "$out/logs"
+export LG_LOG_DIR="$out/logs"
+source "$repo/launch_scripts/lib/processes.sh"
+
+# The scenario's vehicle for the risk estimator: --vehicle when the node has it, else a copy of
+# the shipped config with vehicle_file set to it.
+risk_args=()
+if "$bin/risk_estimator" --help 2>/dev/null | grep -q -- '--vehicle\b'; then
+  risk_args=(--vehicle "$vehicle")
+else
+  sed -e "s|^vehicle_file:.*|vehicle_file: $vehicle|" "$repo/config/nodes/risk_estimator.yaml" \
+    > "$out/risk_estimator.yaml"
+  risk_args=(--config "$out/risk_estimator.yaml")
+fi
+
+# The recorder keeps every warning: the shipped "warning" reader profile keeps the last one per
+# vehicle (what a display needs), which can overwrite a decision before the recorder has taken
+# it. Its copy of the profiles keeps all on that reader; every other profile is unchanged.
+profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
+awk '
+  /<data_reader profile_name="warning">/ { inside = 1 }
+  inside && /<kind>KEEP_LAST<\/kind>/ { sub(/KEEP_LAST/, "KEEP_ALL") }
+  inside && /<max_samples>/ { sub(/<max_samples>[0-9]+/, "<max_samples>102400000") }
+  inside && /<max_samples_per_instance>/ {
+    sub(/<max_samples_per_instance>[0-9]+/, "<max_samples_per_instance>100000") }
+  inside && /<\/data_reader>/ { inside = 0 }
+  { print }' "$profiles" > "$out/recorder_profiles.xml"
+
+echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, output $out"
+started_ms=$(lg_now_ms)
+common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
+nodes=(road_map risk_estimator warning_arbiter recorder)
+lg_start road_map "$bin/road_map" "${common[@]}" --road "$road"
+expect="road_map@$LG_LAST_PID"
+lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" "${risk_args[@]}"
+expect="$expect,risk_estimator@$LG_LAST_PID"
+lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}"
+expect="$expect,warning_arbiter@$LG_LAST_PID"
+lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
+  --out "$out/recorded"
+expect="$expect,recorder@$LG_LAST_PID"
+# Every PID this run started, so callers (tests) can check that none is left running.
+for node in "${nodes[@]}"; do echo "$node ${LG_PID[$node]}"; done > "$out/pids.txt"
+
+status=0
+if ! "$bin/health_monitor" --expect "$expect" --timeout 30 --log-level warn > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
+  echo "run_scenario: the nodes did not all become RUNNING within 30 s:" >&2
+  sed 's/^/    /' "$LG_LOG_DIR/health_monitor.log" >&2
+  for node in "${nodes[@]}"; do
+    lg_running "$node" || { echo "  $node exited early:" >&2; tail -n 5 "$LG_LOG_DIR/$node.log" | sed 's/^/    /' >&2; }
+  done
+  lg_stop_all || true
+  exit 1
+fi
+
+# The plant last: it waits for the VehicleState consumers (road_map, risk_estimator, recorder).
+lg_start plant "$bin/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
+echo "plant $LG_LAST_PID" >> "$out/pids.txt"
+plant_timeout=600
+if [ "$mode" = realtime ] && [ -n "$duration" ]; then
+  plant_timeout=$(awk -v d="$duration" 'BEGIN { printf "%d", d + 60 }')
+fi
+plant_rc=0
+lg_wait plant "$plant_timeout" || plant_rc=$?
+echo "plant: exit $plant_rc ($(grep -Eo '[0-9]+ steps in [^,]*|[0-9.]+ steps/s' "$LG_LOG_DIR/plant.log" | tr '\n' ' '))"
+[ "$plant_rc" -eq 0 ] || { status=1; grep -iE 'error|warn' "$LG_LOG_DIR/plant.log" | tail -n 5 | sed 's/^/    /' >&2; }
+
+# Let the last samples reach the recorder, then stop the others, the recorder last.
+sleep 0.5
+for node in "${nodes[@]}"; do
+  rc=0
+  lg_stop "$node" || rc=$?
+  echo "$node: exit $rc after SIGTERM (${LG_STOP_MS[$node]} ms)"
+  if [ "$rc" -ne 0 ]; then
+    status=1
+    tail -n 5 "$LG_LOG_DIR/$node.log" | sed 's/^/    /' >&2
+  fi
+done
+run_ms=$(( $(lg_now_ms) - started_ms ))
+
+merge_rc=0
+"$bin/trace_merge" --recorded "$out/recorded" --out "$out/trace.csv" --mode "$mode" \
+  --summary "$out/summary.txt" --plot-data "$out/plot.dat" || merge_rc=$?
+[ "$merge_rc" -eq 0 ] || { echo "run_scenario: trace_merge failed (exit $merge_rc)" >&2; status=1; }
+echo "run time: $(awk -v ms="$run_ms" 'BEGIN { printf "%.1f", ms / 1000 }') s wall clock"
+
+if [ "$plots" = 1 ] && [ "$merge_rc" -eq 0 ]; then
+  if command -v gnuplot > /dev/null; then
+    terminal="pngcairo size 1000,500"
+    gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1 || terminal="png size 1000,500"
+    if gnuplot > "$LG_LOG_DIR/gnuplot.log" 2>&1 <<EOF
+set terminal $terminal
+set datafile missing "NaN"
+set grid
+set key outside right
+set xlabel "t [s]"
+d = "$out/plot.dat"
+set output "$out/roll.png"
+set title "$name: roll and its admissible interval"
+set ylabel "roll [deg]"
+plot d using 2:6:7 with filledcurves fillcolor rgb "#c8e6c9" title "admissible", \
+     d using 2:5 with lines linewidth 2 linecolor rgb "#1565c0" title "roll"
+set output "$out/utilization.png"
+set title "$name: friction utilization"
+set ylabel "utilization [-]"
+set yrange [0:*]
+plot d using 2:8 with lines title "front (truth)", d using 2:9 with lines title "rear (truth)", \
+     d using 2:10 with lines dashtype 2 title "now (estimated)", \
+     d using 2:11 with lines dashtype 3 title "path (estimated)", 1 with lines linecolor rgb "red" title "limit"
+set output "$out/speed.png"
+set title "$name: speed and recommended speed"
+set ylabel "speed [km/h]"
+plot d using 2:12 with lines linewidth 2 title "speed", \
+     d using 2:(\$13 < 250 ? \$13 : NaN) with lines title "recommended"
+set output "$out/warning_level.png"
+set title "$name: warning level (-1 unavailable, 0 none, 1 low, 2 medium, 3 strong)"
+set ylabel "level"
+set yrange [-1.5:3.5]
+set ytics ("UNAVAIL" -1, "NONE" 0, "LOW" 1, "MEDIUM" 2, "STRONG" 3)
+plot d using 2:14 with steps linewidth 2 title "warning"
+set output "$out/path.png"
+set title "$name: path (colour: warning level)"
+set xlabel "x [m]"; set ylabel "y [m]"
+set autoscale y; set ytics auto; set size ratio -1
+set cbrange [-1:3]
+plot d using 3:4:14 with lines linewidth 2 linecolor palette title "path"
+EOF
+    then
+      echo "plots: $out/{roll,utilization,speed,warning_level,path}.png"
+    else
+      echo "run_scenario: gnuplot failed (plots skipped): $(tail -n 3 "$LG_LOG_DIR/gnuplot.log")" >&2
+    fi
+  else
+    echo "run_scenario: gnuplot not installed; plots skipped" >&2
+  fi
+fi
+[ "$status" -eq 0 ] && echo "run_scenario: $name done ($mode): $out/trace.csv" || echo "run_scenario: $name FAILED ($mode); logs in $LG_LOG_DIR" >&2
+exit "$status"

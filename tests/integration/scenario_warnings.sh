@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Warnings against ground truth (real processes through launch_scripts/run_scenario.sh, lockstep):
+#  1. too fast into a bend, a rider who ignores warnings (tests/data/scenarios/
+#     too_fast_bend_no_reaction.yaml: config/scenarios/too_fast_bend.yaml with warning_reaction
+#     disabled, so the ride reaches its loss of grip with the warnings in the loop): the plant
+#     reports a loss-of-control event, and a STRONG warning came at least 2 s before it.
+#  2. config/scenarios/too_fast_bend.yaml as shipped (the rider reacts to warnings): a STRONG
+#     warning is given; whether the reaction avoids the loss of control is reported.
+#  3. the default ride (well within grip): nothing above LOW, no loss of control.
+# After each run no process it started is left running.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/scenario_common.sh"
+
+# 1. The ride that reaches a loss of grip.
+run_scenario no_reaction "$LG_REPO/tests/data/scenarios/too_fast_bend_no_reaction.yaml" lockstep --no-plots
+grep -E '^(warning|loss of control|first STRONG)' "$RUN_OUT/summary.txt" | sed 's/^/    /'
+loc_t=$(summary_value '^loss of control: vehicle 1 [A-Z_]* at t = \([0-9.]*\) s.*')
+strong_t=$(summary_value '^first STRONG warning at t = \([0-9.]*\) s')
+lg_check "no_reaction: the plant reports a loss-of-control event (t = ${loc_t:-none} s)" test -n "$loc_t"
+lead=$(awk -v l="${loc_t:-0}" -v s="${strong_t:-1e9}" 'BEGIN { printf "%.3f", l - s }')
+lg_check "no_reaction: STRONG warning (t = ${strong_t:-none} s) at least 2 s before it (lead $lead s)" \
+  awk -v x="$lead" 'BEGIN { exit !(x >= 2.0) }'
+
+# 2. As shipped: the rider reacts.
+run_scenario too_fast_bend "$LG_REPO/config/scenarios/too_fast_bend.yaml" lockstep --no-plots
+strong_t=$(summary_value '^first STRONG warning at t = \([0-9.]*\) s')
+lg_check "too_fast_bend: a STRONG warning is given (t = ${strong_t:-none} s)" test -n "$strong_t"
+echo "    too_fast_bend (rider reacts): $(grep '^loss of control' "$RUN_OUT/summary.txt")"
+
+# 3. The default ride.
+run_scenario default "$LG_REPO/config/scenarios/default.yaml" lockstep --no-plots
+max_level=$(summary_value '^max warning level: \(.*\)')
+lg_check "default: nothing above LOW (max $max_level)" \
+  test "$max_level" = WARNING_NONE -o "$max_level" = WARNING_LOW
+lg_check "default: no loss of control" grep -qx 'loss of control: none' "$RUN_OUT/summary.txt"
+lg_finish
