@@ -1,7 +1,8 @@
 // One full risk assessment (section 7 now + section 8 over a 300-point horizon) on the
 // sport-tourer: median and p99 wall time, against a brute-force scan baseline measured in the
 // same run (E_f, E_r and a_y on a 0.05 deg roll grid with linear interpolation, i.e. the 0.01
-// deg accuracy the tests ask for, at the current point and at every horizon sample).
+// deg accuracy the tests ask for, at the current point and at every horizon sample), and the
+// issue's target (median <= 50 us).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -118,13 +119,25 @@ int main() {
   now.measured_roll_rad = -0.12;
 
   volatile double sink = 0.0;
-  std::vector<double> fast;
-  for (int i = 0; i < 3000; ++i) {
-    const auto t0 = Clock::now();
+  // Five rounds, so that the spread caused by other load on the (shared) machine shows; the
+  // pooled median and p99 are the figures, the per-round medians their spread.
+  constexpr int kRounds = 5, kPerRound = 1000, kWarmup = 100;
+  for (int i = 0; i < kWarmup; ++i) {
     const lr::RiskAssessment a = lr::assess(v, now, 0.0, h);
-    const auto t1 = Clock::now();
     sink = sink + a.now.phi_max_rad + a.ahead.safe_speed_mps;
-    if (i >= 100) fast.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  std::vector<double> fast, round_medians;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<double> times;
+    for (int i = 0; i < kPerRound; ++i) {
+      const auto t0 = Clock::now();
+      const lr::RiskAssessment a = lr::assess(v, now, 0.0, h);
+      const auto t1 = Clock::now();
+      sink = sink + a.now.phi_max_rad + a.ahead.safe_speed_mps;
+      times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    round_medians.push_back(stats(times).median_us);
+    fast.insert(fast.end(), times.begin(), times.end());
   }
   std::vector<double> slow;
   for (int i = 0; i < 12; ++i) {
@@ -135,20 +148,23 @@ int main() {
   }
   const lr::RiskAssessment a = lr::assess(v, now, 0.0, h);
   const Stats f = stats(fast), s = stats(slow);
+  std::sort(round_medians.begin(), round_medians.end());
   std::printf(
       "risk assessment + 300-point preview (sport_tourer): median %.1f us, p99 %.1f us "
-      "(%zu runs)\n",
-      f.median_us, f.p99_us, fast.size());
+      "(%zu runs; round medians %.1f-%.1f us)\n",
+      f.median_us, f.p99_us, fast.size(), round_medians.front(), round_medians.back());
   std::printf("brute-force scan baseline (0.05 deg grid): median %.0f us, p99 %.0f us (%zu runs)\n",
               s.median_us, s.p99_us, slow.size());
-  std::printf("speed-up: %.0fx (median)\n", s.median_us / f.median_us);
+  std::printf("speed-up against the baseline: %.0fx (median)\n", s.median_us / f.median_us);
+  constexpr double kTargetMedian_us = 50.0;  // issue 5: > 100 vehicles at 200 Hz per core
+  std::printf("target: median <= %.0f us -> %s; vehicles served at 200 Hz by one core: %.0f\n",
+              kTargetMedian_us, f.median_us <= kTargetMedian_us ? "met" : "NOT MET",
+              1e6 / (200.0 * f.median_us));
   std::printf(
       "result: phi_equ %.3f deg, [%.2f, %.2f] deg, peak util %.3f at %.0f m, safe %.2f "
       "km/h, decel %.2f m/s^2, %zu points\n",
       a.now.phi_equ_rad / kDeg, a.now.phi_min_rad / kDeg, a.now.phi_max_rad / kDeg,
       a.ahead.peak_utilization, a.ahead.peak_s_m, a.ahead.safe_speed_mps * 3.6,
       a.ahead.required_deceleration_mps2, a.ahead.points_assessed);
-  std::printf("vehicles served at 200 Hz by one core (median): %.0f\n",
-              1e6 / (200.0 * f.median_us));
   return sink == 12345.678 ? 1 : 0;
 }

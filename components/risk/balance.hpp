@@ -33,19 +33,31 @@ struct PointConstants {
   double front_share = 0.0;  // of M ax on the front (brake distribution)
 };
 
+// sin and cos of an angle that stays the same over many points (the chest lean over a whole
+// preview, the bank along a stretch of road): computed once, reused bit for bit.
+struct SinCos {
+  double sin = 0.0, cos = 1.0, angle = 0.0;
+  static SinCos of(double angle) { return {std::sin(angle), std::cos(angle), angle}; }
+  // Recomputes only when the angle changed (same libm call, so the same numbers).
+  void update(double new_angle) {
+    if (new_angle != angle || std::signbit(new_angle) != std::signbit(angle)) *this = of(new_angle);
+  }
+};
+
 inline PointConstants point_constants(const RiskVehicle& vehicle, double speed_mps, double ax,
-                                      double curvature, double dcurvature_ds, double chest_lean,
-                                      double chest_rate, double bank, double mu_x, double mu_y,
+                                      double curvature, double dcurvature_ds,
+                                      const SinCos& chest_lean, double chest_rate,
+                                      const SinCos& bank, double mu_x, double mu_y,
                                       const AssessmentOptions& options) {
   PointConstants k;
   k.v = &vehicle.constants();
   k.ax = ax;
   k.yaw_acc = dcurvature_ds * speed_mps * speed_mps + curvature * ax;
   k.chest_rate = chest_rate;
-  k.sin_chest = std::sin(chest_lean);
-  k.cos_chest = std::cos(chest_lean);
-  k.sin_bank = std::sin(bank);
-  k.cos_bank = std::cos(bank);
+  k.sin_chest = chest_lean.sin;
+  k.cos_chest = chest_lean.cos;
+  k.sin_bank = bank.sin;
+  k.cos_bank = bank.cos;
   k.mu_x = mu_x;
   k.mu_y = mu_y;
   k.literal_spin = options.wheel_spin == model::WheelSpinCoupling::kLiteralLagrangian;
@@ -53,6 +65,14 @@ inline PointConstants point_constants(const RiskVehicle& vehicle, double speed_m
   // Driving goes to the rear, braking is shared: the plant's set_longitudinal_force rule.
   k.front_share = ax >= 0.0 ? 0.0 : std::clamp(options.front_brake_share, 0.0, 1.0);
   return k;
+}
+
+inline PointConstants point_constants(const RiskVehicle& vehicle, double speed_mps, double ax,
+                                      double curvature, double dcurvature_ds, double chest_lean,
+                                      double chest_rate, double bank, double mu_x, double mu_y,
+                                      const AssessmentOptions& options) {
+  return point_constants(vehicle, speed_mps, ax, curvature, dcurvature_ds, SinCos::of(chest_lean),
+                         chest_rate, SinCos::of(bank), mu_x, mu_y, options);
 }
 
 template <class T>
@@ -64,6 +84,10 @@ struct Balance {
   T fy_sum;    // Fyf + Fyr
   double fxf = 0.0, fxr = 0.0;
   double long_f = 0.0, long_r = 0.0;  // longitudinal parts (mu_long / mu_x)^2 of E
+  // Values of intermediate terms, kept so that ay_rate_partials can form d a_y / dr and
+  // d a_y / du without carrying those directions through every term (they enter only a few).
+  double sin_roll = 0.0, cos_roll = 1.0, first_moment = 0.0, j_roll = 0.0, j_chest = 0.0;
+  double one_minus_cos = 0.0, denominator = 1.0;
 };
 
 template <class T>
@@ -92,9 +116,14 @@ T ellipse(const PointConstants& k, const T& fy, const T& fz, double fx, double& 
 //   lateral: Fyf + Fyr              = M a_y + C_L
 //   yaw:     lf' Fyf - lr' Fyr      = C_Y
 //   roll:    -B a_y - (1 - c)(tf Fyf + tr Fyr) = D_R
-template <class T>
-Balance<T> balance(const PointConstants& k, const T& phi, const T& p, const T& r, const T& u,
-                   const T& sr, const T& cr) {
+//
+// P, the type of p, r, u and the chest sin/cos, is T (all directions in one jet) or double (only
+// phi carries a derivative). With P = double every jet operation that would have met a constant
+// jet meets the plain double instead: the value and the phi derivative are the same numbers
+// (the dropped terms are products with an exact zero), at a fraction of the work.
+template <class T, class P = T>
+Balance<T> balance(const PointConstants& k, const T& phi, const P& p, const P& r, const P& u,
+                   const P& sr, const P& cr) {
   const VehicleConstants& v = *k.v;
   T s, c;
   sin_cos(phi, s, c);
@@ -113,7 +142,7 @@ Balance<T> balance(const PointConstants& k, const T& phi, const T& p, const T& r
   const T x_yaw_roll = -v.irxz * c - v.icxz * ct;   // M_r,phi
   const T x_yaw_roll_d = v.irxz * s + v.icxz * st;  // dM_r,phi/dphi
   const double pr = k.chest_rate;
-  const T q2 = 2.0 * p * pr + pr * pr;  // chest-rate products
+  const P q2 = 2.0 * p * pr + pr * pr;  // chest-rate products
 
   // Lateral: the leaned masses run on a smaller radius (S r^2), the roll and chest rates swing
   // them (S p^2, Mc lc sin(theta) q2), the bank pulls O down the slope.
@@ -131,8 +160,16 @@ Balance<T> balance(const PointConstants& k, const T& phi, const T& p, const T& r
                    v.mc_hc_lc * sr * q2 + v.gyro * c * u * r + 0.5 * j_roll * r * r +
                    kG * (B * k.sin_bank + S * k.cos_bank);
   const T one_minus_c = 1.0 - c;
-  out.ay = -(d_roll + one_minus_c * (v.crown_weight * c_lat + v.crown_difference * c_yaw)) /
-           (B + one_minus_c * (v.crown_weight * v.mass));
+  const T denominator = B + one_minus_c * (v.crown_weight * v.mass);
+  out.ay =
+      -(d_roll + one_minus_c * (v.crown_weight * c_lat + v.crown_difference * c_yaw)) / denominator;
+  out.sin_roll = value(s);
+  out.cos_roll = value(c);
+  out.first_moment = value(S);
+  out.j_roll = value(j_roll);
+  out.j_chest = value(j_chest);
+  out.one_minus_cos = value(one_minus_c);
+  out.denominator = value(denominator);
   out.fy_sum = v.mass * out.ay + c_lat;
   out.fyf = (v.lr_arm * out.fy_sum + c_yaw) / v.arm_sum;
   out.fyr = (v.lf_arm * out.fy_sum - c_yaw) / v.arm_sum;
@@ -154,6 +191,42 @@ inline Balance<double> balance_at(const PointConstants& k, double phi, double p,
   return balance<double>(k, phi, p, r, u, k.sin_chest, k.cos_chest);
 }
 
+// d a_y / dr and d a_y / du (at fixed r) of a balance evaluated with P = double, as the
+// four-direction jet forms them: r and u enter only S r^2, the literal spin term, r dJ/dt,
+// G u p cos(phi), G u r cos(phi) and r^2 dJ/dphi / 2, so only those terms' partials are formed,
+// in the jet's operation order (the omitted ones are exact zeros), which keeps the roll rate and
+// hence every preview result bit-identical to the jet evaluation.
+struct RatePartials {
+  double d_r = 0.0, d_u = 0.0;
+};
+template <class T>
+RatePartials ay_rate_partials(const PointConstants& k, const Balance<T>& b, double p, double r,
+                              double u) {
+  const VehicleConstants& v = *k.v;
+  const double cos_gyro = b.cos_roll * v.gyro;
+  // lateral row: S (r^2 + p^2) [+ r (m_w u + G r sin(phi))]
+  double lat_r = b.first_moment * (r + r), lat_u = 0.0;
+  if (k.literal_spin) {
+    const double inner = v.spin_mass * u + v.gyro * r * b.sin_roll;
+    lat_r = lat_r + (inner + r * (v.gyro * b.sin_roll));
+    lat_u = r * v.spin_mass;
+  }
+  // yaw row: G cos(phi) u p + r (J_phi p + J_c phi_r_dot)
+  const double yaw_r = b.j_roll * p + b.j_chest * k.chest_rate;
+  const double yaw_u = cos_gyro * p;
+  // roll row: G cos(phi) u r + 1/2 J_phi r^2
+  const double half_j_r = b.j_roll * 0.5 * r;
+  const double roll_r = cos_gyro * u + (half_j_r + half_j_r);
+  const double roll_u = cos_gyro * r;
+  const double inv = 1.0 / b.denominator;
+  RatePartials out;
+  out.d_r =
+      -(roll_r + b.one_minus_cos * (lat_r * v.crown_weight + yaw_r * v.crown_difference)) * inv;
+  out.d_u =
+      -(roll_u + b.one_minus_cos * (lat_u * v.crown_weight + yaw_u * v.crown_difference)) * inv;
+  return out;
+}
+
 // phi_equ with its self-consistent roll rate (paper eq. 3), see solve_equilibrium in risk.cpp.
 struct Equilibrium {
   double phi = 0.0;
@@ -162,8 +235,16 @@ struct Equilibrium {
   double ay = 0.0;
 };
 
+// Which jet solve_equilibrium uses. kFast: phi carries the derivative, the r and u partials
+// come from ay_rate_partials; the same numbers as kAllDirections except that a roll rate of
+// zero may come out as -0 instead of +0 (or back), and it needs chest_rate == 0 (it falls back
+// otherwise). kAllDirections: one four-direction jet; assess_roll uses it, so that its reported
+// rate is the original's to the sign bit.
+enum class EquilibriumJet { kFast, kAllDirections };
+
 Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
-                              double dcurvature_ds, double phi_guess, double rate_guess);
+                              double dcurvature_ds, double phi_guess, double rate_guess,
+                              EquilibriumJet jet = EquilibriumJet::kFast);
 
 double initial_roll(const VehicleConstants& v, double lateral_acceleration, double bank,
                     double chest_lean);

@@ -14,17 +14,22 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Steady utilization (ax = 0, chest still) at one point and speed; phi/rate warm-start the solve.
+// The point's constants (sin/cos of chest and bank among them) are formed once; only r_dot
+// depends on the speed.
 struct SteadyProbe {
-  const RiskVehicle* vehicle;
   const HorizonPoint* point;
-  double chest_lean;
-  const AssessmentOptions* options;
+  detail::PointConstants k;
   double phi = 0.0, rate = 0.0;
 
+  SteadyProbe(const RiskVehicle& vehicle, const HorizonPoint& p, double chest_lean,
+              const AssessmentOptions& options)
+      : point(&p),
+        k(detail::point_constants(vehicle, 0.0, 0.0, p.curvature_1pm, p.dcurvature_ds_1pm2,
+                                  chest_lean, 0.0, p.bank_rad, p.mu_x, p.mu_y, options)) {}
+
   double utilization_at(double speed) {
-    const detail::PointConstants k = detail::point_constants(
-        *vehicle, speed, 0.0, point->curvature_1pm, point->dcurvature_ds_1pm2, chest_lean, 0.0,
-        point->bank_rad, point->mu_x, point->mu_y, *options);
+    // As point_constants forms it, with ax = 0.
+    k.yaw_acc = point->dcurvature_ds_1pm2 * speed * speed + point->curvature_1pm * 0.0;
     const detail::Equilibrium e = detail::solve_equilibrium(k, speed, point->curvature_1pm,
                                                             point->dcurvature_ds_1pm2, phi, rate);
     phi = e.phi;
@@ -98,7 +103,7 @@ double safe_speed_mps(const RiskVehicle& vehicle, const HorizonPoint& point, dou
       target <= 0.0) {
     return 0.0;
   }
-  SteadyProbe probe{&vehicle, &point, chest_lean_rad, &options};
+  SteadyProbe probe(vehicle, point, chest_lean_rad, options);
   probe.phi = detail::initial_roll(vehicle.constants(), 0.0, point.bank_rad, chest_lean_rad);
   auto f = [&](double speed) { return probe.utilization_at(speed) - target; };
   // Bracket the crossing nearest the guess: step up from an admissible speed, or down from an
@@ -146,6 +151,10 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
   int assessed_before = 0;
   bool warm = false;
   const HorizonPoint* binding = nullptr;
+  // The chest lean is held over the horizon and the bank changes only now and then: their
+  // sin/cos are formed once per value instead of once per sample.
+  const detail::SinCos chest = detail::SinCos::of(state.chest_lean_rad);
+  detail::SinCos bank = detail::SinCos::of(0.0);
   for (const HorizonPoint& h : horizon) {
     const double distance = h.s_m - state.s_m;
     if (distance < 0.0) continue;  // behind the vehicle (the horizon starts at or behind it)
@@ -154,9 +163,10 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
     const double u = std::sqrt(u_sq);
     // Once stopped the acceleration no longer acts; while moving it is held (MODEL.md section 8).
     const double ax_here = u > 0.0 ? ax : 0.0;
+    bank.update(h.bank_rad);
     const detail::PointConstants k =
-        detail::point_constants(vehicle, u, ax_here, h.curvature_1pm, h.dcurvature_ds_1pm2,
-                                state.chest_lean_rad, 0.0, h.bank_rad, h.mu_x, h.mu_y, options);
+        detail::point_constants(vehicle, u, ax_here, h.curvature_1pm, h.dcurvature_ds_1pm2, chest,
+                                0.0, bank, h.mu_x, h.mu_y, options);
     if (!warm) {
       phi = detail::initial_roll(vehicle.constants(), h.curvature_1pm * u_sq, h.bank_rad,
                                  state.chest_lean_rad);

@@ -79,45 +79,38 @@ constexpr int kMaxNewton = 60;
 
 }  // namespace
 
-// phi_equ and the roll rate p solved together. p enters the balance (S p^2, G u p cos(phi),
-// r dJ/dt ...) and is itself the rate of phi_equ along the path (paper eq. 3), obtained by
-// implicit differentiation of F(phi) = a_y(phi) - kappa u^2 = 0 with r = kappa u:
-//   dF/dkappa = u dF/dr - u^2,  dF/du = kappa dF/dr + dF/du|r - 2 kappa u,
-//   p = -(dF/dkappa dkappa/ds u + dF/du ax + dF/dphi_r phi_r_dot) / dF/dphi.
-// One jet evaluation per iteration gives F and all four derivatives; each iteration takes a
-// Newton step in phi and updates p (a contraction: p reacts to phi at second order). The
-// Newton step is safeguarded by the bracket that the sign of F builds while p is settled (a_y
-// falls as the roll grows, so F > 0 means the root lies above). Warm-started from the previous
-// horizon sample this takes one or two evaluations.
-Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
-                              double dcurvature_ds, double phi_guess, double rate_guess) {
-  using J4 = Jet<4>;  // directions: phi, r, u (at fixed r), phi_r
+namespace {
+
+// F = a_y - kappa u^2 and what the iteration needs of it at one roll.
+struct EquilibriumEvaluation {
+  double ay = 0.0, ay_phi = 0.0, ay_r = 0.0, ay_u = 0.0, ay_chest = 0.0;
+  double ef = 0.0, ef_phi = 0.0, er = 0.0, er_phi = 0.0;
+};
+
+template <class Evaluate>
+Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double curvature,
+                                   double dcurvature_ds, double phi_guess, double rate_guess,
+                                   Evaluate&& evaluate) {
   const double target = curvature * speed * speed;
-  const J4 r = J4::variable(curvature * speed, 1);
-  const J4 u = J4::variable(speed, 2);
-  J4 sr = J4::constant(k.sin_chest);
-  J4 cr = J4::constant(k.cos_chest);
-  sr.d[3] = k.cos_chest;
-  cr.d[3] = -k.sin_chest;
   double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
   double lo = -kRollLimit_rad, hi = kRollLimit_rad;
   double phi = std::clamp(std::isfinite(phi_guess) ? phi_guess : 0.0, lo, hi);
   Equilibrium e;
   for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
-    const Balance<J4> b = balance<J4>(k, J4::variable(phi, 0), J4::constant(rate), r, u, sr, cr);
-    const double f = b.ay.a - target;
-    const double f_phi = b.ay.d[0];
-    const double f_kappa = speed * b.ay.d[1] - speed * speed;
-    const double f_speed = curvature * b.ay.d[1] + b.ay.d[2] - 2.0 * curvature * speed;
-    const double f_chest = b.ay.d[3];
+    const EquilibriumEvaluation b = evaluate(phi, rate);
+    const double f = b.ay - target;
+    const double f_phi = b.ay_phi;
+    const double f_kappa = speed * b.ay_r - speed * speed;
+    const double f_speed = curvature * b.ay_r + b.ay_u - 2.0 * curvature * speed;
+    const double f_chest = b.ay_chest;
     const double next_rate =
         std::abs(f_phi) > 1e-9
             ? -(f_kappa * dcurvature_ds * speed + f_speed * k.ax + f_chest * k.chest_rate) / f_phi
             : 0.0;
     e.phi = phi;
-    e.ef = b.ef.a;
-    e.er = b.er.a;
-    e.ay = b.ay.a;
+    e.ef = b.ef;
+    e.er = b.er;
+    e.ay = b.ay;
     // p moves phi_equ only through second-order terms (about 0.05 rad per rad/s at most), so
     // 1e-7 rad/s leaves phi_equ within 1e-8 rad.
     const bool rate_settled = std::abs(next_rate - rate) <= 1e-7 * (1.0 + std::abs(rate));
@@ -138,13 +131,58 @@ Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curv
     if (rate_settled && (std::abs(step) < kNewtonAcceptStep_rad || hi - lo < kRollTolerance_rad)) {
       // Carry E and a_y to the accepted root to first order: error O(step^2).
       e.phi = phi;
-      e.ef = std::min(b.ef.a + b.ef.d[0] * step, kMaxEllipse);
-      e.er = std::min(b.er.a + b.er.d[0] * step, kMaxEllipse);
-      e.ay = b.ay.a + f_phi * step;
+      e.ef = std::min(b.ef + b.ef_phi * step, kMaxEllipse);
+      e.er = std::min(b.er + b.er_phi * step, kMaxEllipse);
+      e.ay = b.ay + f_phi * step;
       break;
     }
   }
   return e;
+}
+
+}  // namespace
+
+// phi_equ and the roll rate p solved together. p enters the balance (S p^2, G u p cos(phi),
+// r dJ/dt ...) and is itself the rate of phi_equ along the path (paper eq. 3), obtained by
+// implicit differentiation of F(phi) = a_y(phi) - kappa u^2 = 0 with r = kappa u:
+//   dF/dkappa = u dF/dr - u^2,  dF/du = kappa dF/dr + dF/du|r - 2 kappa u,
+//   p = -(dF/dkappa dkappa/ds u + dF/du ax + dF/dphi_r phi_r_dot) / dF/dphi.
+// One evaluation per iteration gives F and all four derivatives; each iteration takes a
+// Newton step in phi and updates p (a contraction: p reacts to phi at second order). The
+// Newton step is safeguarded by the bracket that the sign of F builds while p is settled (a_y
+// falls as the roll grows, so F > 0 means the root lies above). Warm-started from the previous
+// horizon sample this takes one or two evaluations.
+Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
+                              double dcurvature_ds, double phi_guess, double rate_guess,
+                              EquilibriumJet jet) {
+  const double r_value = curvature * speed;
+  if (jet == EquilibriumJet::kFast && k.chest_rate == 0.0) {
+    // The chest direction is multiplied by phi_r_dot = 0, so it is not formed; r and u enter
+    // only a few terms (ay_rate_partials). About a third of the four-direction jet's work.
+    using J1 = Jet<1>;
+    return solve_equilibrium_with(
+        k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, [&](double phi, double rate) {
+          const Balance<J1> b = balance<J1, double>(k, J1::variable(phi, 0), rate, r_value, speed,
+                                                    k.sin_chest, k.cos_chest);
+          const RatePartials d = ay_rate_partials(k, b, rate, r_value, speed);
+          return EquilibriumEvaluation{b.ay.a, b.ay.d[0], d.d_r,  d.d_u,    0.0,
+                                       b.ef.a, b.ef.d[0], b.er.a, b.er.d[0]};
+        });
+  }
+  using J4 = Jet<4>;  // directions: phi, r, u (at fixed r), phi_r
+  const J4 r = J4::variable(r_value, 1);
+  const J4 u = J4::variable(speed, 2);
+  J4 sr = J4::constant(k.sin_chest);
+  J4 cr = J4::constant(k.cos_chest);
+  sr.d[3] = k.cos_chest;
+  cr.d[3] = -k.sin_chest;
+  return solve_equilibrium_with(
+      k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, [&](double phi, double rate) {
+        const Balance<J4> b =
+            balance<J4>(k, J4::variable(phi, 0), J4::constant(rate), r, u, sr, cr);
+        return EquilibriumEvaluation{b.ay.a, b.ay.d[0], b.ay.d[1], b.ay.d[2], b.ay.d[3],
+                                     b.ef.a, b.ef.d[0], b.er.a,    b.er.d[0]};
+      });
 }
 
 namespace {
@@ -307,7 +345,7 @@ RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& poi
       k, u, kappa, point.dcurvature_ds_1pm2,
       detail::initial_roll(vehicle.constants(), out.lateral_acceleration_mps2, point.bank_rad,
                            point.chest_lean_rad),
-      0.0);
+      0.0, detail::EquilibriumJet::kAllDirections);
   out.phi_equ_rad = eq.phi;
   out.roll_rate_radps = eq.roll_rate;
   out.utilization_equ = {detail::utilization(eq.ef), detail::utilization(eq.er)};
