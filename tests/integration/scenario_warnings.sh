@@ -29,6 +29,8 @@ echo "    too_fast_bend (rider reacts): $(grep '^loss of control' "$RUN_OUT/summ
 
 # 3. The default ride.
 run_scenario default "$LG_REPO/config/scenarios/default.yaml" lockstep --no-plots
+states=$(summary_value '^states: \([0-9]*\).*')
+lg_check "default: the whole ride was judged (12001 states, got ${states:-0})" test "${states:-0}" -eq 12001
 max_level=$(summary_value '^max warning level: \(.*\)')
 lg_check "default: nothing above LOW (max $max_level)" \
   test "$max_level" = WARNING_NONE -o "$max_level" = WARNING_LOW
