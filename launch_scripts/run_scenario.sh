@@ -81,12 +81,15 @@ else
   risk_args=(--config "$out/risk_estimator.yaml")
 fi
 
-# The recorder keeps every warning: the shipped "warning" reader profile keeps the last one per
-# vehicle (what a display needs), which can overwrite a decision before the recorder has taken
-# it. Its copy of the profiles keeps all on that reader; every other profile is unchanged.
+# The recorder keeps every sample it receives: the shipped reader profiles of the per-sample
+# realtime topics and of the warning keep the last sample per vehicle (what a consumer needs),
+# which can overwrite a sample before the recorder has taken it. Its copy of the profiles makes
+# those readers KEEP_ALL; QoS on the wire (reliability, durability, deadline) and every other
+# process's profiles are unchanged.
 profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
 awk '
-  /<data_reader profile_name="warning">/ { inside = 1 }
+  /<data_reader profile_name="((vehicle_state|road_position|risk|plant_truth)\.realtime|warning)">/ {
+    inside = 1 }
   inside && /<kind>KEEP_LAST<\/kind>/ { sub(/KEEP_LAST/, "KEEP_ALL") }
   inside && /<max_samples>/ { sub(/<max_samples>[0-9]+/, "<max_samples>102400000") }
   inside && /<max_samples_per_instance>/ {
