@@ -2,9 +2,9 @@
 # run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots]
 # Runs one scenario through the four processes plus a recorder (docs/operations.md):
 # road_map (--road: the scenario's road), risk_estimator (the scenario's vehicle),
-# warning_arbiter and the recorder (DIR/recorded) are started (PIDs in DIR/pids.txt) and awaited RUNNING
+# warning_arbiter and the recorder (DIR/recorded) are started and awaited RUNNING
 # (health_monitor), then the plant; when the plant has finished the others are stopped by PID
-# with SIGTERM. Writes DIR/trace.csv (trace_merge: the batch runner's columns), DIR/summary.txt
+# with SIGTERM (PIDs in DIR/pids.txt). Writes DIR/trace.csv (trace_merge: the batch runner's columns), DIR/summary.txt
 # (printed too) and PNG plots (gnuplot), logs in DIR/logs.
 # Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
 # (default build/bin; launch_scripts/build.sh is run when one is missing).

@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034  # (TRACE_MERGE, RUN_S: used by the scripts sourcing this)
 # Shared by the scenario_*.sh tests (source it after common.sh): runs a scenario through
 # launch_scripts/run_scenario.sh with this test's domain and binaries, and checks that no
 # process it started is left running.
