@@ -31,6 +31,7 @@
 #include "components/common/dds/node.hpp"
 #include "components/plant/plant_config.hpp"
 #include "components/plant/plant_core.hpp"
+#include "components/plant/plant_wire.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
@@ -48,95 +49,6 @@ struct Vehicle {
   plant::ExternalRider external;
   bool finished = false;
 };
-
-msg::LossOfControl to_wire(const integrator::LossOfControlEvent& e) {
-  switch (e.kind) {
-    case integrator::LossOfControlKind::kLowside:
-      return msg::LOC_CAPSIZE;
-    case integrator::LossOfControlKind::kRoadDeparture:
-      return msg::LOC_ROAD_DEPARTURE;
-    case integrator::LossOfControlKind::kSlide:
-      return e.cause == integrator::SlideCause::kFrontSaturated ? msg::LOC_SLIDE_FRONT
-                                                                : msg::LOC_SLIDE_REAR;
-  }
-  return msg::LOC_NONE;
-}
-
-void fill_tyre(const model::TyreOutputs& t, const model::TyreAdhesion& mu, msg::TyreTruth& out) {
-  out.vertical_load_n(t.normal_load_n);
-  out.lateral_force_n(t.lateral_force_n);
-  out.longitudinal_force_n(t.longitudinal_force_n);
-  out.slip_angle_rad(t.slip_angle_rad);
-  out.mu_x_true(mu.mu_x);
-  out.mu_y_true(mu.mu_y);
-  out.utilization(t.utilization);
-}
-
-// Sample k of one vehicle as VehicleState and PlantTruth (seq k + 1, stamped with t_k).
-void to_messages(const Vehicle& v, msg::VehicleState& state, msg::PlantTruth& truth) {
-  const scenario::ScenarioStepper& s = *v.stepper;
-  const model::DipState& st = s.state();
-  const model::DipInputs& in = s.inputs();
-  const model::DipEvaluation e = s.evaluation();
-  const auto seq = static_cast<std::uint64_t>(s.index() + 1);
-  const msg::Stamp stamp = dds::stamp_now(s.time_s());
-  state.vehicle_id(v.id);
-  state.header().source_seq(seq);
-  state.header().source_stamp(stamp);  // a state is its own source
-  state.header().publish_stamp().sim_time_s(s.time_s());
-  state.x_m(st.x_m);
-  state.y_m(st.y_m);
-  state.yaw_rad(st.yaw_rad);
-  state.speed_mps(st.speed_mps);
-  state.lateral_speed_mps(st.lateral_speed_mps);
-  state.yaw_rate_radps(st.yaw_rate_radps);
-  state.ax_mps2(e.longitudinal_acceleration_mps2);
-  state.ay_mps2(e.lateral_acceleration_mps2);
-  state.roll_rad(st.roll_rad);
-  state.roll_rate_radps(st.roll_rate_radps);
-  state.chest_lean_rad(st.chest_lean_rad);
-  state.chest_lean_rate_radps(st.chest_lean_rate_radps);
-  state.steer_rad(in.steer_rad);
-
-  truth.vehicle_id(v.id);
-  truth.header().source_seq(seq);
-  truth.header().source_stamp(stamp);
-  truth.header().publish_stamp().sim_time_s(s.time_s());
-  fill_tyre(e.front, in.front_adhesion, truth.front());
-  fill_tyre(e.rear, in.rear_adhesion, truth.rear());
-  if (const auto& first = s.first_event()) {
-    truth.first_event(to_wire(*first));
-    truth.first_event_time_s(first->time_s);
-  } else {
-    truth.first_event(msg::LOC_NONE);
-    truth.first_event_time_s(0.0);
-  }
-}
-
-plant::WarningSample to_sample(const msg::RiderWarning& w) {
-  plant::WarningSample s;
-  s.vehicle_id = w.vehicle_id();
-  s.seq = w.header().source_seq();
-  s.level = static_cast<int>(w.level());
-  s.recommended_speed_mps = w.recommended_speed_mps();
-  s.binding_distance_m = w.binding_distance_m();
-  s.time_to_binding_s = w.time_to_binding_s();
-  s.level_since_s = w.level_since_s();
-  return s;
-}
-
-plant::CommandSample to_sample(const msg::RiderCommand& c) {
-  plant::CommandSample s;
-  s.vehicle_id = c.vehicle_id();
-  s.override_steer = c.override_steer();
-  s.override_longitudinal = c.override_longitudinal();
-  s.override_chest = c.override_chest();
-  s.steer_rad = c.steer_rad();
-  s.longitudinal_accel_mps2 = c.longitudinal_accel_mps2();
-  s.chest_lean_cmd_rad = c.chest_lean_cmd_rad();
-  s.valid_for_s = c.valid_for_s();
-  return s;
-}
 
 // Realtime extras: reported, never fatal (containers and CI runners seldom permit them).
 std::string setup_realtime(const plant::PlantNodeConfig& config) {
@@ -281,7 +193,7 @@ class PlantNode {
   // applies the newest of each vehicle.
   void take_inputs(bool lockstep) {
     warnings_.take_each([&](const msg::RiderWarning& w, const auto&) {
-      const plant::WarningSample s = to_sample(w);
+      const plant::WarningSample s = plant::to_sample(w);
       if (const std::string why = plant::invalid_field(s); !why.empty()) {
         return drop("RiderWarning", s.vehicle_id, why);
       }
@@ -292,7 +204,7 @@ class PlantNode {
       v->stepper->set_warning_level(plant::rider_level(s.level));
     });
     commands_.take_each([&](const msg::RiderCommand& c, const auto&) {
-      const plant::CommandSample s = to_sample(c);
+      const plant::CommandSample s = plant::to_sample(c);
       if (const std::string why = plant::invalid_field(s); !why.empty()) {
         return drop("RiderCommand", s.vehicle_id, why);
       }
@@ -311,7 +223,10 @@ class PlantNode {
         s.set_inputs(v.external.apply(s.inputs(), s.state(), s.time_s()));
         v.external.count_override();
       }
-      to_messages(v, state_, truth_);
+      // One stamp for both: the state and its truth are the same sample.
+      const msg::Stamp stamp = dds::stamp_now(s.time_s());
+      plant::to_state_message(s, v.id, stamp, state_);
+      plant::to_truth_message(s, v.id, stamp, truth_);
       if (!states_.write(state_)) ++write_failures_;
       if (!truths_.write(truth_)) ++write_failures_;
       gate_.expect(v.id, state_.header().source_seq());

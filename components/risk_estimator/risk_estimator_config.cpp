@@ -49,12 +49,31 @@ RiskEstimatorNodeConfig default_risk_estimator_config(const std::string& default
 }
 
 RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
-                                                   const std::string& default_vehicle_file) {
+                                                   const std::string& default_vehicle_file,
+                                                   const std::string& vehicle_override) {
   RiskEstimatorNodeConfig config;
   CoreConfig& core = config.core;
   VehicleCache cache;
-  core.vehicle =
-      load_vehicle_at(map, "vehicle_file", default_vehicle_file, config.vehicle_file, cache);
+  if (vehicle_override.empty()) {
+    core.vehicle =
+        load_vehicle_at(map, "vehicle_file", default_vehicle_file, config.vehicle_file, cache);
+  } else {
+    // The key is still read (and so not an unknown key), but the flag's file applies; a
+    // problem inside that file is reported by the vehicle reader at its own line.
+    (void)map.optional_string("vehicle_file", "");
+    config.vehicle_file = std::filesystem::path(vehicle_override).lexically_normal().string();
+    if (!std::filesystem::is_regular_file(config.vehicle_file)) {
+      throw config::ConfigError(config.vehicle_file, 0, 0, "--vehicle",
+                                "no such file: " + config.vehicle_file);
+    }
+    auto vehicle = std::make_shared<const risk::RiskVehicle>(
+        model::load_vehicle_parameters(config.vehicle_file));
+    if (!vehicle->valid()) {
+      throw config::ConfigError(config.vehicle_file, 0, 0, "--vehicle", vehicle->problem());
+    }
+    cache.emplace(config.vehicle_file, vehicle);
+    core.vehicle = std::move(vehicle);
+  }
   for (config::YamlMap& item : map.optional_map_list("vehicle_overrides")) {
     const auto id = static_cast<std::uint32_t>(
         item.required_int("vehicle_id", 0, std::numeric_limits<std::uint32_t>::max()));

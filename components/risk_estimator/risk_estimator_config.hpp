@@ -30,8 +30,11 @@ struct RiskEstimatorNodeConfig {
 // Reads the node keys from `map` (the common keys are read by the caller) and loads every
 // vehicle file. `default_vehicle_file` applies when vehicle_file is absent. Throws
 // config::ConfigError located at the offending key (or inside the vehicle file).
+// `vehicle_override` (the --vehicle flag, relative to the working directory), when not empty,
+// replaces vehicle_file, as road_map's --road replaces its road_file.
 RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
-                                                   const std::string& default_vehicle_file);
+                                                   const std::string& default_vehicle_file,
+                                                   const std::string& vehicle_override = "");
 
 // No config file at all: defaults with the given vehicle. Throws config::ConfigError for a bad
 // vehicle file.

@@ -1,6 +1,9 @@
-// batch_runner SCENARIO --out DIR: runs one scenario in this process (no DDS) and writes
-// DIR/trace.csv. Exit codes: 0 done, 2 bad scenario/vehicle/road/rider file (file:line:col:
-// key: reason on stderr), 1 any other failure.
+// batch_runner SCENARIO --out DIR: runs one scenario through the whole pipeline in this
+// process (no DDS: plant, road_map, risk_estimator and warning_arbiter cores in lockstep order,
+// docs/scenarios.md) and writes DIR/trace.csv. The node config flags default to the shipped
+// files, with the scenario's road and vehicle, so that a distributed run pointed at the same
+// files computes the same risk and warning cells. Exit codes: 0 done, 2 bad scenario, vehicle,
+// road, rider or node config file (file:line:col: key: reason on stderr), 1 any other failure.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -10,31 +13,52 @@
 #include "components/common/config/config_error.hpp"
 #include "sim/integrator/loss_of_control.hpp"
 #include "sim/scenario/batch_run.hpp"
+#include "sim/scenario/pipeline.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"LeanGuard batch runner: one scenario, one process, trace.csv"};
   std::string scenario_path;
   std::string out_dir;
   bool rk4 = false;
+  bool open_loop = false;
+  leanguard::scenario::PipelineConfig pipeline =
+      leanguard::scenario::default_pipeline_config(leanguard::scenario::default_config_dir());
   app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required();
   app.add_option("--out", out_dir, "output directory for trace.csv")->required();
   app.add_flag("--rk4", rk4, "fixed-step RK4 baseline instead of CVODE (no events)");
+  app.add_option("--road-map-config", pipeline.road_map_config,
+                 "road_map node config (its road_file is replaced by the scenario's road)")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_option("--risk-config", pipeline.risk_config,
+                 "risk_estimator node config (its vehicle_file is replaced by the scenario's "
+                 "vehicle)")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_option("--arbiter-config", pipeline.arbiter_config, "warning_arbiter node config")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_flag("--open-loop", open_loop,
+               "do not feed the warnings to the rider (the ride of a warning source that always "
+               "answers NONE); risk and warning cells are still computed");
   CLI11_PARSE(app, argc, argv);
+  pipeline.feed_warnings = !open_loop;
   try {
     const leanguard::scenario::Scenario sc = leanguard::scenario::load_scenario(scenario_path);
     leanguard::scenario::RunOptions options;
     if (rk4) options.integrator = leanguard::scenario::Integrator::kRk4;
     const auto start = std::chrono::steady_clock::now();
-    const auto result = leanguard::scenario::run_scenario(sc, options);
+    const auto result = leanguard::scenario::run_pipeline(sc, pipeline, options);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    leanguard::scenario::write_trace_csv(out_dir, result.rows);
-    const double simulated_s = result.rows.empty() ? 0.0 : result.rows.back().t_s;
-    std::printf(
-        "scenario %s: %ld samples, %.3f s simulated in %.3f s wall (%.0fx real time)%s%s\n",
-        sc.name.c_str(), result.samples, simulated_s, wall_s,
-        wall_s > 0 ? simulated_s / wall_s : 0.0, result.first_event ? ", first event: " : "",
-        result.first_event ? leanguard::integrator::describe(*result.first_event).c_str() : "");
+    leanguard::scenario::write_pipeline_trace_csv(out_dir, result);
+    const auto& rows = result.run.rows;
+    const double simulated_s = rows.empty() ? 0.0 : rows.back().t_s;
+    const auto& first_event = result.run.first_event;
+    std::printf("scenario %s: %ld samples, %.3f s simulated in %.3f s wall (%.0fx real time)%s%s\n",
+                sc.name.c_str(), result.run.samples, simulated_s, wall_s,
+                wall_s > 0 ? simulated_s / wall_s : 0.0, first_event ? ", first event: " : "",
+                first_event ? leanguard::integrator::describe(*first_event).c_str() : "");
     return 0;
   } catch (const leanguard::config::ConfigError& e) {
     std::cerr << e.what() << '\n';

@@ -1,24 +1,64 @@
 #!/usr/bin/env bash
 # batch_runner end to end through launch_scripts/run_batch.sh: trace.csv has exactly the issue's
-# leading columns and one row per output sample (duration * rate + 1); the too-fast scenario
-# ends with a loss-of-control event in the event column; every bad scenario exits 2 naming
-# its file and line.
+# columns (plant, then risk, then warning) and one row per output sample (duration * rate + 1);
+# too fast into the bend, the warnings make the rider brake in time (closed loop, as in a
+# lockstep run) while with --open-loop the ride ends with a loss-of-control event in the event
+# column; the node config flags take the scenario's road and vehicle; every bad scenario and
+# node config exits 2 naming its file and line; risk_estimator has --vehicle.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 run="$LG_REPO/launch_scripts/run_batch.sh"
 expected="t_s,x_m,y_m,yaw_rad,s_m,lateral_offset_m,speed_mps,lateral_speed_mps,yaw_rate_radps,ax_mps2,roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad,curvature_1pm,dcurvature_1pm2,bank_rad,mu_x_true,mu_y_true,util_front,util_rear,event"
+full="$expected,desired_roll_rad,target_speed_mps,front_force_n,rear_force_n,rider_torque_nm,mu_x_map,mu_y_map,phi_equ_rad,phi_min_rad,phi_max_rad,util_equ_front,util_equ_rear,util_now_front,util_now_rear,margin_rad,risk_status,preview_exceed_distance_m,preview_exceed_time_s,preview_peak_util,safe_speed_mps,required_decel_mps2,warning_level,warning_cause,recommended_speed_mps"
 
 lg_check "default scenario runs" "$run" "$LG_REPO/config/scenarios/default.yaml" --out "$out/default"
 header="$(head -1 "$out/default/trace.csv")"
 lg_check "exact leading columns" test "${header:0:${#expected}}" = "$expected"
+lg_check "exact header (plant, risk, warning columns)" test "$header" = "$full"
+lg_check "every row has every cell" bash -c "awk -F, 'NF != 47 { exit 1 }' '$out/default/trace.csv'"
+lg_check "every row assessed (risk_status set)" bash -c "! tail -n +2 '$out/default/trace.csv' | cut -d, -f39 | grep -qv '^RISK_'"
+lg_check "every row decided (warning_level set)" bash -c "! tail -n +2 '$out/default/trace.csv' | cut -d, -f45 | grep -qv '^WARNING_'"
 rows=$(( $(wc -l < "$out/default/trace.csv") - 1 ))
 lg_check "one row per sample (12001, got $rows)" test "$rows" -eq 12001
 lg_check "no event on the default ride" test -z "$(tail -n +2 "$out/default/trace.csv" | cut -d, -f23 | sort -u | tr -d '\n')"
 
-lg_check "too-fast scenario runs" "$run" "$LG_REPO/config/scenarios/too_fast_bend.yaml" --out "$out/fast"
+fast="$LG_REPO/config/scenarios/too_fast_bend.yaml"
+lg_check "too-fast scenario runs open loop" "$run" "$fast" --out "$out/fast" --open-loop
 last_event="$(tail -1 "$out/fast/trace.csv" | cut -d, -f23)"
-lg_check "too-fast ends in slide or lowside ($last_event)" bash -c "[ '$last_event' = slide ] || [ '$last_event' = lowside ]"
+lg_check "too-fast open loop ends in slide or lowside ($last_event)" bash -c "[ '$last_event' = slide ] || [ '$last_event' = lowside ]"
+lg_check "too-fast open loop warns STRONG" grep -q ',WARNING_STRONG,' "$out/fast/trace.csv"
+lg_check "too-fast closed loop runs" "$run" "$fast" --out "$out/fast_closed"
+lg_check "too-fast closed loop: warned, the rider brakes, no event" \
+  test -z "$(tail -n +2 "$out/fast_closed/trace.csv" | cut -d, -f23 | sort -u | tr -d '\n')"
+lg_check "too-fast closed loop warns STRONG" grep -q ',WARNING_STRONG,' "$out/fast_closed/trace.csv"
+
+# Node config flags: a risk config naming another vehicle still assesses the scenario's
+# vehicle (as risk_estimator --vehicle), a road_map config naming another road still maps the
+# scenario's road (as road_map --road): the trace is the same bytes.
+sed -e "s|^vehicle_file:.*|vehicle_file: $LG_REPO/config/vehicles/no_such_vehicle.yaml|" \
+  "$LG_REPO/config/nodes/risk_estimator.yaml" > "$out/risk.yaml"
+sed -e "s|^road_file:.*|road_file: $LG_REPO/config/roads/no_such_road.yaml|" \
+  "$LG_REPO/config/nodes/road_map.yaml" > "$out/road_map.yaml"
+lg_check "explicit node configs run" "$run" "$fast" --out "$out/fast_flags" \
+  --risk-config "$out/risk.yaml" --road-map-config "$out/road_map.yaml" \
+  --arbiter-config "$LG_REPO/config/nodes/warning_arbiter.yaml"
+lg_check "scenario's road and vehicle win over the configs' (same trace)" \
+  cmp "$out/fast_closed/trace.csv" "$out/fast_flags/trace.csv"
+printf 'health_period_s: 0.5\nno_such_key: 1\n' > "$out/bad_arbiter.yaml"
+err="$("$run" "$fast" --out "$out/bad" --arbiter-config "$out/bad_arbiter.yaml" 2>&1 >/dev/null)"; code=$?
+lg_check "bad arbiter config exits 2 ($code)" test "$code" -eq 2
+lg_check "bad arbiter config names file:line ($err)" bash -c "grep -q 'bad_arbiter.yaml:2:' <<< \"\$1\"" _ "$err"
+
+# risk_estimator --vehicle (the scenario's vehicle in a distributed run).
+risk="$LG_BIN/risk_estimator"
+if [ -x "$risk" ]; then
+  lg_check "risk_estimator --help lists --vehicle" bash -c "'$risk' --help | grep -q -- '--vehicle'"
+  timeout 20 "$risk" --vehicle "$out/no_such_vehicle.yaml" > "$out/risk_flag.log" 2>&1; code=$?
+  lg_check "risk_estimator --vehicle with a missing file exits 2 ($code)" test "$code" -eq 2
+else
+  echo "    (risk_estimator not built: --vehicle checks skipped)"
+fi
 
 for f in "$LG_REPO"/tests/data/bad_scenarios/*.yaml; do
   case "$f" in *_rider.yaml) continue ;; esac

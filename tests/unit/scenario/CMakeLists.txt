@@ -3,3 +3,11 @@ leanguard_gtest(scenario_tests
   DEPS leanguard_scenario
   LABELS scenario TIMEOUT 600)
 target_compile_definitions(scenario_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The batch runner's whole pipeline in-process (sim/scenario/pipeline.hpp).
+leanguard_gtest(scenario_pipeline_tests
+  SOURCES pipeline_test.cpp
+  DEPS leanguard_pipeline
+  LABELS scenario TIMEOUT 600)
+target_compile_definitions(scenario_pipeline_tests PRIVATE
+  LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,235 @@
+#include "sim/scenario/pipeline.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "components/arbiter/arbiter.hpp"
+#include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/yaml_reader.hpp"
+#include "components/plant/plant_core.hpp"
+#include "components/plant/plant_wire.hpp"
+#include "components/risk_estimator/risk_estimator_config.hpp"
+#include "components/risk_estimator/risk_estimator_core.hpp"
+#include "components/risk_estimator/risk_estimator_wire.hpp"
+#include "components/road_map/road_map_config.hpp"
+#include "components/road_map/road_map_core.hpp"
+#include "components/road_map/road_map_wire.hpp"
+#include "components/warning_arbiter/arbiter_wire.hpp"
+#include "components/wire/trace_columns.hpp"
+#include "leanguard_idl/RoadHorizon.h"
+#include "leanguard_idl/RoadPosition.h"
+#include "leanguard_idl/VehicleState.h"
+#include "sim/scenario/scenario_stepper.hpp"
+
+namespace leanguard::scenario {
+namespace {
+
+// A node config file read as dds::run_node reads it: the common keys, the node's own keys,
+// then no key left unread.
+template <class Read>
+auto read_node_file(const std::string& file, Read&& read) {
+  config::YamlMap map = config::YamlMap::load_file(file);
+  (void)map.optional_double("health_period_s", 0.5, config::Bounds::closed(0.05, 60.0));
+  auto result = read(map);
+  map.finish();
+  return result;
+}
+
+// The warning_arbiter node's lockstep handling of one assessment (warning_arbiter_main.cpp):
+// invalid ones are dropped; a valid one is decided on at its simulation time and published
+// with its header, then supervision runs at the newest simulation time and publishes every
+// change with the vehicle's newest decided-on header. Returns what was published, in order.
+class LockstepArbiter {
+ public:
+  explicit LockstepArbiter(const arbiter::ArbiterConfig& config) : core_(config) {}
+
+  std::vector<msg::RiderWarning> on_assessment(const msg::RiskAssessment& in) {
+    std::vector<msg::RiderWarning> published;
+    const auto converted = arbiter_wire::to_assessment(in);
+    if (!converted) return published;
+    if (arbiter::find_invalid_field(*converted) != nullptr) return published;
+    sources_[in.vehicle_id()] = in.header();
+    published.push_back(message(core_.decide(*converted, converted->sim_time_s)));
+    newest_sim_s_ = std::max(newest_sim_s_, converted->sim_time_s);
+    for (const arbiter::Warning& w : core_.supervise(newest_sim_s_)) {
+      published.push_back(message(w));
+    }
+    return published;
+  }
+
+ private:
+  msg::RiderWarning message(const arbiter::Warning& w) {
+    msg::RiderWarning out;
+    arbiter_wire::to_rider_warning(w, false, out);
+    out.header(sources_[w.vehicle_id]);
+    out.header().publish_stamp().sim_time_s(w.source_sim_time_s);
+    return out;
+  }
+
+  arbiter::Arbiter core_;
+  std::map<std::uint32_t, msg::SampleHeader> sources_;
+  double newest_sim_s_ = 0.0;
+};
+
+}  // namespace
+
+std::string default_config_dir() {
+  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) return dir;
+  return LEANGUARD_SOURCE_CONFIG_DIR;
+}
+
+PipelineConfig default_pipeline_config(const std::string& config_dir) {
+  PipelineConfig c;
+  c.road_map_config = config_dir + "/nodes/road_map.yaml";
+  c.risk_config = config_dir + "/nodes/risk_estimator.yaml";
+  c.arbiter_config = config_dir + "/nodes/warning_arbiter.yaml";
+  return c;
+}
+
+PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
+                            const RunOptions& options) {
+  // Every config first: a bad file ends the run before anything is simulated.
+  const road_map::RoadMapNodeConfig road_config =
+      read_node_file(config.road_map_config, [&](config::YamlMap& map) {
+        return road_map::read_road_map_config(map, sc.road_file, msg::HORIZON_MAX_SAMPLES);
+      });
+  const risk_estimator::RiskEstimatorNodeConfig risk_config =
+      read_node_file(config.risk_config, [&](config::YamlMap& map) {
+        return risk_estimator::read_risk_estimator_config(map, sc.vehicle_file, sc.vehicle_file);
+      });
+  const arbiter::ArbiterNodeConfig arbiter_config =
+      read_node_file(config.arbiter_config,
+                     [&](config::YamlMap& map) { return arbiter::read_arbiter_node_config(map); });
+
+  road_map::CoreConfig road_core_config;
+  road_core_config.horizon = road_config.horizon;
+  road_map::RoadMapCore road_map(road_map::load_configured_road(road_config), road_core_config);
+  risk_estimator::RiskEstimatorCore risk(risk_config.core);
+  LockstepArbiter arbiter(arbiter_config.arbiter);
+
+  ScenarioStepper stepper(sc, options);
+  PipelineResult result;
+  plant::WarningGate gate;
+  msg::VehicleState state;
+  msg::RoadPosition position;
+  msg::RoadHorizon horizon;
+  msg::RiskAssessment assessment;
+  risk_estimator::HorizonInput horizon_input;
+  // The node's wall clocks are not part of any trace cell; zero keeps the run reproducible.
+  msg::Stamp stamp;
+
+  // Assessments and decisions by the seq they answer (sample k has seq k + 1).
+  std::map<std::uint64_t, msg::RiskAssessment> assessed;
+  std::map<std::uint64_t, msg::RiderWarning> decided;
+  const auto decide_all = [&](const std::vector<risk_estimator::Assessment>& out) {
+    for (const risk_estimator::Assessment& a : out) {
+      risk_estimator::to_message(a, assessment);
+      assessed[a.seq] = assessment;
+      const std::vector<msg::RiderWarning> published = arbiter.on_assessment(assessment);
+      // One decision per assessment: the first published answers it (the trace's cells).
+      if (!published.empty()) decided.emplace(a.seq, published.front());
+      for (const msg::RiderWarning& w : published) {
+        // As the plant node's lockstep take_inputs(): valid, answers the pending state.
+        const plant::WarningSample s = plant::to_sample(w);
+        if (!plant::invalid_field(s).empty()) continue;
+        if (s.vehicle_id != config.vehicle_id) continue;
+        if (!gate.settle(s)) continue;
+        if (config.feed_warnings) stepper.set_warning_level(plant::rider_level(s.level));
+      }
+    }
+  };
+
+  std::vector<std::uint64_t> row_seqs;
+  for (;;) {
+    stamp.sim_time_s(stepper.time_s());
+    plant::to_state_message(stepper, config.vehicle_id, stamp, state);
+    gate.expect(config.vehicle_id, state.header().source_seq());
+    // The plant's state reaches road_map and risk_estimator; road_map writes the horizon
+    // before the position (RiskEstimatorCore does not depend on the order it takes them).
+    decide_all(risk.on_state(risk_estimator::to_sample(state)));
+    const road_map::StepResult step = road_map.process(road_map::to_sample(state));
+    std::optional<msg::RoadPosition> kept_position;
+    if (step.accepted()) {
+      if (step.horizon) {
+        road_map::to_message(*step.horizon, state, horizon);
+        risk_estimator::to_input(horizon, horizon_input);
+        decide_all(risk.on_horizon(horizon_input));
+      }
+      road_map::to_message(step.position, state, position);
+      kept_position = position;
+      decide_all(risk.on_position(risk_estimator::to_sample(position)));
+    }
+    if (options.keep_rows || stepper.index() == stepper.last_index()) {
+      result.run.rows.push_back(stepper.row());
+      result.states.push_back(state);
+      result.positions.push_back(kept_position);
+      row_seqs.push_back(state.header().source_seq());
+    }
+    ++result.run.samples;
+    if (stepper.done()) break;
+    stepper.advance();
+  }
+  result.run.first_event = stepper.first_event();
+  if (options.integrator == Integrator::kCvode) result.run.statistics = stepper.statistics();
+
+  for (std::uint64_t seq : row_seqs) {
+    const auto a = assessed.find(seq);
+    result.assessments.push_back(a == assessed.end() ? std::nullopt : std::optional(a->second));
+    const auto w = decided.find(seq);
+    result.warnings.push_back(w == decided.end() ? std::nullopt : std::optional(w->second));
+  }
+  return result;
+}
+
+std::vector<std::string> pipeline_trace_columns() {
+  std::vector<std::string> columns = kTraceColumns;
+  for (const auto* list :
+       {&kExtraTraceColumns, &wire::risk_column_names(), &wire::warning_column_names()}) {
+    columns.insert(columns.end(), list->begin(), list->end());
+  }
+  return columns;
+}
+
+void write_pipeline_trace_header(std::ostream& out) {
+  const std::vector<std::string> columns = pipeline_trace_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << '\n';
+}
+
+void write_pipeline_trace_row(std::ostream& out, const TraceRow& row,
+                              const std::optional<msg::RiskAssessment>& assessment,
+                              const std::optional<msg::RiderWarning>& warning) {
+  // The plant's columns exactly as the plant-only trace writes them, newline dropped.
+  std::ostringstream plant;
+  write_trace_row(plant, row);
+  std::string text = std::move(plant).str();
+  text.pop_back();
+  out << text;
+  const auto cells = [&](const std::vector<std::string>& values, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) out << ',' << (values.empty() ? "" : values[i]);
+  };
+  cells(assessment ? wire::risk_cells(*assessment) : std::vector<std::string>{},
+        wire::risk_column_names().size());
+  cells(warning ? wire::warning_cells(*warning) : std::vector<std::string>{},
+        wire::warning_column_names().size());
+  out << '\n';
+}
+
+void write_pipeline_trace_csv(const std::string& directory, const PipelineResult& result) {
+  std::filesystem::create_directories(directory);
+  const std::string path = (std::filesystem::path(directory) / "trace.csv").string();
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  write_pipeline_trace_header(out);
+  for (std::size_t i = 0; i < result.run.rows.size(); ++i) {
+    write_pipeline_trace_row(out, result.run.rows[i], result.assessments[i], result.warnings[i]);
+  }
+  if (!out) throw std::runtime_error("write failed: " + path);
+}
+
+}  // namespace leanguard::scenario
