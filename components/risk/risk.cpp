@@ -187,7 +187,8 @@ Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curv
 
 namespace {
 
-// max(E_f, E_r) - 1 and its roll derivative at a fixed roll rate.
+// max(E_f, E_r) - 1 and its roll derivative at a fixed roll rate. Only phi carries a derivative
+// (P = double in balance): the same numbers as a jet with constant r, u, p, at less work.
 struct Excess {
   double value = 0.0;
   double derivative = 0.0;
@@ -196,8 +197,7 @@ struct Excess {
 Excess excess(const PointConstants& k, double phi, double rate, double r, double u) {
   using J1 = Jet<1>;
   const Balance<J1> b =
-      balance<J1>(k, J1::variable(phi, 0), J1::constant(rate), J1::constant(r), J1::constant(u),
-                  J1::constant(k.sin_chest), J1::constant(k.cos_chest));
+      balance<J1, double>(k, J1::variable(phi, 0), rate, r, u, k.sin_chest, k.cos_chest);
   const J1& m = b.ef.a >= b.er.a ? b.ef : b.er;
   return {m.a - 1.0, m.d[0]};
 }
@@ -271,8 +271,7 @@ double lateral_force_zero(const PointConstants& k, double guess, double rate, do
   double lo = -kRollLimit_rad, hi = kRollLimit_rad, phi = std::clamp(guess, lo, hi);
   for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
     const Balance<J1> b =
-        balance<J1>(k, J1::variable(phi, 0), J1::constant(rate), J1::constant(r), J1::constant(u),
-                    J1::constant(k.sin_chest), J1::constant(k.cos_chest));
+        balance<J1, double>(k, J1::variable(phi, 0), rate, r, u, k.sin_chest, k.cos_chest);
     const double f = b.fy_sum.a, df = b.fy_sum.d[0];
     if (f == 0.0) return phi;
     if (f > 0.0) {
