@@ -31,6 +31,14 @@ runner="$bin_dir/batch_runner"
 scenarios="$repo/config/scenarios/paper"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
+# A batch_runner older than the trace's risk columns: rebuild once (build.sh) before the runs.
+probe="$out/.probe"
+if "$runner" "$scenarios/fig4_mu08.yaml" --out "$probe" > /dev/null 2>&1 &&
+   ! head -1 "$probe/trace.csv" | grep -q phi_equ_rad; then
+  echo "paper_figures.sh: $runner writes no risk columns: rebuilding" >&2
+  "$repo/launch_scripts/build.sh" >&2
+fi
+rm -rf "$probe"
 
 # figure | figure title
 FIGURES="fig4|Fig. 4: adhesion mu_max, 35 km/h, 40 m clothoid into R 60 m
