@@ -23,7 +23,7 @@ std::string check(const char* field, double value, double lo, double hi) {
 std::string invalid_field(const WarningSample& w) {
   if (w.level < 0 || w.level > 4) return "level: " + std::to_string(w.level) + " is no level";
   for (const std::string& problem :
-       {check("recommended_speed_mps", w.recommended_speed_mps, 0.0, kMaxSpeed_mps),
+       {check("recommended_speed_mps", w.recommended_speed_mps, 0.0, kMaxRecommendedSpeed_mps),
         check("binding_distance_m", w.binding_distance_m, 0.0, 1e6),
         check("time_to_binding_s", w.time_to_binding_s, 0.0, 1e6),
         check("level_since_s", w.level_since_s, 0.0, 1e7)}) {

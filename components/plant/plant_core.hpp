@@ -47,6 +47,9 @@ inline constexpr double kMaxAccelCommand_mps2 = 15.0;   // beyond any tyre's gri
 inline constexpr double kMaxChestCommand_rad = 0.7854;  // 45 deg, the scenario profiles' bound
 inline constexpr double kMaxCommandValidity_s = 10.0;
 inline constexpr double kMaxSpeed_mps = 85.0;  // the scenario loader's speed bound
+// A recommended speed may exceed what a scenario can ride: the risk estimator reports "no limit
+// found" as its 120 m/s search bound. Anything up to the bus's plausible speed is advice.
+inline constexpr double kMaxRecommendedSpeed_mps = 150.0;
 
 // Empty when the sample is valid, else the first offending field with the reason.
 std::string invalid_field(const WarningSample& sample);

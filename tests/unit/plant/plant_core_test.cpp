@@ -33,6 +33,11 @@ TEST(WarningValidation, AcceptsEveryLevelAndRejectsNonFiniteOrImpossible) {
   w = {};
   w.recommended_speed_mps = 200.0;
   EXPECT_NE(invalid_field(w).find("recommended_speed_mps"), std::string::npos);
+  // The risk estimator's "no limit found" (its 120 m/s search bound) is advice, not bad input:
+  // dropping it stalled every lockstep run on a straight.
+  w = {};
+  w.recommended_speed_mps = 120.0;
+  EXPECT_EQ(invalid_field(w), "");
   w = {};
   w.binding_distance_m = -1.0;
   EXPECT_NE(invalid_field(w).find("binding_distance_m"), std::string::npos);
