@@ -33,7 +33,9 @@ sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^duration_s:.*|duration_s: 30.0|" \
 # 1. Lockstep against the batch runner.
 lockstep_vs_batch() {
   local name="$1" scenario="$2" driver_args="$3"
-  "$BATCH" "$scenario" --out "$WORK/batch_$name" > "$LG_LOG_DIR/batch_$name.log" 2>&1
+  # --open-loop: the driver stands in for the arbiter and always answers NONE, so the batch
+  # reference must not feed its own warnings back to the rider either.
+  "$BATCH" "$scenario" --open-loop --out "$WORK/batch_$name" > "$LG_LOG_DIR/batch_$name.log" 2>&1
   lg_check "$name: batch runner exit 0" test $? -eq 0
   cut -d, -f"$SHARED_COLUMNS" "$WORK/batch_$name/trace.csv" > "$WORK/batch_$name.csv"
   local rows
