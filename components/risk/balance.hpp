@@ -233,7 +233,18 @@ struct Equilibrium {
   double roll_rate = 0.0;
   double ef = 0.0, er = 0.0;
   double ay = 0.0;
+  // False when no roll inside the search domain (|phi| <= 80 deg) balances kappa u^2 at the
+  // self-consistent rate, or the rate coupling did not settle: phi is then the domain bound on
+  // the demanded side and ef, er are those there (callers report it, never as a root).
+  bool found = true;
 };
+
+// How much solve_equilibrium checks a Newton result before accepting it. kFull: always verify
+// that it is the root of smallest |phi| on the demanded side (coarse scan from phi = 0), else
+// solve by bracketing. kOnSuspicion: verify only when Newton did not converge, ended on a rising
+// branch of F, or moved far from its (warm) start; the preview uses it, where every sample is
+// warm-started from its verified neighbour and a full scan per sample would cost the budget.
+enum class EquilibriumCheck { kFull, kOnSuspicion };
 
 // Which jet solve_equilibrium uses. kFast: phi carries the derivative, the r and u partials
 // come from ay_rate_partials; the same numbers as kAllDirections except that a roll rate of
@@ -244,7 +255,8 @@ enum class EquilibriumJet { kFast, kAllDirections };
 
 Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
                               double dcurvature_ds, double phi_guess, double rate_guess,
-                              EquilibriumJet jet = EquilibriumJet::kFast);
+                              EquilibriumJet jet = EquilibriumJet::kFast,
+                              EquilibriumCheck check = EquilibriumCheck::kOnSuspicion);
 
 double initial_roll(const VehicleConstants& v, double lateral_acceleration, double bank,
                     double chest_lean);

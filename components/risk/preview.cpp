@@ -32,6 +32,8 @@ struct SteadyProbe {
     k.yaw_acc = point->dcurvature_ds_1pm2 * speed * speed + point->curvature_1pm * 0.0;
     const detail::Equilibrium e = detail::solve_equilibrium(k, speed, point->curvature_1pm,
                                                             point->dcurvature_ds_1pm2, phi, rate);
+    // No balancing roll: the speed cannot be held on this curve, reported as the cap (10).
+    if (!e.found) return detail::utilization(detail::kMaxEllipse);
     phi = e.phi;
     rate = e.roll_rate;
     return detail::utilization(std::max(e.ef, e.er));
@@ -184,7 +186,9 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
     rate = e.roll_rate;
     ++assessed_before;
     ++out.points_assessed;
-    const double zeta = detail::utilization(std::max(e.ef, e.er));
+    // No balancing roll: the path cannot be followed at the predicted speed, reported as the cap
+    // (10) rather than the utilization at an arbitrary roll.
+    const double zeta = detail::utilization(e.found ? std::max(e.ef, e.er) : detail::kMaxEllipse);
     if (!out.exceedance_found && zeta >= 1.0) {
       out.exceedance_found = true;
       out.exceedance_s_m = h.s_m;

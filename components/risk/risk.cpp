@@ -87,30 +87,54 @@ struct EquilibriumEvaluation {
   double ef = 0.0, ef_phi = 0.0, er = 0.0, er_phi = 0.0;
 };
 
+// Grid of the bracketing scan from phi = 0 outward (about 1.1 deg): fine enough that two roots
+// closer than a cell are not expected in the balance's range of curvature (|F''/F'| = O(1)),
+// coarse enough that the scan of a 45 deg lean costs about 40 evaluations.
+constexpr double kScanStep_rad = 0.02;
+// Newton results further than this from their start are checked (kOnSuspicion): a warm start
+// from the neighbouring sample lands within a fraction of a degree on a genuine continuation.
+constexpr double kSuspiciousJump_rad = 0.05;
+// How far the physical root may lie from the point-mass roll atan(-(kappa u^2 + g sin(bank)) /
+// (g cos(bank))) before a jumped Newton result is checked: the r^2, gyroscopic and chest terms
+// put it up to ~0.09 rad away at 50 deg lean (sport_tourer, the bench's safe-speed probes).
+constexpr double kPointMassBand_rad = 0.15;
+constexpr int kMaxRateIterations = 40;
+
+struct EquilibriumProblem {
+  const PointConstants* k;
+  double speed, curvature, dcurvature_ds, target;
+  double f(const EquilibriumEvaluation& b) const { return b.ay - target; }
+  // p from implicit differentiation of F (paper eq. 3) at this evaluation's roll.
+  double rate_of(const EquilibriumEvaluation& b) const {
+    const double f_kappa = speed * b.ay_r - speed * speed;
+    const double f_speed = curvature * b.ay_r + b.ay_u - 2.0 * curvature * speed;
+    return std::abs(b.ay_phi) > 1e-9
+               ? -(f_kappa * dcurvature_ds * speed + f_speed * k->ax + b.ay_chest * k->chest_rate) /
+                     b.ay_phi
+               : 0.0;
+  }
+};
+
 template <class Evaluate>
-Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double curvature,
-                                   double dcurvature_ds, double phi_guess, double rate_guess,
-                                   Evaluate&& evaluate) {
-  const double target = curvature * speed * speed;
+Equilibrium newton_equilibrium(const EquilibriumProblem& q, double phi_guess, double rate_guess,
+                               Evaluate&& evaluate, bool& converged, bool& rising) {
+  const double target = q.target;
   double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
   double lo = -kRollLimit_rad, hi = kRollLimit_rad;
   double phi = std::clamp(std::isfinite(phi_guess) ? phi_guess : 0.0, lo, hi);
   Equilibrium e;
+  converged = false;
+  rising = false;
   for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
     const EquilibriumEvaluation b = evaluate(phi, rate);
     const double f = b.ay - target;
     const double f_phi = b.ay_phi;
-    const double f_kappa = speed * b.ay_r - speed * speed;
-    const double f_speed = curvature * b.ay_r + b.ay_u - 2.0 * curvature * speed;
-    const double f_chest = b.ay_chest;
-    const double next_rate =
-        std::abs(f_phi) > 1e-9
-            ? -(f_kappa * dcurvature_ds * speed + f_speed * k.ax + f_chest * k.chest_rate) / f_phi
-            : 0.0;
+    const double next_rate = q.rate_of(b);
     e.phi = phi;
     e.ef = b.ef;
     e.er = b.er;
     e.ay = b.ay;
+    rising = !(f_phi < 0.0);
     // p moves phi_equ only through second-order terms (about 0.05 rad per rad/s at most), so
     // 1e-7 rad/s leaves phi_equ within 1e-8 rad.
     const bool rate_settled = std::abs(next_rate - rate) <= 1e-7 * (1.0 + std::abs(rate));
@@ -123,9 +147,16 @@ Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double
         hi = phi;
       }
     }
-    if (f == 0.0 && rate_settled) break;
+    if (f == 0.0 && rate_settled) {
+      converged = true;
+      break;
+    }
     double next = f_phi < 0.0 ? phi - f / f_phi : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    bool newton_step = f_phi < 0.0;
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+      newton_step = false;
+    }
     const double step = next - phi;
     phi = next;
     if (rate_settled && (std::abs(step) < kNewtonAcceptStep_rad || hi - lo < kRollTolerance_rad)) {
@@ -134,10 +165,137 @@ Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double
       e.ef = std::min(b.ef + b.ef_phi * step, kMaxEllipse);
       e.er = std::min(b.er + b.er_phi * step, kMaxEllipse);
       e.ay = b.ay + f_phi * step;
+      // A collapsed bracket or a small bisection step (e.g. pressed against the domain bound
+      // with no root there) ends the loop too; only a small Newton step means |F| is small.
+      converged = newton_step && std::abs(step) < kNewtonAcceptStep_rad;
       break;
     }
   }
   return e;
+}
+
+// Whether phi is the first sign change of F(., rate) met going from phi = 0 toward the side F(0)
+// demands (a_y falls with the roll: F(0) > 0 means the root lies at positive roll). Checked on
+// the scan grid: no grid roll strictly between 0 and phi may have F of the other sign.
+template <class Value>
+bool is_first_root(const EquilibriumProblem& q, double phi, double rate, Value&& ay_value) {
+  const double f0 = ay_value(0.0, rate) - q.target;
+  if (f0 == 0.0) return std::abs(phi) < kNewtonAcceptStep_rad;
+  const double direction = f0 > 0.0 ? 1.0 : -1.0;
+  if (direction * phi < -kNewtonAcceptStep_rad) return false;  // on the wrong side of 0
+  for (double x = kScanStep_rad; x < direction * phi - kNewtonAcceptStep_rad; x += kScanStep_rad) {
+    if ((ay_value(direction * x, rate) - q.target) * f0 < 0.0) return false;
+  }
+  return true;
+}
+
+// phi_equ by bracketing: for a fixed rate, scan F from phi = 0 outward on the demanded side to
+// its first sign change, solve inside that cell by Newton kept in the bracket (bisection when a
+// step leaves it), then update p at the root; repeat until p settles (a fixed point of the
+// rate, which reacts to the roll at second order only, so a few rounds suffice).
+template <class Evaluate, class Value>
+Equilibrium bracketed_equilibrium(const EquilibriumProblem& q, double rate_guess,
+                                  Evaluate&& evaluate, Value&& ay_value) {
+  double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
+  Equilibrium e;
+  e.found = false;
+  for (int round = 0; round < kMaxRateIterations; ++round) {
+    EquilibriumEvaluation b;
+    const double f0 = ay_value(0.0, rate) - q.target;
+    const double direction = f0 >= 0.0 ? 1.0 : -1.0;
+    double inside = 0.0, outside = 0.0;  // F has the sign of f0 at inside, the other at outside
+    bool bracketed = f0 == 0.0;
+    double phi = 0.0;
+    if (!bracketed) {
+      for (double x = kScanStep_rad;; x += kScanStep_rad) {
+        const bool at_limit = x >= kRollLimit_rad;
+        const double trial = direction * (at_limit ? kRollLimit_rad : x);
+        if ((ay_value(trial, rate) - q.target) * f0 <= 0.0) {
+          outside = trial;
+          bracketed = true;
+          break;
+        }
+        inside = trial;
+        if (at_limit) break;
+      }
+    }
+    if (!bracketed) {  // no roll in the domain balances the demand at this rate
+      b = evaluate(direction * kRollLimit_rad, rate);
+      e.phi = direction * kRollLimit_rad;
+      e.roll_rate = rate;
+      e.ef = b.ef;
+      e.er = b.er;
+      e.ay = b.ay;
+      e.found = false;
+      return e;
+    }
+    if (f0 == 0.0) {
+      b = evaluate(0.0, rate);
+    } else {
+      phi = 0.5 * (inside + outside);
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        b = evaluate(phi, rate);
+        const double f = q.f(b);
+        if (f == 0.0) break;
+        if (f * f0 > 0.0) {
+          inside = phi;
+        } else {
+          outside = phi;
+        }
+        const double lo = std::min(inside, outside), hi = std::max(inside, outside);
+        double next = b.ay_phi != 0.0 ? phi - f / b.ay_phi : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const bool done = std::abs(next - phi) < kRollTolerance_rad || hi - lo < kRollTolerance_rad;
+        phi = next;
+        if (done) {
+          b = evaluate(phi, rate);
+          break;
+        }
+      }
+    }
+    const double next_rate = q.rate_of(b);
+    e.phi = phi;
+    e.ef = std::min(b.ef, kMaxEllipse);
+    e.er = std::min(b.er, kMaxEllipse);
+    e.ay = b.ay;
+    e.roll_rate = next_rate;
+    if (std::abs(next_rate - rate) <= 1e-7 * (1.0 + std::abs(rate))) {
+      // One more pass is not needed: p moved by less than its tolerance, which moves phi_equ by
+      // < 1e-8 rad (see newton_equilibrium); e.ay is the balance at phi with the previous rate.
+      e.found = true;
+      return e;
+    }
+    rate = next_rate;
+  }
+  return e;  // the rate did not settle: reported as not found
+}
+
+// evaluate: F and its partials (a jet); ay_value: a_y alone in plain doubles, for the scans,
+// which need only signs.
+template <class Evaluate>
+Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double curvature,
+                                   double dcurvature_ds, double phi_guess, double rate_guess,
+                                   EquilibriumCheck check, Evaluate&& evaluate) {
+  const double r_value = curvature * speed;
+  auto ay_value = [&](double phi, double rate) {
+    return balance_at(k, phi, rate, r_value, speed).ay;
+  };
+  const EquilibriumProblem q{&k, speed, curvature, dcurvature_ds, curvature * speed * speed};
+  bool converged = false, rising = false;
+  Equilibrium e = newton_equilibrium(q, phi_guess, rate_guess, evaluate, converged, rising);
+  // A jump from the (warm) start is normal in the safe-speed search, whose probes are far apart
+  // in speed; it is suspicious only if the result is far from the point-mass roll on the banked
+  // road too (kPointMassBand_rad; the glitch of docs/paper_studies.md was 11.6 deg off). The atan2
+  // is formed only after a jump: rare.
+  const bool suspicious = !converged || rising ||
+                          (!(std::abs(e.phi - phi_guess) <= kSuspiciousJump_rad) &&
+                           !(std::abs(e.phi - std::atan2(-(q.target + kG * k.sin_bank),
+                                                         kG * k.cos_bank)) <= kPointMassBand_rad));
+  if (check == EquilibriumCheck::kOnSuspicion && !suspicious) return e;
+  // Newton may land on a farther root or stall on a branch with no root (its start decides);
+  // keep its result (bit for bit) only when it is the physically connected root.
+  if (converged && !rising && is_first_root(q, e.phi, e.roll_rate, ay_value)) return e;
+  return bracketed_equilibrium(q, e.roll_rate, evaluate, ay_value);
 }
 
 }  // namespace
@@ -154,14 +312,15 @@ Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double
 // horizon sample this takes one or two evaluations.
 Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,
                               double dcurvature_ds, double phi_guess, double rate_guess,
-                              EquilibriumJet jet) {
+                              EquilibriumJet jet, EquilibriumCheck check) {
   const double r_value = curvature * speed;
   if (jet == EquilibriumJet::kFast && k.chest_rate == 0.0) {
     // The chest direction is multiplied by phi_r_dot = 0, so it is not formed; r and u enter
     // only a few terms (ay_rate_partials). About a third of the four-direction jet's work.
     using J1 = Jet<1>;
     return solve_equilibrium_with(
-        k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, [&](double phi, double rate) {
+        k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, check,
+        [&](double phi, double rate) {
           const Balance<J1> b = balance<J1, double>(k, J1::variable(phi, 0), rate, r_value, speed,
                                                     k.sin_chest, k.cos_chest);
           const RatePartials d = ay_rate_partials(k, b, rate, r_value, speed);
@@ -177,7 +336,8 @@ Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curv
   sr.d[3] = k.cos_chest;
   cr.d[3] = -k.sin_chest;
   return solve_equilibrium_with(
-      k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, [&](double phi, double rate) {
+      k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, check,
+      [&](double phi, double rate) {
         const Balance<J4> b =
             balance<J4>(k, J4::variable(phi, 0), J4::constant(rate), r, u, sr, cr);
         return EquilibriumEvaluation{b.ay.a, b.ay.d[0], b.ay.d[1], b.ay.d[2], b.ay.d[3],
@@ -344,8 +504,9 @@ RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& poi
       k, u, kappa, point.dcurvature_ds_1pm2,
       detail::initial_roll(vehicle.constants(), out.lateral_acceleration_mps2, point.bank_rad,
                            point.chest_lean_rad),
-      0.0, detail::EquilibriumJet::kAllDirections);
+      0.0, detail::EquilibriumJet::kAllDirections, detail::EquilibriumCheck::kFull);
   out.phi_equ_rad = eq.phi;
+  out.equilibrium_found = eq.found;
   out.roll_rate_radps = eq.roll_rate;
   out.utilization_equ = {detail::utilization(eq.ef), detail::utilization(eq.er)};
   const Balance<double> now = detail::balance_at(k, point.measured_roll_rad, eq.roll_rate, r, u);
@@ -373,7 +534,9 @@ RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& poi
   out.phi_max_rad = detail::interval_end(k, anchor, +1.0, eq.roll_rate, r, u);
   out.roll_margin_rad = std::min(point.measured_roll_rad - out.phi_min_rad,
                                  out.phi_max_rad - point.measured_roll_rad);
-  out.status = RiskStatus::kOk;
+  // No roll balances the path's demand: no lean follows it, whatever the grip (the interval is
+  // still the tyres', for display).
+  out.status = eq.found ? RiskStatus::kOk : RiskStatus::kNoAdmissibleLean;
   return out;
 }
 

@@ -22,7 +22,8 @@ enum class RiskStatus {
   kOk,
   // The set where both friction ellipses hold is empty: typically the longitudinal demand alone
   // exceeds an ellipse (RollAssessment::longitudinal_demand_exceeds_ellipse), else the yaw or
-  // bank demand leaves no roll at which both tyres have grip.
+  // bank demand leaves no roll at which both tyres have grip; or no roll balances the path's
+  // lateral demand at all (RollAssessment::equilibrium_found false).
   kNoAdmissibleLean,
   // A non-finite or physically impossible input; the numbers of the result are zeros.
   kInvalidInput,
@@ -133,6 +134,12 @@ struct RollAssessment {
   RiskStatus status = RiskStatus::kInvalidInput;
   bool longitudinal_demand_exceeds_ellipse = false;
   double phi_equ_rad = 0.0;  // a_y(phi_equ) = kappa u^2
+  // phi_equ is the root of smallest |phi| on the side a_y(0) - kappa u^2 demands (the one
+  // connected to phi = 0 at zero demand). False: no roll with |phi| <= 80 deg balances the
+  // demand (or the roll-rate coupling did not settle); status is then kNoAdmissibleLean,
+  // phi_equ the 80 deg bound on the demanded side, phi_min/phi_max the tyres' interval as usual
+  // (or, if that is empty too, the roll of least utilization).
+  bool equilibrium_found = false;
   // Admissible interval: connected set with E_f <= 1 and E_r <= 1 around the roll of least
   // utilization. Empty (kNoAdmissibleLean): both equal that roll.
   double phi_min_rad = 0.0;
