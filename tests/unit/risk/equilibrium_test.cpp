@@ -4,11 +4,13 @@
 // bisection in the first cell that changes sign; the library's Newton/bracketing is not used.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "components/risk/risk.hpp"
+#include "sim/model/dip_model.hpp"
 #include "tests/unit/risk/risk_test_support.hpp"
 
 namespace lr = leanguard::risk;
@@ -54,6 +56,44 @@ ScanRoot scan_first_root(const lr::RiskVehicle& v, const lr::OperatingPoint& p, 
   return {};
 }
 
+// a_y at roll phi from the plant's own rows (lateral, yaw, roll of sim/model, solved for a_y,
+// Fyf, Fyr as tests/unit/risk/brute_force_test.cpp does): independent of the library's balance.
+double plant_ay(const leanguard::model::DipModel& plant, const lr::OperatingPoint& p, double rate,
+                double phi) {
+  namespace lm = leanguard::model;
+  lm::DipState s;
+  s.speed_mps = p.speed_mps;
+  s.yaw_rate_radps = p.curvature_1pm * p.speed_mps;
+  s.roll_rad = phi;
+  s.chest_lean_rad = p.chest_lean_rad;
+  s.roll_rate_radps = rate;
+  s.chest_lean_rate_radps = p.chest_lean_rate_radps;
+  lm::DipInputs in;
+  in.bank_rad = p.bank_rad;
+  const double ax = p.longitudinal_acceleration_mps2;
+  const double r_dot = p.dcurvature_ds_1pm2 * p.speed_mps * p.speed_mps + p.curvature_1pm * ax;
+  const lm::Matrix5 m = plant.mass_matrix(s);
+  const lm::Vector5 f0 = plant.right_hand_side(s, in, ax);
+  lm::DipState sf = s, sr = s;
+  sf.front_lateral_force_n = 1.0;
+  sr.rear_lateral_force_n = 1.0;
+  const lm::Vector5 df = plant.right_hand_side(sf, in, ax) - f0;
+  const lm::Vector5 dr = plant.right_hand_side(sr, in, ax) - f0;
+  lm::Vector5 a0;
+  a0 << ax, -p.speed_mps * s.yaw_rate_radps, r_dot, 0.0, 0.0;
+  Eigen::Matrix3d a;
+  Eigen::Vector3d b;
+  const lm::Vector5 rhs = f0 - m * a0;
+  for (int i = 0; i < 3; ++i) {
+    const int row = lm::kRowY + i;
+    a(i, 0) = m(row, lm::kRowY);
+    a(i, 1) = -df[row];
+    a(i, 2) = -dr[row];
+    b[i] = rhs[row];
+  }
+  return a.fullPivLu().solve(b)[0];
+}
+
 lr::OperatingPoint fig9_bank3() {
   // docs/paper_studies.md, known glitch: fig9_bank3 at t = 6.64 s (paper vehicle, mu 0.4). The
   // old Newton (started at the point-mass roll) reported -0.33189 rad between neighbours at
@@ -86,6 +126,20 @@ TEST(RiskEquilibrium, Fig9Bank3GlitchIsTheConnectedRoot) {
   ASSERT_TRUE(s.found);
   EXPECT_NEAR(a.phi_equ_rad, s.phi, 1e-8);
   EXPECT_LT(std::abs(demand_residual(v, p, a.phi_equ_rad, a.roll_rate_radps, o)), 1e-7);
+  // The plant's rows, scanned on a 0.05 deg grid from 0 toward the demanded side: the first
+  // sign change of a_y - kappa u^2 is in the cell of phi_equ, and none is on the way.
+  const leanguard::model::DipModel plant(risk_test::vehicle("paper"));
+  const double target = p.curvature_1pm * p.speed_mps * p.speed_mps;
+  const double f0 = plant_ay(plant, p, a.roll_rate_radps, 0.0) - target;
+  const double direction = f0 > 0.0 ? 1.0 : -1.0;
+  double first = 0.0;
+  for (int i = 1; i <= 1600 && first == 0.0; ++i) {
+    const double x = direction * i * 0.05 * kDeg;
+    if ((plant_ay(plant, p, a.roll_rate_radps, x) - target) * f0 <= 0.0) first = x;
+  }
+  ASSERT_NE(first, 0.0);
+  EXPECT_LE(std::abs(a.phi_equ_rad - first), 0.05 * kDeg);
+  EXPECT_LT(std::abs(plant_ay(plant, p, a.roll_rate_radps, a.phi_equ_rad) - target), 1e-6);
   std::printf("fig9_bank3: phi_equ %.6f deg (scan %.6f deg), rate %.3e rad/s\n",
               a.phi_equ_rad / kDeg, s.phi / kDeg, a.roll_rate_radps);
 }
