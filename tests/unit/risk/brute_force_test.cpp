@@ -13,6 +13,7 @@
 
 #include "components/risk/risk.hpp"
 #include "sim/model/dip_model.hpp"
+#include "tests/unit/risk/plant_balance.hpp"
 #include "tests/unit/risk/risk_test_support.hpp"
 
 namespace lr = leanguard::risk;
@@ -33,42 +34,12 @@ struct PlantRoll {
   double ay = 0.0, ef = 0.0, er = 0.0;
 };
 
-// a_y, E_f, E_r at roll phi from the plant's rows Y, yaw, roll: M a = Q - h with
-// a = (ax, a_y - u r, r_dot, 0, 0); Q is affine in Fyf, Fyr (tyre states) and M a in a_y.
+// a_y, E_f, E_r at roll phi from the plant's own rows (plant_balance.hpp).
 PlantRoll plant_roll(const lm::DipModel& plant, const Case& c, double phi) {
   const lr::OperatingPoint& p = c.p;
-  lm::DipState s;
-  s.speed_mps = p.speed_mps;
-  s.yaw_rate_radps = p.curvature_1pm * p.speed_mps;
-  s.roll_rad = phi;
-  s.chest_lean_rad = p.chest_lean_rad;
-  s.roll_rate_radps = c.rate;
-  s.chest_lean_rate_radps = p.chest_lean_rate_radps;
-  lm::DipInputs in;
-  in.bank_rad = p.bank_rad;
-  const double ax = p.longitudinal_acceleration_mps2;
-  const double r_dot = p.dcurvature_ds_1pm2 * p.speed_mps * p.speed_mps + p.curvature_1pm * ax;
-  const lm::Matrix5 m = plant.mass_matrix(s);
-  const lm::Vector5 f0 = plant.right_hand_side(s, in, ax);
-  lm::DipState sf = s, sr = s;
-  sf.front_lateral_force_n = 1.0;
-  sr.rear_lateral_force_n = 1.0;
-  const lm::Vector5 df = plant.right_hand_side(sf, in, ax) - f0;
-  const lm::Vector5 dr = plant.right_hand_side(sr, in, ax) - f0;
-  lm::Vector5 a0;
-  a0 << ax, -p.speed_mps * s.yaw_rate_radps, r_dot, 0.0, 0.0;
-  // Rows Y, yaw, roll: M[:,v] a_y - df Fyf - dr Fyr = f0 - M a0.
-  Eigen::Matrix3d a;
-  Eigen::Vector3d b;
-  const lm::Vector5 rhs = f0 - m * a0;
-  for (int i = 0; i < 3; ++i) {
-    const int row = lm::kRowY + i;
-    a(i, 0) = m(row, lm::kRowY);
-    a(i, 1) = -df[row];
-    a(i, 2) = -dr[row];
-    b[i] = rhs[row];
-  }
-  const Eigen::Vector3d z = a.fullPivLu().solve(b);
+  const risk_test::PlantBalance balance = risk_test::plant_balance(plant, p, c.rate, phi);
+  const lm::DipState& s = balance.state;
+  const double ax = balance.ax_mps2;
   const Eigen::Vector2d fz = plant.normal_loads(s, p.bank_rad, ax);
   const double mass = plant.parameters().total_mass_kg();
   auto ellipse = [&](double fy, double fzi, double fx) {
@@ -82,7 +53,8 @@ PlantRoll plant_roll(const lm::DipModel& plant, const Case& c, double phi) {
     fxf = share * mass * ax;
     fxr = (1.0 - share) * mass * ax;
   }
-  return {z[0], ellipse(z[1], fz[0], fxf), ellipse(z[2], fz[1], fxr)};
+  return {balance.ay_mps2, ellipse(balance.front_lateral_force_n, fz[0], fxf),
+          ellipse(balance.rear_lateral_force_n, fz[1], fxr)};
 }
 
 // Linear interpolation of the zero of y between two grid rolls.

@@ -11,6 +11,7 @@
 
 #include "components/risk/risk.hpp"
 #include "sim/model/dip_model.hpp"
+#include "tests/unit/risk/plant_balance.hpp"
 #include "tests/unit/risk/risk_test_support.hpp"
 
 namespace lr = leanguard::risk;
@@ -57,41 +58,10 @@ ScanRoot scan_first_root(const lr::RiskVehicle& v, const lr::OperatingPoint& p, 
 }
 
 // a_y at roll phi from the plant's own rows (lateral, yaw, roll of sim/model, solved for a_y,
-// Fyf, Fyr as tests/unit/risk/brute_force_test.cpp does): independent of the library's balance.
+// Fyf, Fyr; plant_balance.hpp): independent of the library's balance.
 double plant_ay(const leanguard::model::DipModel& plant, const lr::OperatingPoint& p, double rate,
                 double phi) {
-  namespace lm = leanguard::model;
-  lm::DipState s;
-  s.speed_mps = p.speed_mps;
-  s.yaw_rate_radps = p.curvature_1pm * p.speed_mps;
-  s.roll_rad = phi;
-  s.chest_lean_rad = p.chest_lean_rad;
-  s.roll_rate_radps = rate;
-  s.chest_lean_rate_radps = p.chest_lean_rate_radps;
-  lm::DipInputs in;
-  in.bank_rad = p.bank_rad;
-  const double ax = p.longitudinal_acceleration_mps2;
-  const double r_dot = p.dcurvature_ds_1pm2 * p.speed_mps * p.speed_mps + p.curvature_1pm * ax;
-  const lm::Matrix5 m = plant.mass_matrix(s);
-  const lm::Vector5 f0 = plant.right_hand_side(s, in, ax);
-  lm::DipState sf = s, sr = s;
-  sf.front_lateral_force_n = 1.0;
-  sr.rear_lateral_force_n = 1.0;
-  const lm::Vector5 df = plant.right_hand_side(sf, in, ax) - f0;
-  const lm::Vector5 dr = plant.right_hand_side(sr, in, ax) - f0;
-  lm::Vector5 a0;
-  a0 << ax, -p.speed_mps * s.yaw_rate_radps, r_dot, 0.0, 0.0;
-  Eigen::Matrix3d a;
-  Eigen::Vector3d b;
-  const lm::Vector5 rhs = f0 - m * a0;
-  for (int i = 0; i < 3; ++i) {
-    const int row = lm::kRowY + i;
-    a(i, 0) = m(row, lm::kRowY);
-    a(i, 1) = -df[row];
-    a(i, 2) = -dr[row];
-    b[i] = rhs[row];
-  }
-  return a.fullPivLu().solve(b)[0];
+  return risk_test::plant_balance(plant, p, rate, phi).ay_mps2;
 }
 
 lr::OperatingPoint fig9_bank3() {
