@@ -11,3 +11,10 @@ leanguard_gtest(scenario_pipeline_tests
   LABELS scenario TIMEOUT 600)
 target_compile_definitions(scenario_pipeline_tests PRIVATE
   LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Grip: loss-of-grip moments against closed-form predictions (wet patch, speed ramp).
+leanguard_gtest(scenario_grip_tests
+  SOURCES grip_test.cpp
+  DEPS leanguard_scenario
+  LABELS scenario TIMEOUT 600)
+target_compile_definitions(scenario_grip_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
