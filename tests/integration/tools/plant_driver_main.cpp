@@ -8,7 +8,12 @@
 //     increasing, every state's PlantTruth (same seq, finite), and the plant's last health
 //     (samples_dropped as expected, jitter);
 //   - --bad-samples first sends one invalid RiderWarning and one invalid RiderCommand, which
-//     the plant must drop and count.
+//     the plant must drop and count;
+//   - --command "vehicle=2,from=2,until=4,accel=-2,valid=0.25" (repeatable; keys accel, chest,
+//     steer pick the overridden channels): an external rider that sends that RiderCommand once
+//     per sample while the sample's sim time is in [from, until], before answering the state;
+//   - --record ID=FILE (repeatable): also records vehicle ID's states, with ay and PlantTruth's
+//     first event appended (for tests/integration/plant_override.sh).
 // Ends when the plant's health says STOPPING (or its writer goes away); exit 0 when every
 // check passed, 1 otherwise.
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -18,7 +23,9 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
@@ -37,6 +44,47 @@ struct PerVehicle {
   msg::PlantTruth last_truth;
 };
 
+// One --command plan: the channels it overrides and when it is sent.
+struct CommandPlan {
+  msg::RiderCommand command;
+  double from_s = 0.0, until_s = 0.0;
+};
+
+// "vehicle=2,from=2,until=4,accel=-2,valid=0.25": throws std::invalid_argument naming the key.
+CommandPlan parse_plan(const std::string& text) {
+  CommandPlan plan;
+  plan.command.valid_for_s(0.25);
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--command: '" + item + "': no '='");
+    const std::string key = item.substr(0, eq);
+    const double value = std::stod(item.substr(eq + 1));
+    if (key == "vehicle") {
+      plan.command.vehicle_id(static_cast<std::uint32_t>(value));
+    } else if (key == "from") {
+      plan.from_s = value;
+    } else if (key == "until") {
+      plan.until_s = value;
+    } else if (key == "valid") {
+      plan.command.valid_for_s(value);
+    } else if (key == "accel") {
+      plan.command.override_longitudinal(true);
+      plan.command.longitudinal_accel_mps2(value);
+    } else if (key == "chest") {
+      plan.command.override_chest(true);
+      plan.command.chest_lean_cmd_rad(value);
+    } else if (key == "steer") {
+      plan.command.override_steer(true);
+      plan.command.steer_rad(value);
+    } else {
+      throw std::invalid_argument("--command: unknown key '" + key + "'");
+    }
+  }
+  return plan;
+}
+
 int run(int argc, char** argv) {
   std::string csv_file;
   std::uint32_t record_vehicle = 1;
@@ -47,6 +95,8 @@ int run(int argc, char** argv) {
   long long expect_states = -1;
   double timeout_s = 300.0;
   bool expect_jitter = false;
+  std::vector<std::string> plan_texts;
+  std::vector<std::string> record_texts;
   dds::NodeSpec spec{"plant_driver", "test tool: answers and records a plant's states"};
   spec.add_options = [&](CLI::App& app) {
     app.add_option("--csv", csv_file, "record the states of --record-vehicle here");
@@ -59,6 +109,10 @@ int run(int argc, char** argv) {
     app.add_option("--expect-states", expect_states, "states expected per vehicle (lockstep)");
     app.add_flag("--expect-jitter", expect_jitter, "the plant must report loop jitter");
     app.add_option("--timeout", timeout_s, "seconds before giving up");
+    app.add_option("--command", plan_texts,
+                   "vehicle=N,from=S,until=S[,accel=A][,chest=RAD][,steer=RAD][,valid=S]: send "
+                   "that RiderCommand once per sample in [from, until]");
+    app.add_option("--record", record_texts, "ID=FILE: also record vehicle ID's states there");
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     using namespace std::chrono;
@@ -79,6 +133,30 @@ int run(int argc, char** argv) {
                    "roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad\n");
     }
 
+    std::vector<CommandPlan> plans;
+    std::map<std::uint32_t, std::FILE*> records;
+    try {
+      for (const std::string& t : plan_texts) plans.push_back(parse_plan(t));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "plant_driver: %s\n", e.what());
+      return 2;
+    }
+    for (const std::string& t : record_texts) {
+      const auto eq = t.find('=');
+      std::FILE* f = eq == std::string::npos ? nullptr : std::fopen(t.substr(eq + 1).c_str(), "w");
+      if (!f) {
+        std::fprintf(stderr, "plant_driver: --record %s: need ID=FILE, writable\n", t.c_str());
+        return 2;
+      }
+      std::fprintf(f,
+                   "t_s,x_m,y_m,yaw_rad,speed_mps,lateral_speed_mps,yaw_rate_radps,ax_mps2,"
+                   "roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad,"
+                   "ay_mps2\n");
+      records[static_cast<std::uint32_t>(std::stoul(t.substr(0, eq)))] = f;
+    }
+    double last_command_t_s = -1.0;
+    std::uint64_t commands_sent = 0;
+
     dds::Reader<msg::VehicleState> states(node.participant, &node.counters);
     dds::Reader<msg::PlantTruth> truths(node.participant, &node.counters);
     dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
@@ -88,6 +166,10 @@ int run(int argc, char** argv) {
 
     const auto start = steady_clock::now();
     const auto give_up = start + duration_cast<nanoseconds>(duration<double>(timeout_s));
+    // The plant waits for this process's warning writer only: make sure the commands have a
+    // reader before the first state is answered, or the first ones would go nowhere.
+    if (!plans.empty() && !commands.wait_for_readers(1, seconds(20)))
+      fail("the plant's RiderCommand reader did not match within 20 s");
     if (bad_samples) {
       if (!warnings.wait_for_readers(1, seconds(20)) || !commands.wait_for_readers(1, seconds(20)))
         fail("the plant's readers did not match within 20 s");
@@ -152,6 +234,25 @@ int run(int argc, char** argv) {
                         s.chest_lean_rad(), s.chest_lean_rate_radps(), s.steer_rad());
           std::fputs(line, csv);
         }
+        if (const auto rec = records.find(s.vehicle_id()); rec != records.end()) {
+          std::fprintf(rec->second,
+                       "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                       "%.17g,%.17g\n",
+                       t, s.x_m(), s.y_m(), s.yaw_rad(), s.speed_mps(), s.lateral_speed_mps(),
+                       s.yaw_rate_radps(), s.ax_mps2(), s.roll_rad(), s.roll_rate_radps(),
+                       s.chest_lean_rad(), s.chest_lean_rate_radps(), s.steer_rad(), s.ay_mps2());
+        }
+        // The external rider: once per sample, before the answer that lets the plant step on.
+        if (t > last_command_t_s) {
+          last_command_t_s = t;
+          for (CommandPlan& plan : plans) {
+            if (t < plan.from_s || t > plan.until_s) continue;
+            plan.command.header().source_seq(seq);
+            plan.command.header().source_stamp(s.header().publish_stamp());
+            if (!commands.write(plan.command)) fail("command write refused");
+            ++commands_sent;
+          }
+        }
         if (!no_answer) {
           answer.vehicle_id(s.vehicle_id());
           answer.header().source_seq(seq);
@@ -190,6 +291,11 @@ int run(int argc, char** argv) {
       }
     }
     if (csv) std::fclose(csv);
+    for (auto& [id, f] : records) std::fclose(f);
+    if (!plans.empty()) {
+      std::printf("plant_driver: %llu commands sent\n",
+                  static_cast<unsigned long long>(commands_sent));
+    }
 
     const double span_s = static_cast<double>(last_ns - first_ns) * 1e-9;
     for (auto& [id, v] : vehicles) {
