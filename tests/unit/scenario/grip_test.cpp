@@ -194,9 +194,9 @@ TEST(GripWetPatch, SlideComesTheDetectorsDelayAfterTheFrontContactReachesThePatc
     sc.duration_s = t_c + 1.5;
     const double dt = 1.0 / sc.output_rate_hz;
     const ls::RunResult r = ls::run_scenario(sc);
-    const std::string label = c.vehicle + " R " + std::to_string(c.radius_m) + " " +
-                              std::to_string(c.speed_kmh) + " km/h, mu_y " +
-                              std::to_string(c.mu_wet);
+    std::ostringstream name;
+    name << c.vehicle << " R " << c.radius_m << " m " << c.speed_kmh << " km/h, mu_y " << c.mu_wet;
+    const std::string label = name.str();
     ASSERT_TRUE(r.first_event.has_value()) << label;
     const li::LossOfControlEvent& e = *r.first_event;
     EXPECT_EQ(e.kind, li::LossOfControlKind::kSlide) << label;
