@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots]
+#                 [--arbiter-latency-log FILE]
 # Runs one scenario through the four processes plus a recorder (docs/operations.md):
 # road_map (--road: the scenario's road), risk_estimator (the scenario's vehicle),
 # warning_arbiter and the recorder (DIR/recorded) are started and awaited RUNNING
@@ -8,18 +9,21 @@
 # (printed too) and PNG plots (gnuplot), logs in DIR/logs.
 # Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
 # (default build/bin; launch_scripts/build.sh is run when one is missing).
+# --arbiter-latency-log FILE: passed to warning_arbiter as --latency-log (every decision's
+# latency from the VehicleState's publication, CSV, written when the arbiter stops; docs/latency.md).
 # Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments; 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
-scenario="" mode=lockstep out="" plots=1
+scenario="" mode=lockstep out="" plots=1 latency_log=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --mode) [ $# -ge 2 ] || die2 "--mode needs a value"; mode="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-plots) plots=0; shift ;;
+    --arbiter-latency-log) [ $# -ge 2 ] || die2 "--arbiter-latency-log needs a value"; latency_log="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     -*) die2 "unknown option '$1' (try --help)" ;;
     *) [ -z "$scenario" ] || die2 "one scenario only (got '$scenario' and '$1')"; scenario="$1"; shift ;;
@@ -30,6 +34,12 @@ case "$mode" in lockstep|realtime) ;; *) die2 "--mode: '$mode' is neither lockst
 [ -f "$scenario" ] || die2 "$scenario: no such scenario file"
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 scenario_dir="$(dirname "$scenario")"
+arbiter_args=()
+if [ -n "$latency_log" ]; then
+  [ -d "$(dirname "$latency_log")" ] || die2 "--arbiter-latency-log: no such directory $(dirname "$latency_log")"
+  latency_log="$(cd "$(dirname "$latency_log")" && pwd)/$(basename "$latency_log")"
+  arbiter_args=(--latency-log "$latency_log")
+fi
 
 # A top-level scalar key of the scenario file (quotes and trailing comments removed).
 scenario_key() {
@@ -105,7 +115,7 @@ lg_start road_map "$bin/road_map" "${common[@]}" --road "$road"
 expect="road_map@$LG_LAST_PID"
 lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" "${risk_args[@]}"
 expect="$expect,risk_estimator@$LG_LAST_PID"
-lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}"
+lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}" "${arbiter_args[@]}"
 expect="$expect,warning_arbiter@$LG_LAST_PID"
 lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
   --out "$out/recorded"

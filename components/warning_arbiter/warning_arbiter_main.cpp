@@ -5,13 +5,20 @@
 // heartbeat_period_s, and UNAVAILABLE as soon as a vehicle's inputs stop. All logic is in
 // arbiter::Arbiter (components/arbiter); this file converts wire types, picks the clock and
 // wires the endpoints.
-//   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep] ...
+//   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep]
+//                   [--latency-log FILE [--latency-log-capacity N]] ...
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
@@ -36,12 +43,97 @@ struct VehicleOut {
   std::int64_t sent_monotonic_ns = 0;
 };
 
+// --latency-log: one row per decision, kept in memory for the whole run and written once at
+// the end, so that logging adds no I/O (and no allocation) to the path it measures.
+struct LatencyRow {
+  std::uint32_t vehicle_id;
+  std::uint64_t source_seq;
+  std::int64_t latency_ns;
+};
+
+class LatencyLog {
+ public:
+  // Opens (truncates) the file now, so that a path that cannot be written ends the node
+  // before the run rather than losing the run's figures at its end.
+  LatencyLog(const std::string& path, std::size_t capacity) : path_(path) {
+    file_.reset(std::fopen(path.c_str(), "w"));
+    if (!file_) {
+      throw dds::SetupError("--latency-log: cannot write " + path + ": " + std::strerror(errno));
+    }
+    rows_.reserve(capacity);
+  }
+  void record(std::uint32_t vehicle_id, std::uint64_t source_seq, std::int64_t latency_ns) {
+    if (rows_.size() == rows_.capacity()) {
+      ++overflow_;  // never grow: a reallocation would land in the measured path
+      return;
+    }
+    rows_.push_back({vehicle_id, source_seq, latency_ns});
+  }
+  // False (after logging why) when the file could not be written completely.
+  bool write() {
+    std::FILE* f = file_.get();
+    bool ok = std::fputs("vehicle_id,source_seq,latency_ns\n", f) >= 0;
+    for (const LatencyRow& r : rows_) {
+      ok = ok && std::fprintf(f, "%u,%llu,%lld\n", r.vehicle_id,
+                              static_cast<unsigned long long>(r.source_seq),
+                              static_cast<long long>(r.latency_ns)) > 0;
+    }
+    ok = std::fclose(file_.release()) == 0 && ok;
+    if (!ok) {
+      spdlog::error("--latency-log: writing {} failed", path_);
+      return false;
+    }
+    spdlog::info("latency log: {} decisions written to {}{}", rows_.size(), path_,
+                 overflow_ ? fmt::format(" ({} more not logged: --latency-log-capacity {} full)",
+                                         overflow_, rows_.capacity())
+                           : std::string());
+    return true;
+  }
+
+ private:
+  struct Closer {
+    void operator()(std::FILE* f) const {
+      if (f) std::fclose(f);
+    }
+  };
+  std::string path_;
+  std::unique_ptr<std::FILE, Closer> file_;
+  std::vector<LatencyRow> rows_;
+  std::uint64_t overflow_ = 0;
+};
+
 int run(int argc, char** argv) {
   arbiter::ArbiterNodeConfig node_config;
+  std::string latency_log_file;
+  std::size_t latency_log_capacity = 1u << 20;  // 87 min at 200 Hz, 24 MiB
 
   // Without --config the shipped node config applies (and through it config/risk.yaml).
   dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels",
                      "nodes/warning_arbiter.yaml"};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--latency-log", latency_log_file,
+                   "write every decision's latency to FILE at a clean stop, CSV "
+                   "vehicle_id,source_seq,latency_ns: the decision's stamp (CLOCK_MONOTONIC, "
+                   "taken after deciding, before the write; the RiderWarning's publish_stamp "
+                   "when published) minus the VehicleState's publish stamp (source_stamp); one "
+                   "row per assessment, published or not (realtime publishes on change). Kept "
+                   "in memory during the run (no I/O per decision)")
+        ->check(CLI::Validator(
+            [](std::string& path) -> std::string {
+              const auto dir = std::filesystem::path(path).parent_path();
+              if (path.empty() || std::filesystem::is_directory(path))
+                return "'" + path + "' is not a file name";
+              if (!dir.empty() && !std::filesystem::is_directory(dir))
+                return "no such directory: " + dir.string();
+              return {};
+            },
+            "FILE"));
+    app.add_option("--latency-log-capacity", latency_log_capacity,
+                   "decisions --latency-log keeps (reserved up front, 24 bytes each); later "
+                   "ones are counted, not logged")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 28))
+        ->capture_default_str();
+  };
   spec.read_config = [&](config::YamlMap& map) {
     node_config = arbiter::read_arbiter_node_config(map);
   };
@@ -56,6 +148,9 @@ int run(int argc, char** argv) {
     msg::RiderWarning wire;
     std::map<std::uint32_t, VehicleOut> out;
     std::uint64_t write_failures = 0;
+    std::unique_ptr<LatencyLog> latency_log;
+    if (!latency_log_file.empty())
+      latency_log = std::make_unique<LatencyLog>(latency_log_file, latency_log_capacity);
     double newest_sim_s = 0.0;  // lockstep: the simulation clock, from the assessments
 
     const auto publish = [&](const arbiter::Warning& w, bool heartbeat) {
@@ -107,10 +202,19 @@ int run(int argc, char** argv) {
         out[in.vehicle_id()].source = in.header();
         const arbiter::Warning w = core.decide(*converted, now_s);
         const VehicleOut& o = out[in.vehicle_id()];
-        if (lockstep || !o.ever_sent || !arbiter::same_message(w, o.sent)) publish(w, false);
-        node.counters.latency_us.record(
-            static_cast<double>(dds::monotonic_ns() - in.header().source_stamp().monotonic_ns()) *
-            1e-3);
+        // Latency ends at the decision's publish stamp (the Writer stamps it just before
+        // write(), as bare_chain's arbiter stage does), or, for a decision realtime does not
+        // publish, at the same point: after deciding, where the write would start.
+        std::int64_t decided_ns = 0;
+        if (lockstep || !o.ever_sent || !arbiter::same_message(w, o.sent)) {
+          publish(w, false);
+          decided_ns = wire.header().publish_stamp().monotonic_ns();
+        } else {
+          decided_ns = dds::monotonic_ns();
+        }
+        const std::int64_t latency_ns = decided_ns - in.header().source_stamp().monotonic_ns();
+        node.counters.latency_us.record(static_cast<double>(latency_ns) * 1e-3);
+        if (latency_log) latency_log->record(in.vehicle_id(), in.header().source_seq(), latency_ns);
         if (lockstep) {
           newest_sim_s = std::max(newest_sim_s, converted->sim_time_s);
           publish_changes(newest_sim_s);
@@ -157,6 +261,7 @@ int run(int argc, char** argv) {
         4.0;
     node.loop.run(std::chrono::nanoseconds(static_cast<std::int64_t>(tick_s * 1e9)));
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
+    if (latency_log && !latency_log->write()) return 1;
     return 0;
   });
 }
