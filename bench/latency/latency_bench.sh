@@ -66,6 +66,33 @@ busy_percent() {  # busy_percent "B0 T0" "B1 T1"
 }
 load1() { cut -d' ' -f1 /proc/loadavg; }
 
+# cpu_poll PIDFILE OUT: until killed, every 0.5 s writes to OUT each "name pid" of PIDFILE with
+# the newest CPU time (utime + stime, ms) seen while it ran, so the figure survives its exit.
+cpu_poll() {
+  local pidfile="$1" out="$2" name pid t tick
+  tick=$(getconf CLK_TCK)
+  declare -A last=()
+  while :; do
+    if [ -f "$pidfile" ]; then
+      while read -r name pid; do
+        t=$(awk -v k="$tick" '{ print int(($14 + $15) * 1000 / k) }' "/proc/$pid/stat" 2>/dev/null) && last[$name]=$t
+      done < "$pidfile"
+      for name in "${!last[@]}"; do echo "$name ${last[$name]}"; done > "$out.tmp" && mv "$out.tmp" "$out"
+    fi
+    sleep 0.5
+  done
+}
+# cpu_line FILE STATES: "name us/state ..." from cpu_poll's file, start-up included.
+cpu_line() {
+  [ -s "$1" ] || return 0
+  local line
+  line=$(sort "$1" | awk -v n="$2" '{ s = s sprintf(" %s %.0f", $1, $2 * 1000 / n); t += $2 }
+    END { printf "cpu per state (us, start-up included):%s; total %.0f", s, t * 1000 / n }')
+  echo "     $line"
+  cpu_lines+=("run $3 $4: $line")
+}
+declare -a cpu_lines=()
+
 # stats FILE: "n p50_us p99_us max_us" of a file of latencies in ns (one per line), nearest
 # rank; "0 - - -" when empty.
 stats() {
@@ -93,16 +120,21 @@ run_bare() {
   local args=(--dds-profiles "$profiles" --domain "$LEANGUARD_DOMAIN" --rate "$rate" --count "$count")
   load=$(load1)
   j0=$(cpu_jiffies)
+  : > "$dir/pids.txt"
+  cpu_poll "$dir/pids.txt" "$dir/cpu_ms.txt" &
+  local poller=$!
   # The chain's end first, its source last (it waits for its reader, then 1 s for the rest).
   lg_start bare_arbiter "$bin/bare_chain" --stage arbiter "${args[@]}" --out "$dir/latency_ns.txt"
   lg_start bare_risk "$bin/bare_chain" --stage risk "${args[@]}"
   lg_start bare_map "$bin/bare_chain" --stage map "${args[@]}"
   lg_start bare_source "$bin/bare_chain" --stage source "${args[@]}"
+  local stage
+  for stage in bare_arbiter bare_risk bare_map bare_source; do echo "${stage#bare_} ${LG_PID[$stage]}"; done > "$dir/pids.txt"
   local rc=0
   lg_wait bare_source $(( seconds + 60 )) || rc=$?
   sleep 0.5   # the last samples through the chain
-  local stage
   for stage in bare_arbiter bare_risk bare_map; do lg_stop "$stage" || rc=$?; done
+  kill "$poller" 2>/dev/null; wait "$poller" 2>/dev/null || true
   for stage in source map risk arbiter; do cp "$LG_LOG_DIR/bare_$stage.log" "$dir/"; done
   if [ "$rc" -ne 0 ] || [ ! -f "$dir/latency_ns.txt" ]; then
     echo "latency_bench: bare run $run failed (exit $rc); logs in $dir" >&2
@@ -110,6 +142,7 @@ run_bare() {
     touch "$dir/latency_ns.txt"
   fi
   row bare "$run" "$dir/latency_ns.txt" "$count" "$load" "$(busy_percent "$j0" "$(cpu_jiffies)")"
+  cpu_line "$dir/cpu_ms.txt" "$count" "$run" bare
 }
 
 run_leanguard() {
@@ -118,8 +151,11 @@ run_leanguard() {
   mkdir -p "$dir"
   load=$(load1)
   j0=$(cpu_jiffies)
+  cpu_poll "$dir/pids.txt" "$dir/cpu_ms.txt" &
+  local poller=$!
   "$repo/launch_scripts/run_scenario.sh" "$scenario" --mode realtime --out "$dir" --no-plots \
     --arbiter-latency-log "$dir/arbiter_latency.csv" > "$dir/console.log" 2>&1 || rc=$?
+  kill "$poller" 2>/dev/null; wait "$poller" 2>/dev/null || true
   local busy
   busy=$(busy_percent "$j0" "$(cpu_jiffies)")
   # The plant's own count of what it published (vehicle 1).
@@ -135,6 +171,7 @@ run_leanguard() {
     awk -F, 'NR > 1 && !seen[$1 "," $2]++ { print $3 }' "$dir/arbiter_latency.csv" > "$dir/latency_ns.txt"
   fi
   row leanguard "$run" "$dir/latency_ns.txt" "$published" "$load" "$busy"
+  cpu_line "$dir/cpu_ms.txt" "$published" "$run" leanguard
   [ "$hops" = 1 ] && [ -s "$dir/latency_ns.txt" ] && hop_split "$dir"
   return 0
 }
@@ -201,6 +238,7 @@ printf '  %s\n' "${rows[@]}"
 printf '  all bare      n %6d lost %5d  p50 %8s us  p99 %8s us  max %9s us\n' "$bn" "$(lost_of bare)" "$b50" "$b99" "$bmax"
 printf '  all leanguard n %6d lost %5d  p50 %8s us  p99 %8s us  max %9s us\n' "$ln" "$(lost_of leanguard)" "$l50" "$l99" "$lmax"
 [ "${#hop_lines[@]}" -gt 0 ] && printf '  leanguard %s\n' "${hop_lines[@]}"
+[ "${#cpu_lines[@]}" -gt 0 ] && printf '  %s\n' "${cpu_lines[@]}"
 awk -v b50="$b50" -v b99="$b99" -v bm="$bmax" -v l50="$l50" -v l99="$l99" -v lm="$lmax" 'BEGIN {
   if (b50 + 0 <= 0 || l50 + 0 <= 0) { print "ratio leanguard/bare: not available (a side has no samples)"; exit }
   printf "ratio leanguard/bare: p50 %.2f  p99 %.2f  max %.2f\n", l50 / b50, l99 / b99, lm / bm
