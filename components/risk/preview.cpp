@@ -149,8 +149,10 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
 
   const double u0 = state.speed_mps;
   const double ax = state.longitudinal_acceleration_mps2;
-  double phi = 0.0, rate = 0.0, phi_prev = 0.0, rate_prev = 0.0;
+  // The last three solved samples (index 0 newest): s, phi_equ, roll rate.
+  double hist_s[3] = {0.0, 0.0, 0.0}, hist_phi[3] = {0.0, 0.0, 0.0}, hist_rate[3] = {0.0, 0.0, 0.0};
   int assessed_before = 0;
+  double phi = 0.0;
   bool warm = false;
   const HorizonPoint* binding = nullptr;
   // The chest lean is held over the horizon and the bank changes only now and then: their
@@ -174,16 +176,37 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
                                  state.chest_lean_rad);
       warm = true;
     }
-    // Warm start: linear extrapolation from the two previous samples (exact on a clothoid to
-    // first order), so that one Newton evaluation usually suffices.
-    const double phi_start = assessed_before >= 2 ? 2.0 * phi - phi_prev : phi;
-    const double rate_start = assessed_before >= 2 ? 2.0 * rate - rate_prev : rate;
+    // Warm start: (phi_equ, p) extrapolated in s through the last three samples (Lagrange, so
+    // uneven spacing is fine). On a clothoid with ax held phi_equ is about kappa u^2 / g, i.e.
+    // quadratic in s, which a linear extrapolation misses by ~1e-4 rad per metre squared and
+    // costs two extra balance evaluations per sample (a Newton step and a roll-rate update); the
+    // quadratic one usually leaves both below the acceptance tolerances at the first evaluation.
+    // Where the road's curvature jumps the start is off either way and Newton (with the
+    // suspicion check) takes over.
+    double phi_start = phi, rate_start = assessed_before > 0 ? hist_rate[0] : 0.0;
+    const double x = h.s_m, x0 = hist_s[0], x1 = hist_s[1], x2 = hist_s[2];
+    if (assessed_before >= 3 && x > x0 && x0 > x1 && x1 > x2) {
+      const double l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
+      const double l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
+      const double l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+      phi_start = l0 * hist_phi[0] + l1 * hist_phi[1] + l2 * hist_phi[2];
+      rate_start = l0 * hist_rate[0] + l1 * hist_rate[1] + l2 * hist_rate[2];
+    } else if (assessed_before >= 2 && x > x0 && x0 > x1) {
+      const double w = (x - x0) / (x0 - x1);
+      phi_start = hist_phi[0] + w * (hist_phi[0] - hist_phi[1]);
+      rate_start = hist_rate[0] + w * (hist_rate[0] - hist_rate[1]);
+    }
     const detail::Equilibrium e = detail::solve_equilibrium(
         k, u, h.curvature_1pm, h.dcurvature_ds_1pm2, phi_start, rate_start);
-    phi_prev = phi;
-    rate_prev = rate;
     phi = e.phi;
-    rate = e.roll_rate;
+    for (int i = 2; i > 0; --i) {
+      hist_s[i] = hist_s[i - 1];
+      hist_phi[i] = hist_phi[i - 1];
+      hist_rate[i] = hist_rate[i - 1];
+    }
+    hist_s[0] = h.s_m;
+    hist_phi[0] = e.phi;
+    hist_rate[0] = e.roll_rate;
     ++assessed_before;
     ++out.points_assessed;
     // No balancing roll: the path cannot be followed at the predicted speed, reported as the cap

@@ -75,6 +75,20 @@ constexpr double kRollTolerance_rad = 1e-12;
 // Newton on phi converges quadratically (the balance is smooth, |F''/F'| = O(1)): a step below
 // this leaves an error of order step^2, far below the 1e-10 rad the results need.
 constexpr double kNewtonAcceptStep_rad = 1e-6;
+// Acceptance of the Newton iteration on (phi, p). Tight: a Newton step below 1e-6 rad (error
+// O(step^2)) with p settled to 1e-7 relative (moves phi_equ by < 1e-8 rad); assess_roll reports
+// p, so it uses these. Loose (preview and safe-speed probes, which report only utilizations):
+// a step below 1e-5 rad still leaves ~1e-10 rad, and p settled to 1e-5 relative moves phi_equ by
+// < 0.05 rad per rad/s x 1e-5 (1 + |p|), i.e. < 1e-6 rad (6e-5 deg) for |p| < 1 rad/s, against
+// the 0.01 deg the tests demand; it saves the second and third evaluation on most warm-started
+// samples (on a clothoid the first evaluation leaves a step of ~1e-6 rad and a rate change of
+// ~1e-6 rad/s).
+struct NewtonTolerance {
+  double step_rad;
+  double rate_relative;
+};
+constexpr NewtonTolerance kTightNewton{kNewtonAcceptStep_rad, 1e-7};
+constexpr NewtonTolerance kLooseNewton{1e-5, 3e-6};
 constexpr int kMaxNewton = 60;
 
 }  // namespace
@@ -117,7 +131,8 @@ struct EquilibriumProblem {
 
 template <class Evaluate>
 Equilibrium newton_equilibrium(const EquilibriumProblem& q, double phi_guess, double rate_guess,
-                               Evaluate&& evaluate, bool& converged, bool& rising) {
+                               const NewtonTolerance& tolerance, Evaluate&& evaluate,
+                               bool& converged, bool& rising) {
   const double target = q.target;
   double rate = std::isfinite(rate_guess) ? rate_guess : 0.0;
   double lo = -kRollLimit_rad, hi = kRollLimit_rad;
@@ -136,8 +151,9 @@ Equilibrium newton_equilibrium(const EquilibriumProblem& q, double phi_guess, do
     e.ay = b.ay;
     rising = !(f_phi < 0.0);
     // p moves phi_equ only through second-order terms (about 0.05 rad per rad/s at most), so
-    // 1e-7 rad/s leaves phi_equ within 1e-8 rad.
-    const bool rate_settled = std::abs(next_rate - rate) <= 1e-7 * (1.0 + std::abs(rate));
+    // the rate tolerance bounds its share of the error in phi_equ (kTightNewton, kLooseNewton).
+    const bool rate_settled =
+        std::abs(next_rate - rate) <= tolerance.rate_relative * (1.0 + std::abs(rate));
     rate = next_rate;
     e.roll_rate = rate;
     if (rate_settled) {  // the sign of F refers to the final balance only once p is settled
@@ -159,7 +175,7 @@ Equilibrium newton_equilibrium(const EquilibriumProblem& q, double phi_guess, do
     }
     const double step = next - phi;
     phi = next;
-    if (rate_settled && (std::abs(step) < kNewtonAcceptStep_rad || hi - lo < kRollTolerance_rad)) {
+    if (rate_settled && (std::abs(step) < tolerance.step_rad || hi - lo < kRollTolerance_rad)) {
       // Carry E and a_y to the accepted root to first order: error O(step^2).
       e.phi = phi;
       e.ef = std::min(b.ef + b.ef_phi * step, kMaxEllipse);
@@ -167,7 +183,7 @@ Equilibrium newton_equilibrium(const EquilibriumProblem& q, double phi_guess, do
       e.ay = b.ay + f_phi * step;
       // A collapsed bracket or a small bisection step (e.g. pressed against the domain bound
       // with no root there) ends the loop too; only a small Newton step means |F| is small.
-      converged = newton_step && std::abs(step) < kNewtonAcceptStep_rad;
+      converged = newton_step && std::abs(step) < tolerance.step_rad;
       break;
     }
   }
@@ -282,7 +298,9 @@ Equilibrium solve_equilibrium_with(const PointConstants& k, double speed, double
   };
   const EquilibriumProblem q{&k, speed, curvature, dcurvature_ds, curvature * speed * speed};
   bool converged = false, rising = false;
-  Equilibrium e = newton_equilibrium(q, phi_guess, rate_guess, evaluate, converged, rising);
+  Equilibrium e = newton_equilibrium(q, phi_guess, rate_guess,
+                                     check == EquilibriumCheck::kFull ? kTightNewton : kLooseNewton,
+                                     evaluate, converged, rising);
   // A jump from the (warm) start is normal in the safe-speed search, whose probes are far apart
   // in speed; it is suspicious only if the result is far from the point-mass roll on the banked
   // road too (kPointMassBand_rad; the glitch of docs/paper_studies.md was 11.6 deg off). The atan2
