@@ -234,6 +234,53 @@ TEST(Arbiter, MinimumOnTime) {
   EXPECT_EQ(w.level, Level::kNone);
 }
 
+// config/scenarios/too_fast_bend.yaml (issue 6, docs/arbiter.md section 3): LOW for a curve
+// ahead from t = 0, the rider brakes from t = 1.0 (so the preview, which holds ax, sees no
+// exceedance and the inputs ask for NONE), LOW drops to NONE once the hold (1 s) and the
+// minimum on-time (1.5 s) have passed, at t = 2.0; the rider releases the brake and accelerates,
+// the preview finds the exceedance again 2.1 s ahead and MEDIUM follows on the next sample.
+// Section 9's rules as written: the drop needs its hold, the rise needs nothing (there is no
+// minimum off-time), so the 5 ms NONE between LOW and MEDIUM is intended, not a glitch.
+TEST(Arbiter, DeEscalationAfterTheHoldThenImmediateEscalation) {
+  constexpr double dt = 0.005;  // 200 Hz, the scenario's rate
+  auto at = [&](std::uint64_t k, Assessment a) {
+    a.seq = k;
+    a.sim_time_s = dt * static_cast<double>(k);
+    return a;
+  };
+  Arbiter arbiter(config(/*hold_s=*/1.0, /*min_on_s=*/1.5));
+  Warning w;
+  for (std::uint64_t k = 0; k < 200; ++k) {  // t < 1.0: exceedance 4 s ahead -> LOW
+    const Assessment a = at(k, with_exceedance(calm(k), 4.0 - dt * static_cast<double>(k)));
+    w = arbiter.decide(a, a.sim_time_s);
+    ASSERT_EQ(w.level, Level::kLow) << k;
+  }
+  EXPECT_EQ(w.cause, Cause::kCurveAhead);
+  for (std::uint64_t k = 200; k < 399; ++k) {  // braking: nothing ahead; held for 1 s
+    const Assessment a = at(k, calm(k));
+    w = arbiter.decide(a, a.sim_time_s);
+    ASSERT_EQ(w.level, Level::kLow) << k;
+  }
+  // t = 2.0 (the hold's boundary, exact in the 0.005 s steps' rounding or not) or 2.005.
+  std::uint64_t k = 399;
+  for (; k < 402 && w.level == Level::kLow; ++k) {
+    const Assessment a = at(k, calm(k));
+    w = arbiter.decide(a, a.sim_time_s);
+  }
+  ASSERT_EQ(w.level, Level::kNone);
+  EXPECT_EQ(w.level_changes, 2u);
+  const double none_since = w.level_since_s;
+  EXPECT_NEAR(none_since, 2.0, dt + 1e-12);
+  // Next sample: exceedance 2.14 s ahead (MEDIUM's 3 s) -> MEDIUM at once.
+  const Assessment a = at(k, with_exceedance(calm(k), 2.14));
+  w = arbiter.decide(a, a.sim_time_s);
+  EXPECT_EQ(w.level, Level::kMedium);
+  EXPECT_EQ(w.cause, Cause::kCurveAhead);
+  EXPECT_EQ(w.level_changes, 3u);
+  EXPECT_DOUBLE_EQ(w.level_since_s, a.sim_time_s);
+  EXPECT_NEAR(w.level_since_s - none_since, dt, 1e-12);
+}
+
 TEST(Arbiter, NoHysteresisMeansImmediateDrop) {
   Arbiter arbiter(config(0.0, 0.0));
   EXPECT_EQ(arbiter.decide(with_util(calm(1), 0.8), 0.01).level, Level::kMedium);
