@@ -186,6 +186,97 @@ Balance<T> balance(const PointConstants& k, const T& phi, const P& p, const P& r
   return out;
 }
 
+// balance<Jet<1>, double> written out by hand for a still chest (chest_rate == 0, so every
+// chest-rate product q2 vanishes): value and d/dphi of each term in plain doubles, using
+// d(sin)/dphi = cos, dS/dphi = B, dB/dphi = -S, dJ/dphi = J_phi, d(dX/dphi)/dphi = -X. The
+// preview evaluates it ~320 times per assessment, and the jet spent about a third of its work
+// carrying derivatives through constants. Same formulas as balance() in another operation
+// order: the numbers agree with it to rounding (risk_fast_path_tests), not to the bit.
+inline Balance<Jet<1>> balance_still_chest(const PointConstants& k, double phi, double p, double r,
+                                           double u) {
+  using J1 = Jet<1>;
+  auto jet = [](double value, double derivative) {
+    J1 j;
+    j.a = value;
+    j.d[0] = derivative;
+    return j;
+  };
+  const VehicleConstants& v = *k.v;
+  const double sr = k.sin_chest, cr = k.cos_chest;
+  const double s = std::sin(phi), c = std::cos(phi);
+  const double st = s * cr + c * sr, ct = c * cr - s * sr;  // theta = phi + phi_r; d: ct, -st
+  const double a1 = v.h * s, b1 = v.h * c;                  // d: b1, -a1
+  const double a2 = v.hc * s + v.lc * st, b2 = v.hc * c + v.lc * ct;  // d: b2, -a2
+  const double S = v.mr * a1 + v.mc * a2, B = v.mr * b1 + v.mc * b2;  // d: B, -S
+  const double di = v.iry - v.irz, dc = v.icy - v.icz;
+  const double sc = s * c, sc_chest = st * ct;
+  const double d_sc = c * c - s * s, d_sc_chest = ct * ct - st * st;
+  const double j_roll =
+      2.0 * (v.mr * a1 * b1 + v.mc * a2 * b2) + 2.0 * di * sc + 2.0 * dc * sc_chest;
+  const double j_roll_d = 2.0 * (v.mr * (b1 * b1 - a1 * a1) + v.mc * (b2 * b2 - a2 * a2)) +
+                          2.0 * di * d_sc + 2.0 * dc * d_sc_chest;
+  const double j_chest = 2.0 * v.mc * v.lc * a2 * ct + 2.0 * dc * sc_chest;
+  const double J = v.mr * a1 * a1 + v.mc * a2 * a2 + v.iry * s * s + v.irz * c * c +
+                   v.icy * st * st + v.icz * ct * ct;  // dJ/dphi = j_roll
+  const double x = -v.irxz * c - v.icxz * ct;          // M_r,phi
+  const double xd = v.irxz * s + v.icxz * st;          // its phi derivative; d(xd)/dphi = -x
+  const double rr_pp = r * r + p * p;
+  double c_lat = S * rr_pp + v.mass * kG * k.sin_bank;
+  double c_lat_d = B * rr_pp;
+  if (k.literal_spin) {
+    c_lat += r * (v.spin_mass * u + v.gyro * r * s);
+    c_lat_d += r * (v.gyro * r * c);
+  }
+  const double c_yaw =
+      (S + v.gyro * s) * k.ax + J * k.yaw_acc + v.gyro * c * u * p + r * (j_roll * p) + xd * p * p;
+  const double c_yaw_d = (B + v.gyro * c) * k.ax + j_roll * k.yaw_acc - v.gyro * s * u * p +
+                         r * (j_roll_d * p) - x * p * p;
+  const double load = v.mass * kG * k.cos_bank;
+  const double fzf = (load * v.lr - B * k.ax) / v.wheelbase, fzf_d = S * k.ax / v.wheelbase;
+  const double fzr = (load * v.lf + B * k.ax) / v.wheelbase, fzr_d = -fzf_d;
+  const double overturn = v.tf * fzf + v.tr * fzr, overturn_d = v.tf * fzf_d + v.tr * fzr_d;
+  const double d_roll = -overturn * s - x * k.yaw_acc + v.gyro * c * u * r + 0.5 * j_roll * r * r +
+                        kG * (B * k.sin_bank + S * k.cos_bank);
+  const double d_roll_d = -overturn_d * s - overturn * c - xd * k.yaw_acc - v.gyro * s * u * r +
+                          0.5 * j_roll_d * r * r + kG * (-S * k.sin_bank + B * k.cos_bank);
+  const double omc = 1.0 - c;  // d: s
+  const double den = B + omc * (v.crown_weight * v.mass);
+  const double den_d = -S + s * (v.crown_weight * v.mass);
+  const double mix = v.crown_weight * c_lat + v.crown_difference * c_yaw;
+  const double mix_d = v.crown_weight * c_lat_d + v.crown_difference * c_yaw_d;
+  const double num = d_roll + omc * mix, num_d = d_roll_d + s * mix + omc * mix_d;
+  const double ay = -num / den;
+  const double ay_d = -(num_d + ay * den_d) / den;
+  Balance<J1> out;
+  out.ay = jet(ay, ay_d);
+  out.fzf = jet(fzf, fzf_d);
+  out.fzr = jet(fzr, fzr_d);
+  out.sin_roll = s;
+  out.cos_roll = c;
+  out.first_moment = S;
+  out.j_roll = j_roll;
+  out.j_chest = j_chest;
+  out.one_minus_cos = omc;
+  out.denominator = den;
+  const double fy_sum = v.mass * ay + c_lat, fy_sum_d = v.mass * ay_d + c_lat_d;
+  out.fy_sum = jet(fy_sum, fy_sum_d);
+  out.fyf =
+      jet((v.lr_arm * fy_sum + c_yaw) / v.arm_sum, (v.lr_arm * fy_sum_d + c_yaw_d) / v.arm_sum);
+  out.fyr =
+      jet((v.lf_arm * fy_sum - c_yaw) / v.arm_sum, (v.lf_arm * fy_sum_d - c_yaw_d) / v.arm_sum);
+  const double fx_total = v.mass * k.ax;
+  if (k.brake_distribution) {
+    out.fxf = k.front_share * fx_total;
+    out.fxr = fx_total - out.fxf;
+  } else {
+    out.fxf = fzf * k.ax / kG;
+    out.fxr = fzr * k.ax / kG;
+  }
+  out.ef = ellipse(k, out.fyf, out.fzf, out.fxf, out.long_f);
+  out.er = ellipse(k, out.fyr, out.fzr, out.fxr, out.long_r);
+  return out;
+}
+
 inline Balance<double> balance_at(const PointConstants& k, double phi, double p, double r,
                                   double u) {
   return balance<double>(k, phi, p, r, u, k.sin_chest, k.cos_chest);
@@ -194,8 +285,8 @@ inline Balance<double> balance_at(const PointConstants& k, double phi, double p,
 // d a_y / dr and d a_y / du (at fixed r) of a balance evaluated with P = double, as the
 // four-direction jet forms them: r and u enter only S r^2, the literal spin term, r dJ/dt,
 // G u p cos(phi), G u r cos(phi) and r^2 dJ/dphi / 2, so only those terms' partials are formed,
-// in the jet's operation order (the omitted ones are exact zeros), which keeps the roll rate and
-// hence every preview result bit-identical to the jet evaluation.
+// in the jet's operation order (the omitted ones are exact zeros): with balance<Jet<1>, double>
+// they are the four-direction jet's to the bit, with balance_still_chest to rounding.
 struct RatePartials {
   double d_r = 0.0, d_u = 0.0;
 };
@@ -246,11 +337,11 @@ struct Equilibrium {
 // warm-started from its verified neighbour and a full scan per sample would cost the budget.
 enum class EquilibriumCheck { kFull, kOnSuspicion };
 
-// Which jet solve_equilibrium uses. kFast: phi carries the derivative, the r and u partials
-// come from ay_rate_partials; the same numbers as kAllDirections except that a roll rate of
-// zero may come out as -0 instead of +0 (or back), and it needs chest_rate == 0 (it falls back
-// otherwise). kAllDirections: one four-direction jet; assess_roll uses it, so that its reported
-// rate is the original's to the sign bit.
+// Which jet solve_equilibrium uses. kFast: value and phi derivative from balance_still_chest,
+// the r and u partials from ay_rate_partials; the numbers of kAllDirections to rounding (not to
+// the bit: another operation order), and it needs chest_rate == 0 (it falls back otherwise).
+// kAllDirections: one four-direction jet; assess_roll uses it, so that its results are those of
+// the original formulation.
 enum class EquilibriumJet { kFast, kAllDirections };
 
 Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curvature,

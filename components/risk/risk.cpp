@@ -334,13 +334,13 @@ Equilibrium solve_equilibrium(const PointConstants& k, double speed, double curv
   const double r_value = curvature * speed;
   if (jet == EquilibriumJet::kFast && k.chest_rate == 0.0) {
     // The chest direction is multiplied by phi_r_dot = 0, so it is not formed; r and u enter
-    // only a few terms (ay_rate_partials). About a third of the four-direction jet's work.
+    // only a few terms (ay_rate_partials); the phi derivative is written out by hand
+    // (balance_still_chest). About a quarter of the four-direction jet's work.
     using J1 = Jet<1>;
     return solve_equilibrium_with(
         k, speed, curvature, dcurvature_ds, phi_guess, rate_guess, check,
         [&](double phi, double rate) {
-          const Balance<J1> b = balance<J1, double>(k, J1::variable(phi, 0), rate, r_value, speed,
-                                                    k.sin_chest, k.cos_chest);
+          const Balance<J1> b = balance_still_chest(k, phi, rate, r_value, speed);
           const RatePartials d = ay_rate_partials(k, b, rate, r_value, speed);
           return EquilibriumEvaluation{b.ay.a, b.ay.d[0], d.d_r,  d.d_u,    0.0,
                                        b.ef.a, b.ef.d[0], b.er.a, b.er.d[0]};
