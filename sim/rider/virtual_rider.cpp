@@ -54,6 +54,11 @@ VirtualRider::VirtualRider(model::VehicleParameters vehicle, RiderParameters par
       (f.crown_radius_m * p.rear_contact_behind_m + r.crown_radius_m * p.front_contact_ahead_m) /
       p.wheelbase_m();
   chest_ratio_ = mc * lc / first_moment_kgm_;
+  // Fy / Fz of each tyre per unit of (total lateral force / total load) in a steady turn.
+  const double lf = p.front_contact_ahead_m, lr = p.rear_contact_behind_m;
+  const double tpf = f.pneumatic_trail_m, tpr = r.pneumatic_trail_m;
+  front_force_share_ = (lr + tpr) / (lf + lr + tpr - tpf) * p.wheelbase_m() / lr;
+  rear_force_share_ = (lf - tpf) / (lf + lr + tpr - tpf) * p.wheelbase_m() / lf;
   front_force_authority_mps2_ =
       f.cornering_stiffness_per_rad * kG * p.rear_contact_behind_m / p.wheelbase_m();
 }
@@ -83,8 +88,8 @@ double VirtualRider::roll_rate_gain(double speed_mps) const {
 }
 
 double VirtualRider::roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
-                                double desired_roll_rad, double preview_curvature_1pm) const {
-  const double steer = vehicle_.wheelbase_m() * preview_curvature_1pm -
+                                double desired_roll_rad, double feedforward_steer_rad) const {
+  const double steer = feedforward_steer_rad -
                        roll_gain(speed_mps) * (roll_rad - desired_roll_rad) -
                        roll_rate_gain(speed_mps) * roll_rate_radps;
   return std::clamp(steer, -parameters_.roll.max_steer_rad, parameters_.roll.max_steer_rad);
@@ -113,6 +118,35 @@ double VirtualRider::steady_roll(double lateral_acceleration_mps2, double chest_
   double roll = -lean;  // left turn (a_y > 0) leans left: phi < 0
   if (parameters_.path.chest_lean_correction) roll -= chest_ratio_ * chest_lean_rad;
   return roll;
+}
+
+double VirtualRider::lateral_acceleration_for_roll(double roll_rad, double chest_lean_rad) const {
+  double lean = -roll_rad;
+  if (parameters_.path.chest_lean_correction) lean -= chest_ratio_ * chest_lean_rad;
+  if (!parameters_.path.tyre_width_correction) return kG * std::tan(lean);
+  // Inverse of steady_roll: the resultant runs from the CoG, hG - t above the crown centre
+  // along the vehicle's plane, to the contact point, t below the crown centre.
+  const double t = crown_radius_m_;
+  const double theta =
+      std::atan2((cog_height_m_ - t) * std::sin(lean), t + (cog_height_m_ - t) * std::cos(lean));
+  return kG * std::tan(theta) / (1.0 + spin_ratio_);
+}
+
+double VirtualRider::steady_steer(double speed_mps, double lateral_acceleration_mps2,
+                                  double roll_rad, double bank_rad) const {
+  const double u = scheduled_speed(speed_mps);
+  // Linear steady turn: yaw balance with the aligning moments splits the lateral force,
+  // Fyf (Lf - tp_f) = Fyr (Lr + tp_r); each tyre's slip angle then supplies what camber
+  // does not, Fy / Fz = k_alpha alpha - k_gamma phi; steer = L kappa + alpha_f - alpha_r.
+  const double g_normal = kG * std::cos(bank_rad);
+  const double demand = (lateral_acceleration_mps2 + kG * std::sin(bank_rad)) / g_normal;
+  const double front_alpha =
+      (front_force_share_ * demand + vehicle_.front_tyre.camber_stiffness_per_rad * roll_rad) /
+      vehicle_.front_tyre.cornering_stiffness_per_rad;
+  const double rear_alpha =
+      (rear_force_share_ * demand + vehicle_.rear_tyre.camber_stiffness_per_rad * roll_rad) /
+      vehicle_.rear_tyre.cornering_stiffness_per_rad;
+  return vehicle_.wheelbase_m() * lateral_acceleration_mps2 / (u * u) + front_alpha - rear_alpha;
 }
 
 double VirtualRider::resistance_feedforward_n(double speed_mps, double bank_rad,
@@ -153,8 +187,13 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
   const double ay = c.commanded_curvature_1pm * u * u;
   c.desired_roll_rad = std::clamp(steady_roll(ay, c.chest_lean_target_rad) - surface.bank_rad,
                                   -path.max_roll_rad, path.max_roll_rad);
+  // Steer feedforward: the steady steer of the preview turn at the roll that turn asks for.
+  const double preview_ay = c.preview_curvature_1pm * u * u;
+  const double preview_roll =
+      std::clamp(steady_roll(preview_ay, c.chest_lean_target_rad) - surface.bank_rad,
+                 -path.max_roll_rad, path.max_roll_rad);
   c.steer_rad = roll_steer(u, state.roll_rad, state.roll_rate_radps, c.desired_roll_rad,
-                           c.preview_curvature_1pm);
+                           steady_steer(u, preview_ay, preview_roll, surface.bank_rad));
 
   // Speed.
   const SpeedControlParameters& sp = parameters_.speed;

@@ -61,9 +61,17 @@ class VirtualRider {
   // Time derivative of the rider's integrators under `command` (conditional integration).
   RiderState state_rate(const model::DipState& state, const LanePosition& lane,
                         const RiderCommand& command, const RiderState& rider_state) const;
-  // Roll loop alone: the steer for a wanted roll (roll-step tests use it without the path).
+  // Roll loop alone: the steer for a wanted roll (roll-step tests use it without the path),
+  // around a feedforward steer (steady_steer of the turn the rider expects).
   double roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
-                    double desired_roll_rad, double preview_curvature_1pm) const;
+                    double desired_roll_rad, double feedforward_steer_rad) const;
+  // Steer that holds a steady turn at lateral acceleration a_y (= u^2 kappa) and roll roll_rad
+  // (from the road normal) on a road banked bank_rad: kinematic L kappa plus the slip angles
+  // the linear tyres need beside their camber force (MODEL.md section 4).
+  double steady_steer(double speed_mps, double lateral_acceleration_mps2, double roll_rad,
+                      double bank_rad) const;
+  // Inverse of steady_roll on a flat road: the lateral acceleration a roll holds.
+  double lateral_acceleration_for_roll(double roll_rad, double chest_lean_rad) const;
   // Chest-lean PD torque toward target_rad, clamped to the rider's strength (the chest alone is
   // an inverted pendulum on the main body: about +5.6 1/s unstable without it).
   double chest_torque(double chest_lean_rad, double chest_lean_rate_radps, double target_rad) const;
@@ -111,14 +119,16 @@ class VirtualRider {
   Profile speed_profile_;
   Profile chest_profile_;
   // Vehicle constants the laws use (MODEL.md section 3 notation).
-  double first_moment_kgm_ = 0.0;            // A = Mr h + Mc (hc + lc)
-  double roll_inertia_kgm2_ = 0.0;           // B11
-  double effective_mass_kg_ = 0.0;           // M plus the wheels' spin inertia / R_w^2
-  double spin_ratio_ = 0.0;                  // sum(i_w / R_w) / (M hG)
-  double crown_radius_m_ = 0.0;              // static-load weighted t
-  double cog_height_m_ = 0.0;                // hG upright
-  double chest_ratio_ = 0.0;                 // Mc lc / A
-  double front_force_authority_mps2_ = 0.0;  // C_f / M = k_alpha,f g Lr / L, per rad of steer
+  double first_moment_kgm_ = 0.0;   // A = Mr h + Mc (hc + lc)
+  double roll_inertia_kgm2_ = 0.0;  // B11
+  double effective_mass_kg_ = 0.0;  // M plus the wheels' spin inertia / R_w^2
+  double spin_ratio_ = 0.0;         // sum(i_w / R_w) / (M hG)
+  double crown_radius_m_ = 0.0;     // static-load weighted t
+  double cog_height_m_ = 0.0;       // hG upright
+  double chest_ratio_ = 0.0;        // Mc lc / A
+  double front_force_authority_mps2_ = 0.0;
+  double front_force_share_ = 0.0;  // (Fyf / Fzf) / (sum Fy / sum Fz), steady turn
+  double rear_force_share_ = 0.0;   // C_f / M = k_alpha,f g Lr / L, per rad of steer
 
   RiderState rider_state_;
   double s_guess_m_ = 0.0;

@@ -6,17 +6,22 @@ roll_control:
   damping_ratio: 0.8
   min_schedule_speed_mps: 2.0    # below this the 1/u^2 gains are held
   max_steer_deg: 30.0
-  # Multipliers on the model-based schedule (docs/rider.md). Above ~25 m/s the open-loop weave
-  # (v, r, phi_dot at 2 Hz) goes unstable; more roll-rate gain damps it. Rate gain alone
-  # overdamps the roll loop (a real pole near -1.2 1/s at 30 m/s: 2 s to settle), so the roll
-  # gain rises with it from 25 m/s: slowest roll-loop pole <= -2.5 1/s at 30-40 m/s for
-  # every shipped vehicle (stiffer gains at 20-25 m/s trip the steady-turn tests' grip). Tuned with the closed-loop eigenvalues (rider_tests): every eigenvalue has real
-  # part <= -0.155 (the speed PI's own pole) from 3 to 60 m/s; 2 deg roll steps settle within
-  # 1.5 s at 10-40 m/s.
+  # Multipliers on the model-based schedule (docs/rider.md "Gain schedule"), tuned on 2 deg
+  # roll steps (settling <= 1.42 s at 5-60 m/s, 1.46 s at 3 m/s, every shipped vehicle) and
+  # the closed-loop eigenvalues (rider_tests). Above ~25 m/s the kinematic 1/u^2 law
+  # overstates the steer authority; the roll gain and the roll-rate gain rise together: rate
+  # gain alone overdamps the roll loop (a slow pole), roll gain alone undamps the 3.4 Hz
+  # steer-roll mode of the vehicle without wheel spin (paper.yaml: real part -0.74 at 60 m/s
+  # with 10/14, -0.003 with 6/8). At 15-20 m/s the rate gain above 1 and the roll gain held
+  # at 1 keep a curvature step's entry inside the grip (60 m circle at 60 km/h on mu 0.8: front
+  # 0.95 at the peak, 0.995 with rate gain 1; too_fast_bend braked by its warning: front 0.976,
+  # rear 0.96, a slide with roll gain 1.5 at 20 m/s). At 25 m/s 1.5 / 2.5, not 3 / 4: without
+  # a reaction the same bend (1.06 g on mu 0.8) slides 0.7 s into it, not at its first metre,
+  # which leaves the STRONG warning its 2 s lead (tests/integration/scenario_warnings.sh).
   schedule:
-    speeds_mps: [15.0, 25.0, 30.0, 40.0, 60.0]
-    roll_gain_scale: [1.0, 1.0, 6.0, 6.0, 2.0]
-    roll_rate_gain_scale: [1.0, 3.0, 8.0, 8.0, 8.0]
+    speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
+    roll_gain_scale: [1.0, 1.0, 1.0, 1.5, 3.0, 6.0, 10.0, 10.0]
+    roll_rate_gain_scale: [1.0, 1.5, 1.8, 2.5, 4.0, 8.0, 14.0, 14.0]
 path_control:
   preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0

@@ -1,7 +1,7 @@
 // Steady turning (MODEL.md section 7 closed forms) as equilibria of the full model: on a circle
-// of radius R at speed u (r = u / R, left turn), Newton's method finds roll, steer, lateral
-// speed, tyre forces, rear drive force and chest torque (or chest lean) at which every
-// derivative of the model vanishes; the roll is compared with
+// of radius R at speed u (left turn), Newton's method (steady_turn_equilibrium.hpp) finds roll,
+// steer, lateral speed, tyre forces, rear drive force and chest torque (or chest lean) at which
+// every derivative of the model vanishes; the roll is compared with
 //   paper.yaml (t = 0, i_w = 0):  |phi| = atan(u^2 / (g R))
 //   sport_tourer:  theta = atan(a_y/g (1 + sum(i_w/R_w) / (M hG))), |phi| = theta +
 //                  asin(t sin(theta) / (hG - t)), t the load-weighted crown radius.
@@ -11,10 +11,12 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "sim/model/dip_model.hpp"
 #include "sim/model/vehicle_parameters_yaml.hpp"
+#include "tests/unit/model/steady_turn_equilibrium.hpp"
 
 namespace lm = leanguard::model;
 
@@ -28,68 +30,11 @@ lm::VehicleParameters vehicle(const std::string& name) {
                                      name + ".yaml");
 }
 
-struct Equilibrium {
-  lm::DipState state;
-  lm::DipInputs inputs;
-  double residual = 0.0;
-};
+using Equilibrium = lm::test::SteadyTurnEquilibrium;
 
-// Unknowns z = (phi, delta, v, Fyf, Fyr, Fx_rear, chest) where chest is phi_r (free chest,
-// Mrider = 0) or Mrider (chest held at chest_lean_rad).
 Equilibrium steady_turn(const lm::DipModel& model, double speed_mps, double radius_m,
                         bool chest_free, double chest_lean_rad = 0.0) {
-  const double mu = 1.2;  // far from saturation: the linear tyre range
-  auto assemble = [&](const Eigen::Matrix<double, 7, 1>& z, lm::DipState& s, lm::DipInputs& in) {
-    s = lm::DipState{};
-    s.speed_mps = speed_mps;
-    s.yaw_rate_radps = speed_mps / radius_m;
-    s.roll_rad = z[0];
-    s.lateral_speed_mps = z[2];
-    s.front_lateral_force_n = z[3];
-    s.rear_lateral_force_n = z[4];
-    s.chest_lean_rad = chest_free ? z[6] : chest_lean_rad;
-    in = lm::DipInputs{};
-    in.steer_rad = z[1];
-    in.rear_longitudinal_force_n = z[5];
-    in.rider_torque_nm = chest_free ? 0.0 : z[6];
-    in.front_adhesion = in.rear_adhesion = {mu, mu};
-  };
-  auto residual = [&](const Eigen::Matrix<double, 7, 1>& z) {
-    lm::DipState s;
-    lm::DipInputs in;
-    assemble(z, s, in);
-    const lm::StateVector dx = model.derivative(s.to_vector(), in);
-    Eigen::Matrix<double, 7, 1> f;
-    f << dx[lm::kSpeed], dx[lm::kLateralSpeed], dx[lm::kYawRate], dx[lm::kRollRate],
-        dx[lm::kChestLeanRate], dx[lm::kFrontLateralForce] / 1e3, dx[lm::kRearLateralForce] / 1e3;
-    return f;
-  };
-  const lm::VehicleParameters& p = model.parameters();
-  const double ay = speed_mps * speed_mps / radius_m;
-  Eigen::Matrix<double, 7, 1> z;
-  const double total_lateral_n = p.total_mass_kg() * ay;
-  z << -std::atan(ay / kG), p.wheelbase_m() / radius_m, 0.0,
-      total_lateral_n * p.rear_contact_behind_m / p.wheelbase_m(),
-      total_lateral_n * p.front_contact_ahead_m / p.wheelbase_m(), 100.0, 0.0;
-  const Eigen::Matrix<double, 7, 1> scale =
-      (Eigen::Matrix<double, 7, 1>() << 1e-2, 1e-3, 1e-2, 10.0, 10.0, 10.0, 1e-2).finished();
-  for (int iteration = 0; iteration < 60; ++iteration) {
-    const Eigen::Matrix<double, 7, 1> f = residual(z);
-    if (f.lpNorm<Eigen::Infinity>() < 1e-11) break;
-    Eigen::Matrix<double, 7, 7> j;
-    for (int k = 0; k < 7; ++k) {
-      Eigen::Matrix<double, 7, 1> a = z, b = z;
-      const double h = 1e-6 * scale[k];
-      a[k] += h;
-      b[k] -= h;
-      j.col(k) = (residual(a) - residual(b)) / (2.0 * h);
-    }
-    z -= j.fullPivLu().solve(f);
-  }
-  Equilibrium e;
-  assemble(z, e.state, e.inputs);
-  e.residual = residual(z).lpNorm<Eigen::Infinity>();
-  return e;
+  return lm::test::steady_turn_equilibrium(model, speed_mps, radius_m, chest_free, chest_lean_rad);
 }
 
 struct Turn {
@@ -176,9 +121,9 @@ TEST(SteadyTurn, PaperVehicleExactRollBalanceWithYawRateSquaredTerms) {
                    p.main_body.inertia.zz_kgm2 + p.chest.inertia.yy_kgm2 - p.chest.inertia.zz_kgm2;
   for (const Turn& turn : kAllTurns) {
     const double u = turn.speed_kmh / 3.6;
-    const double r = u / turn.radius_m;
     const Equilibrium e = steady_turn(model, u, turn.radius_m, false, 0.0);
     ASSERT_LT(e.residual, 1e-9);
+    const double r = e.state.yaw_rate_radps;  // sqrt(u^2 + v^2) / R
     const double phi = e.state.roll_rad;
     const double balance = kG * a * std::sin(phi) + u * r * a * std::cos(phi) +
                            r * r * k * std::sin(phi) * std::cos(phi);
@@ -222,6 +167,33 @@ TEST(SteadyTurn, FormulaErrorVanishesForGentleTurns) {
     previous = error;
   }
   EXPECT_LT(previous, 1e-3 * kDeg);
+}
+
+// The closed forms over the closed-loop tests' whole grid (R 30 / 60 / 120 m, 30-90 km/h every
+// 10 km/h with u^2 / R <= 0.6 mu g, mu 1.2): within 0.3 deg where kappa u <= 0.3 rad/s; beyond,
+// the error (docs/model.md section 5) is the r^2 terms, which the exact balance test covers.
+TEST(SteadyTurn, ClosedFormsOverTheSteadyTurnGrid) {
+  const lm::VehicleParameters paper = vehicle("paper");
+  const lm::VehicleParameters tourer = vehicle("sport_tourer");
+  const lm::DipModel paper_model(paper), tourer_model(tourer);
+  for (double radius : {30.0, 60.0, 120.0}) {
+    for (double kmh = 30.0; kmh <= 90.0; kmh += 10.0) {
+      const double u = kmh / 3.6;
+      if (u * u / radius > 0.6 * 1.2 * kG) continue;
+      const Equilibrium p = steady_turn(paper_model, u, radius, false);
+      const Equilibrium t = steady_turn(tourer_model, u, radius, false);
+      ASSERT_LT(std::max(p.residual, t.residual), 1e-9);
+      const double paper_error = std::atan(u * u / (kG * radius)) + p.state.roll_rad;
+      const double tourer_error = tyre_width_and_spin_roll(tourer, u, radius) + t.state.roll_rad;
+      if (u / radius <= 0.3) {
+        EXPECT_LT(std::abs(paper_error), 0.3 * kDeg) << "R " << radius << " " << kmh;
+        EXPECT_LT(std::abs(tourer_error), 0.3 * kDeg) << "R " << radius << " " << kmh;
+      }
+      std::cout << "[ R " << radius << " m, " << kmh << " km/h (kappa u " << u / radius
+                << "): closed form minus model, paper " << paper_error / kDeg
+                << " deg, sport_tourer " << tourer_error / kDeg << " deg ]\n";
+    }
+  }
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 // runner rides it. The roll loop is the inner loop; the step is in its reference phi_des, with
 // the path loop open (phi_des is the path loop's output, not free inside it) and the rider's
 // other loops active: chest PD (the chest alone is an unstable inverted pendulum on the body,
-// about +5.6 1/s) and a drive force holding the speed. The steer feedforward is the curvature
-// of the wanted lean, L kappa_ref with kappa_ref = -g tan(phi_ref) / u^2, as the rider's law
-// has it (L kappa_p).
+// about +5.6 1/s) and a drive force holding the speed. The steer feedforward is the rider's
+// steady steer for the wanted roll (VirtualRider::steady_steer at the lateral acceleration that
+// roll holds, with tyre width, wheel spin and the tyres' slip beside camber), as the rider's
+// law has it for the preview turn; the truth is the plant's roll, so a wrong feedforward shows
+// as a steady offset.
 // Settling: the roll stays within 5 % of the step (0.1 deg) of the reference from the settling
 // time to the end of a 4 s run (so a steady offset counts as not settled).
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <iostream>
 
 #include "sim/integrator/rk4_simulator.hpp"
+#include "tests/unit/model/steady_turn_equilibrium.hpp"
 #include "tests/unit/rider/closed_loop.hpp"
 
 namespace lm = leanguard::model;
@@ -29,7 +32,8 @@ double settling_time_s(const lm::DipModel& model, const lr::VirtualRider& rider,
   lm::DipState s;
   s.speed_mps = u;
   leanguard::integrator::Rk4Simulator sim(model, s, 0.0, 1e-3);
-  const double kappa = -lm::kGravity_mps2 * std::tan(reference) / (u * u);
+  const double feedforward_rad =
+      rider.steady_steer(u, rider.lateral_acceleration_for_roll(reference, 0.0), reference, 0.0);
   const double dt = 0.005;
   const auto& p = model.parameters();
   double last_outside_s = 0.0;
@@ -37,8 +41,8 @@ double settling_time_s(const lm::DipModel& model, const lr::VirtualRider& rider,
     const lm::DipState now = sim.state();
     lm::DipInputs in;
     in.front_adhesion = in.rear_adhesion = {1.2, 1.2};
-    in.steer_rad =
-        rider.roll_steer(now.speed_mps, now.roll_rad, now.roll_rate_radps, reference, kappa);
+    in.steer_rad = rider.roll_steer(now.speed_mps, now.roll_rad, now.roll_rate_radps, reference,
+                                    feedforward_rad);
     in.rider_torque_nm = rider.chest_torque(now.chest_lean_rad, now.chest_lean_rate_radps, 0.0);
     // Hold the speed: drive force against drag and rolling resistance.
     in.rear_longitudinal_force_n =
@@ -58,20 +62,52 @@ TEST_P(RollStep, TwoDegreeStepSettlesWithinOneAndAHalfSeconds) {
   const lm::DipModel model(lr::test::vehicle(GetParam()));
   const lr::VirtualRider rider(model.parameters(), lr::test::default_rider(),
                                lr::test::straight_road(), lr::Profile(10.0));
-  for (double u : {10.0, 20.0, 30.0, 40.0}) {
+  // 3-10 m/s every 1 m/s, then every 2.5 m/s to 60 m/s: the whole of MODEL.md's speed range.
+  double worst_s = 0.0, worst_speed = 0.0;
+  for (double u = 3.0; u <= 60.0 + 1e-9; u += (u < 10.0 - 1e-9 ? 1.0 : 2.5)) {
     const double t = settling_time_s(model, rider, u);
     EXPECT_LT(t, 1.5) << GetParam() << " at " << u << " m/s";
-    std::cout << "[ " << GetParam() << " " << u << " m/s: settled (0.1 deg band) at " << t
-              << " s ]\n";
+    if (t > worst_s) {
+      worst_s = t;
+      worst_speed = u;
+    }
   }
-  // Outside the tested range, for the record (docs/rider.md): 5 and 60 m/s.
-  for (double u : {5.0, 60.0}) {
-    std::cout << "[ " << GetParam() << " " << u << " m/s (not asserted): settled at "
-              << settling_time_s(model, rider, u) << " s ]\n";
-  }
+  std::cout << "[ " << GetParam() << ": slowest settling (0.1 deg band) " << worst_s << " s at "
+            << worst_speed << " m/s ]\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedVehicles, RollStep,
                          ::testing::Values("sport_tourer", "scooter", "paper"));
+
+// The feedforward against the full model's own steady turn (Newton on the state derivatives,
+// tests/unit/model/steady_turn_equilibrium.hpp, nothing of the rider): on the circle the rider
+// expects for a roll (radius u^2 / a_y), the model's equilibrium has that roll and needs that
+// steer. Small and moderate rolls, where the closed forms' r^2 terms are small.
+TEST(SteadySteer, MatchesTheModelsSteadyTurn) {
+  for (const std::string name : {"sport_tourer", "scooter", "paper"}) {
+    const lm::DipModel model(lr::test::vehicle(name));
+    const lr::VirtualRider rider(model.parameters(), lr::test::default_rider(),
+                                 lr::test::straight_road(), lr::Profile(10.0));
+    for (double u : {5.0, 10.0, 20.0, 40.0}) {
+      for (double roll_deg : {-2.0, -10.0}) {  // left turns
+        const double roll = roll_deg * kDeg;
+        const double ay = rider.lateral_acceleration_for_roll(roll, 0.0);
+        EXPECT_NEAR(rider.steady_roll(ay, 0.0), roll, 1e-12);  // the two are inverses
+        const auto e = lm::test::steady_turn_equilibrium(model, u, u * u / ay, false, 0.0);
+        ASSERT_LT(e.residual, 1e-9);
+        const double steer = rider.steady_steer(u, ay, roll, 0.0);
+        std::cout << "[ " << name << " " << u << " m/s, roll " << roll_deg << ": model roll "
+                  << e.state.roll_rad / kDeg << " deg, steer " << e.inputs.steer_rad
+                  << " rad, feedforward " << steer << " rad, kinematic "
+                  << model.parameters().wheelbase_m() * ay / (u * u) << " ]\n";
+        // 0.1 deg: the roll step's band; the r^2 terms are worth 0.09 deg at 10 deg and 5 m/s.
+        EXPECT_NEAR(e.state.roll_rad, roll, 0.1 * kDeg) << name << " " << u;
+        // The kinematic L kappa alone is 2-60 % off.
+        EXPECT_NEAR(steer, e.inputs.steer_rad, 0.005 * std::abs(e.inputs.steer_rad))
+            << name << " " << u << " m/s, roll " << roll_deg;
+      }
+    }
+  }
+}
 
 }  // namespace

@@ -2,8 +2,9 @@
 // the rider-vehicle loop linearized about straight running at 3-60 m/s (central-difference
 // Jacobian of the continuous closed loop, eigenvalues by Eigen::EigenSolver) has every
 // eigenvalue in the open left half-plane, except the x position's own zero (x feeds nothing
-// back on a straight road: its row and column are removed). A 2 deg roll-step reference
-// through the roll loop settles within 1.5 s on the full nonlinear model.
+// back on a straight road: its row and column are removed); the oscillatory steer-roll modes
+// (above 5 rad/s) moreover decay with a time constant of at most 2 s. The roll step is in
+// roll_step_test.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -62,19 +63,33 @@ class StraightRunningStability : public ::testing::TestWithParam<std::string> {}
 TEST_P(StraightRunningStability, EveryEigenvalueInTheOpenLeftHalfPlane) {
   const std::string name = GetParam();
   double worst_overall = -1e9;
+  double worst_oscillatory = -1e9, worst_oscillatory_speed = 0.0;
   for (double u = 3.0; u <= 60.0 + 1e-9; u += 1.0) {
     double residual = 0.0;
     const Eigen::VectorXcd ev = closed_loop_eigenvalues(name, u, &residual);
     ASSERT_LT(residual, 1e-9) << name << " at " << u << " m/s is not an equilibrium";
     double worst = -1e9;
-    for (int i = 0; i < ev.size(); ++i) worst = std::max(worst, ev[i].real());
+    for (int i = 0; i < ev.size(); ++i) {
+      worst = std::max(worst, ev[i].real());
+      // The steer-roll ("weave") modes above ~1 Hz: the schedule must keep them damped, not
+      // merely stable (time constant <= 2 s), or the roll step rings.
+      if (std::abs(ev[i].imag()) > 5.0) {
+        EXPECT_LT(ev[i].real(), -0.5) << name << " at " << u << " m/s: " << ev[i];
+        if (ev[i].real() > worst_oscillatory) {
+          worst_oscillatory = ev[i].real();
+          worst_oscillatory_speed = u;
+        }
+      }
+    }
     worst_overall = std::max(worst_overall, worst);
     EXPECT_LT(worst, 0.0) << name << " at " << u << " m/s: eigenvalues\n" << ev;
     if (std::fmod(u, 10.0) < 1e-9 || u == 3.0) {
       std::cout << "[ " << name << " " << u << " m/s: largest real part " << worst << " ]\n";
     }
   }
-  std::cout << "[ " << name << ": largest real part over 3-60 m/s " << worst_overall << " ]\n";
+  std::cout << "[ " << name << ": largest real part over 3-60 m/s " << worst_overall
+            << "; least damped mode above 5 rad/s " << worst_oscillatory << " at "
+            << worst_oscillatory_speed << " m/s ]\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedVehicles, StraightRunningStability,

@@ -1,21 +1,31 @@
 // The closed loop (virtual rider + full model + CVODE, through run_scenario) settles on circles
-// of 30, 60 and 120 m radius at 30-90 km/h to the analytic equilibrium roll within 0.3 deg:
-//   paper.yaml: atan(u^2 / (g R));  sport_tourer: MODEL.md section 7 tyre width + wheel spin.
-// Domain: kappa u <= 0.33 rad/s, where the closed forms themselves hold to <= 0.27 deg
-// (docs/model.md section 5, table); R = 30 m at 50 km/h (0.46 rad/s) is left out for that reason.
+// of 30, 60 and 120 m radius at 30-90 km/h to the equilibrium roll within 0.3 deg. Truth: the
+// full model's own steady turn at the settled speed, path radius and chest lean, solved by
+// Newton's method on the state derivatives (tests/unit/model/steady_turn_equilibrium.hpp),
+// which shares nothing with the rider. The grid is every 10 km/h where the road's grip allows:
+// a steady demand u^2 / R within 60 % of the mu 1.2 road's adhesion, the range where the tyre
+// saturation is within 1 % of linear (MODEL.md section 4) and the circle's entry (a curvature
+// step) has room for its transient. Beyond it R = 60 m at 80 km/h (0.84 g) slides the front
+// tyre in the step entry.
+// MODEL.md's closed forms are checked as well where they hold (kappa u <= 0.3 rad/s,
+// docs/model.md section 5):  paper.yaml: atan(u^2 / (g R));  sport_tourer: section 7 tyre
+// width + wheel spin. Beyond that their error is printed (docs/model.md has the table).
 // Chest lean: with a commanded chest lean into the turn the roll follows MODEL.md section 3's
-// first-order law phi = -u r / g - phi_r Mc lc / A (measured phi_r).
+// first-order law phi = -u r / g - phi_r Mc lc / A (measured phi_r) and the exact equilibrium.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <vector>
 
 #include "components/road/road_file.hpp"
 #include "components/road/road_yaml.hpp"
+#include "sim/model/dip_model.hpp"
 #include "sim/model/vehicle_parameters_yaml.hpp"
 #include "sim/rider/rider_parameters.hpp"
 #include "sim/scenario/batch_run.hpp"
+#include "tests/unit/model/steady_turn_equilibrium.hpp"
 
 namespace ls = leanguard::scenario;
 namespace lm = leanguard::model;
@@ -39,25 +49,47 @@ ls::Scenario circle(const std::string& vehicle, double radius_m, double speed_km
   const double u = speed_kmh / 3.6;
   s.initial_speed_mps = u;
   s.speed_profile_mps = leanguard::rider::Profile(u);
+  // End 1 s before the arc does: the rider's preview (0.5 s ahead) must not see its end.
   const double arc_m = 2.0 * std::numbers::pi * radius_m * 330.0 / 360.0;
-  s.duration_s = std::min(30.0, (40.0 + 0.97 * arc_m) / u);
+  s.duration_s = std::min(30.0, (40.0 + arc_m) / u - 1.0);
   return s;
 }
 
-double settled_roll(const ls::RunResult& r, double* spread) {
-  // Mean over the last second, and its spread (shows it has settled).
-  double sum = 0.0, lo = 1e9, hi = -1e9;
+// Means over the last second of a run, and the roll's spread (shows it has settled).
+struct Settled {
+  double roll_rad = 0.0, roll_spread_rad = 0.0, speed_mps = 0.0, offset_m = 0.0, chest_rad = 0.0;
+};
+
+Settled settled(const ls::RunResult& r) {
+  Settled m;
+  double lo = 1e9, hi = -1e9;
   int n = 0;
   const double t_end = r.rows.back().t_s;
   for (const auto& row : r.rows) {
     if (row.t_s < t_end - 1.0) continue;
-    sum += row.roll_rad;
+    m.roll_rad += row.roll_rad;
+    m.speed_mps += row.speed_mps;
+    m.offset_m += row.lateral_offset_m;
+    m.chest_rad += row.chest_lean_rad;
     lo = std::min(lo, row.roll_rad);
     hi = std::max(hi, row.roll_rad);
     ++n;
   }
-  *spread = hi - lo;
-  return sum / n;
+  m.roll_rad /= n;
+  m.speed_mps /= n;
+  m.offset_m /= n;
+  m.chest_rad /= n;
+  m.roll_spread_rad = hi - lo;
+  return m;
+}
+
+// The model's steady turn where the closed loop settled: its speed, O's path radius (the lane
+// radius less the leftward offset, left circle) and its chest lean, held by Mrider.
+lm::test::SteadyTurnEquilibrium exact_turn(const lm::VehicleParameters& p, double radius_m,
+                                           const Settled& m) {
+  const lm::DipModel model(p);
+  return lm::test::steady_turn_equilibrium(model, m.speed_mps, radius_m - m.offset_m, false,
+                                           m.chest_rad);
 }
 
 double tyre_width_and_spin_roll(const lm::VehicleParameters& p, double u, double radius_m) {
@@ -70,41 +102,71 @@ double tyre_width_and_spin_roll(const lm::VehicleParameters& p, double u, double
   return theta + std::asin(t * std::sin(theta) / (hg - t));
 }
 
+double point_mass_roll(const lm::VehicleParameters&, double u, double radius_m) {
+  return std::atan(u * u / (kG * radius_m));
+}
+
 struct Turn {
   double radius_m, speed_kmh;
 };
-const Turn kTurns[] = {{30, 30}, {60, 30}, {60, 50}, {60, 70}, {120, 50}, {120, 70}, {120, 90}};
+constexpr double kRoadMu = 1.2;  // config/scenarios/roads/circle_r*.yaml
 
-TEST(ClosedLoopSteadyTurn, PaperVehicleSettlesToPointMassRoll) {
-  for (const Turn& turn : kTurns) {
-    const ls::Scenario sc = circle("paper", turn.radius_m, turn.speed_kmh);
-    const ls::RunResult r = ls::run_scenario(sc);
-    ASSERT_FALSE(r.first_event) << "unexpected loss-of-control event";
-    double spread = 0.0;
-    const double roll = -settled_roll(r, &spread);
-    const double u = turn.speed_kmh / 3.6;
-    const double formula = std::atan(u * u / (kG * turn.radius_m));
-    EXPECT_NEAR(roll, formula, 0.3 * kDeg) << "R " << turn.radius_m << " " << turn.speed_kmh;
-    EXPECT_LT(spread, 0.05 * kDeg);
-    std::cout << "[ paper R " << turn.radius_m << " " << turn.speed_kmh << " km/h: roll "
-              << roll / kDeg << " deg, formula " << formula / kDeg << " ]\n";
+// Every 10 km/h from 30 to 90 km/h on 30, 60 and 120 m, where the grip allows (see above).
+std::vector<Turn> grid() {
+  std::vector<Turn> turns;
+  for (double radius : {30.0, 60.0, 120.0}) {
+    for (double kmh = 30.0; kmh <= 90.0; kmh += 10.0) {
+      const double u = kmh / 3.6;
+      if (u * u / radius <= 0.6 * kRoadMu * kG) turns.push_back({radius, kmh});
+    }
   }
+  return turns;
 }
 
-TEST(ClosedLoopSteadyTurn, SportTourerSettlesToTyreWidthAndSpinRoll) {
-  for (const Turn& turn : kTurns) {
-    const ls::Scenario sc = circle("sport_tourer", turn.radius_m, turn.speed_kmh);
+// Closed loop vs the exact equilibrium everywhere; vs the closed form where it holds.
+void check_turns(const std::string& vehicle,
+                 double (*formula)(const lm::VehicleParameters&, double, double)) {
+  double worst_exact = 0.0;
+  const std::vector<Turn> turns = grid();
+  ASSERT_EQ(turns.size(), 15u);  // R 30: 30-50, R 60: 30-70, R 120: 30-90 km/h
+  for (const Turn& turn : turns) {
+    const ls::Scenario sc = circle(vehicle, turn.radius_m, turn.speed_kmh);
     const ls::RunResult r = ls::run_scenario(sc);
-    ASSERT_FALSE(r.first_event) << "unexpected loss-of-control event";
-    double spread = 0.0;
-    const double roll = -settled_roll(r, &spread);
-    const double formula =
-        tyre_width_and_spin_roll(sc.vehicle, turn.speed_kmh / 3.6, turn.radius_m);
-    EXPECT_NEAR(roll, formula, 0.3 * kDeg) << "R " << turn.radius_m << " " << turn.speed_kmh;
-    EXPECT_LT(spread, 0.05 * kDeg);
-    std::cout << "[ sport_tourer R " << turn.radius_m << " " << turn.speed_kmh << " km/h: roll "
-              << roll / kDeg << " deg, formula " << formula / kDeg << " ]\n";
+    ASSERT_FALSE(r.first_event) << "unexpected loss-of-control event R " << turn.radius_m << " "
+                                << turn.speed_kmh;
+    const Settled m = settled(r);
+    EXPECT_LT(m.roll_spread_rad, 0.05 * kDeg) << "R " << turn.radius_m << " " << turn.speed_kmh;
+    const auto exact = exact_turn(sc.vehicle, turn.radius_m, m);
+    ASSERT_LT(exact.residual, 1e-9) << "R " << turn.radius_m << " " << turn.speed_kmh;
+    const lm::DipEvaluation at = lm::DipModel(sc.vehicle).evaluate(exact.state, exact.inputs);
+    EXPECT_LE(std::max(at.front.utilization, at.rear.utilization), 0.6)
+        << "R " << turn.radius_m << " " << turn.speed_kmh << " is beyond the grid's grip rule";
+    const double roll = -m.roll_rad;  // left turn: negative roll
+    EXPECT_NEAR(roll, -exact.state.roll_rad, 0.3 * kDeg)
+        << "R " << turn.radius_m << " " << turn.speed_kmh;
+    worst_exact = std::max(worst_exact, std::abs(roll + exact.state.roll_rad));
+    const double u = turn.speed_kmh / 3.6;
+    const double closed_form = formula(sc.vehicle, u, turn.radius_m);
+    const bool formula_holds = u / turn.radius_m <= 0.3;
+    if (formula_holds) {
+      EXPECT_NEAR(roll, closed_form, 0.3 * kDeg) << "R " << turn.radius_m << " " << turn.speed_kmh;
+    }
+    std::cout << "[ " << vehicle << " R " << turn.radius_m << " " << turn.speed_kmh
+              << " km/h: roll " << roll / kDeg << " deg, exact " << -exact.state.roll_rad / kDeg
+              << " (util " << std::max(at.front.utilization, at.rear.utilization)
+              << "), closed form " << closed_form / kDeg
+              << (formula_holds ? "" : " (outside its domain, not asserted)") << " ]\n";
   }
+  std::cout << "[ " << vehicle << ": largest |closed loop - exact| " << worst_exact / kDeg
+            << " deg ]\n";
+}
+
+TEST(ClosedLoopSteadyTurn, PaperVehicleSettlesToTheExactAndPointMassRoll) {
+  check_turns("paper", point_mass_roll);
+}
+
+TEST(ClosedLoopSteadyTurn, SportTourerSettlesToTheExactAndTyreWidthAndSpinRoll) {
+  check_turns("sport_tourer", tyre_width_and_spin_roll);
 }
 
 TEST(ClosedLoopSteadyTurn, ChestLeanIntoTheTurnFollowsTheFirstOrderLaw) {
@@ -115,20 +177,24 @@ TEST(ClosedLoopSteadyTurn, ChestLeanIntoTheTurnFollowsTheFirstOrderLaw) {
     sc.chest_lean_profile_rad = leanguard::rider::Profile(chest_deg * kDeg);
     const ls::RunResult r = ls::run_scenario(sc);
     ASSERT_FALSE(r.first_event);
-    double spread = 0.0;
-    const double roll = settled_roll(r, &spread);
-    const double chest = r.rows.back().chest_lean_rad;
+    const Settled m = settled(r);
+    const double roll = m.roll_rad;
+    const double chest = m.chest_rad;
     const auto& p = sc.vehicle;
     const double a = p.main_body.mass_kg * p.main_body.cog_height_m +
                      p.chest.mass_kg * (p.chest.joint_height_m + p.chest.cog_above_joint_m);
     const double first_order =
         -u * u / radius / kG - chest * p.chest.mass_kg * p.chest.cog_above_joint_m / a;
+    const auto exact = exact_turn(p, radius, m);
+    ASSERT_LT(exact.residual, 1e-9);
     EXPECT_NEAR(roll, first_order, 0.3 * kDeg) << "chest " << chest_deg;
+    EXPECT_NEAR(roll, exact.state.roll_rad, 0.3 * kDeg) << "chest " << chest_deg;
     EXPECT_NEAR(chest, chest_deg * kDeg, 0.5 * kDeg);  // PD holds the command
     EXPECT_LT(std::abs(roll), previous);               // leaning in lets the vehicle lean less
     previous = std::abs(roll);
     std::cout << "[ chest " << chest_deg << " deg (held " << chest / kDeg << "): roll "
-              << roll / kDeg << " deg, first order " << first_order / kDeg << " ]\n";
+              << roll / kDeg << " deg, first order " << first_order / kDeg << ", exact "
+              << exact.state.roll_rad / kDeg << " ]\n";
   }
 }
 
