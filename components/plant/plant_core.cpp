@@ -107,6 +107,11 @@ model::DipInputs ExternalRider::apply(const model::DipInputs& inputs, const mode
   return out;
 }
 
+rider::IntegratorHold ExternalRider::held_channels(double sim_time_s) const {
+  if (!fresh(sim_time_s)) return {};
+  return {command_->override_longitudinal, command_->override_steer};
+}
+
 bool WarningGate::settle(const WarningSample& sample) {
   const auto it = pending_.find(sample.vehicle_id);
   if (it == pending_.end() || it->second != sample.seq) return false;

@@ -14,6 +14,7 @@
 #include "sim/model/dip_state.hpp"
 #include "sim/model/vehicle_parameters.hpp"
 #include "sim/rider/rider_parameters.hpp"
+#include "sim/rider/virtual_rider.hpp"
 
 namespace leanguard::plant {
 
@@ -77,6 +78,8 @@ class ExternalRider {
   //   chest: the rider's chest PD to the commanded lean.
   model::DipInputs apply(const model::DipInputs& inputs, const model::DipState& state,
                          double sim_time_s) const;
+  // The virtual rider's channels this command holds while fresh (their integrators freeze).
+  rider::IntegratorHold held_channels(double sim_time_s) const;
   long overridden_samples() const { return overridden_samples_; }
   void count_override() { ++overridden_samples_; }
 

@@ -221,6 +221,7 @@ class PlantNode {
       scenario::ScenarioStepper& s = *v.stepper;
       if (v.external.fresh(s.time_s())) {
         s.set_inputs(v.external.apply(s.inputs(), s.state(), s.time_s()));
+        s.hold_rider_integrators(v.external.held_channels(s.time_s()));
         v.external.count_override();
       }
       // One stamp for both: the state and its truth are the same sample.

@@ -262,8 +262,9 @@ model::DipInputs VirtualRider::step(double t_s, const model::DipState& state) {
 
 void VirtualRider::advance(double dt_s) {
   const RiderState rate = state_rate(last_state_, last_lane_, last_command_, rider_state_);
-  rider_state_.speed_error_integral_m += dt_s * rate.speed_error_integral_m;
-  rider_state_.offset_integral_ms += dt_s * rate.offset_integral_ms;
+  if (!hold_.speed) rider_state_.speed_error_integral_m += dt_s * rate.speed_error_integral_m;
+  if (!hold_.path) rider_state_.offset_integral_ms += dt_s * rate.offset_integral_ms;
+  hold_ = {};
   const PathControlParameters& path = parameters_.path;
   if (path.integral_rate_1ps > 0.0) {
     const double bound = path.max_integral_offset_m / path.integral_rate_1ps;

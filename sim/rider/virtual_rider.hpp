@@ -48,6 +48,12 @@ struct RiderCommand {
   bool acceleration_limited = false;  // the acceleration command hit a limit (anti-windup)
 };
 
+// Which integrators advance() leaves unchanged (see VirtualRider::hold_integrators).
+struct IntegratorHold {
+  bool speed = false;  // the longitudinal channel was overridden
+  bool path = false;   // the steer channel was overridden
+};
+
 class VirtualRider {
  public:
   // Throws std::invalid_argument for invalid rider parameters or a null road.
@@ -90,6 +96,10 @@ class VirtualRider {
   // Advances the integrators over the hold interval just ridden (forward Euler on the rates
   // of the last step, the same discretization a sampled controller has).
   void advance(double dt_s);
+  // Freezes integrators over the next advance() only: the channel they act on was driven by
+  // someone else (an external rider), so integrating the virtual rider's error there would
+  // wind up and kick when control comes back (bumpless transfer).
+  void hold_integrators(const IntegratorHold& hold) { hold_ = hold; }
   // Current warning level (RiderWarning); the reaction starts reaction_time_s after the level
   // first reaches min_level and ends when it falls below.
   void set_warning_level(WarningLevel level, double t_s);
@@ -131,6 +141,7 @@ class VirtualRider {
   double rear_force_share_ = 0.0;   // C_f / M = k_alpha,f g Lr / L, per rad of steer
 
   RiderState rider_state_;
+  IntegratorHold hold_;
   double s_guess_m_ = 0.0;
   RiderCommand last_command_;
   LanePosition last_lane_;

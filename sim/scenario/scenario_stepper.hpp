@@ -39,6 +39,9 @@ class ScenarioStepper {
   // Replaces the inputs of the current sample (before row() and advance()); throws
   // std::invalid_argument for non-finite inputs.
   void set_inputs(const model::DipInputs& inputs);
+  // With set_inputs from an external rider: the virtual rider's integrators of the channels it
+  // took over stay frozen over this sample's interval.
+  void hold_rider_integrators(const rider::IntegratorHold& hold) { rider_.hold_integrators(hold); }
   // The model evaluated at the current state and inputs (tyre loads, forces, utilization).
   model::DipEvaluation evaluation() const;
   // The trace row of the current sample, event column included.

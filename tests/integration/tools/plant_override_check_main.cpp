@@ -186,10 +186,10 @@ int main(int argc, char** argv) {
   check(t_release >= lo - 1e-9 && t_release <= hi + 1e-9 && cmd.at(release, "ax_mps2") > 1.0, text);
   // The rider closes the gap: at its acceleration limit while P x error exceeds it, then on
   // its P time constant, so within 3 / P of the release the error is down to a few percent of
-  // the deficit. Its speed integrator kept integrating while the external rider had the
-  // channel (nothing tells the virtual rider it is overridden), so it overshoots the profile a
-  // little and settles on the PI's slow pole (0.155 1/s, docs/rider.md): bounded here, not
-  // asked to be zero (docs/plant.md, "noticed").
+  // the deficit. Its speed integrator is frozen while the external rider has the channel
+  // (bumpless transfer, VirtualRider::hold_integrators), so what is left is the PI's own
+  // response on the speed, e'' + P e' + I e = 0: with P^2 > 4 I both poles are real, so after
+  // the one overshoot the error decays monotonically on the slow pole, never crossing back.
   const double gain = sc.rider.speed.proportional_gain_1ps;
   const double profile_mps = sc.speed_profile_mps.value(t(n - 1), 0.0);
   const double deficit = profile_mps - cmd.at(release - 1, "speed_mps");
@@ -201,16 +201,31 @@ int main(int argc, char** argv) {
                 "the release (bound 15 %% of the gap)",
                 deficit, err_later, 3.0 / gain);
   check(deficit > 1.0 && err_later <= 0.15 * deficit, text);
+  const double integral_gain = sc.rider.speed.integral_gain_1ps2;
   double overshoot = 0.0;
+  std::size_t peak = release;
   for (std::size_t i = release; i < n; ++i) {
-    overshoot = std::max(overshoot, cmd.at(i, "speed_mps") - profile_mps);
+    if (cmd.at(i, "speed_mps") - profile_mps > overshoot) {
+      overshoot = cmd.at(i, "speed_mps") - profile_mps;
+      peak = i;
+    }
   }
-  const double err_end = std::abs(cmd.at(n - 1, "speed_mps") - profile_mps);
+  // After the peak: never rising again (beyond integration noise), never below the profile.
+  double worst_rise = 0.0, lowest = overshoot;
+  for (std::size_t i = peak + 1; i < n; ++i) {
+    const double e = cmd.at(i, "speed_mps") - profile_mps;
+    worst_rise = std::max(worst_rise, e - (cmd.at(i - 1, "speed_mps") - profile_mps));
+    lowest = std::min(lowest, e);
+  }
+  const double err_end = cmd.at(n - 1, "speed_mps") - profile_mps;
   std::snprintf(text, sizeof text,
-                "then settling: overshoot %.3f m/s (wound-up integrator; bound 15 %% of the gap), "
-                "%.3f m/s off at the end (bound: half the overshoot)",
-                overshoot, err_end);
-  check(overshoot <= 0.15 * deficit && err_end <= 0.5 * overshoot + 1e-3, text);
+                "then settling (P^2 = %.3f > 4 I = %.3f: real poles): overshoot %.3f m/s at %.2f "
+                "s (bound 10 %% of the gap), then monotonic (largest rise %.1e m/s), never below "
+                "the profile (lowest %+.4f m/s), %.3f m/s off at the end",
+                gain * gain, 4.0 * integral_gain, overshoot, t(peak), worst_rise, lowest, err_end);
+  check(gain * gain > 4.0 * integral_gain && overshoot <= 0.10 * deficit && worst_rise <= 1e-3 &&
+            lowest >= -1e-3 && err_end < overshoot,
+        text);
 
   // 4. Chest lean: MODEL.md section 3's steady balance with the rider's PD.
   const auto& p = sc.vehicle;

@@ -126,6 +126,26 @@ TEST_F(ExternalRiderTest, OnlyFlaggedChannelsAreOverriddenWhileFresh) {
   EXPECT_EQ(out.steer_rad, 0.01);
 }
 
+TEST_F(ExternalRiderTest, HeldChannelsAreTheFreshOverridesOnly) {
+  EXPECT_FALSE(external_.held_channels(0.0).speed);
+  CommandSample c;
+  c.override_longitudinal = true;
+  c.override_chest = true;  // the chest has no integrator to hold
+  c.valid_for_s = 0.2;
+  external_.accept(c, 1.0);
+  rider::IntegratorHold hold = external_.held_channels(1.1);
+  EXPECT_TRUE(hold.speed);
+  EXPECT_FALSE(hold.path);
+  hold = external_.held_channels(1.2001);  // stale: the virtual rider integrates again
+  EXPECT_FALSE(hold.speed);
+  c.override_longitudinal = false;
+  c.override_steer = true;
+  external_.accept(c, 2.0);
+  hold = external_.held_channels(2.0);
+  EXPECT_FALSE(hold.speed);
+  EXPECT_TRUE(hold.path);
+}
+
 TEST_F(ExternalRiderTest, SteerLimitedToTheRidersSaturation) {
   CommandSample c;
   c.override_steer = true;
