@@ -495,12 +495,16 @@ int run(int argc, char** argv) {
         if (warning->level() == msg::WARNING_UNAVAILABLE) {
           summary << "  " << wire::to_string(warning->unavailable_reason());
         }
-        if (warning->binding_distance_m() > 0.0) {
-          summary << "  lead " << fixed(lead, 2) << " s before the binding point ("
-                  << fixed(warning->binding_distance_m(), 1) << " m ahead, recommended "
-                  << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h)";
-        } else {
-          summary << "  no binding point ahead";
+        // A lead time belongs to a warning: NONE's binding point is only the horizon's least
+        // comfortable point, and a lead and a recommended speed there would read as advice.
+        if (warning->level() != msg::WARNING_NONE) {
+          if (warning->binding_distance_m() > 0.0) {
+            summary << "  lead " << fixed(lead, 2) << " s before the binding point ("
+                    << fixed(warning->binding_distance_m(), 1) << " m ahead, recommended "
+                    << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h)";
+          } else {
+            summary << "  no binding point ahead";
+          }
         }
         summary << '\n';
         last_level = level;
