@@ -67,4 +67,15 @@ for f in "$LG_REPO"/tests/data/bad_scenarios/*.yaml; do
   lg_check "$(basename "$f") exits 2" test "$code" -eq 2
   lg_check "$(basename "$f") names file:line ($err)" bash -c "grep -q '$(basename "${f%.yaml}")[_a-z]*\.yaml:$line:' <<< \"\$1\"" _ "$err"
 done
+# Every malformed vehicle file (tests/data/bad_vehicles) through the scenario that names it:
+# exit 2 and a message naming the vehicle file with its line.
+for f in "$LG_REPO"/tests/data/bad_vehicles/*.yaml; do
+  name="$(basename "$f")"
+  sc="$out/bad_vehicle_$name"
+  sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^vehicle:.*|vehicle: $f|" \
+    "$LG_REPO/config/scenarios/default.yaml" > "$sc"
+  err="$("$run" "$sc" --out "$out/bad_vehicle" 2>&1 >/dev/null)"; code=$?
+  lg_check "vehicle $name exits 2 ($code)" test "$code" -eq 2
+  lg_check "vehicle $name names file:line ($err)" bash -c "grep -q '$name:[0-9][0-9]*:' <<< \"\$1\"" _ "$err"
+done
 lg_finish
