@@ -35,8 +35,10 @@
         <segment_size>2097152</segment_size>
       </transport_descriptor>
     </transport_descriptors>
-    <!-- Default: one host, loopback only. Data goes over shared memory, discovery over UDP on
-         127.0.0.1 with unicast initial peers; no multicast anywhere. -->
+    <!-- Default: one host, loopback only: shared memory and UDP on 127.0.0.1, discovery over UDP
+         on 127.0.0.1 with unicast initial peers; no multicast anywhere. Both transports are
+         offered to peers; Fast DDS 2.9 was seen sending user data over the UDP loopback path
+         with this profile (strace, docs/latency.md), which keeps non-SHM peers reachable. -->
     <participant profile_name="localhost" is_default_profile="true">
       <rtps>
         <name>leanguard</name>
