@@ -17,6 +17,14 @@ lg_check() {
   LG_CHECKS=$((LG_CHECKS + 1))
   if "$@"; then lg_pass "$what"; else lg_fail "$what"; fi
 }
+# lg_require_executables PATH...: exits 1 before any check when the build lacks one of them
+# (a broken set-up, not a failed check).
+lg_require_executables() {
+  local exe
+  for exe in "$@"; do
+    [ -x "$exe" ] || { echo "missing $exe (build its CMake target first)" >&2; exit 1; }
+  done
+}
 # Prints the closing line ctest-independent tools read, and exits non-zero on any failure.
 lg_finish() {
   lg_stop_all || true

@@ -15,9 +15,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 PLANT="$LG_BIN/plant"
 DRIVER="$LG_BIN/plant_driver"
 BATCH="$LG_BIN/batch_runner"
-for exe in "$PLANT" "$DRIVER" "$BATCH"; do
-  [ -x "$exe" ] || { echo "missing $exe (build plant_node, plant_driver, batch_runner)" >&2; exit 1; }
-done
+lg_require_executables "$PLANT" "$DRIVER" "$BATCH"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 SCENARIOS="$LG_REPO/config/scenarios"

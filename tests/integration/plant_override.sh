@@ -20,9 +20,7 @@ PLANT="$LG_BIN/plant"
 DRIVER="$LG_BIN/plant_driver"
 BATCH="$LG_BIN/batch_runner"
 CHECK="$LG_BIN/plant_override_check"
-for exe in "$PLANT" "$DRIVER" "$BATCH" "$CHECK"; do
-  [ -x "$exe" ] || { echo "missing $exe (build plant_node, plant_driver, batch_runner, plant_override_check)" >&2; exit 1; }
-done
+lg_require_executables "$PLANT" "$DRIVER" "$BATCH" "$CHECK"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 RIDE="$LG_REPO/tests/data/plant_override/ride.yaml"

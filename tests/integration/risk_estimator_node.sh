@@ -10,9 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 NODE="$LG_BIN/risk_estimator"
 DRIVER="$LG_BIN/risk_estimator_driver"
-for exe in "$NODE" "$DRIVER"; do
-  [ -x "$exe" ] || { echo "missing $exe (build risk_estimator_node and risk_estimator_driver)" >&2; exit 1; }
-done
+lg_require_executables "$NODE" "$DRIVER"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 ROAD="$LG_REPO/config/roads/mountain_pass.yaml"

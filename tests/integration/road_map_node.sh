@@ -8,9 +8,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 ROAD_MAP="$LG_BIN/road_map"
 DRIVER="$LG_BIN/road_map_driver"
-for exe in "$ROAD_MAP" "$DRIVER"; do
-  [ -x "$exe" ] || { echo "missing $exe (build road_map_node and road_map_driver)" >&2; exit 1; }
-done
+lg_require_executables "$ROAD_MAP" "$DRIVER"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 

@@ -10,9 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 ARBITER="$LG_BIN/warning_arbiter"
 DRIVER="$LG_BIN/arbiter_driver"
-for exe in "$ARBITER" "$DRIVER"; do
-  [ -x "$exe" ] || { echo "missing $exe (build warning_arbiter_node and arbiter_driver)" >&2; exit 1; }
-done
+lg_require_executables "$ARBITER" "$DRIVER"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 THRESHOLDS="$LG_REPO/config/risk.yaml"

@@ -49,6 +49,29 @@ lr::AssessmentOptions options_for(int i) {
   return options;
 }
 
+// One random operating point of case i, within the given curvature, curvature-rate, chest and
+// bank ranges (speed 0-40 m/s, ax -6..3 m/s^2, mu 0.3-1.1; some cases at exactly zero).
+struct DrawnPoint {
+  double u, ax, kappa, dkappa, chest, bank;
+  ld::PointConstants k;
+};
+struct PointRanges {
+  double kappa_1pm, dkappa_1pm2, chest_rad, bank_rad;
+};
+DrawnPoint draw_point(Draw& uniform, const lr::RiskVehicle& vehicle, int i,
+                      const PointRanges& range) {
+  const lr::AssessmentOptions options = options_for(i);
+  const double u = uniform(0.0, 40.0);
+  const double ax = i % 5 == 0 ? 0.0 : uniform(-6.0, 3.0);
+  const double kappa = i % 7 == 0 ? 0.0 : uniform(-range.kappa_1pm, range.kappa_1pm);
+  const double dkappa = i % 3 == 0 ? 0.0 : uniform(-range.dkappa_1pm2, range.dkappa_1pm2);
+  const double chest = uniform(-range.chest_rad, range.chest_rad),
+               bank = uniform(-range.bank_rad, range.bank_rad);
+  const ld::PointConstants k = ld::point_constants(vehicle, u, ax, kappa, dkappa, chest, 0.0, bank,
+                                                   uniform(0.3, 1.1), uniform(0.3, 1.1), options);
+  return {u, ax, kappa, dkappa, chest, bank, k};
+}
+
 // |a - b| relative to the size of the terms that make b (scale), which for a_y is the gravity
 // and centrifugal level, not a_y itself (near the balance a_y - kappa u^2 cancels).
 void expect_close(double a, double b, double scale, double tol, const char* what, int i,
@@ -66,15 +89,9 @@ TEST(RiskFastPath, StillChestBalanceEqualsTheFourDirectionJet) {
   for (const lr::RiskVehicle& vehicle : vehicles()) {
     ASSERT_TRUE(vehicle.valid()) << vehicle.problem();
     for (int i = 0; i < 600; ++i) {
-      const lr::AssessmentOptions options = options_for(i);
-      const double u = uniform(0.0, 40.0);
-      const double ax = i % 5 == 0 ? 0.0 : uniform(-6.0, 3.0);
-      const double kappa = i % 7 == 0 ? 0.0 : uniform(-0.05, 0.05);
-      const double dkappa = i % 3 == 0 ? 0.0 : uniform(-8e-4, 8e-4);
-      const double chest = uniform(-0.3, 0.3), bank = uniform(-0.1, 0.1);
-      const ld::PointConstants k =
-          ld::point_constants(vehicle, u, ax, kappa, dkappa, chest, 0.0, bank, uniform(0.3, 1.1),
-                              uniform(0.3, 1.1), options);
+      const DrawnPoint p = draw_point(uniform, vehicle, i, {0.05, 8e-4, 0.3, 0.1});
+      const ld::PointConstants& k = p.k;
+      const double u = p.u, kappa = p.kappa;
       const double phi = uniform(-1.2, 1.2), rate = uniform(-1.0, 1.0), r = kappa * u;
       const ld::Balance<ld::Jet<1>> fast = ld::balance_still_chest(k, phi, rate, r, u);
       const ld::RatePartials d = ld::ay_rate_partials(k, fast, rate, r, u);
@@ -116,15 +133,9 @@ TEST(RiskFastPath, EquilibriumEqualsTheFourDirectionJetsToItsTolerance) {
     ASSERT_TRUE(vehicle.valid()) << vehicle.problem();
     const char* name = vehicle.parameters().name.c_str();
     for (int i = 0; i < 400; ++i) {
-      const lr::AssessmentOptions options = options_for(i);
-      const double u = uniform(0.0, 40.0);
-      const double ax = i % 5 == 0 ? 0.0 : uniform(-6.0, 3.0);
-      const double kappa = i % 7 == 0 ? 0.0 : uniform(-0.02, 0.02);
-      const double dkappa = i % 3 == 0 ? 0.0 : uniform(-4e-4, 4e-4);
-      const double chest = uniform(-0.2, 0.2), bank = uniform(-0.08, 0.08);
-      const ld::PointConstants k =
-          ld::point_constants(vehicle, u, ax, kappa, dkappa, chest, 0.0, bank, uniform(0.3, 1.1),
-                              uniform(0.3, 1.1), options);
+      const DrawnPoint p = draw_point(uniform, vehicle, i, {0.02, 4e-4, 0.2, 0.08});
+      const ld::PointConstants& k = p.k;
+      const double u = p.u, kappa = p.kappa, dkappa = p.dkappa, chest = p.chest, bank = p.bank;
       const double guess = ld::initial_roll(vehicle.constants(), kappa * u * u, bank, chest);
       const double rate_guess = uniform(-0.1, 0.1);
       // The tight acceptance (kFull): both iterations end within ~1e-10 rad of the same root,
