@@ -10,10 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -26,6 +23,7 @@
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
+#include "components/warning_arbiter/latency_log.hpp"
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
@@ -41,65 +39,6 @@ struct VehicleOut {
   arbiter::Warning sent;
   bool ever_sent = false;
   std::int64_t sent_monotonic_ns = 0;
-};
-
-// --latency-log: one row per decision, kept in memory for the whole run and written once at
-// the end, so that logging adds no I/O (and no allocation) to the path it measures.
-struct LatencyRow {
-  std::uint32_t vehicle_id;
-  std::uint64_t source_seq;
-  std::int64_t latency_ns;
-};
-
-class LatencyLog {
- public:
-  // Opens (truncates) the file now, so that a path that cannot be written ends the node
-  // before the run rather than losing the run's figures at its end.
-  LatencyLog(const std::string& path, std::size_t capacity) : path_(path) {
-    file_.reset(std::fopen(path.c_str(), "w"));
-    if (!file_) {
-      throw dds::SetupError("--latency-log: cannot write " + path + ": " + std::strerror(errno));
-    }
-    rows_.reserve(capacity);
-  }
-  void record(std::uint32_t vehicle_id, std::uint64_t source_seq, std::int64_t latency_ns) {
-    if (rows_.size() == rows_.capacity()) {
-      ++overflow_;  // never grow: a reallocation would land in the measured path
-      return;
-    }
-    rows_.push_back({vehicle_id, source_seq, latency_ns});
-  }
-  // False (after logging why) when the file could not be written completely.
-  bool write() {
-    std::FILE* f = file_.get();
-    bool ok = std::fputs("vehicle_id,source_seq,latency_ns\n", f) >= 0;
-    for (const LatencyRow& r : rows_) {
-      ok = ok && std::fprintf(f, "%u,%llu,%lld\n", r.vehicle_id,
-                              static_cast<unsigned long long>(r.source_seq),
-                              static_cast<long long>(r.latency_ns)) > 0;
-    }
-    ok = std::fclose(file_.release()) == 0 && ok;
-    if (!ok) {
-      spdlog::error("--latency-log: writing {} failed", path_);
-      return false;
-    }
-    spdlog::info("latency log: {} decisions written to {}{}", rows_.size(), path_,
-                 overflow_ ? fmt::format(" ({} more not logged: --latency-log-capacity {} full)",
-                                         overflow_, rows_.capacity())
-                           : std::string());
-    return true;
-  }
-
- private:
-  struct Closer {
-    void operator()(std::FILE* f) const {
-      if (f) std::fclose(f);
-    }
-  };
-  std::string path_;
-  std::unique_ptr<std::FILE, Closer> file_;
-  std::vector<LatencyRow> rows_;
-  std::uint64_t overflow_ = 0;
 };
 
 int run(int argc, char** argv) {
@@ -148,9 +87,10 @@ int run(int argc, char** argv) {
     msg::RiderWarning wire;
     std::map<std::uint32_t, VehicleOut> out;
     std::uint64_t write_failures = 0;
-    std::unique_ptr<LatencyLog> latency_log;
+    std::unique_ptr<warning_arbiter::LatencyLog> latency_log;
     if (!latency_log_file.empty())
-      latency_log = std::make_unique<LatencyLog>(latency_log_file, latency_log_capacity);
+      latency_log =
+          std::make_unique<warning_arbiter::LatencyLog>(latency_log_file, latency_log_capacity);
     double newest_sim_s = 0.0;  // lockstep: the simulation clock, from the assessments
 
     const auto publish = [&](const arbiter::Warning& w, bool heartbeat) {
