@@ -78,8 +78,8 @@ constexpr double kNewtonAcceptStep_rad = 1e-6;
 // Acceptance of the Newton iteration on (phi, p). Tight: a Newton step below 1e-6 rad (error
 // O(step^2)) with p settled to 1e-7 relative (moves phi_equ by < 1e-8 rad); assess_roll reports
 // p, so it uses these. Loose (preview and safe-speed probes, which report only utilizations):
-// a step below 1e-5 rad still leaves ~1e-10 rad, and p settled to 1e-5 relative moves phi_equ by
-// < 0.05 rad per rad/s x 1e-5 (1 + |p|), i.e. < 1e-6 rad (6e-5 deg) for |p| < 1 rad/s, against
+// a step below 1e-5 rad still leaves ~1e-10 rad, and p settled to 3e-6 relative moves phi_equ by
+// < 0.05 rad per rad/s x 3e-6 (1 + |p|), i.e. < 3e-7 rad (2e-5 deg) for |p| < 1 rad/s, against
 // the 0.01 deg the tests demand; it saves the second and third evaluation on most warm-started
 // samples (on a clothoid the first evaluation leaves a step of ~1e-6 rad and a rate change of
 // ~1e-6 rad/s).
