@@ -184,16 +184,16 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
                                path.integral_rate_1ps * w * w * rider_state.offset_integral_ms +
                                2.0 * path.damping_ratio * w * offset_rate;
   c.commanded_curvature_1pm = c.preview_curvature_1pm - feedback_mps2 / (us * us);
-  const double ay = c.commanded_curvature_1pm * u * u;
-  c.desired_roll_rad = std::clamp(steady_roll(ay, c.chest_lean_target_rad) - surface.bank_rad,
-                                  -path.max_roll_rad, path.max_roll_rad);
+  // The roll (from the road normal) a steady turn at lateral acceleration ay asks for.
+  const auto roll_for = [&](double ay) {
+    return std::clamp(steady_roll(ay, c.chest_lean_target_rad) - surface.bank_rad,
+                      -path.max_roll_rad, path.max_roll_rad);
+  };
+  c.desired_roll_rad = roll_for(c.commanded_curvature_1pm * u * u);
   // Steer feedforward: the steady steer of the preview turn at the roll that turn asks for.
   const double preview_ay = c.preview_curvature_1pm * u * u;
-  const double preview_roll =
-      std::clamp(steady_roll(preview_ay, c.chest_lean_target_rad) - surface.bank_rad,
-                 -path.max_roll_rad, path.max_roll_rad);
   c.steer_rad = roll_steer(u, state.roll_rad, state.roll_rate_radps, c.desired_roll_rad,
-                           steady_steer(u, preview_ay, preview_roll, surface.bank_rad));
+                           steady_steer(u, preview_ay, roll_for(preview_ay), surface.bank_rad));
 
   // Speed.
   const SpeedControlParameters& sp = parameters_.speed;
