@@ -8,6 +8,7 @@
 //   bare_chain --stage map | risk                           (relays)
 //   bare_chain --stage arbiter --count 12000 --out lat.txt  (ends the chain, records latency)
 #include <time.h>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -57,6 +58,8 @@ struct Options {
   double rate_hz = 200.0;
   long count = 12000;
   std::string out;
+  bool waitset =
+      false;  // --dispatch waitset: take in the stage's own thread, like a LeanGuard node
 };
 
 Options parse(int argc, char** argv) {
@@ -77,6 +80,8 @@ Options parse(int argc, char** argv) {
       o.count = std::atol(value.c_str());
     else if (key == "--out")
       o.out = value;
+    else if (key == "--dispatch" && (value == "listener" || value == "waitset"))
+      o.waitset = value == "waitset";
     else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
@@ -157,8 +162,14 @@ int relay(const Options& o, const char* in_topic, const char* out_topic, const c
   std::vector<std::int64_t> latencies;
   latencies.reserve(static_cast<std::size_t>(o.count));
   Relay<In, Out> listener(writer, last ? &latencies : nullptr);
-  auto* reader = dds.subscriber->create_datareader_with_profile(dds.topic<InPubSub>(in_topic),
-                                                                in_qos, &listener);
+  auto* reader = dds.subscriber->create_datareader_with_profile(
+      dds.topic<InPubSub>(in_topic), in_qos, o.waitset ? nullptr : &listener,
+      o.waitset ? fdds::StatusMask::none() : fdds::StatusMask::all());
+  fdds::WaitSet waitset;
+  if (o.waitset) {
+    reader->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+    waitset.attach_condition(reader->get_statuscondition());
+  }
   const auto start = std::chrono::steady_clock::now();
   // Relays run until killed; the last stage until it saw the whole run (or a generous timeout).
   while ((!last && !g_stop) ||
@@ -166,8 +177,15 @@ int relay(const Options& o, const char* in_topic, const char* out_topic, const c
           std::chrono::steady_clock::now() - start <
               std::chrono::seconds(static_cast<long>(static_cast<double>(o.count) / o.rate_hz) +
                                    60))) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (o.waitset) {
+      fdds::ConditionSeq active;
+      waitset.wait(active, eprosima::fastrtps::Duration_t(0, 20'000'000));
+      if (!active.empty()) listener.on_data_available(reader);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
   }
+  if (o.waitset) waitset.detach_condition(reader->get_statuscondition());
   dds.subscriber->delete_datareader(reader);
   if (!o.out.empty()) {
     std::ofstream out(o.out);

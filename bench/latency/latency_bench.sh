@@ -66,20 +66,28 @@ busy_percent() {  # busy_percent "B0 T0" "B1 T1"
 }
 load1() { cut -d' ' -f1 /proc/loadavg; }
 
-# cpu_poll PIDFILE OUT: until killed, every 0.5 s writes to OUT each "name pid" of PIDFILE with
+# cpu_poll PIDFILE OUT: until killed, every second writes to OUT each "name pid" of PIDFILE with
 # the newest CPU time (utime + stime, ms) seen while it ran, so the figure survives its exit.
+# Bash builtins only: a fork and exec per sample cost milliseconds of CPU on these VMs, and
+# showed up in both sides' p99.
 cpu_poll() {
-  local pidfile="$1" out="$2" name pid t tick
+  local pidfile="$1" out="$2" name pid line rest tick pause
   tick=$(getconf CLK_TCK)
+  exec {pause}<> <(:)   # read -t on a pipe nobody writes: a sleep without a process
   declare -A last=()
+  local -a f
   while :; do
     if [ -f "$pidfile" ]; then
       while read -r name pid; do
-        t=$(awk -v k="$tick" '{ print int(($14 + $15) * 1000 / k) }' "/proc/$pid/stat" 2>/dev/null) && last[$name]=$t
+        if read -r line < "/proc/$pid/stat" 2>/dev/null; then
+          rest=${line##*) }   # the fields after "(comm)": state is f[0], utime f[11], stime f[12]
+          read -r -a f <<< "$rest"
+          last[$name]=$(( (f[11] + f[12]) * 1000 / tick ))
+        fi
       done < "$pidfile"
-      for name in "${!last[@]}"; do echo "$name ${last[$name]}"; done > "$out.tmp" && mv "$out.tmp" "$out"
+      for name in "${!last[@]}"; do printf '%s %s\n' "$name" "${last[$name]}"; done > "$out"
     fi
-    sleep 0.5
+    read -r -t 1 -u "$pause" || true
   done
 }
 # cpu_line FILE STATES: "name us/state ..." from cpu_poll's file, start-up included.

@@ -36,7 +36,7 @@ class TopicRecording {
   }
 
   void attach(dds::EventLoop& loop) {
-    loop.on_condition(reader_.data_condition(), [this] { take(); });
+    loop.on_data(reader_, [this] { take(); });
   }
 
   void take() {

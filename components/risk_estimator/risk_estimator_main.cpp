@@ -109,18 +109,18 @@ int run(int argc, char** argv) {
       }
     };
 
-    node.loop.on_condition(states.data_condition(), [&] {
+    node.loop.on_data(states, [&] {
       states.take_each(
           [&](const msg::VehicleState& s, const auto&) { publish(core.on_state(to_sample(s))); });
       account();
     });
-    node.loop.on_condition(positions.data_condition(), [&] {
+    node.loop.on_data(positions, [&] {
       positions.take_each([&](const msg::RoadPosition& p, const auto&) {
         publish(core.on_position(to_sample(p)));
       });
       account();
     });
-    node.loop.on_condition(horizons.data_condition(), [&] {
+    node.loop.on_data(horizons, [&] {
       horizons.take_each([&](const msg::RoadHorizon& h, const auto&) {
         to_input(h, horizon_input);
         publish(core.on_horizon(horizon_input));

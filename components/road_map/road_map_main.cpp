@@ -63,7 +63,7 @@ int run(int argc, char** argv) {
     auto last_drop = std::chrono::steady_clock::time_point::min();
     bool degraded = false;
 
-    node.loop.on_condition(states.data_condition(), [&] {
+    node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {
         const road_map::StepResult step = core.process(to_sample(state));
         if (!step.accepted()) {

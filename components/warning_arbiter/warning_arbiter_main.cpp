@@ -128,7 +128,7 @@ int run(int argc, char** argv) {
       }
     };
 
-    node.loop.on_condition(assessments.data_condition(), [&] {
+    node.loop.on_data(assessments, [&] {
       assessments.take_each([&](const msg::RiskAssessment& in, const auto&) {
         const auto converted = arbiter_wire::to_assessment(in);
         if (!converted) return drop(in, "status", "enum out of range");

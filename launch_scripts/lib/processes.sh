@@ -16,6 +16,12 @@ declare -gA LG_PID=()
 declare -ga LG_ORDER=()
 declare -gA LG_STOP_MS=()
 LG_LAST_PID=""
+# Waiting loops use builtins only (kill -0, read -t, EPOCHREALTIME): a fork and exec of sleep or
+# date per poll cost milliseconds of CPU on these VMs, and polling every 20 ms that way was
+# visible in the latency benchmark's p99 (docs/latency.md). read -t on a pipe that only this
+# shell holds open is a sleep without a process.
+exec {LG_PAUSE_FD}<> <(:)
+lg_pause() { read -r -t "$1" -u "$LG_PAUSE_FD" || true; }
 
 lg_start() {
   local name="$1"
@@ -28,30 +34,33 @@ lg_start() {
 
 lg_running() { kill -0 "${LG_PID[$1]}" 2>/dev/null; }
 
-lg_now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
+lg_now_ms() { local us=${EPOCHREALTIME/[.,]/}; echo $(( us / 1000 )); }
+lg_now_us() { local us=${EPOCHREALTIME/[.,]/}; LG_NOW_US=$us; }   # no subshell: sets LG_NOW_US
 
 lg_stop() {
   local name="$1" pid="${LG_PID[$1]:-}" rc=0
   [ -n "$pid" ] || return 0
-  local start
-  start=$(lg_now_ms)
+  lg_now_us
+  local start=$LG_NOW_US
   kill -TERM "$pid" 2>/dev/null || true
-  local deadline=$(( start + ${LG_STOP_TIMEOUT_S:-2} * 1000 ))
-  while kill -0 "$pid" 2>/dev/null && [ "$(lg_now_ms)" -lt "$deadline" ]; do sleep 0.01; done
+  local deadline=$(( start + ${LG_STOP_TIMEOUT_S:-2} * 1000000 ))
+  while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do lg_pause 0.01; done
   if kill -0 "$pid" 2>/dev/null; then
     echo "lg_stop: $name (pid $pid) ignored SIGTERM for ${LG_STOP_TIMEOUT_S:-2} s; killing it" >&2
     kill -KILL "$pid" 2>/dev/null || true
   fi
   wait "$pid" 2>/dev/null || rc=$?
-  LG_STOP_MS[$name]=$(( $(lg_now_ms) - start ))
+  lg_now_us
+  LG_STOP_MS[$name]=$(( (LG_NOW_US - start) / 1000 ))
   unset "LG_PID[$name]"
   return $rc
 }
 
 lg_wait() {
   local name="$1" timeout_s="${2:-600}" pid="${LG_PID[$1]}" rc=0
-  local deadline=$(( $(lg_now_ms) + timeout_s * 1000 ))
-  while kill -0 "$pid" 2>/dev/null && [ "$(lg_now_ms)" -lt "$deadline" ]; do sleep 0.02; done
+  lg_now_us
+  local deadline=$(( LG_NOW_US + timeout_s * 1000000 ))
+  while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do lg_pause 0.05; done
   if kill -0 "$pid" 2>/dev/null; then
     echo "lg_wait: $name (pid $pid) still running after $timeout_s s" >&2
     lg_stop "$name" || true

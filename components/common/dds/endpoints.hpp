@@ -1,7 +1,8 @@
 #pragma once
 // Typed writers and readers of the wire types, with their QoS from the named XML profile of
 // the topic (topics.hpp). They count what they move in the process's HealthCounters and count
-// deadline misses through a listener that does nothing but increment (no work in callbacks).
+// deadline misses in their listener; a reader's listener also runs the data handler
+// EventLoop::on_data gives it.
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "components/common/dds/clock.hpp"
@@ -37,15 +39,21 @@ class WriterDeadlineCounter : public eprosima::fastdds::dds::DataWriterListener 
   health::HealthCounters* counters_;
 };
 
-class ReaderDeadlineCounter : public eprosima::fastdds::dds::DataReaderListener {
+// Counts deadline misses and, once a data handler is set, calls it on new data (in the Fast
+// DDS thread that delivered the sample; EventLoop::on_data serialises it with the node).
+class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit ReaderDeadlineCounter(health::HealthCounters* counters) : counters_(counters) {}
+  explicit ReaderListener(health::HealthCounters* counters) : counters_(counters) {}
   void on_requested_deadline_missed(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
     if (counters_)
       counters_->deadline_misses += static_cast<std::uint64_t>(status.total_count_change);
   }
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    if (on_data) on_data();
+  }
+  std::function<void()> on_data;  // set once, before Fast DDS may call on_data_available
 
  private:
   health::HealthCounters* counters_;
@@ -153,9 +161,21 @@ class Reader {
     reader_->get_statuscondition().set_enabled_statuses(
         eprosima::fastdds::dds::StatusMask::data_available());
   }
-  ~Reader() { participant_.subscriber().delete_datareader(reader_); }
+  ~Reader() {
+    reader_->set_listener(nullptr);
+    participant_.subscriber().delete_datareader(reader_);
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
+
+  // Calls `handler` from Fast DDS's delivering thread on new data; use EventLoop::on_data,
+  // which wraps it in the node lock.
+  void set_data_handler(std::function<void()> handler) {
+    listener_.on_data = std::move(handler);
+    auto mask = eprosima::fastdds::dds::StatusMask::requested_deadline_missed();
+    mask << eprosima::fastdds::dds::StatusMask::data_available();
+    reader_->set_listener(&listener_, mask);
+  }
 
   // Triggers while samples wait to be taken; attach it to an EventLoop.
   eprosima::fastdds::dds::StatusCondition& data_condition() {
@@ -198,7 +218,7 @@ class Reader {
 
  private:
   Participant& participant_;
-  detail::ReaderDeadlineCounter listener_;
+  detail::ReaderListener listener_;
   health::HealthCounters* counters_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   T sample_;

@@ -12,6 +12,10 @@ EventLoop::EventLoop() {
 }
 
 EventLoop::~EventLoop() {
+  {
+    std::lock_guard<std::mutex> lock(node_lock_);
+    data_state_ = DataState::kOff;
+  }
   for (auto& handler : handlers_) waitset_.detach_condition(*handler.condition);
   waitset_.detach_condition(stop_condition_);
 }
@@ -30,14 +34,44 @@ void EventLoop::request_stop() {
   stop_condition_.set_trigger_value(true);
 }
 
+void EventLoop::dispatch(const std::function<void()>& handler) {
+  std::lock_guard<std::mutex> lock(node_lock_);
+  if (data_state_ == DataState::kRunning) {
+    handler();
+  } else if (data_state_ == DataState::kBeforeRun) {
+    data_came_before_run_ = true;  // left for take_what_came_before_run()
+  }
+}
+
+// Fast DDS calls a data handler with that reader's lock held, so whoever holds the node lock
+// must never wait for a reader's lock. Hence samples that came before run() are taken here
+// without the node lock, while dispatch() only notes them; and again if more came meanwhile.
+// A sample arriving between the last pass and kRunning after the bounded number of passes
+// waits for the next one.
+void EventLoop::take_what_came_before_run() {
+  for (int pass = 0; pass < 8; ++pass) {
+    {
+      std::lock_guard<std::mutex> lock(node_lock_);
+      data_came_before_run_ = false;
+    }
+    for (auto& handler : data_handlers_) (*handler)();
+    std::lock_guard<std::mutex> lock(node_lock_);
+    if (!data_came_before_run_) break;
+  }
+  std::lock_guard<std::mutex> lock(node_lock_);
+  data_state_ = DataState::kRunning;
+}
+
 void EventLoop::run(std::chrono::nanoseconds max_sleep) {
   const auto ns = max_sleep.count();
   const eprosima::fastrtps::Duration_t timeout(static_cast<std::int32_t>(ns / 1'000'000'000),
                                                static_cast<std::uint32_t>(ns % 1'000'000'000));
+  take_what_came_before_run();
   ConditionSeq active;
   while (!stop_requested_) {
     active.clear();
     waitset_.wait(active, timeout);  // RETCODE_TIMEOUT simply means "periodic wake-up"
+    std::lock_guard<std::mutex> lock(node_lock_);
     for (auto& handler : handlers_) {
       if (std::find(active.begin(), active.end(), handler.condition) != active.end()) {
         handler.handle();
@@ -45,6 +79,8 @@ void EventLoop::run(std::chrono::nanoseconds max_sleep) {
     }
     for (auto& handle : wake_handlers_) handle();
   }
+  std::lock_guard<std::mutex> lock(node_lock_);
+  data_state_ = DataState::kOff;
 }
 
 }  // namespace leanguard::dds

@@ -1,7 +1,15 @@
 #pragma once
-// The node's main loop: one WaitSet in the node's own thread, woken by its readers' data, by
-// guard conditions, by a stop request, or by a timeout for periodic work. Handlers run in this
-// thread only; Fast DDS's threads never run node code.
+// The node's main loop and the one lock that serialises the node's code. Two ways in:
+//  - on_data(reader, handler): the handler runs in the Fast DDS thread that delivered the
+//    reader's sample, right away. The per-sample path of every LeanGuard node goes this way:
+//    handing the sample to another thread costs one more thread wake-up per hop, which on the
+//    VMs measured here doubled the chain's latency (docs/latency.md, "dispatch").
+//  - on_condition / on_wake: handlers run in run()'s thread (a WaitSet woken by a condition, a
+//    stop request, or a timeout for periodic work such as heartbeats and supervision).
+// Every handler, whichever thread runs it, holds the node lock, so a node's code never runs
+// twice at once and needs no locks of its own. No data handler runs after run() returned.
+// Rule that keeps this free of deadlock: a handler run by the loop thread must not take from a
+// reader dispatched with on_data (Fast DDS holds that reader's lock while it calls us).
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -9,6 +17,8 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace leanguard::dds {
@@ -20,20 +30,34 @@ class EventLoop {
   EventLoop(const EventLoop&) = delete;
   EventLoop& operator=(const EventLoop&) = delete;
 
-  // Calls `handler` whenever `condition` is triggered. For a reader, pass its data_condition()
-  // and take its samples in the handler (an untaken sample keeps the condition triggered).
+  // Calls `handler` in the delivering Fast DDS thread whenever `reader` (a dds::Reader) has new
+  // samples, from run() on; take them all in the handler. run() first calls it itself for
+  // samples that came before.
+  template <class DataSource>
+  void on_data(DataSource& reader, std::function<void()> handler) {
+    data_handlers_.push_back(std::make_unique<std::function<void()>>(std::move(handler)));
+    std::function<void()>* registered = data_handlers_.back().get();
+    reader.set_data_handler([this, registered] { dispatch(*registered); });
+  }
+
+  // Calls `handler` in run()'s thread whenever `condition` is triggered. For a reader, pass its
+  // data_condition() and take its samples in the handler (an untaken sample keeps it triggered).
   void on_condition(eprosima::fastdds::dds::Condition& condition, std::function<void()> handler);
-  // Calls `handler` after every wake-up (data or timeout), for periodic work.
+  // Calls `handler` in run()'s thread after every wake-up (data or timeout), for periodic work.
   void on_wake(std::function<void()> handler);
 
   // Thread-safe; the loop returns after the handlers of the current wake-up.
   void request_stop();
   bool stop_requested() const { return stop_requested_.load(); }
 
-  // Runs until request_stop(); wakes at least every `max_sleep`.
+  // Runs until request_stop(); wakes at least every `max_sleep`. Data handlers run from its
+  // start until it returns, then never again.
   void run(std::chrono::nanoseconds max_sleep = std::chrono::milliseconds(100));
 
  private:
+  void dispatch(const std::function<void()>& handler);
+  void take_what_came_before_run();
+
   struct Handler {
     eprosima::fastdds::dds::Condition* condition;
     std::function<void()> handle;
@@ -42,6 +66,11 @@ class EventLoop {
   eprosima::fastdds::dds::GuardCondition stop_condition_;
   std::vector<Handler> handlers_;
   std::vector<std::function<void()>> wake_handlers_;
+  std::vector<std::unique_ptr<std::function<void()>>> data_handlers_;
+  std::mutex node_lock_;
+  enum class DataState { kBeforeRun, kRunning, kOff };
+  DataState data_state_ = DataState::kBeforeRun;  // guarded by node_lock_
+  bool data_came_before_run_ = false;             // guarded by node_lock_
   std::atomic<bool> stop_requested_{false};
 };
 

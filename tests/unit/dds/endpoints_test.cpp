@@ -1,9 +1,12 @@
-// Typed endpoints and the WaitSet loop between two participants of this process: samples
-// arrive whole with their keys, publish stamps are filled in, counters count, the loop runs
-// handlers only in its own thread and stops on request.
+// Typed endpoints and the node loop between two participants of this process: samples arrive
+// whole with their keys, publish stamps are filled in, counters count, condition handlers run
+// in the loop's thread, data handlers in Fast DDS's delivering thread but never at the same time
+// as any other handler, never before or after run(), and the loop stops on request.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "components/common/dds/endpoints.hpp"
@@ -85,4 +88,103 @@ TEST(EventLoop, StopsPromptlyWhenAskedFromAnotherThread) {
   const auto elapsed = std::chrono::steady_clock::now() - start;
   EXPECT_LT(elapsed, std::chrono::seconds(5));
   EXPECT_GE(wakes, 1);
+}
+
+// on_data: every sample is handled once, in order, whether it came before run() (taken by run()
+// itself) or during it (in the delivering thread); handlers never overlap each other or the
+// loop's wake handlers; nothing is handled after run() returned.
+TEST(EventLoop, DataHandlersRunInTheDeliveringThreadUnderTheNodeLock) {
+  Participant sender(leanguard::testing::localhost_config(leanguard::dds::TimingMode::kLockstep));
+  Participant receiver(leanguard::testing::localhost_config(leanguard::dds::TimingMode::kLockstep));
+  Writer<msg::RoadPosition> positions_out(sender);
+  Writer<msg::RiskAssessment> risks_out(sender);
+  Reader<msg::RoadPosition> positions_in(receiver);
+  Reader<msg::RiskAssessment> risks_in(receiver);
+  ASSERT_TRUE(positions_out.wait_for_readers(1, std::chrono::seconds(15)));
+  ASSERT_TRUE(risks_out.wait_for_readers(1, std::chrono::seconds(15)));
+  ASSERT_TRUE(positions_in.wait_for_writers(1, std::chrono::seconds(15)));
+  ASSERT_TRUE(risks_in.wait_for_writers(1, std::chrono::seconds(15)));
+
+  EventLoop loop;
+  std::atomic<int> inside{0};  // handlers running right now
+  std::atomic<int> overlaps{0};
+  std::atomic<bool> loop_running{false};
+  std::atomic<int> handled_before_run{0};
+  std::set<std::thread::id> data_threads;  // written by handlers only: guarded by the node lock
+  std::atomic<std::uint64_t> last_position{0}, last_risk{0};
+  int positions = 0, risks = 0, out_of_order = 0;
+  const auto enter = [&] {
+    if (inside.fetch_add(1) != 0) ++overlaps;
+    if (!loop_running) ++handled_before_run;
+  };
+  // One handler per reader, the same for both: takes all, checks the order, widens overlaps.
+  const auto handle_all = [&](auto& reader, std::atomic<std::uint64_t>& last, int& count) {
+    enter();
+    data_threads.insert(std::this_thread::get_id());
+    reader.take_each([&](const auto& sample, const auto&) {
+      if (sample.header().source_seq() != last + 1) ++out_of_order;
+      last = sample.header().source_seq();
+      ++count;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    });
+    --inside;
+  };
+  loop.on_data(positions_in, [&] { handle_all(positions_in, last_position, positions); });
+  loop.on_data(risks_in, [&] { handle_all(risks_in, last_risk, risks); });
+  loop.on_wake([&] {
+    if (inside.fetch_add(1) != 0) ++overlaps;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    --inside;
+  });
+
+  constexpr std::uint64_t kBefore = 20, kTotal = 200;
+  std::uint64_t seq = 0;
+  const auto write_both = [&](std::uint64_t n) {
+    msg::RoadPosition p;
+    msg::RiskAssessment r;
+    p.vehicle_id(3);
+    r.vehicle_id(3);
+    p.status(msg::MATCH_ON_MAP);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      ++seq;
+      p.header().source_seq(seq);
+      r.header().source_seq(seq);
+      ASSERT_TRUE(positions_out.write(p));
+      ASSERT_TRUE(risks_out.write(r));
+    }
+  };
+  write_both(kBefore);  // before run(): waiting in the readers
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(handled_before_run.load(), 0) << "a data handler ran before run()";
+
+  const auto loop_thread = std::this_thread::get_id();
+  std::thread feeder([&] {
+    // Once run() took what came before it, the rest is handled as it arrives.
+    while (last_position < kBefore || last_risk < kBefore)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (std::uint64_t k = kBefore; k < kTotal; k += 10) {
+      write_both(10);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (int i = 0; i < 1500 && (last_position < kTotal || last_risk < kTotal); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    loop.request_stop();
+  });
+  loop_running = true;
+  loop.run(std::chrono::milliseconds(2));  // wake handlers often, to give overlaps a chance
+  loop_running = false;
+  feeder.join();
+
+  EXPECT_EQ(overlaps.load(), 0);
+  EXPECT_EQ(out_of_order, 0);
+  EXPECT_EQ(positions, static_cast<int>(kTotal));
+  EXPECT_EQ(risks, static_cast<int>(kTotal));
+  EXPECT_TRUE(data_threads.size() > 1 || data_threads.count(loop_thread) == 0)
+      << "every data handler ran in the loop's own thread";
+
+  const int handled = positions + risks;
+  write_both(10);  // after run(): nobody handles these
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(positions + risks, handled);
 }
