@@ -134,6 +134,8 @@ int run(int argc, char** argv) {
         node.counters.set_state(health::ProcessState::kRunning, running_detail);
       }
     });
+    if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions, horizons))
+      spdlog::warn("no RoadPosition and RoadHorizon writers matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
     spdlog::info("assessing with {} ({} override(s)), preview {} m, target {}, split {}",
                  node_config->vehicle_file, node_config->override_files.size(),

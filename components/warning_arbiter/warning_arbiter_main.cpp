@@ -178,6 +178,8 @@ int run(int argc, char** argv) {
       }
     });
 
+    if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))
+      spdlog::warn("no RiskAssessment writer matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, "deciding");
     spdlog::info(
         "thresholds {} (LOW {}/{} s/{} m/s2, MEDIUM {}/{} s/{} m/s2, STRONG {}/{} s/{} m/s2), "

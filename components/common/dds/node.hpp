@@ -7,8 +7,10 @@
 // itself, 2 for bad flags,
 // config files or DDS profiles (nothing was started), 1 for a failure while running.
 
+#include <chrono>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include "components/common/config/yaml_reader.hpp"
 #include "components/common/dds/event_loop.hpp"
@@ -37,6 +39,22 @@ struct NodeContext {
   health::HealthCounters& counters;
   EventLoop& loop;  // stopped by SIGINT/SIGTERM
 };
+
+// Waits until each reader has a matched writer, at most `timeout` or until a stop request; true
+// when all matched. For a node's inputs from other LeanGuard nodes (not the plant, which starts
+// last): reporting RUNNING only after them means a run started on the health topic's word does
+// not lose its first samples to endpoints still being discovered (a horizon that arrives after
+// the positions naming it, for example).
+template <class... Readers>
+bool wait_for_upstream(const EventLoop& loop, std::chrono::milliseconds timeout,
+                       Readers&... readers) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (((readers.matched_writers() >= 1) && ...)) return true;
+    if (loop.stop_requested() || std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
 
 // `body` sets up the node's endpoints and handlers, runs node.loop and returns the exit code
 // for a run that ended by itself (0: success).
