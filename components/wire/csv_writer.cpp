@@ -8,29 +8,33 @@ namespace leanguard::wire {
 
 CsvWriter::CsvWriter(const std::string& path) : file_(std::fopen(path.c_str(), "w")) {
   if (!file_) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  row_.reserve(4096);
 }
 
 void CsvWriter::put(double value) {
-  std::fprintf(file_.get(), "%.17g", value);
+  char text[32];  // %.17g needs at most 24 ("-1.2345678901234567e-308")
+  const auto end =
+      std::to_chars(text, text + sizeof text, value, std::chars_format::general, 17).ptr;
+  row_.append(text, end);
 }
 
 void CsvWriter::put(bool value) {
-  std::fputs(value ? "1" : "0", file_.get());
+  row_.push_back(value ? '1' : '0');
 }
 
 void CsvWriter::put(std::string_view value) {
   // Strings on the wire are names and free text; quote only when CSV needs it.
   const bool quote = value.find_first_of(",\"\n") != std::string_view::npos;
   if (!quote) {
-    std::fwrite(value.data(), 1, value.size(), file_.get());
+    row_.append(value);
     return;
   }
-  std::fputc('"', file_.get());
+  row_.push_back('"');
   for (char c : value) {
-    if (c == '"') std::fputc('"', file_.get());
-    std::fputc(c, file_.get());
+    if (c == '"') row_.push_back('"');
+    row_.push_back(c);
   }
-  std::fputc('"', file_.get());
+  row_.push_back('"');
 }
 
 }  // namespace leanguard::wire

@@ -2,7 +2,11 @@
 // One CSV file of one wire type: a header row from the type's field visitor, then one row per
 // sample. Doubles are written with 17 significant digits (%.17g), enough to read back the
 // exact bits, so recorded runs can be compared byte for byte with the batch runner's.
+// A row is formatted with std::to_chars (locale-free; the same text as printf's %.17g) into a
+// buffer and written with one fwrite: the recorder formats every sample of every topic in the
+// DDS receive thread, next to the pipeline it must not slow down.
 
+#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -31,13 +35,13 @@ class CsvWriter {
 
   template <class Visit>
   void write_row(Visit&& visit) {
-    bool first = true;
+    row_.clear();
     visit([&](const std::string&, const auto& value) {
-      if (!first) std::fputc(',', file_.get());
-      first = false;
       put(value);
+      row_.push_back(',');
     });
-    std::fputc('\n', file_.get());
+    if (!row_.empty()) row_.back() = '\n';
+    std::fwrite(row_.data(), 1, row_.size(), file_.get());
     ++rows_;
   }
 
@@ -50,17 +54,16 @@ class CsvWriter {
   void put(std::string_view value);
   template <class Integer, std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
   void put(Integer value) {
-    if constexpr (std::is_signed_v<Integer>) {
-      std::fprintf(file_.get(), "%lld", static_cast<long long>(value));
-    } else {
-      std::fprintf(file_.get(), "%llu", static_cast<unsigned long long>(value));
-    }
+    char text[24];
+    const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+    row_.append(text, end);
   }
 
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
   std::unique_ptr<std::FILE, Closer> file_;
+  std::string row_;
   bool header_written_ = false;
   std::size_t rows_ = 0;
 };

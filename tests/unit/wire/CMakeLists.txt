@@ -1,1 +1,1 @@
-leanguard_gtest(wire_tests SOURCES trace_columns_test.cpp DEPS leanguard_wire)
+leanguard_gtest(wire_tests SOURCES trace_columns_test.cpp csv_writer_test.cpp DEPS leanguard_wire)
