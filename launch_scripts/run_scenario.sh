@@ -118,7 +118,7 @@ expect="$expect,risk_estimator@$LG_LAST_PID"
 lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}" "${arbiter_args[@]}"
 expect="$expect,warning_arbiter@$LG_LAST_PID"
 lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
-  --out "$out/recorded"
+  --out "$out/recorded" --wait-for-pipeline
 expect="$expect,recorder@$LG_LAST_PID"
 # Every PID this run started, so callers (tests) can check that none is left running.
 for node in "${nodes[@]}"; do echo "$node ${LG_PID[$node]}"; done > "$out/pids.txt"

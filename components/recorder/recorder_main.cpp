@@ -3,7 +3,8 @@
 // warning.csv, plant_truth.csv, rider_command.csv, health.csv), so that a run can be replayed,
 // plotted and diffed. Works against any DDS stack publishing these topics with LeanGuard's IDL.
 // Column names carry their units; doubles keep every bit (%.17g).
-//   recorder --out DIR [--mode realtime|lockstep] [--domain N] ...   (until SIGINT/SIGTERM)
+//   recorder --out DIR [--wait-for-pipeline] [--mode realtime|lockstep] [--domain N] ...
+//   (until SIGINT/SIGTERM)
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -52,6 +53,7 @@ class TopicRecording {
   }
 
   void flush() { csv_.flush(); }
+  dds::Reader<T>& reader() { return reader_; }
   std::size_t rows() const { return csv_.rows(); }
 
  private:
@@ -61,9 +63,14 @@ class TopicRecording {
 
 int run(int argc, char** argv) {
   std::string out_dir;
+  bool wait_for_pipeline = false;
   dds::NodeSpec spec{"recorder", "LeanGuard recorder: every topic to one CSV file each"};
   spec.add_options = [&](CLI::App& app) {
     app.add_option("--out", out_dir, "folder for the CSV files (created if missing)")->required();
+    app.add_flag("--wait-for-pipeline", wait_for_pipeline,
+                 "report RUNNING only once RoadPosition, RoadHorizon, RiskAssessment and "
+                 "RiderWarning each have a matched writer (at most 10 s), so that a run started "
+                 "on the health topic's word records from its first sample");
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     const std::filesystem::path dir(out_dir);
@@ -101,6 +108,10 @@ int run(int argc, char** argv) {
     };
     node.loop.on_wake(flush_all);  // at least every 100 ms: a killed recorder loses little
 
+    if (wait_for_pipeline &&
+        !dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions.reader(),
+                                horizons.reader(), risks.reader(), warnings.reader()))
+      spdlog::warn("--wait-for-pipeline: not every pipeline topic had a writer after 10 s");
     node.counters.set_state(health::ProcessState::kRunning, "recording to " + out_dir);
     node.loop.run();
     // Whatever is still queued when the stop came is written too.

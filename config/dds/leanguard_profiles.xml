@@ -1,11 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   LeanGuard DDS profiles (Fast DDS 2.9 XML). Chosen by name, never hard-coded:
-    participant profiles: localhost (default), lan, discovery_client, discovery_server
+    participant profiles: localhost (default: shared memory only), localhost_udp, lan,
+                          discovery_client, discovery_server
     endpoint profiles:    <topic>.<mode> for the per-sample topics (mode = realtime | lockstep),
                           <topic> for the others. Data writer and data reader profiles share names.
   A node refuses to start when its participant profile would fall back to Fast DDS's built-in
-  transports (UDPv4 on every interface plus multicast), and the localhost profile must keep every
+  transports (UDPv4 on every interface plus multicast), and the localhost profiles must keep every
   locator on 127.0.0.1 or shared memory (components/common/dds/profile_policy.cpp).
   Deployments tune QoS by editing a copy of this file and passing it with dash-dash-dds-profiles.
   Deadlines assume the default 100 Hz state rate (3 periods = 30 ms); a 1 kHz deployment uses its
@@ -35,11 +36,43 @@
         <segment_size>2097152</segment_size>
       </transport_descriptor>
     </transport_descriptors>
-    <!-- Default: one host, loopback only: shared memory and UDP on 127.0.0.1, discovery over UDP
-         on 127.0.0.1 with unicast initial peers; no multicast anywhere. Both transports are
-         offered to peers; Fast DDS 2.9 was seen sending user data over the UDP loopback path
-         with this profile (strace, docs/latency.md), which keeps non-SHM peers reachable. -->
+    <!-- Default: one host, shared memory only, for discovery and data alike: the process opens
+         no IP socket, so no packet can leave 127.0.0.1 (there is none at all) and there is no
+         multicast anywhere. Every Fast DDS process of the host finds every other one.
+         Why not shared memory plus UDP on 127.0.0.1 (localhost_udp below): with both transports
+         Fast DDS 2.9.1 sends every user sample to a same-host peer twice, once over each, and
+         the receiver parses and drops the second copy; measured in docs/latency.md. -->
     <participant profile_name="localhost" is_default_profile="true">
+      <rtps>
+        <name>leanguard</name>
+        <userTransports>
+          <transport_id>shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+            <initialAnnouncements>
+              <count>5</count>
+              <period>
+                <sec>0</sec>
+                <nanosec>100000000</nanosec>
+              </period>
+            </initialAnnouncements>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- One host, shared memory and UDP on 127.0.0.1 (discovery over UDP on 127.0.0.1 with
+         unicast initial peers, no multicast): for same-host peers that do not speak Fast DDS
+         shared memory (Cyclone DDS, tools). Costs a second copy of every sample over UDP. -->
+    <participant profile_name="localhost_udp">
       <rtps>
         <name>leanguard</name>
         <userTransports>

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# No packet of a LeanGuard deployment on the default profile leaves 127.0.0.1: while the four
-# nodes, a health monitor and a data round trip run, tcpdump on every interface sees no packet
-# to this test's DDS ports off loopback and no multicast at all. Positive control: the same
-# capture on lo does see the deployment's discovery traffic, so an empty result means
-# something.
+# No packet of a LeanGuard deployment leaves 127.0.0.1. The four nodes, a health monitor and a
+# data round trip on the default profile (shared memory only) send no IP packet at all: tcpdump
+# on every interface sees none on their domain's DDS ports. A second round trip, on the
+# localhost_udp profile in the next domain, sends its discovery and data over UDP: its packets
+# are seen on lo (the positive control, so an empty capture means something) and never off
+# loopback; and nothing anywhere goes to a multicast group.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 if ! command -v tcpdump > /dev/null || ! tcpdump -D > /dev/null 2>&1; then
@@ -13,12 +14,16 @@ if ! command -v tcpdump > /dev/null || ! tcpdump -D > /dev/null 2>&1; then
 fi
 
 # RTPS ports of domain d: 7400 + 250 d + offsets (< 250).
+udp_domain=$((LEANGUARD_DOMAIN + 1))
 first_port=$((7400 + 250 * LEANGUARD_DOMAIN))
 last_port=$((first_port + 249))
-off_loopback="(dst net 224.0.0.0/4 or (udp and portrange $first_port-$last_port)) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
+udp_first=$((7400 + 250 * udp_domain))
+udp_last=$((udp_first + 249))
+off_loopback="(dst net 224.0.0.0/4 or (udp and portrange $first_port-$udp_last)) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
 lg_start capture_any tcpdump -i any -n -U -w "$LG_LOG_DIR/any.pcap" "$off_loopback"
-lg_start capture_lo tcpdump -i lo -n -U -w "$LG_LOG_DIR/lo.pcap" "udp and portrange $first_port-$last_port"
-for capture in capture_any capture_lo; do
+lg_start capture_default tcpdump -i any -n -U -w "$LG_LOG_DIR/default.pcap" "portrange $first_port-$last_port"
+lg_start capture_lo tcpdump -i lo -n -U -w "$LG_LOG_DIR/lo.pcap" "udp and portrange $udp_first-$udp_last"
+for capture in capture_any capture_default capture_lo; do
   for _ in $(seq 100); do grep -q "listening on" "$LG_LOG_DIR/$capture.log" && break; sleep 0.05; done
 done
 
@@ -33,15 +38,24 @@ lg_start receiver "$LG_BIN/state_receiver" --mode lockstep --vehicles 2 --count 
 lg_start sender "$LG_BIN/state_sender" --mode lockstep --vehicles 2 --count 500 --log-level warn
 lg_check "round trip sent" lg_wait sender 60
 lg_check "round trip received" lg_wait receiver 60
+udp=(--dds-profile localhost_udp --domain "$udp_domain")
+lg_start receiver_udp "$LG_BIN/state_receiver" "${udp[@]}" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
+lg_start sender_udp "$LG_BIN/state_sender" "${udp[@]}" --mode lockstep --vehicles 2 --count 500 --log-level warn
+lg_check "localhost_udp round trip sent" lg_wait sender_udp 60
+lg_check "localhost_udp round trip received" lg_wait receiver_udp 60
 sleep 1.5   # let a few periodic announcements go out too
 for node in plant road_map risk_estimator warning_arbiter; do lg_check "$node stopped cleanly" lg_stop "$node"; done
 sleep 0.3
 lg_stop capture_any || true
+lg_stop capture_default || true
 lg_stop capture_lo || true
 
 off_count=$(tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | wc -l)
+default_count=$(tcpdump -r "$LG_LOG_DIR/default.pcap" -n 2>/dev/null | wc -l)
 lo_count=$(tcpdump -r "$LG_LOG_DIR/lo.pcap" -n 2>/dev/null | wc -l)
 lg_check "no packet off loopback or to multicast (saw $off_count)" test "$off_count" -eq 0
 [ "$off_count" -eq 0 ] || tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | head -20 >&2
-lg_check "control: DDS traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
+lg_check "default profile: no IP packet at all on its domain's ports (saw $default_count)" test "$default_count" -eq 0
+[ "$default_count" -eq 0 ] || tcpdump -r "$LG_LOG_DIR/default.pcap" -n 2>/dev/null | head -20 >&2
+lg_check "control: localhost_udp traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
 lg_finish

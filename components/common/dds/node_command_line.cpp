@@ -49,8 +49,9 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
                   "Fast DDS XML profiles file (default: FASTRTPS_DEFAULT_PROFILES_FILE or "
                   "config/dds/leanguard_profiles.xml)")
       ->capture_default_str();
-  app_.add_option("--dds-profile", options_.dds_profile,
-                  "participant profile in that file: localhost, lan, discovery_client, ...")
+  app_.add_option(
+          "--dds-profile", options_.dds_profile,
+          "participant profile in that file: localhost, localhost_udp, lan, discovery_client, ...")
       ->envname("LEANGUARD_DDS_PROFILE")
       ->capture_default_str();
   app_.add_option("--mode", mode_text_, "timing mode, picks the per-sample QoS profiles")

@@ -1,5 +1,7 @@
 #include "components/common/dds/profile_policy.hpp"
 
+#include <algorithm>
+
 #include <fastdds/rtps/transport/TCPTransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -31,7 +33,9 @@ void require_loopback(const List& locators, const std::string& list_name,
 }  // namespace
 
 NetworkScope required_scope(const std::string& profile_name) {
-  return profile_name == "localhost" ? NetworkScope::kLoopbackOnly : NetworkScope::kAny;
+  return profile_name == "localhost" || profile_name == "localhost_udp"
+             ? NetworkScope::kLoopbackOnly
+             : NetworkScope::kAny;
 }
 
 std::vector<std::string> check_participant_qos(
@@ -47,7 +51,15 @@ std::vector<std::string> check_participant_qos(
         "<useBuiltinTransports>false</useBuiltinTransports> and list <userTransports>");
   }
   if (transport.user_transports.empty()) problems.emplace_back("declares no <userTransports>");
-  if (builtin.metatrafficUnicastLocatorList.empty()) {
+  // Shared memory alone has no IP locator Fast DDS could pick: its discovery locators are SHM.
+  const bool shm_only =
+      !transport.user_transports.empty() &&
+      std::all_of(transport.user_transports.begin(), transport.user_transports.end(),
+                  [](const auto& descriptor) {
+                    return std::dynamic_pointer_cast<rtps::SharedMemTransportDescriptor>(
+                               descriptor) != nullptr;
+                  });
+  if (builtin.metatrafficUnicastLocatorList.empty() && !shm_only) {
     problems.emplace_back(
         "has an empty metatrafficUnicastLocatorList, so Fast DDS would pick discovery locators "
         "(and multicast) itself");

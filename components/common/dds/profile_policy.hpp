@@ -16,7 +16,8 @@ enum class NetworkScope {
   kAny            // multi-host profiles (lan, discovery_client)
 };
 
-// The scope a profile must honour: "localhost" is loopback-only by contract (SYSTEM.md).
+// The scope a profile must honour: "localhost" and "localhost_udp" are loopback-only by contract
+// (SYSTEM.md).
 NetworkScope required_scope(const std::string& profile_name);
 
 // Every way `qos` breaks the policy, one human-readable line each; empty when it complies.

@@ -1,7 +1,8 @@
-// What a participant on the default profile actually announces to its peers, read through Fast
-// DDS's discovery API from a second participant: every unicast locator (discovery and user
-// data, participant and endpoints) is 127.0.0.1 or shared memory, and there is no multicast
-// locator at all. This is what other hosts would be told to send to, so it is the contract.
+// What a participant on a localhost profile actually announces to its peers, read through Fast
+// DDS's discovery API from a second participant: on the default profile every locator
+// (discovery and user data, participant and endpoints) is shared memory; on localhost_udp every
+// unicast locator is 127.0.0.1 or shared memory; neither has an IP multicast locator. This is
+// what other processes would be told to send to, so it is the contract.
 #include <gtest/gtest.h>
 
 #include <fastrtps/utils/IPLocator.h>
@@ -58,28 +59,45 @@ class DiscoveryRecorder : public eprosima::fastdds::dds::DomainParticipantListen
 
 }  // namespace
 
-TEST(LoopbackLocators, DefaultProfileAnnouncesOnlyLoopbackAndSharedMemory) {
-  leanguard::dds::Participant observed(leanguard::testing::localhost_config());
+// Announced locators of a participant on `profile`, as a second one on the same profile sees.
+Announced announced_on(const std::string& profile) {
+  auto config = leanguard::testing::localhost_config();
+  config.profile_name = profile;
+  leanguard::dds::Participant observed(config);
   leanguard::dds::Writer<leanguard::msg::VehicleState> writer(observed);
 
   DiscoveryRecorder recorder;
-  leanguard::dds::Participant observer(leanguard::testing::localhost_config(), &recorder);
+  leanguard::dds::Participant observer(config, &recorder);
   leanguard::dds::Reader<leanguard::msg::VehicleState> reader(
       observer);  // makes the writer announce to it
-
   {
     std::unique_lock lock(recorder.mutex);
-    ASSERT_TRUE(recorder.changed.wait_for(lock, std::chrono::seconds(15), [&] {
-      return recorder.participants >= 1 && recorder.writers >= 1;
-    })) << "the second participant never discovered the first";
+    EXPECT_TRUE(recorder.changed.wait_for(
+        lock, std::chrono::seconds(15),
+        [&] { return recorder.participants >= 1 && recorder.writers >= 1; }))
+        << profile << ": the second participant never discovered the first";
   }
   observer.get().set_listener(nullptr);
-
   std::lock_guard lock(recorder.mutex);
-  ASSERT_FALSE(recorder.announced.unicast.empty());
+  return recorder.announced;
+}
+
+TEST(LoopbackLocators, DefaultProfileAnnouncesOnlySharedMemory) {
+  const Announced announced = announced_on("localhost");
+  ASSERT_FALSE(announced.unicast.empty());
+  for (const auto& locator : announced.unicast)
+    EXPECT_EQ(locator.kind, LOCATOR_KIND_SHM) << IPLocator::ip_to_string(locator);
+  // Shared memory's discovery "multicast" is a segment on this host, not an IP group.
+  for (const auto& locator : announced.multicast)
+    EXPECT_EQ(locator.kind, LOCATOR_KIND_SHM) << IPLocator::ip_to_string(locator);
+}
+
+TEST(LoopbackLocators, UdpProfileAnnouncesOnlyLoopbackAndSharedMemory) {
+  const Announced announced = announced_on("localhost_udp");
+  ASSERT_FALSE(announced.unicast.empty());
   bool saw_udp = false;
   bool saw_shm = false;
-  for (const auto& locator : recorder.announced.unicast) {
+  for (const auto& locator : announced.unicast) {
     if (locator.kind == LOCATOR_KIND_SHM) {
       saw_shm = true;
       continue;
@@ -89,8 +107,8 @@ TEST(LoopbackLocators, DefaultProfileAnnouncesOnlyLoopbackAndSharedMemory) {
     saw_udp = true;
   }
   EXPECT_TRUE(saw_udp) << "discovery is expected over UDP on 127.0.0.1";
-  EXPECT_TRUE(saw_shm) << "user data is expected over shared memory";
-  for (const auto& locator : recorder.announced.multicast) {
+  EXPECT_TRUE(saw_shm) << "shared memory is expected to be offered too";
+  for (const auto& locator : announced.multicast) {
     ADD_FAILURE() << "multicast locator announced: " << IPLocator::ip_to_string(locator);
   }
 }

@@ -55,10 +55,25 @@ const std::string kUnicastMeta =
 
 }  // namespace
 
-TEST(ProfilePolicy, ShippedLocalhostProfileIsLoopbackOnly) {
-  EXPECT_EQ(leanguard::dds::required_scope("localhost"), NetworkScope::kLoopbackOnly);
-  const auto problems = check_participant_qos(qos_of("localhost"), NetworkScope::kLoopbackOnly);
-  EXPECT_TRUE(problems.empty()) << problems.front();
+TEST(ProfilePolicy, ShippedLocalhostProfilesAreLoopbackOnly) {
+  for (const char* profile : {"localhost", "localhost_udp"}) {
+    EXPECT_EQ(leanguard::dds::required_scope(profile), NetworkScope::kLoopbackOnly) << profile;
+    const auto problems = check_participant_qos(qos_of(profile), NetworkScope::kLoopbackOnly);
+    EXPECT_TRUE(problems.empty()) << profile << ": " << problems.front();
+  }
+}
+
+TEST(ProfilePolicy, SharedMemoryAloneNeedsNoMetatrafficLocators) {
+  // With no IP transport there is no IP locator Fast DDS could pick for discovery.
+  const std::string shm =
+      "<transport_descriptors><transport_descriptor><transport_id>t_shm</transport_id>"
+      "<type>SHM</type></transport_descriptor></transport_descriptors>";
+  const auto qos =
+      qos_from_xml("policy_shm",
+                   "<userTransports><transport_id>t_shm</transport_id></userTransports>"
+                   "<useBuiltinTransports>false</useBuiltinTransports>",
+                   shm);
+  EXPECT_TRUE(check_participant_qos(qos, NetworkScope::kLoopbackOnly).empty());
 }
 
 TEST(ProfilePolicy, ShippedMultiHostProfilesNameTheirTransports) {
