@@ -79,7 +79,7 @@ cpu_poll() {
   while :; do
     if [ -f "$pidfile" ]; then
       while read -r name pid; do
-        if read -r line < "/proc/$pid/stat" 2>/dev/null; then
+        if { read -r line < "/proc/$pid/stat"; } 2>/dev/null; then
           rest=${line##*) }   # the fields after "(comm)": state is f[0], utime f[11], stime f[12]
           read -r -a f <<< "$rest"
           last[$name]=$(( (f[11] + f[12]) * 1000 / tick ))
