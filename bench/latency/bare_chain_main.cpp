@@ -7,6 +7,8 @@
 //   bare_chain --stage source --rate 200 --count 12000     (publishes VehicleState)
 //   bare_chain --stage map | risk                           (relays)
 //   bare_chain --stage arbiter --count 12000 --out lat.txt  (ends the chain, records latency)
+//   --dispatch listener (default) | waitset: relays work in the listener callback, or take in
+//   their own thread from a WaitSet (what a thread hand-off per hop costs, docs/latency.md)
 #include <time.h>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -80,9 +82,14 @@ Options parse(int argc, char** argv) {
       o.count = std::atol(value.c_str());
     else if (key == "--out")
       o.out = value;
-    else if (key == "--dispatch" && (value == "listener" || value == "waitset"))
+    else if (key == "--dispatch") {
+      if (value != "listener" && value != "waitset") {
+        std::fprintf(stderr, "bare_chain: --dispatch must be listener or waitset, not %s\n",
+                     value.c_str());
+        std::exit(2);
+      }
       o.waitset = value == "waitset";
-    else {
+    } else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
     }

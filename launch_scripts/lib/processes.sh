@@ -26,7 +26,7 @@ lg_pause() { read -r -t "$1" -u "$LG_PAUSE_FD" || true; }
 lg_start() {
   local name="$1"
   shift
-  "$@" > "$LG_LOG_DIR/$name.log" 2>&1 &
+  "$@" > "$LG_LOG_DIR/$name.log" 2>&1 {LG_PAUSE_FD}<&- &   # the pause pipe stays ours
   LG_LAST_PID=$!
   LG_PID[$name]=$LG_LAST_PID
   LG_ORDER+=("$name")
