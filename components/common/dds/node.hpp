@@ -10,7 +10,6 @@
 #include <chrono>
 #include <functional>
 #include <string>
-#include <thread>
 
 #include "components/common/config/yaml_reader.hpp"
 #include "components/common/dds/event_loop.hpp"
@@ -48,11 +47,12 @@ struct NodeContext {
 template <class... Readers>
 bool wait_for_upstream(const EventLoop& loop, std::chrono::milliseconds timeout,
                        Readers&... readers) {
+  // Each reader's own matched-status wait, in slices, so that a stop request is seen too.
   const auto deadline = std::chrono::steady_clock::now() + timeout;
+  constexpr std::chrono::milliseconds kSlice(100);
   for (;;) {
-    if (((readers.matched_writers() >= 1) && ...)) return true;
+    if ((readers.wait_for_writers(1, kSlice) && ...)) return true;
     if (loop.stop_requested() || std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
