@@ -34,8 +34,8 @@ lg_start() {
 
 lg_running() { kill -0 "${LG_PID[$1]}" 2>/dev/null; }
 
-lg_now_ms() { local us=${EPOCHREALTIME/[.,]/}; echo $(( us / 1000 )); }
-lg_now_us() { local us=${EPOCHREALTIME/[.,]/}; LG_NOW_US=$us; }   # no subshell: sets LG_NOW_US
+lg_now_us() { LG_NOW_US=${EPOCHREALTIME/[.,]/}; }   # no subshell: sets LG_NOW_US
+lg_now_ms() { lg_now_us; echo $(( LG_NOW_US / 1000 )); }
 
 lg_stop() {
   local name="$1" pid="${LG_PID[$1]:-}" rc=0

@@ -34,15 +34,17 @@ for node in plant road_map risk_estimator warning_arbiter; do
 done
 lg_start monitor "$LG_BIN/health_monitor" --expect "$expect" --timeout 20 --log-level warn
 lg_check "nodes up" lg_wait monitor 30
-lg_start receiver "$LG_BIN/state_receiver" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
-lg_start sender "$LG_BIN/state_sender" --mode lockstep --vehicles 2 --count 500 --log-level warn
-lg_check "round trip sent" lg_wait sender 60
-lg_check "round trip received" lg_wait receiver 60
-udp=(--dds-profile localhost_udp --domain "$udp_domain")
-lg_start receiver_udp "$LG_BIN/state_receiver" "${udp[@]}" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
-lg_start sender_udp "$LG_BIN/state_sender" "${udp[@]}" --mode lockstep --vehicles 2 --count 500 --log-level warn
-lg_check "localhost_udp round trip sent" lg_wait sender_udp 60
-lg_check "localhost_udp round trip received" lg_wait receiver_udp 60
+# round_trip LABEL [FLAGS...]: 2 x 500 VehicleStates from a sender to a receiver process.
+round_trip() {
+  local label="$1"
+  shift
+  lg_start "receiver$label" "$LG_BIN/state_receiver" "$@" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
+  lg_start "sender$label" "$LG_BIN/state_sender" "$@" --mode lockstep --vehicles 2 --count 500 --log-level warn
+  lg_check "${label#_}${label:+ }round trip sent" lg_wait "sender$label" 60
+  lg_check "${label#_}${label:+ }round trip received" lg_wait "receiver$label" 60
+}
+round_trip ""
+round_trip _localhost_udp --dds-profile localhost_udp --domain "$udp_domain"
 sleep 1.5   # let a few periodic announcements go out too
 for node in plant road_map risk_estimator warning_arbiter; do lg_check "$node stopped cleanly" lg_stop "$node"; done
 sleep 0.3
@@ -50,12 +52,16 @@ lg_stop capture_any || true
 lg_stop capture_default || true
 lg_stop capture_lo || true
 
-off_count=$(tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | wc -l)
-default_count=$(tcpdump -r "$LG_LOG_DIR/default.pcap" -n 2>/dev/null | wc -l)
-lo_count=$(tcpdump -r "$LG_LOG_DIR/lo.pcap" -n 2>/dev/null | wc -l)
-lg_check "no packet off loopback or to multicast (saw $off_count)" test "$off_count" -eq 0
-[ "$off_count" -eq 0 ] || tcpdump -r "$LG_LOG_DIR/any.pcap" -n 2>/dev/null | head -20 >&2
-lg_check "default profile: no IP packet at all on its domain's ports (saw $default_count)" test "$default_count" -eq 0
-[ "$default_count" -eq 0 ] || tcpdump -r "$LG_LOG_DIR/default.pcap" -n 2>/dev/null | head -20 >&2
+packets() { tcpdump -r "$LG_LOG_DIR/$1.pcap" -n 2>/dev/null; }
+# expect_none CAPTURE TEXT: the capture holds no packet; else its first ones are shown.
+expect_none() {
+  local count
+  count=$(packets "$1" | wc -l)
+  lg_check "$2 (saw $count)" test "$count" -eq 0
+  [ "$count" -eq 0 ] || packets "$1" | head -20 >&2
+}
+expect_none any "no packet off loopback or to multicast"
+expect_none default "default profile: no IP packet at all on its domain's ports"
+lo_count=$(packets lo | wc -l)
 lg_check "control: localhost_udp traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
 lg_finish
