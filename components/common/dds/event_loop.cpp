@@ -7,7 +7,7 @@ namespace leanguard::dds {
 using eprosima::fastdds::dds::Condition;
 using eprosima::fastdds::dds::ConditionSeq;
 
-EventLoop::EventLoop() {
+EventLoop::EventLoop(DataDispatch dispatch) : dispatch_(dispatch) {
   waitset_.attach_condition(stop_condition_);
 }
 

@@ -23,18 +23,28 @@
 
 namespace leanguard::dds {
 
+// Where on_data handlers run. kInline only where the node's writes cannot block: a handler in
+// Fast DDS's receive thread that writes to a full reliable KEEP_ALL history (lockstep) waits
+// for acknowledgements that this same thread would have to receive, until max_blocking_time.
+// Realtime writers are best effort or KEEP_LAST and never wait.
+enum class DataDispatch { kInline, kLoopThread };
+
 class EventLoop {
  public:
-  EventLoop();
+  explicit EventLoop(DataDispatch dispatch = DataDispatch::kInline);
   ~EventLoop();
   EventLoop(const EventLoop&) = delete;
   EventLoop& operator=(const EventLoop&) = delete;
 
   // Calls `handler` in the delivering Fast DDS thread whenever `reader` (a dds::Reader) has new
   // samples, from run() on; take them all in the handler. run() first calls it itself for
-  // samples that came before.
+  // samples that came before. With kLoopThread, the same as on_condition(data_condition()).
   template <class DataSource>
   void on_data(DataSource& reader, std::function<void()> handler) {
+    if (dispatch_ == DataDispatch::kLoopThread) {
+      on_condition(reader.data_condition(), std::move(handler));
+      return;
+    }
     data_handlers_.push_back(std::make_unique<std::function<void()>>(std::move(handler)));
     std::function<void()>* registered = data_handlers_.back().get();
     reader.set_data_handler([this, registered] { dispatch(*registered); });
@@ -66,6 +76,7 @@ class EventLoop {
   eprosima::fastdds::dds::GuardCondition stop_condition_;
   std::vector<Handler> handlers_;
   std::vector<std::function<void()>> wake_handlers_;
+  DataDispatch dispatch_;
   std::vector<std::unique_ptr<std::function<void()>>> data_handlers_;
   std::mutex node_lock_;
   enum class DataState { kBeforeRun, kRunning, kOff };

@@ -41,7 +41,8 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     const CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
     Participant participant(options.participant_config());
-    EventLoop loop;
+    EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline
+                                                         : DataDispatch::kLoopThread);
     shutdown.on_signal([&loop](int) { loop.request_stop(); });
     HealthPublisher health(
         participant, spec.name, counters,

@@ -188,3 +188,40 @@ TEST(EventLoop, DataHandlersRunInTheDeliveringThreadUnderTheNodeLock) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(positions + risks, handled);
 }
+
+// kLoopThread (lockstep nodes): on_data handlers run in run()'s own thread, never in Fast DDS's,
+// so a reliable write from a handler can wait for acknowledgements without blocking their
+// receipt.
+TEST(EventLoop, LoopThreadDispatchRunsDataHandlersInTheLoopThread) {
+  Participant sender(leanguard::testing::localhost_config(leanguard::dds::TimingMode::kLockstep));
+  Participant receiver(leanguard::testing::localhost_config(leanguard::dds::TimingMode::kLockstep));
+  Writer<msg::RoadPosition> out(sender);
+  Reader<msg::RoadPosition> in(receiver);
+  ASSERT_TRUE(out.wait_for_readers(1, std::chrono::seconds(15)));
+  ASSERT_TRUE(in.wait_for_writers(1, std::chrono::seconds(15)));
+
+  EventLoop loop(leanguard::dds::DataDispatch::kLoopThread);
+  const auto loop_thread = std::this_thread::get_id();
+  int received = 0, elsewhere = 0;
+  loop.on_data(in, [&] {
+    if (std::this_thread::get_id() != loop_thread) ++elsewhere;
+    in.take_each([&](const msg::RoadPosition&, const auto&) {
+      if (++received == 50) loop.request_stop();
+    });
+  });
+  std::thread feeder([&] {
+    msg::RoadPosition p;
+    for (std::uint64_t seq = 1; seq <= 50; ++seq) {
+      p.header().source_seq(seq);
+      out.write(p);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    for (int i = 0; i < 1500 && !loop.stop_requested(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    loop.request_stop();
+  });
+  loop.run(std::chrono::milliseconds(20));
+  feeder.join();
+  EXPECT_EQ(received, 50);
+  EXPECT_EQ(elsewhere, 0);
+}
