@@ -109,7 +109,9 @@ class WarningGate {
 };
 
 // Realtime pacing on absolute deadlines: deadline k = start + k * period, never "now +
-// period", so lateness never accumulates into drift.
+// period", so lateness never accumulates into drift. Sample k is published at deadline k and
+// sample k + 1 computed at step_ns(k), half a period later: the integration then runs while the
+// nodes that sample k woke are idle again, not beside them on the same cores.
 class DeadlineSchedule {
  public:
   DeadlineSchedule(std::int64_t start_ns, std::int64_t period_ns)
@@ -122,6 +124,8 @@ class DeadlineSchedule {
   // Period k overran: its work began only after the deadline of period k + 1.
   bool overrun(long k, std::int64_t woke_ns) const { return woke_ns >= deadline_ns(k + 1); }
   std::int64_t period_ns() const { return period_ns_; }
+  // When to compute sample k + 1: midway between deadlines k and k + 1.
+  std::int64_t step_ns(long k) const { return deadline_ns(k) + period_ns_ / 2; }
 
  private:
   std::int64_t start_ns_;

@@ -279,23 +279,30 @@ class PlantNode {
     const auto period_ns = static_cast<std::int64_t>(1e9 / scenario_.output_rate_hz + 0.5);
     const plant::DeadlineSchedule schedule(dds::monotonic_ns() + period_ns, period_ns);
     for (long k = 0;; ++k) {
-      // Sleep to deadline k in slices, so that a stop is seen even at low output rates.
-      const std::int64_t deadline = schedule.deadline_ns(k);
-      for (;;) {
-        if (node_.loop.stop_requested()) return 0;
-        const std::int64_t slice =
-            dds::monotonic_ns() + std::chrono::nanoseconds(kStopPoll).count();
-        if (slice >= deadline) break;
-        sleep_until_ns(slice);
-      }
-      sleep_until_ns(deadline);
+      if (!sleep_until_or_stop(schedule.deadline_ns(k))) return 0;
       const std::int64_t woke = dds::monotonic_ns();
       node_.counters.loop_jitter_us.record(schedule.lateness_us(k, woke));
       if (schedule.overrun(k, woke)) ++node_.counters.loop_overruns;
       take_inputs(false);
       publish_samples();
+      // Sample k + 1 is computed half a period later (DeadlineSchedule), with the newest warning.
+      if (!sleep_until_or_stop(schedule.step_ns(k))) return 0;
+      take_inputs(false);
       if (!advance_all()) return std::nullopt;
     }
+  }
+
+  // Sleeps to an absolute instant in slices, so that a stop is seen even at low output rates;
+  // false when a stop was requested.
+  bool sleep_until_or_stop(std::int64_t deadline_ns) {
+    for (;;) {
+      if (node_.loop.stop_requested()) return false;
+      const std::int64_t slice = dds::monotonic_ns() + std::chrono::nanoseconds(kStopPoll).count();
+      if (slice >= deadline_ns) break;
+      sleep_until_ns(slice);
+    }
+    sleep_until_ns(deadline_ns);
+    return true;
   }
 
   void finish(double wall_s) {

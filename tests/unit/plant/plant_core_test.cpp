@@ -224,6 +224,10 @@ TEST(DeadlineSchedule, AbsoluteDeadlinesLatenessAndOverruns) {
   EXPECT_DOUBLE_EQ(s.lateness_us(2, 10'000'000), 0.0);  // early (never): clamps
   EXPECT_FALSE(s.overrun(2, 11'000'000 + 4'999'999));
   EXPECT_TRUE(s.overrun(2, 16'000'000));
+  // The next sample is computed midway between two publications.
+  for (long k : {0L, 1L, 999L}) {
+    EXPECT_EQ(2 * s.step_ns(k), s.deadline_ns(k) + s.deadline_ns(k + 1));
+  }
 }
 
 }  // namespace
