@@ -1,5 +1,6 @@
 #include "components/common/dds/health_publisher.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -34,12 +35,21 @@ HealthPublisher::HealthPublisher(Participant& participant, std::string component
   sample_.pid(pid);
   sample_.host(std::string(host.data()));
   publish(to_wire(counters_.state()));
+  counters_.on_state_change([this] {
+    {
+      std::lock_guard lock(wake_mutex_);
+      state_changed_ = true;
+    }
+    wake_.notify_all();
+  });
   thread_ = std::thread([this] { run(); });
+  pthread_setname_np(thread_.native_handle(), "lg_health");
 }
 
 HealthPublisher::~HealthPublisher() {
+  counters_.on_state_change({});
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(wake_mutex_);
     stopping_ = true;
   }
   wake_.notify_all();
@@ -54,7 +64,7 @@ void HealthPublisher::publish_now() {
 }
 
 void HealthPublisher::publish(msg::HealthState state) {
-  std::lock_guard lock(mutex_);  // publish_now() may race the periodic thread
+  std::lock_guard lock(publish_mutex_);
   const std::int64_t now_ns = monotonic_ns();
   ++publication_count_;
   sample_.header().source_seq(publication_count_);
@@ -79,19 +89,14 @@ void HealthPublisher::publish(msg::HealthState state) {
 }
 
 void HealthPublisher::run() {
-  // Besides the period, a change of state is published at once (within one poll), so that a
-  // launcher waiting for RUNNING does not wait a whole period.
-  constexpr auto kStatePoll = std::chrono::milliseconds(20);
   auto next = std::chrono::steady_clock::now() + period_;
-  auto last_state = counters_.state();
-  std::unique_lock lock(mutex_);
+  std::unique_lock lock(wake_mutex_);
   while (!stopping_) {
-    const auto wake = std::min(next, std::chrono::steady_clock::now() + kStatePoll);
-    if (wake_.wait_until(lock, wake, [this] { return stopping_; })) break;
-    const auto state = counters_.state();
+    wake_.wait_until(lock, next, [this] { return stopping_ || state_changed_; });
+    if (stopping_) break;
     const bool due = std::chrono::steady_clock::now() >= next;
-    if (!due && state == last_state) continue;
-    last_state = state;
+    if (!due && !state_changed_) continue;  // spurious wake-up
+    state_changed_ = false;
     lock.unlock();
     publish_now();
     lock.lock();

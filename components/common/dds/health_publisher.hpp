@@ -1,7 +1,10 @@
 #pragma once
-// Publishes the process's ComponentHealth at a fixed period (default 2 Hz) from its own thread,
-// on absolute deadlines, reading the HealthCounters the node's loop updates. The last sample,
-// sent on destruction, says HEALTH_STOPPING.
+// Publishes the process's ComponentHealth at a fixed period (default 2 Hz) from its own thread
+// (named "lg_health"), on absolute deadlines, reading the HealthCounters the node's loop
+// updates, and at once when the counters' state changes (a launcher waiting for RUNNING does
+// not wait a period). Between those the thread sleeps: no poll, which on the 2-core VM cost 50
+// wake-ups a second per process beside the pipeline (docs/latency.md). The last sample, sent on
+// destruction, says HEALTH_STOPPING.
 
 #include <chrono>
 #include <condition_variable>
@@ -38,9 +41,13 @@ class HealthPublisher {
   msg::ComponentHealth sample_;
   std::int64_t start_ns_;
   std::uint64_t publication_count_ = 0;
-  std::mutex mutex_;
+  std::mutex publish_mutex_;  // publish_now() may race the periodic thread
+  // Lock order: the counters' state lock, then wake_mutex_ (the observer); wake_mutex_ is never
+  // held while publishing or reading the counters.
+  std::mutex wake_mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
+  bool state_changed_ = false;
   std::thread thread_;
 };
 

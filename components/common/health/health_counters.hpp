@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -27,9 +28,15 @@ struct HealthCounters {
   void set_state(ProcessState state, std::string detail = {});
   ProcessState state() const;
   std::string detail() const;
+  // One observer (the health publisher, which then publishes at once instead of polling), told
+  // when set_state changes the state; a new detail alone is not a change. Called under the
+  // state lock, so that once on_state_change({}) has returned it is never called again; it
+  // must not call back in here.
+  void on_state_change(std::function<void()> observer);
 
  private:
   mutable std::mutex state_mutex_;
+  std::function<void()> observer_;
   ProcessState state_ = ProcessState::kStarting;
   std::string detail_;
 };

@@ -5,7 +5,11 @@
 
 #include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "components/common/dds/endpoints.hpp"
@@ -81,4 +85,67 @@ TEST(HealthPublisher, PublishesIdentityCountersAndStates) {
         h.state() == msg::HEALTH_RUNNING && std::string(h.detail()) == "all good";
   }
   EXPECT_TRUE(running_with_detail);
+}
+
+namespace {
+
+// The voluntary context switches of this process's thread named `name`, or -1 if none is.
+long voluntary_switches_of_thread(const std::string& name) {
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string thread_name;
+    std::getline(comm, thread_name);
+    if (thread_name != name) continue;
+    std::ifstream status(task.path() / "status");
+    for (std::string line; std::getline(status, line);) {
+      const std::string key = "voluntary_ctxt_switches:";
+      if (line.rfind(key, 0) == 0) return std::stol(line.substr(key.size()));
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+// With a period far longer than the test, only state changes make publications: each one is
+// published (without waiting for the period), and in between the publisher's thread sleeps
+// instead of polling the counters.
+TEST(HealthPublisher, PublishesStateChangesAtOnceAndOtherwiseSleeps) {
+  leanguard::dds::Participant node(leanguard::testing::localhost_config());
+  leanguard::dds::Participant monitor(leanguard::testing::localhost_config());
+  leanguard::dds::Reader<msg::ComponentHealth> reader(monitor);
+  leanguard::health::HealthCounters counters;
+  auto publisher = std::make_unique<leanguard::dds::HealthPublisher>(
+      node, "risk_estimator", counters, std::chrono::hours(1));
+
+  // Waits (at most 10 s) until a sample in `state` has been received; the states seen in order.
+  std::vector<msg::HealthState> seen;
+  auto wait_for = [&](msg::HealthState state) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < until) {
+      reader.take_each(
+          [&](const msg::ComponentHealth& h, const auto&) { seen.push_back(h.state()); });
+      if (!seen.empty() && seen.back() == state) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_for(msg::HEALTH_STARTING));
+
+  const long before = voluntary_switches_of_thread("lg_health");
+  ASSERT_GE(before, 0) << "no thread named lg_health";
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const long idle_switches = voluntary_switches_of_thread("lg_health") - before;
+  EXPECT_LE(idle_switches, 2) << "the publisher's thread woke while nothing changed";
+
+  counters.set_state(ProcessState::kRunning, "a");
+  ASSERT_TRUE(wait_for(msg::HEALTH_RUNNING));
+  counters.set_state(ProcessState::kRunning, "b");  // the same state: no publication of its own
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // time for one, were it made
+  counters.set_state(ProcessState::kDegraded, "c");
+  ASSERT_TRUE(wait_for(msg::HEALTH_DEGRADED));
+  publisher.reset();
+  ASSERT_TRUE(wait_for(msg::HEALTH_STOPPING));
+  EXPECT_EQ(seen, (std::vector<msg::HealthState>{msg::HEALTH_STARTING, msg::HEALTH_RUNNING,
+                                                 msg::HEALTH_DEGRADED, msg::HEALTH_STOPPING}));
 }

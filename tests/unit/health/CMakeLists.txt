@@ -1,1 +1,1 @@
-leanguard_gtest(health_tests SOURCES percentile_window_test.cpp DEPS leanguard_health)
+leanguard_gtest(health_tests SOURCES percentile_window_test.cpp health_counters_test.cpp DEPS leanguard_health)
