@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots]
+# run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots] [--no-recorder]
 #                 [--arbiter-latency-log FILE]
 # Runs one scenario through the four processes plus a recorder (docs/operations.md):
 # road_map (--road: the scenario's road), risk_estimator (the scenario's vehicle),
@@ -11,18 +11,21 @@
 # (default build/bin; launch_scripts/build.sh is run when one is missing).
 # --arbiter-latency-log FILE: passed to warning_arbiter as --latency-log (every decision's
 # latency from the VehicleState's publication, CSV, written when the arbiter stops; docs/latency.md).
+# --no-recorder: the four processes only (another stack records, or a latency measurement):
+# no DIR/recorded, trace, summary or plots.
 # Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments; 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
-scenario="" mode=lockstep out="" plots=1 latency_log=""
+scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --mode) [ $# -ge 2 ] || die2 "--mode needs a value"; mode="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-plots) plots=0; shift ;;
+    --no-recorder) recorder=0; plots=0; shift ;;
     --arbiter-latency-log) [ $# -ge 2 ] || die2 "--arbiter-latency-log needs a value"; latency_log="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     -*) die2 "unknown option '$1' (try --help)" ;;
@@ -110,16 +113,19 @@ awk '
 echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, output $out"
 started_ms=$(lg_now_ms)
 common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
-nodes=(road_map risk_estimator warning_arbiter recorder)
+nodes=(road_map risk_estimator warning_arbiter)
 lg_start road_map "$bin/road_map" "${common[@]}" --road "$road"
 expect="road_map@$LG_LAST_PID"
 lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" "${risk_args[@]}"
 expect="$expect,risk_estimator@$LG_LAST_PID"
 lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}" "${arbiter_args[@]}"
 expect="$expect,warning_arbiter@$LG_LAST_PID"
-lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
-  --out "$out/recorded" --wait-for-pipeline
-expect="$expect,recorder@$LG_LAST_PID"
+if [ "$recorder" = 1 ]; then
+  nodes+=(recorder)
+  lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
+    --out "$out/recorded" --wait-for-pipeline
+  expect="$expect,recorder@$LG_LAST_PID"
+fi
 # Every PID this run started, so callers (tests) can check that none is left running.
 for node in "${nodes[@]}"; do echo "$node ${LG_PID[$node]}"; done > "$out/pids.txt"
 
@@ -135,7 +141,7 @@ if ! "$bin/health_monitor" --expect "$expect" --timeout 30 --log-level warn > "$
 fi
 
 # The plant last: it waits for the VehicleState consumers (road_map, risk_estimator, recorder).
-lg_start plant "$bin/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
+lg_start plant "$bin/plant" "${common[@]}" --scenario "$scenario" --state-readers $(( 2 + recorder ))
 echo "plant $LG_LAST_PID" >> "$out/pids.txt"
 plant_timeout=600
 if [ "$mode" = realtime ] && [ -n "$duration" ]; then
@@ -160,9 +166,11 @@ done
 run_ms=$(( $(lg_now_ms) - started_ms ))
 
 merge_rc=0
-"$bin/trace_merge" --recorded "$out/recorded" --out "$out/trace.csv" --mode "$mode" \
-  --summary "$out/summary.txt" --plot-data "$out/plot.dat" || merge_rc=$?
-[ "$merge_rc" -eq 0 ] || { echo "run_scenario: trace_merge failed (exit $merge_rc)" >&2; status=1; }
+if [ "$recorder" = 1 ]; then
+  "$bin/trace_merge" --recorded "$out/recorded" --out "$out/trace.csv" --mode "$mode" \
+    --summary "$out/summary.txt" --plot-data "$out/plot.dat" || merge_rc=$?
+  [ "$merge_rc" -eq 0 ] || { echo "run_scenario: trace_merge failed (exit $merge_rc)" >&2; status=1; }
+fi
 echo "run time: $(awk -v ms="$run_ms" 'BEGIN { printf "%.1f", ms / 1000 }') s wall clock"
 
 if [ "$plots" = 1 ] && [ "$merge_rc" -eq 0 ]; then
@@ -215,5 +223,7 @@ EOF
     echo "run_scenario: gnuplot not installed; plots skipped" >&2
   fi
 fi
-[ "$status" -eq 0 ] && echo "run_scenario: $name done ($mode): $out/trace.csv" || echo "run_scenario: $name FAILED ($mode); logs in $LG_LOG_DIR" >&2
+result="$out/trace.csv"
+[ "$recorder" = 1 ] || result="$out (no recorder: no trace)"
+[ "$status" -eq 0 ] && echo "run_scenario: $name done ($mode): $result" || echo "run_scenario: $name FAILED ($mode); logs in $LG_LOG_DIR" >&2
 exit "$status"

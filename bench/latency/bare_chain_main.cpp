@@ -9,6 +9,11 @@
 //   bare_chain --stage arbiter --count 12000 --out lat.txt  (ends the chain, records latency)
 //   --dispatch listener (default) | waitset: relays work in the listener callback, or take in
 //   their own thread from a WaitSet (what a thread hand-off per hop costs, docs/latency.md)
+//   --topology pipeline (default) | chain: pipeline also delivers every VehicleState to the
+//   risk stage, as LeanGuard's data flow does (risk_estimator joins it with the position);
+//   chain is the three hops alone. Either way, no stage computes. (The warnings are not read
+//   back by the source: the bare arbiter writes one per sample, LeanGuard's realtime arbiter
+//   only on a change and as a heartbeat, so a reader there would load the bare side more.)
 #include <time.h>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -28,8 +33,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "leanguard_idl/RiderWarningPubSubTypes.h"
@@ -62,6 +69,7 @@ struct Options {
   std::string out;
   bool waitset =
       false;  // --dispatch waitset: take in the stage's own thread, like a LeanGuard node
+  bool pipeline = true;  // --topology pipeline: LeanGuard's side deliveries too
 };
 
 Options parse(int argc, char** argv) {
@@ -89,6 +97,13 @@ Options parse(int argc, char** argv) {
         std::exit(2);
       }
       o.waitset = value == "waitset";
+    } else if (key == "--topology") {
+      if (value != "pipeline" && value != "chain") {
+        std::fprintf(stderr, "bare_chain: --topology must be pipeline or chain, not %s\n",
+                     value.c_str());
+        std::exit(2);
+      }
+      o.pipeline = value == "pipeline";
     } else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
@@ -160,10 +175,52 @@ class Relay : public fdds::DataReaderListener {
   Out out_;
 };
 
+// Takes every sample of a side delivery in the listener callback and keeps the newest, as a
+// LeanGuard node keeps what it joins later.
+template <class T>
+class Sink : public fdds::DataReaderListener {
+ public:
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    }
+  }
+
+ private:
+  T sample_;
+};
+
+// With --topology pipeline, a reader of `topic` whose samples go to a Sink; else nothing.
+template <class T, class PubSub>
+struct SideDelivery {
+  SideDelivery(const Options& o, Dds& dds, const char* topic, const char* qos) : dds_(dds) {
+    if (!o.pipeline) return;
+    reader_ = dds.subscriber->create_datareader_with_profile(dds.topic<PubSub>(topic), qos, &sink_,
+                                                             fdds::StatusMask::all());
+  }
+  ~SideDelivery() {
+    if (reader_) dds_.subscriber->delete_datareader(reader_);
+  }
+  SideDelivery(const SideDelivery&) = delete;
+  SideDelivery& operator=(const SideDelivery&) = delete;
+
+ private:
+  Dds& dds_;
+  Sink<T> sink_;
+  fdds::DataReader* reader_ = nullptr;
+};
+
 template <class In, class Out, class InPubSub, class OutPubSub>
 int relay(const Options& o, const char* in_topic, const char* out_topic, const char* in_qos,
           const char* out_qos, bool last) {
   Dds dds(o);
+  // The risk stage joins the position with the state, as risk_estimator does.
+  std::unique_ptr<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>> states;
+  if constexpr (std::is_same_v<In, msg::RoadPosition>) {
+    states = std::make_unique<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>>(
+        o, dds, "bare/vehicle_state", "vehicle_state.realtime");
+  }
   auto* writer =
       dds.publisher->create_datawriter_with_profile(dds.topic<OutPubSub>(out_topic), out_qos);
   std::vector<std::int64_t> latencies;

@@ -1,25 +1,29 @@
 #!/usr/bin/env bash
-# latency_bench.sh [--seconds S] [--reps N] [--rate HZ] [--out DIR] [--no-hops]
+# latency_bench.sh [--seconds S] [--reps N] [--rate HZ] [--out DIR] [--no-hops] [--with-recorder]
+#                  [--bare-topology pipeline|chain]
 # End-to-end latency (issue 6): the plant's publication of a VehicleState to the
 # warning_arbiter's decision for it, LeanGuard's four processes run the way users run them
-# (launch_scripts/run_scenario.sh --mode realtime --arbiter-latency-log, the default scenario
-# cut to S seconds at HZ), beside the same three hops made by bare Fast DDS processes
-# (bare_chain: source -> map -> risk -> arbiter, the same wire types, QoS profiles and
-# transports, no LeanGuard code), in one invocation, alternating B L L B B L L B ... (N pairs)
-# so that a drift in the shared machine's load hits both sides alike. Prints p50, p99 and max
-# per run and pooled, the samples logged and lost, the ratios LeanGuard / bare, the machine's
-# load and CPU busy fraction during each run, and LeanGuard's per-hop split (from the
-# recorder's publish stamps; --no-hops skips it). Benchmarks never assert times.
-# Defaults: --seconds 60 --reps 2 --rate 200, --out build/bench/latency (every run's files).
-# Domain: LEANGUARD_DOMAIN, else 200 + PID % 32 (the tests use 20-199). Binaries:
-# LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin (default build/bin). Exit 2 bad arguments, 1 a
-# run failed, 0 otherwise.
+# (launch_scripts/run_scenario.sh --mode realtime --arbiter-latency-log --no-recorder, the
+# default scenario cut to S seconds at HZ), beside the same three hops made by bare Fast DDS
+# processes (bare_chain: source -> map -> risk -> arbiter, the same wire types, QoS profiles
+# and transports, no LeanGuard code; --bare-topology pipeline, the default, also delivers each
+# state to the risk stage as LeanGuard's data flow does, chain only the three hops), in one
+# invocation, alternating B L L B B L L B ... (N pairs) so that a drift in the shared machine's
+# load hits both sides alike. Prints p50, p99 and max per run and pooled, the samples logged
+# and lost, the ratios LeanGuard / bare, the machine's load and CPU busy fraction during each
+# run, and LeanGuard's per-hop split (--no-hops skips it): state -> risk -> decision from the
+# arbiter's log, or with --with-recorder (the recorder runs beside the four, as run_scenario.sh
+# runs it by default; the bare side has no such observer) state -> position -> risk -> decision
+# from the recorder's publish stamps. Benchmarks never assert times. Defaults: --seconds 60
+# --reps 2 --rate 200, --out build/bench/latency. Domain: LEANGUARD_DOMAIN, else 200 + PID % 32
+# (the tests use 20-199). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin (default
+# build/bin). Exit 2 bad arguments, 1 a run failed, 0 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "latency_bench.sh: $*" >&2; exit 2; }
 
-seconds=60 reps=2 rate=200 out="" hops=1
+seconds=60 reps=2 rate=200 out="" hops=1 recorder=0 topology=pipeline
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) [ $# -ge 2 ] || die2 "--seconds needs a value"; seconds="$2"; shift 2 ;;
@@ -27,6 +31,8 @@ while [ $# -gt 0 ]; do
     --rate) [ $# -ge 2 ] || die2 "--rate needs a value"; rate="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-hops) hops=0; shift ;;
+    --with-recorder) recorder=1; shift ;;
+    --bare-topology) [ $# -ge 2 ] || die2 "--bare-topology needs a value"; topology="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) die2 "unknown argument '$1' (try --help)" ;;
   esac
@@ -34,6 +40,7 @@ done
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || die2 "--seconds: '$seconds' is not a positive whole number"
 [[ "$reps" =~ ^[1-9][0-9]*$ ]] || die2 "--reps: '$reps' is not a positive whole number"
 [[ "$rate" =~ ^[1-9][0-9]*$ ]] && [ "$rate" -le 2000 ] || die2 "--rate: '$rate' is not a whole number of Hz in 1..2000"
+case "$topology" in pipeline|chain) ;; *) die2 "--bare-topology: '$topology' is neither pipeline nor chain" ;; esac
 
 build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
 bin="${LEANGUARD_BIN_DIR:-$build_dir/bin}"
@@ -125,7 +132,8 @@ row() {
 run_bare() {
   local run="$1" dir="$out/run$1_bare" j0 load
   mkdir -p "$dir"
-  local args=(--dds-profiles "$profiles" --domain "$LEANGUARD_DOMAIN" --rate "$rate" --count "$count")
+  local args=(--dds-profiles "$profiles" --domain "$LEANGUARD_DOMAIN" --rate "$rate" --count "$count"
+    --topology "$topology")
   load=$(load1)
   j0=$(cpu_jiffies)
   : > "$dir/pids.txt"
@@ -161,8 +169,10 @@ run_leanguard() {
   j0=$(cpu_jiffies)
   cpu_poll "$dir/pids.txt" "$dir/cpu_ms.txt" &
   local poller=$!
+  local observer=(--no-recorder)
+  [ "$recorder" = 1 ] && observer=()
   "$repo/launch_scripts/run_scenario.sh" "$scenario" --mode realtime --out "$dir" --no-plots \
-    --arbiter-latency-log "$dir/arbiter_latency.csv" > "$dir/console.log" 2>&1 || rc=$?
+    "${observer[@]}" --arbiter-latency-log "$dir/arbiter_latency.csv" > "$dir/console.log" 2>&1 || rc=$?
   kill "$poller" 2>/dev/null; wait "$poller" 2>/dev/null || true
   local busy
   busy=$(busy_percent "$j0" "$(cpu_jiffies)")
@@ -187,31 +197,41 @@ run_leanguard() {
 # column FILE NAME: the 1-based index of a CSV header's column.
 column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
-# hop_split DIR: LeanGuard's latency split at the publish stamps the recorder saw (CLOCK_MONOTONIC,
-# one host): state -> RoadPosition published (road_map), -> RiskAssessment published
-# (risk_estimator), -> decision (warning_arbiter), over the seqs present in all three.
+# hop_split DIR: LeanGuard's latency split at publish stamps (CLOCK_MONOTONIC, one host). With the
+# recorder: state -> RoadPosition published (road_map), -> RiskAssessment published
+# (risk_estimator), -> decision (warning_arbiter), over the seqs present in all three; without:
+# state -> RiskAssessment published -> decision, from the arbiter's own log.
 hop_split() {
-  local dir="$1" rec="$1/recorded" f
-  for f in road_position risk; do [ -s "$rec/$f.csv" ] || return 0; done
-  local pv ps pp rv rs rp
-  pv=$(column "$rec/road_position.csv" vehicle_id); ps=$(column "$rec/road_position.csv" source_seq)
-  pp=$(column "$rec/road_position.csv" publish_monotonic_ns)
-  rv=$(column "$rec/risk.csv" vehicle_id); rs=$(column "$rec/risk.csv" source_seq)
-  rp=$(column "$rec/risk.csv" publish_monotonic_ns)
-  local src
-  src=$(column "$rec/road_position.csv" source_monotonic_ns)
-  awk -F, -v pv="$pv" -v ps="$ps" -v pp="$pp" -v src="$src" -v rv="$rv" -v rs="$rs" -v rp="$rp" \
-      -v d="$dir" '
-    FILENAME ~ /road_position.csv$/ { if (FNR > 1) { k = $pv "," $ps; pos[k] = $pp; st[k] = $src }; next }
-    FILENAME ~ /risk.csv$/ { if (FNR > 1) risk[$rv "," $rs] = $rp; next }
-    FNR > 1 { k = $1 "," $2; if (!(k in pos) || !(k in risk)) next
-      t0 = st[k]; dec = t0 + $3
-      print pos[k] - t0 > (d "/hop_map_ns.txt"); print risk[k] - pos[k] > (d "/hop_risk_ns.txt")
-      print dec - risk[k] > (d "/hop_arbiter_ns.txt") }' \
-    "$rec/road_position.csv" "$rec/risk.csv" "$dir/arbiter_latency.csv"
+  local dir="$1" rec="$1/recorded" names
+  if [ -s "$rec/road_position.csv" ] && [ -s "$rec/risk.csv" ]; then
+    names="map risk arbiter"
+    local pv ps pp rv rs rp src
+    pv=$(column "$rec/road_position.csv" vehicle_id); ps=$(column "$rec/road_position.csv" source_seq)
+    pp=$(column "$rec/road_position.csv" publish_monotonic_ns)
+    src=$(column "$rec/road_position.csv" source_monotonic_ns)
+    rv=$(column "$rec/risk.csv" vehicle_id); rs=$(column "$rec/risk.csv" source_seq)
+    rp=$(column "$rec/risk.csv" publish_monotonic_ns)
+    awk -F, -v pv="$pv" -v ps="$ps" -v pp="$pp" -v src="$src" -v rv="$rv" -v rs="$rs" -v rp="$rp" \
+        -v d="$dir" '
+      FILENAME ~ /road_position.csv$/ { if (FNR > 1) { k = $pv "," $ps; pos[k] = $pp; st[k] = $src }; next }
+      FILENAME ~ /risk.csv$/ { if (FNR > 1) risk[$rv "," $rs] = $rp; next }
+      FNR > 1 { k = $1 "," $2; if (!(k in pos) || !(k in risk)) next
+        t0 = st[k]; dec = t0 + $3
+        print pos[k] - t0 > (d "/hop_map_ns.txt"); print risk[k] - pos[k] > (d "/hop_risk_ns.txt")
+        print dec - risk[k] > (d "/hop_arbiter_ns.txt") }' \
+      "$rec/road_position.csv" "$rec/risk.csv" "$dir/arbiter_latency.csv"
+  else
+    names="state_risk arbiter"
+    awk -F, -v d="$dir" 'NR > 1 && !seen[$1 "," $2]++ {
+        print $3 - $4 > (d "/hop_state_risk_ns.txt"); print $4 > (d "/hop_arbiter_ns.txt") }' \
+      "$dir/arbiter_latency.csv"
+  fi
   local name label n p50 p99 max line="     hops (p50/p99 us):"
-  for name in map risk arbiter; do
-    case "$name" in map) label="state->position" ;; risk) label="position->risk" ;; arbiter) label="risk->decision" ;; esac
+  for name in $names; do
+    case "$name" in
+      map) label="state->position" ;; risk) label="position->risk" ;;
+      state_risk) label="state->risk" ;; arbiter) label="risk->decision" ;;
+    esac
     [ -f "$dir/hop_${name}_ns.txt" ] || return 0
     read -r n p50 p99 max < <(stats "$dir/hop_${name}_ns.txt")
     line="$line $label $p50/$p99"
@@ -222,6 +242,7 @@ hop_split() {
 
 declare -a hop_lines=()
 echo "latency_bench: $seconds s at $rate Hz ($count states per run), $reps pair(s), domain $LEANGUARD_DOMAIN, output $out"
+echo "  bare topology: $topology; LeanGuard side: the four processes$([ "$recorder" = 1 ] && echo " and the recorder (the bare side has no observer)")"
 echo "  machine: $(nproc) cores, $(uptime | sed 's/.*load average/load average/')"
 order=""
 for (( p = 1; p <= reps; p++ )); do

@@ -36,11 +36,14 @@ side bare "$out/run1_bare"
 side leanguard "$out/run2_leanguard"
 
 csv="$out/run2_leanguard/arbiter_latency.csv"
-lg_check "arbiter latency log has its header" grep -qx 'vehicle_id,source_seq,latency_ns' <(head -n 1 "$csv")
+lg_check "arbiter latency log has its header" grep -qx 'vehicle_id,source_seq,latency_ns,risk_to_decision_ns' <(head -n 1 "$csv")
 # The plant numbers its states 1..published.
 lg_check "arbiter latency log: one row per (vehicle, seq), seqs within the run's 1..$published" \
   awk -F, -v max="$published" 'NR > 1 { if (seen[$1 "," $2]++ || $2 < 1 || $2 > max) bad++ }
     END { exit bad > 0 }' "$csv"
+# The last hop (RiskAssessment published -> decision) is a positive part of the whole.
+lg_check "arbiter latency log: 0 < risk_to_decision_ns < latency_ns in every row" \
+  awk -F, 'NR > 1 && !($4 > 0 && $4 < $3) { bad++ } END { exit bad > 0 || NR < 2 }' "$csv"
 lg_check "the ratio line" grep -qE '^ratio leanguard/bare: p50 [0-9.]+  p99 [0-9.]+  max [0-9.]+$' "$LG_LOG_DIR/bench.log"
 lg_check "the target line" grep -qE '^target .*: (met|not met)$' "$LG_LOG_DIR/bench.log"
 

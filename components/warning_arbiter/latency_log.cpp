@@ -19,11 +19,12 @@ LatencyLog::LatencyLog(const std::string& path, std::size_t capacity) : path_(pa
 
 bool LatencyLog::write() {
   std::FILE* f = file_.get();
-  bool ok = std::fputs("vehicle_id,source_seq,latency_ns\n", f) >= 0;
+  bool ok = std::fputs("vehicle_id,source_seq,latency_ns,risk_to_decision_ns\n", f) >= 0;
   for (const LatencyRow& r : rows_) {
-    ok = ok && std::fprintf(f, "%u,%llu,%lld\n", r.vehicle_id,
+    ok = ok && std::fprintf(f, "%u,%llu,%lld,%lld\n", r.vehicle_id,
                             static_cast<unsigned long long>(r.source_seq),
-                            static_cast<long long>(r.latency_ns)) > 0;
+                            static_cast<long long>(r.latency_ns),
+                            static_cast<long long>(r.risk_to_decision_ns)) > 0;
   }
   ok = std::fclose(file_.release()) == 0 && ok;
   if (!ok) {

@@ -13,7 +13,8 @@ namespace leanguard::warning_arbiter {
 struct LatencyRow {
   std::uint32_t vehicle_id;
   std::uint64_t source_seq;
-  std::int64_t latency_ns;
+  std::int64_t latency_ns;           // from the VehicleState's publication
+  std::int64_t risk_to_decision_ns;  // from the RiskAssessment's publication (the last hop)
 };
 
 class LatencyLog {
@@ -21,12 +22,13 @@ class LatencyLog {
   // Opens (truncates) the file now, so that a path that cannot be written ends the node
   // before the run rather than losing the run's figures at its end; throws dds::SetupError.
   LatencyLog(const std::string& path, std::size_t capacity);
-  void record(std::uint32_t vehicle_id, std::uint64_t source_seq, std::int64_t latency_ns) {
+  void record(std::uint32_t vehicle_id, std::uint64_t source_seq, std::int64_t latency_ns,
+              std::int64_t risk_to_decision_ns) {
     if (rows_.size() == rows_.capacity()) {
       ++overflow_;  // never grow: a reallocation would land in the measured path
       return;
     }
-    rows_.push_back({vehicle_id, source_seq, latency_ns});
+    rows_.push_back({vehicle_id, source_seq, latency_ns, risk_to_decision_ns});
   }
   // False (after logging why) when the file could not be written completely.
   bool write();

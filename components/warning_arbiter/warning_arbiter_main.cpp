@@ -44,7 +44,7 @@ struct VehicleOut {
 int run(int argc, char** argv) {
   arbiter::ArbiterNodeConfig node_config;
   std::string latency_log_file;
-  std::size_t latency_log_capacity = 1u << 20;  // 87 min at 200 Hz, 24 MiB
+  std::size_t latency_log_capacity = 1u << 20;  // 87 min at 200 Hz, 32 MiB
 
   // Without --config the shipped node config applies (and through it config/risk.yaml).
   dds::NodeSpec spec{"warning_arbiter", "LeanGuard warning arbiter: rider warning levels",
@@ -52,9 +52,10 @@ int run(int argc, char** argv) {
   spec.add_options = [&](CLI::App& app) {
     app.add_option("--latency-log", latency_log_file,
                    "write every decision's latency to FILE at a clean stop, CSV "
-                   "vehicle_id,source_seq,latency_ns: the decision's stamp (CLOCK_MONOTONIC, "
-                   "taken after deciding, before the write; the RiderWarning's publish_stamp "
-                   "when published) minus the VehicleState's publish stamp (source_stamp); one "
+                   "vehicle_id,source_seq,latency_ns,risk_to_decision_ns: the decision's stamp "
+                   "(CLOCK_MONOTONIC, taken after deciding, before the write; the "
+                   "RiderWarning's publish_stamp when published) minus the VehicleState's "
+                   "publish stamp (source_stamp), and minus the RiskAssessment's; one "
                    "row per assessment, published or not (realtime publishes on change). Kept "
                    "in memory during the run (no I/O per decision)")
         ->check(CLI::Validator(
@@ -68,7 +69,7 @@ int run(int argc, char** argv) {
             },
             "FILE"));
     app.add_option("--latency-log-capacity", latency_log_capacity,
-                   "decisions --latency-log keeps (reserved up front, 24 bytes each); later "
+                   "decisions --latency-log keeps (reserved up front, 32 bytes each); later "
                    "ones are counted, not logged")
         ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 28))
         ->capture_default_str();
@@ -154,7 +155,10 @@ int run(int argc, char** argv) {
         }
         const std::int64_t latency_ns = decided_ns - in.header().source_stamp().monotonic_ns();
         node.counters.latency_us.record(static_cast<double>(latency_ns) * 1e-3);
-        if (latency_log) latency_log->record(in.vehicle_id(), in.header().source_seq(), latency_ns);
+        if (latency_log) {
+          latency_log->record(in.vehicle_id(), in.header().source_seq(), latency_ns,
+                              decided_ns - in.header().publish_stamp().monotonic_ns());
+        }
         if (lockstep) {
           newest_sim_s = std::max(newest_sim_s, converted->sim_time_s);
           publish_changes(newest_sim_s);
