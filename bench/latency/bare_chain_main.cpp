@@ -11,9 +11,12 @@
 //   their own thread from a WaitSet (what a thread hand-off per hop costs, docs/latency.md)
 //   --topology pipeline (default) | chain: pipeline also delivers every VehicleState to the
 //   risk stage, as LeanGuard's data flow does (risk_estimator joins it with the position);
-//   chain is the three hops alone. Either way, no stage computes. (The warnings are not read
-//   back by the source: the bare arbiter writes one per sample, LeanGuard's realtime arbiter
-//   only on a change and as a heartbeat, so a reader there would load the bare side more.)
+//   chain is the three hops alone. Either way, no stage computes.
+//   --topics bare (default) | leanguard: topic names bare/... or LeanGuard's own leanguard/...,
+//   so that bare stages can stand in for LeanGuard nodes (what one node costs, docs/latency.md)
+//   (The warnings are not read back by the source: the bare arbiter writes one per sample,
+//   LeanGuard's realtime arbiter only on a change and as a heartbeat, so a reader there would load
+//   the bare side more.)
 #include <time.h>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -69,7 +72,8 @@ struct Options {
   std::string out;
   bool waitset =
       false;  // --dispatch waitset: take in the stage's own thread, like a LeanGuard node
-  bool pipeline = true;  // --topology pipeline: LeanGuard's side deliveries too
+  bool pipeline = true;                // --topology pipeline: LeanGuard's side deliveries too
+  std::string topic_prefix = "bare/";  // --topics leanguard: LeanGuard's own topic names
 };
 
 Options parse(int argc, char** argv) {
@@ -104,6 +108,13 @@ Options parse(int argc, char** argv) {
         std::exit(2);
       }
       o.pipeline = value == "pipeline";
+    } else if (key == "--topics") {
+      if (value != "bare" && value != "leanguard") {
+        std::fprintf(stderr, "bare_chain: --topics must be bare or leanguard, not %s\n",
+                     value.c_str());
+        std::exit(2);
+      }
+      o.topic_prefix = value + "/";
     } else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
@@ -219,7 +230,7 @@ int relay(const Options& o, const char* in_topic, const char* out_topic, const c
   std::unique_ptr<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>> states;
   if constexpr (std::is_same_v<In, msg::RoadPosition>) {
     states = std::make_unique<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>>(
-        o, dds, "bare/vehicle_state", "vehicle_state.realtime");
+        o, dds, (o.topic_prefix + "vehicle_state").c_str(), "vehicle_state.realtime");
   }
   auto* writer =
       dds.publisher->create_datawriter_with_profile(dds.topic<OutPubSub>(out_topic), out_qos);
@@ -262,7 +273,8 @@ int relay(const Options& o, const char* in_topic, const char* out_topic, const c
 int source(const Options& o) {
   Dds dds(o);
   auto* writer = dds.publisher->create_datawriter_with_profile(
-      dds.topic<msg::VehicleStatePubSubType>("bare/vehicle_state"), "vehicle_state.realtime");
+      dds.topic<msg::VehicleStatePubSubType>((o.topic_prefix + "vehicle_state").c_str()),
+      "vehicle_state.realtime");
   // Wait until the first relay matched (like the plant waits for its readers).
   fdds::PublicationMatchedStatus matched;
   for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
@@ -299,18 +311,20 @@ int main(int argc, char** argv) {
   if (o.stage == "source") return source(o);
   if (o.stage == "map") {
     return relay<msg::VehicleState, msg::RoadPosition, msg::VehicleStatePubSubType,
-                 msg::RoadPositionPubSubType>(o, "bare/vehicle_state", "bare/road_position",
-                                              "vehicle_state.realtime", "road_position.realtime",
-                                              false);
+                 msg::RoadPositionPubSubType>(
+        o, (o.topic_prefix + "vehicle_state").c_str(), (o.topic_prefix + "road_position").c_str(),
+        "vehicle_state.realtime", "road_position.realtime", false);
   }
   if (o.stage == "risk") {
     return relay<msg::RoadPosition, msg::RiskAssessment, msg::RoadPositionPubSubType,
-                 msg::RiskAssessmentPubSubType>(o, "bare/road_position", "bare/risk",
+                 msg::RiskAssessmentPubSubType>(o, (o.topic_prefix + "road_position").c_str(),
+                                                (o.topic_prefix + "risk").c_str(),
                                                 "road_position.realtime", "risk.realtime", false);
   }
   if (o.stage == "arbiter") {
     return relay<msg::RiskAssessment, msg::RiderWarning, msg::RiskAssessmentPubSubType,
-                 msg::RiderWarningPubSubType>(o, "bare/risk", "bare/warning", "risk.realtime",
+                 msg::RiderWarningPubSubType>(o, (o.topic_prefix + "risk").c_str(),
+                                              (o.topic_prefix + "warning").c_str(), "risk.realtime",
                                               "warning", true);
   }
   std::fprintf(stderr, "bare_chain: --stage must be source, map, risk or arbiter\n");
