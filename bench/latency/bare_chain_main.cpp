@@ -11,12 +11,12 @@
 //   their own thread from a WaitSet (what a thread hand-off per hop costs, docs/latency.md)
 //   --topology pipeline (default) | chain: pipeline also delivers every VehicleState to the
 //   risk stage, as LeanGuard's data flow does (risk_estimator joins it with the position);
-//   chain is the three hops alone. Either way, no stage computes.
+//   chain is the three hops alone. Either way, no stage computes. The source does not read the
+//   warnings back as the plant does: the bare arbiter writes one per sample, LeanGuard's
+//   realtime arbiter only on a change and as a heartbeat, so a reader there would load the
+//   bare side more.
 //   --topics bare (default) | leanguard: topic names bare/... or LeanGuard's own leanguard/...,
 //   so that bare stages can stand in for LeanGuard nodes (what one node costs, docs/latency.md)
-//   (The warnings are not read back by the source: the bare arbiter writes one per sample,
-//   LeanGuard's realtime arbiter only on a change and as a heartbeat, so a reader there would load
-//   the bare side more.)
 #include <time.h>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
