@@ -99,16 +99,18 @@ fi
 # which can overwrite a sample before the recorder has taken it. Its copy of the profiles makes
 # those readers KEEP_ALL; QoS on the wire (reliability, durability, deadline) and every other
 # process's profiles are unchanged.
-profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
-awk '
-  /<data_reader profile_name="((vehicle_state|road_position|risk|plant_truth)\.realtime|warning)">/ {
-    inside = 1 }
-  inside && /<kind>KEEP_LAST<\/kind>/ { sub(/KEEP_LAST/, "KEEP_ALL") }
-  inside && /<max_samples>/ { sub(/<max_samples>[0-9]+/, "<max_samples>102400000") }
-  inside && /<max_samples_per_instance>/ {
-    sub(/<max_samples_per_instance>[0-9]+/, "<max_samples_per_instance>100000") }
-  inside && /<\/data_reader>/ { inside = 0 }
-  { print }' "$profiles" > "$out/recorder_profiles.xml"
+if [ "$recorder" = 1 ]; then
+  profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
+  awk '
+    /<data_reader profile_name="((vehicle_state|road_position|risk|plant_truth)\.realtime|warning)">/ {
+      inside = 1 }
+    inside && /<kind>KEEP_LAST<\/kind>/ { sub(/KEEP_LAST/, "KEEP_ALL") }
+    inside && /<max_samples>/ { sub(/<max_samples>[0-9]+/, "<max_samples>102400000") }
+    inside && /<max_samples_per_instance>/ {
+      sub(/<max_samples_per_instance>[0-9]+/, "<max_samples_per_instance>100000") }
+    inside && /<\/data_reader>/ { inside = 0 }
+    { print }' "$profiles" > "$out/recorder_profiles.xml"
+fi
 
 echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, output $out"
 started_ms=$(lg_now_ms)

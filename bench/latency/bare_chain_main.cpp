@@ -74,7 +74,19 @@ struct Options {
       false;  // --dispatch waitset: take in the stage's own thread, like a LeanGuard node
   bool pipeline = true;                // --topology pipeline: LeanGuard's side deliveries too
   std::string topic_prefix = "bare/";  // --topics leanguard: LeanGuard's own topic names
+  std::string topic(const char* name) const { return topic_prefix + name; }
 };
+
+// One of a flag's two values: true for `first`, false for `second`; anything else exits 2.
+bool either(const std::string& key, const std::string& value, const char* first,
+            const char* second) {
+  if (value != first && value != second) {
+    std::fprintf(stderr, "bare_chain: %s must be %s or %s, not %s\n", key.c_str(), first, second,
+                 value.c_str());
+    std::exit(2);
+  }
+  return value == first;
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -94,28 +106,13 @@ Options parse(int argc, char** argv) {
       o.count = std::atol(value.c_str());
     else if (key == "--out")
       o.out = value;
-    else if (key == "--dispatch") {
-      if (value != "listener" && value != "waitset") {
-        std::fprintf(stderr, "bare_chain: --dispatch must be listener or waitset, not %s\n",
-                     value.c_str());
-        std::exit(2);
-      }
-      o.waitset = value == "waitset";
-    } else if (key == "--topology") {
-      if (value != "pipeline" && value != "chain") {
-        std::fprintf(stderr, "bare_chain: --topology must be pipeline or chain, not %s\n",
-                     value.c_str());
-        std::exit(2);
-      }
-      o.pipeline = value == "pipeline";
-    } else if (key == "--topics") {
-      if (value != "bare" && value != "leanguard") {
-        std::fprintf(stderr, "bare_chain: --topics must be bare or leanguard, not %s\n",
-                     value.c_str());
-        std::exit(2);
-      }
-      o.topic_prefix = value + "/";
-    } else {
+    else if (key == "--dispatch")
+      o.waitset = !either(key, value, "listener", "waitset");
+    else if (key == "--topology")
+      o.pipeline = either(key, value, "pipeline", "chain");
+    else if (key == "--topics")
+      o.topic_prefix = either(key, value, "bare", "leanguard") ? "bare/" : "leanguard/";
+    else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
     }
@@ -205,7 +202,7 @@ class Sink : public fdds::DataReaderListener {
 // With --topology pipeline, a reader of `topic` whose samples go to a Sink; else nothing.
 template <class T, class PubSub>
 struct SideDelivery {
-  SideDelivery(const Options& o, Dds& dds, const char* topic, const char* qos) : dds_(dds) {
+  SideDelivery(const Options& o, Dds& dds, const std::string& topic, const char* qos) : dds_(dds) {
     if (!o.pipeline) return;
     reader_ = dds.subscriber->create_datareader_with_profile(dds.topic<PubSub>(topic), qos, &sink_,
                                                              fdds::StatusMask::all());
@@ -223,14 +220,14 @@ struct SideDelivery {
 };
 
 template <class In, class Out, class InPubSub, class OutPubSub>
-int relay(const Options& o, const char* in_topic, const char* out_topic, const char* in_qos,
-          const char* out_qos, bool last) {
+int relay(const Options& o, const std::string& in_topic, const std::string& out_topic,
+          const char* in_qos, const char* out_qos, bool last) {
   Dds dds(o);
   // The risk stage joins the position with the state, as risk_estimator does.
   std::unique_ptr<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>> states;
   if constexpr (std::is_same_v<In, msg::RoadPosition>) {
     states = std::make_unique<SideDelivery<msg::VehicleState, msg::VehicleStatePubSubType>>(
-        o, dds, (o.topic_prefix + "vehicle_state").c_str(), "vehicle_state.realtime");
+        o, dds, o.topic("vehicle_state"), "vehicle_state.realtime");
   }
   auto* writer =
       dds.publisher->create_datawriter_with_profile(dds.topic<OutPubSub>(out_topic), out_qos);
@@ -273,8 +270,7 @@ int relay(const Options& o, const char* in_topic, const char* out_topic, const c
 int source(const Options& o) {
   Dds dds(o);
   auto* writer = dds.publisher->create_datawriter_with_profile(
-      dds.topic<msg::VehicleStatePubSubType>((o.topic_prefix + "vehicle_state").c_str()),
-      "vehicle_state.realtime");
+      dds.topic<msg::VehicleStatePubSubType>(o.topic("vehicle_state")), "vehicle_state.realtime");
   // Wait until the first relay matched (like the plant waits for its readers).
   fdds::PublicationMatchedStatus matched;
   for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
@@ -311,21 +307,19 @@ int main(int argc, char** argv) {
   if (o.stage == "source") return source(o);
   if (o.stage == "map") {
     return relay<msg::VehicleState, msg::RoadPosition, msg::VehicleStatePubSubType,
-                 msg::RoadPositionPubSubType>(
-        o, (o.topic_prefix + "vehicle_state").c_str(), (o.topic_prefix + "road_position").c_str(),
-        "vehicle_state.realtime", "road_position.realtime", false);
+                 msg::RoadPositionPubSubType>(o, o.topic("vehicle_state"), o.topic("road_position"),
+                                              "vehicle_state.realtime", "road_position.realtime",
+                                              false);
   }
   if (o.stage == "risk") {
     return relay<msg::RoadPosition, msg::RiskAssessment, msg::RoadPositionPubSubType,
-                 msg::RiskAssessmentPubSubType>(o, (o.topic_prefix + "road_position").c_str(),
-                                                (o.topic_prefix + "risk").c_str(),
+                 msg::RiskAssessmentPubSubType>(o, o.topic("road_position"), o.topic("risk"),
                                                 "road_position.realtime", "risk.realtime", false);
   }
   if (o.stage == "arbiter") {
     return relay<msg::RiskAssessment, msg::RiderWarning, msg::RiskAssessmentPubSubType,
-                 msg::RiderWarningPubSubType>(o, (o.topic_prefix + "risk").c_str(),
-                                              (o.topic_prefix + "warning").c_str(), "risk.realtime",
-                                              "warning", true);
+                 msg::RiderWarningPubSubType>(o, o.topic("risk"), o.topic("warning"),
+                                              "risk.realtime", "warning", true);
   }
   std::fprintf(stderr, "bare_chain: --stage must be source, map, risk or arbiter\n");
   return 2;
