@@ -26,7 +26,8 @@ std::string invalid_field(const WarningSample& w) {
        {check("recommended_speed_mps", w.recommended_speed_mps, 0.0, kMaxRecommendedSpeed_mps),
         check("binding_distance_m", w.binding_distance_m, 0.0, 1e6),
         check("time_to_binding_s", w.time_to_binding_s, 0.0, 1e6),
-        check("level_since_s", w.level_since_s, 0.0, 1e7)}) {
+        check("level_since_s", w.level_since_s, 0.0, 1e7),
+        check("hazard_end_distance_m", w.hazard_end_distance_m, 0.0, 1e6)}) {
     if (!problem.empty()) return problem;
   }
   return {};
@@ -44,6 +45,17 @@ std::string invalid_field(const CommandSample& c) {
   }
   if (!(c.valid_for_s > 0.0)) return "valid_for_s: must be positive";
   return {};
+}
+
+rider::WarningAdvice rider_warning(const WarningSample& sample) {
+  rider::WarningAdvice advice;
+  advice.level = rider_level(sample.level);
+  advice.has_recommendation = sample.has_recommendation;
+  if (sample.has_recommendation) {
+    advice.recommended_speed_mps = sample.recommended_speed_mps;
+    advice.hazard_end_distance_m = sample.hazard_end_distance_m;
+  }
+  return advice;
 }
 
 rider::WarningLevel rider_level(int wire_level) {

@@ -28,6 +28,8 @@ struct WarningSample {
   double binding_distance_m = 0.0;
   double time_to_binding_s = 0.0;
   double level_since_s = 0.0;
+  bool has_recommendation = false;  // false: no advice; the speed and hazard fields say nothing
+  double hazard_end_distance_m = 0.0;
 };
 
 // RiderCommand as plain values.
@@ -59,6 +61,8 @@ std::string invalid_field(const CommandSample& sample);
 // What the virtual rider reacts to: UNAVAILABLE says nothing about the road, so it counts as
 // no warning (the rider is not told to brake by a missing input).
 rider::WarningLevel rider_level(int wire_level);
+// The warning as the virtual rider takes it: rider_level() and, when it has one, the advice.
+rider::WarningAdvice rider_warning(const WarningSample& sample);
 
 // The external rider of one vehicle: the newest valid command, overriding each flagged
 // channel of the virtual rider's inputs until valid_for_s after its reception (simulation

@@ -201,7 +201,7 @@ class PlantNode {
       if (v == nullptr || v->finished) return;
       const bool answers = gate_.settle(s);
       if (lockstep && !answers) return;
-      v->stepper->set_warning_level(plant::rider_level(s.level));
+      v->stepper->set_warning(plant::rider_warning(s));
     });
     commands_.take_each([&](const msg::RiderCommand& c, const auto&) {
       const plant::CommandSample s = plant::to_sample(c);

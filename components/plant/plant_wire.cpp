@@ -82,6 +82,8 @@ WarningSample to_sample(const msg::RiderWarning& w) {
   s.binding_distance_m = w.binding_distance_m();
   s.time_to_binding_s = w.time_to_binding_s();
   s.level_since_s = w.level_since_s();
+  s.has_recommendation = w.has_recommendation();
+  s.hazard_end_distance_m = w.hazard_end_distance_m();
   return s;
 }
 

@@ -28,7 +28,7 @@ void to_truth_message(const scenario::ScenarioStepper& stepper, std::uint32_t ve
                       const msg::Stamp& stamp, msg::PlantTruth& truth);
 
 // The node applies a warning as plant_main.cpp's take_inputs() shows: invalid_field(), then
-// the lockstep gate (WarningGate::settle), then rider_level() to the stepper.
+// the lockstep gate (WarningGate::settle), then rider_warning() to the stepper.
 WarningSample to_sample(const msg::RiderWarning& warning);
 CommandSample to_sample(const msg::RiderCommand& command);
 

@@ -70,6 +70,9 @@ void require_valid(const RiderParameters& p) {
   check("chest_control.max_torque_nm", p.chest.max_torque_nm, {0.0, 5000.0});
   check("warning_reaction.reaction_time_s", p.warning.reaction_time_s, {0.0, 10.0});
   check("warning_reaction.deceleration_mps2", p.warning.deceleration_mps2, {0.1, 15.0});
+  check("warning_reaction.lateral_limit_mps2", p.warning.lateral_limit_mps2, {1.0, 15.0});
+  check("warning_reaction.closed_throttle_mps2", p.warning.closed_throttle_mps2, {0.0, 5.0});
+  check("warning_reaction.capture_gain_1ps", p.warning.capture_gain_1ps, {0.1, 20.0});
   check("warning_reaction.min_speed_mps", p.warning.min_speed_mps, {0.0, 30.0});
   const std::size_t n = p.roll.schedule_speeds_mps.size();
   if (p.roll.roll_gain_scale.size() != n || p.roll.roll_rate_gain_scale.size() != n) {
@@ -165,6 +168,12 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
         m->optional_double("reaction_time_s", p.warning.reaction_time_s, {0.0, 10.0});
     p.warning.deceleration_mps2 =
         m->optional_double("deceleration_mps2", p.warning.deceleration_mps2, {0.1, 15.0});
+    p.warning.lateral_limit_mps2 =
+        m->optional_double("lateral_limit_mps2", p.warning.lateral_limit_mps2, {1.0, 15.0});
+    p.warning.closed_throttle_mps2 =
+        m->optional_double("closed_throttle_mps2", p.warning.closed_throttle_mps2, {0.0, 5.0});
+    p.warning.capture_gain_1ps =
+        m->optional_double("capture_gain_1ps", p.warning.capture_gain_1ps, {0.1, 20.0});
     p.warning.min_speed_mps =
         m->optional_double("min_speed_mps", p.warning.min_speed_mps, {0.0, 30.0});
     m->finish();

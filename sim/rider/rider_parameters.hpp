@@ -60,13 +60,20 @@ struct ChestControlParameters {
   double max_torque_nm = 400.0;
 };
 
-// Reaction to a warning: after reaction_time_s with the level at or above min_level, brake at
-// deceleration_mps2 until the level falls below min_level again.
+// Reaction to a warning's advice (docs/rider.md "Reaction to warnings"): reaction_time_s after
+// the onset of a warning at or above min_level that carries a recommended speed, the rider takes
+// that speed as a cap on the speed target, brakes toward it at deceleration_mps2 scaled down by
+// the lean (an ellipse in the rider's own terms: deceleration_mps2 upright, nothing left at
+// lateral_limit_mps2, never less than closed_throttle_mps2), and holds the cap until the hazard's
+// end is behind. A rider does not know the road's adhesion, so none of this uses it.
 struct WarningReactionParameters {
   bool enabled = true;
   WarningLevel min_level = WarningLevel::kLow;
   double reaction_time_s = 1.0;
-  double deceleration_mps2 = 4.0;
+  double deceleration_mps2 = 4.0;      // chosen braking deceleration, upright
+  double lateral_limit_mps2 = 7.85;    // the lateral acceleration the rider treats as full lean
+  double closed_throttle_mps2 = 1.0;   // what is left when leaned that far: engine braking
+  double capture_gain_1ps = 2.0;       // brake release as the speed nears the cap
   double min_speed_mps = 2.0;  // no braking below this (the rider does not stop on the road)
 };
 

@@ -158,9 +158,18 @@ double VirtualRider::resistance_feedforward_n(double speed_mps, double bank_rad,
          m * kG * std::sin(grade_rad);
 }
 
+double VirtualRider::warned_deceleration(const model::DipState& state) const {
+  const WarningReactionParameters& wr = parameters_.warning;
+  // The lean the rider feels, as the lateral acceleration that roll holds in a steady turn.
+  const double ay = lateral_acceleration_for_roll(state.roll_rad, state.chest_lean_rad);
+  const double used = std::min(1.0, std::abs(ay) / wr.lateral_limit_mps2);
+  const double ellipse = wr.deceleration_mps2 * std::sqrt(1.0 - used * used);
+  return std::max(ellipse, std::min(wr.closed_throttle_mps2, wr.deceleration_mps2));
+}
+
 RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
                                    const LanePosition& lane, const RiderState& rider_state,
-                                   bool braking) const {
+                                   const SpeedCap& cap) const {
   const PathControlParameters& path = parameters_.path;
   RiderCommand c;
   const double u = state.speed_mps;
@@ -195,18 +204,22 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
   c.steer_rad = roll_steer(u, state.roll_rad, state.roll_rate_radps, c.desired_roll_rad,
                            steady_steer(u, preview_ay, roll_for(preview_ay), surface.bank_rad));
 
-  // Speed.
+  // Speed: PI to the profile, or to the cap when a warning's advice caps it.
   const SpeedControlParameters& sp = parameters_.speed;
-  c.target_speed_mps = speed_profile_.value(t_s, s);
-  c.braking_for_warning = braking;
-  double accel = 0.0;
-  if (braking) {
-    const WarningReactionParameters& wr = parameters_.warning;
-    accel = u > wr.min_speed_mps ? -wr.deceleration_mps2 : 0.0;
-  } else {
-    const double error = c.target_speed_mps - u;
-    accel = speed_profile_.rate(t_s, s, u) + sp.proportional_gain_1ps * error +
-            sp.integral_gain_1ps2 * rider_state.speed_error_integral_m;
+  const WarningReactionParameters& wr = parameters_.warning;
+  const double profile_speed = speed_profile_.value(t_s, s);
+  const double cap_speed = std::max(cap.speed_mps, wr.min_speed_mps);
+  c.capped = cap.active && cap_speed < profile_speed;
+  c.target_speed_mps = c.capped ? cap_speed : profile_speed;
+  const double error = c.target_speed_mps - u;
+  double accel = (c.capped ? 0.0 : speed_profile_.rate(t_s, s, u)) +
+                 sp.proportional_gain_1ps * error +
+                 sp.integral_gain_1ps2 * rider_state.speed_error_integral_m;
+  if (c.capped && error < 0.0) {
+    // Above the cap: brake toward it at what the lean allows, easing off over the last
+    // a / capture_gain of speed; the PI takes over at the cap with its integrator as it was.
+    c.braking_for_warning = true;
+    accel = std::max(std::min(accel, wr.capture_gain_1ps * error), -warned_deceleration(state));
   }
   const double limited = std::clamp(accel, -sp.max_deceleration_mps2, sp.max_acceleration_mps2);
   c.acceleration_limited = limited != accel;
@@ -224,7 +237,7 @@ RiderState VirtualRider::state_rate(const model::DipState& state, const LanePosi
                                     const RiderCommand& c, const RiderState& rider_state) const {
   RiderState rate;
   const double error = c.target_speed_mps - state.speed_mps;
-  // Conditional integration: no integration while braking for a warning, nor while the limit
+  // Conditional integration: no integration while braking toward a cap, nor while the limit
   // is active and the error would push further into it.
   const bool into_limit =
       c.acceleration_limited && ((c.acceleration_command_mps2 > 0.0) == (error > 0.0));
@@ -256,7 +269,14 @@ model::DipInputs VirtualRider::step(double t_s, const model::DipState& state) {
   last_lane_ = locate(state);
   s_guess_m_ = last_lane_.s_m;
   last_state_ = state;
-  last_command_ = command(t_s, state, last_lane_, rider_state_, braking_for_warning(t_s));
+  if (reaction_onset_s_ && t_s - *reaction_onset_s_ >= parameters_.warning.reaction_time_s - 1e-9) {
+    cap_.speed_mps = cap_.active ? std::min(cap_.speed_mps, pending_cap_mps_) : pending_cap_mps_;
+    hold_end_m_ = cap_.active ? std::max(hold_end_m_, pending_hold_end_m_) : pending_hold_end_m_;
+    cap_.active = true;
+    reaction_onset_s_.reset();
+  }
+  if (cap_.active && odometer_m_ >= hold_end_m_) cap_ = {};
+  last_command_ = command(t_s, state, last_lane_, rider_state_, cap_);
   return plant_inputs(last_command_, last_lane_);
 }
 
@@ -265,6 +285,7 @@ void VirtualRider::advance(double dt_s) {
   if (!hold_.speed) rider_state_.speed_error_integral_m += dt_s * rate.speed_error_integral_m;
   if (!hold_.path) rider_state_.offset_integral_ms += dt_s * rate.offset_integral_ms;
   hold_ = {};
+  odometer_m_ += dt_s * last_state_.speed_mps;
   const PathControlParameters& path = parameters_.path;
   if (path.integral_rate_1ps > 0.0) {
     const double bound = path.max_integral_offset_m / path.integral_rate_1ps;
@@ -272,24 +293,35 @@ void VirtualRider::advance(double dt_s) {
   }
 }
 
-void VirtualRider::set_warning_level(WarningLevel level, double t_s) {
+void VirtualRider::set_warning(const WarningAdvice& w, double t_s) {
   const WarningReactionParameters& wr = parameters_.warning;
-  if (static_cast<int>(level) >= static_cast<int>(wr.min_level)) {
-    if (!warning_since_s_) warning_since_s_ = t_s;
-  } else {
-    warning_since_s_.reset();
+  if (!wr.enabled || static_cast<int>(w.level) < static_cast<int>(wr.min_level) ||
+      !w.has_recommendation || !std::isfinite(w.recommended_speed_mps) ||
+      !std::isfinite(w.hazard_end_distance_m)) {
+    return;
   }
-}
-
-bool VirtualRider::braking_for_warning(double t_s) const {
-  const WarningReactionParameters& wr = parameters_.warning;
-  return wr.enabled && warning_since_s_ && t_s - *warning_since_s_ >= wr.reaction_time_s;
+  const double speed = std::max(w.recommended_speed_mps, 0.0);
+  const double end_m = odometer_m_ + std::max(w.hazard_end_distance_m, 0.0);
+  if (cap_.active) {
+    cap_.speed_mps = std::min(cap_.speed_mps, speed);
+    hold_end_m_ = std::max(hold_end_m_, end_m);
+  } else if (reaction_onset_s_) {
+    pending_cap_mps_ = std::min(pending_cap_mps_, speed);
+    pending_hold_end_m_ = std::max(pending_hold_end_m_, end_m);
+  } else {
+    reaction_onset_s_ = t_s;
+    pending_cap_mps_ = speed;
+    pending_hold_end_m_ = end_m;
+  }
 }
 
 void VirtualRider::reset(const RiderState& state, double s_guess_m) {
   rider_state_ = state;
   s_guess_m_ = s_guess_m;
-  warning_since_s_.reset();
+  odometer_m_ = 0.0;
+  reaction_onset_s_.reset();
+  cap_ = {};
+  hold_end_m_ = 0.0;
 }
 
 }  // namespace leanguard::rider

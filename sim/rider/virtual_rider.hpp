@@ -6,8 +6,9 @@
 //   speed   PI on the acceleration to the scenario's speed profile, limits, feedforward of
 //           drag, rolling resistance and grade; brake/drive split into the two tyre forces
 //   chest   Mrider = -k_c (phi_r - phi_r_cmd) - c_c phi_r_dot
-//   warning after reaction_time_s at or above min_level: brake at the configured deceleration
-//           until the level drops.
+//   warning reaction_time_s after the onset of advice at or above min_level: the recommended
+//           speed caps the speed target, braking toward it is limited by the lean, the cap
+//           holds until the hazard's end is behind (odometer), then the profile resumes.
 // The laws are pure functions of (time, plant state, lane position, rider state); the class
 // also offers a sampled, stateful use (step / advance) for the batch runner and the plant node.
 // docs/rider.md has the derivation of the gain schedule and the tuning.
@@ -44,8 +45,23 @@ struct RiderCommand {
   double target_speed_mps = 0.0;
   double acceleration_command_mps2 = 0.0;
   double chest_lean_target_rad = 0.0;
-  bool braking_for_warning = false;
+  bool capped = false;               // a warning's recommended speed caps the target
+  bool braking_for_warning = false;  // above the cap: braking toward it (speed integrator frozen)
   bool acceleration_limited = false;  // the acceleration command hit a limit (anti-windup)
+};
+
+// A RiderWarning as the rider takes it in: the level and the advice it carries.
+struct WarningAdvice {
+  WarningLevel level = WarningLevel::kNone;
+  bool has_recommendation = false;     // false: no advice (the speed and distance are ignored)
+  double recommended_speed_mps = 0.0;  // the hazard's safe speed
+  double hazard_end_distance_m = 0.0;  // from the vehicle to the hazard's end, at the warning
+};
+
+// The speed cap a reacting rider holds (command() input).
+struct SpeedCap {
+  bool active = false;
+  double speed_mps = 0.0;
 };
 
 // Which integrators advance() leaves unchanged (see VirtualRider::hold_integrators).
@@ -63,7 +79,11 @@ class VirtualRider {
 
   // ---- pure laws ----
   RiderCommand command(double t_s, const model::DipState& state, const LanePosition& lane,
-                       const RiderState& rider_state, bool braking_for_warning) const;
+                       const RiderState& rider_state, const SpeedCap& cap = {}) const;
+  // The deceleration the rider brakes toward a cap with at the lean of `state`: the chosen
+  // deceleration on the rider's own ellipse, a = a_c sqrt(1 - (a_y / a_y,limit)^2), a_y the
+  // lateral acceleration the roll holds, floored at the closed-throttle deceleration.
+  double warned_deceleration(const model::DipState& state) const;
   // Time derivative of the rider's integrators under `command` (conditional integration).
   RiderState state_rate(const model::DipState& state, const LanePosition& lane,
                         const RiderCommand& command, const RiderState& rider_state) const;
@@ -100,10 +120,18 @@ class VirtualRider {
   // someone else (an external rider), so integrating the virtual rider's error there would
   // wind up and kick when control comes back (bumpless transfer).
   void hold_integrators(const IntegratorHold& hold) { hold_ = hold; }
-  // Current warning level (RiderWarning); the reaction starts reaction_time_s after the level
-  // first reaches min_level and ends when it falls below.
-  void set_warning_level(WarningLevel level, double t_s);
-  bool braking_for_warning(double t_s) const;
+  // A RiderWarning at time t_s (the current sample's). Advice at or above min_level starts the
+  // reaction: reaction_time_s later (at the first step() from then on) its speed caps the
+  // target until the odometer passes the hazard's end. Further advice before that takes the
+  // lowest speed and the farthest end; once the cap holds, it tightens the cap and extends the
+  // hold at once (the rider is already attending). A warning that drops or clears changes
+  // nothing: a perceived warning is acted on, and a held cap is not given up early.
+  void set_warning(const WarningAdvice& warning, double t_s);
+  const SpeedCap& speed_cap() const { return cap_; }
+  // Distance ridden since reset() (forward Euler on the sampled speed, as advance() runs).
+  double odometer_m() const { return odometer_m_; }
+  // Where the odometer must be for the cap to end (meaningful while the cap holds).
+  double hold_end_odometer_m() const { return hold_end_m_; }
   // Position on the lane of a state, tracked from the last sample's s (no state change).
   LanePosition locate(const model::DipState& state) const;
   void reset(const RiderState& state, double s_guess_m);
@@ -146,7 +174,13 @@ class VirtualRider {
   RiderCommand last_command_;
   LanePosition last_lane_;
   model::DipState last_state_;
-  std::optional<double> warning_since_s_;
+  // Warning reaction.
+  double odometer_m_ = 0.0;
+  std::optional<double> reaction_onset_s_;  // advice perceived, not yet acted on
+  double pending_cap_mps_ = 0.0;
+  double pending_hold_end_m_ = 0.0;
+  SpeedCap cap_;
+  double hold_end_m_ = 0.0;
 };
 
 }  // namespace leanguard::rider

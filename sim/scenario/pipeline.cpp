@@ -139,7 +139,7 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
         if (!plant::invalid_field(s).empty()) continue;
         if (s.vehicle_id != config.vehicle_id) continue;
         if (!gate.settle(s)) continue;
-        if (config.feed_warnings) stepper.set_warning_level(plant::rider_level(s.level));
+        if (config.feed_warnings) stepper.set_warning(plant::rider_warning(s));
       }
     }
   };

@@ -5,7 +5,7 @@
 //   the rider samples the state (VirtualRider::step) -> inputs held over [t_k, t_k+1]
 //   (a caller may replace them, e.g. an external rider) -> the trace row of sample k ->
 //   the integrator advances to t_k+1 (zero-order hold) -> the rider's integrators advance.
-// A warning fed with set_warning_level() while at sample k acts from sample k+1 on, the way a
+// A warning fed with set_warning() while at sample k acts from sample k+1 on, the way a
 // warning computed from state k reaches a rider who already acted on state k.
 
 #include <memory>
@@ -55,8 +55,8 @@ class ScenarioStepper {
   // Integrates to sample k+1 and samples the rider there. Precondition: !done().
   void advance();
 
-  // Feeds a warning level at the current sample's time (acts from the next sample on).
-  void set_warning_level(rider::WarningLevel level) { rider_.set_warning_level(level, time_s_); }
+  // Feeds a warning at the current sample's time (acts from the next sample on).
+  void set_warning(const rider::WarningAdvice& warning) { rider_.set_warning(warning, time_s_); }
   const rider::VirtualRider& rider() const { return rider_; }
   const model::DipModel& model() const { return model_; }
   const Scenario& scenario() const { return scenario_; }

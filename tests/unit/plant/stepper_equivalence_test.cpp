@@ -34,7 +34,7 @@ TEST(StepperEquivalence, PlantCallPatternEqualsBatchRun) {
     ASSERT_TRUE(same(row.roll_rad, want.roll_rad)) << "roll at sample " << k;
     ASSERT_TRUE(same(row.steer_rad, want.steer_rad)) << "steer at sample " << k;
     ASSERT_EQ(row.event, want.event) << k;
-    stepper.set_warning_level(rider_level(0));
+    stepper.set_warning(rider_warning(WarningSample{}));
     if (stepper.done()) break;
     stepper.advance();
   }

@@ -49,7 +49,7 @@ class ClosedLoop {
     const model::DipState s = model::DipState::from_vector(x);
     const RiderState rs{z[model::kStateSize], z[model::kStateSize + 1]};
     const LanePosition lane = locate_on_lane(rider_.road(), s.x_m, s.y_m, s.yaw_rad, s_guess_m_);
-    const RiderCommand c = rider_.command(t_s, s, lane, rs, false);
+    const RiderCommand c = rider_.command(t_s, s, lane, rs);
     const model::DipInputs in = rider_.plant_inputs(c, lane);
     const RiderState rate = rider_.state_rate(s, lane, c, rs);
     ClosedLoopVector dz;

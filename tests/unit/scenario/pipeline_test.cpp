@@ -17,6 +17,7 @@
 #include "components/common/config/config_error.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/plant/plant_core.hpp"
+#include "components/plant/plant_wire.hpp"
 #include "components/risk/risk.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
 #include "components/wire/trace_columns.hpp"
@@ -198,7 +199,7 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
 }
 
 // Warning k acts on the rider from sample k+1, as the plant node applies it in lockstep: a
-// stepper fed the trace's levels that way reproduces the closed-loop ride bit for bit; the
+// stepper fed the trace's warnings that way reproduces the closed-loop ride bit for bit; the
 // open-loop ride (no warning reaches the rider) is the plain plant run and ends in the slide.
 TEST(Pipeline, WarningKReachesTheRiderAtSampleKPlus1) {
   const Scenario sc = load_scenario(source("config/scenarios/too_fast_bend.yaml"));
@@ -210,7 +211,7 @@ TEST(Pipeline, WarningKReachesTheRiderAtSampleKPlus1) {
     write_trace_row(got, stepper.row());
     ASSERT_EQ(got.str(), want.str()) << "sample " << k;
     if (closed.warnings[k]) {
-      stepper.set_warning_level(plant::rider_level(static_cast<int>(closed.warnings[k]->level())));
+      stepper.set_warning(plant::rider_warning(plant::to_sample(*closed.warnings[k])));
     }
     if (stepper.done()) {
       EXPECT_EQ(k + 1, closed.run.rows.size());
