@@ -54,16 +54,25 @@ LanePosition locate_on_lane(const road::Road& road, double x_m, double y_m, doub
   return result;
 }
 
+model::TyreAdhesion true_adhesion_at(const road::Road& road, const TrueAdhesion& truth,
+                                     double s_m) {
+  const double s = std::clamp(s_m, 0.0, road.length_m());
+  for (const AdhesionPatch& patch : truth.patches) {
+    if (s >= patch.s_start_m && s < patch.s_end_m) return {patch.mu_x, patch.mu_y};
+  }
+  const road::RoadSurface mapped = road.surface(s);
+  return {mapped.mu_x * truth.scale, mapped.mu_y * truth.scale};
+}
+
 model::DipInputs road_contact_inputs(const road::Road& road,
-                                     const model::VehicleParameters& vehicle, double s_m) {
+                                     const model::VehicleParameters& vehicle, double s_m,
+                                     const TrueAdhesion& truth) {
   model::DipInputs in;
   const road::RoadSurface at_o = surface_at(road, s_m);
-  const road::RoadSurface front = surface_at(road, s_m + vehicle.front_contact_ahead_m);
-  const road::RoadSurface rear = surface_at(road, s_m - vehicle.rear_contact_behind_m);
   in.bank_rad = at_o.bank_rad;
   in.grade_rad = at_o.grade_rad;
-  in.front_adhesion = {front.mu_x, front.mu_y};
-  in.rear_adhesion = {rear.mu_x, rear.mu_y};
+  in.front_adhesion = true_adhesion_at(road, truth, s_m + vehicle.front_contact_ahead_m);
+  in.rear_adhesion = true_adhesion_at(road, truth, s_m - vehicle.rear_contact_behind_m);
   return in;
 }
 

@@ -5,6 +5,8 @@
 // closed loop can be linearized through it. Beyond the road's ends the lane continues straight
 // along its end tangent, so a ride that overruns the road still has a lane frame.
 
+#include <vector>
+
 #include "components/road/curve_point.hpp"
 #include "components/road/road.hpp"
 #include "sim/model/dip_inputs.hpp"
@@ -29,9 +31,27 @@ road::RoadSurface surface_at(const road::Road& road, double s_m);
 LanePosition locate_on_lane(const road::Road& road, double x_m, double y_m, double yaw_rad,
                             double s_guess_m);
 
+// The road's true adhesion where it differs from its map (a scenario's `true_adhesion`): the
+// map's mu times `scale` everywhere, except on patches [s_start_m, s_end_m), where the patch's
+// own mu holds. The plant's tyres ride on it; the map (road_map, risk_estimator) never sees it.
+struct AdhesionPatch {
+  double s_start_m = 0.0;
+  double s_end_m = 0.0;
+  double mu_x = 0.8;
+  double mu_y = 0.8;
+};
+struct TrueAdhesion {
+  double scale = 1.0;
+  std::vector<AdhesionPatch> patches;
+};
+// The true adhesion at s (clamped to the road's ends like surface_at).
+model::TyreAdhesion true_adhesion_at(const road::Road& road, const TrueAdhesion& truth,
+                                     double s_m);
+
 // What the plant takes from the road at the vehicle: bank and grade at O, the true adhesion at
 // each contact patch (front Lf ahead of O, rear Lr behind). Steer, forces and rider torque zero.
 model::DipInputs road_contact_inputs(const road::Road& road,
-                                     const model::VehicleParameters& vehicle, double s_m);
+                                     const model::VehicleParameters& vehicle, double s_m,
+                                     const TrueAdhesion& truth = {});
 
 }  // namespace leanguard::rider

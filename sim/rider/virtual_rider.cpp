@@ -25,12 +25,13 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 
 VirtualRider::VirtualRider(model::VehicleParameters vehicle, RiderParameters parameters,
                            std::shared_ptr<const road::Road> road, Profile speed_profile_mps,
-                           Profile chest_lean_profile_rad)
+                           Profile chest_lean_profile_rad, TrueAdhesion true_adhesion)
     : vehicle_(std::move(vehicle)),
       parameters_(std::move(parameters)),
       road_(std::move(road)),
       speed_profile_(std::move(speed_profile_mps)),
-      chest_profile_(std::move(chest_lean_profile_rad)) {
+      chest_profile_(std::move(chest_lean_profile_rad)),
+      true_adhesion_(std::move(true_adhesion)) {
   if (!road_) throw std::invalid_argument("VirtualRider needs a road");
   require_valid(parameters_);
   model::require_valid(vehicle_);
@@ -253,7 +254,7 @@ RiderState VirtualRider::state_rate(const model::DipState& state, const LanePosi
 }
 
 model::DipInputs VirtualRider::plant_inputs(const RiderCommand& c, const LanePosition& lane) const {
-  model::DipInputs in = road_contact_inputs(*road_, vehicle_, lane.s_m);
+  model::DipInputs in = road_contact_inputs(*road_, vehicle_, lane.s_m, true_adhesion_);
   in.steer_rad = c.steer_rad;
   in.front_longitudinal_force_n = c.front_longitudinal_force_n;
   in.rear_longitudinal_force_n = c.rear_longitudinal_force_n;

@@ -73,9 +73,11 @@ struct IntegratorHold {
 class VirtualRider {
  public:
   // Throws std::invalid_argument for invalid rider parameters or a null road.
+  // `true_adhesion`: where the plant's grip differs from the road file's (plant_inputs only;
+  // the rider's laws never use adhesion).
   VirtualRider(model::VehicleParameters vehicle, RiderParameters parameters,
                std::shared_ptr<const road::Road> road, Profile speed_profile_mps,
-               Profile chest_lean_profile_rad = Profile(0.0));
+               Profile chest_lean_profile_rad = Profile(0.0), TrueAdhesion true_adhesion = {});
 
   // ---- pure laws ----
   RiderCommand command(double t_s, const model::DipState& state, const LanePosition& lane,
@@ -143,6 +145,7 @@ class VirtualRider {
   const road::Road& road() const { return *road_; }
   const std::shared_ptr<const road::Road>& road_ptr() const { return road_; }
   const model::VehicleParameters& vehicle() const { return vehicle_; }
+  const TrueAdhesion& true_adhesion() const { return true_adhesion_; }
 
  private:
   double scheduled_speed(double speed_mps) const;
@@ -156,6 +159,7 @@ class VirtualRider {
   std::shared_ptr<const road::Road> road_;
   Profile speed_profile_;
   Profile chest_profile_;
+  TrueAdhesion true_adhesion_;
   // Vehicle constants the laws use (MODEL.md section 3 notation).
   double first_moment_kgm_ = 0.0;   // A = Mr h + Mc (hc + lc)
   double roll_inertia_kgm2_ = 0.0;  // B11

@@ -61,6 +61,32 @@ rider::Profile read_profile(YamlMap& map, ProfileKind kind) {
   return rider::Profile(axis, std::move(points));
 }
 
+const Bounds kMu = {0.0, 2.0, false, true};
+
+// true_adhesion: {scale, patches: [{s_start_m, s_end_m, mu_x, mu_y}]}, patches in increasing s
+// without overlap (each is the truth on its stretch; none may hide another).
+rider::TrueAdhesion read_true_adhesion(YamlMap& map) {
+  rider::TrueAdhesion truth;
+  truth.scale = map.optional_double("scale", 1.0, {0.0, 2.0, false, true});
+  if (map.has("patches")) {
+    for (YamlMap& item : map.required_map_list("patches")) {
+      rider::AdhesionPatch patch;
+      patch.s_start_m = item.required_double("s_start_m", Bounds::non_negative());
+      patch.s_end_m = item.required_double("s_end_m", Bounds::positive());
+      if (!(patch.s_end_m > patch.s_start_m)) item.fail_at("s_end_m", "must be greater than s_start_m");
+      patch.mu_x = item.required_double("mu_x", kMu);
+      patch.mu_y = item.required_double("mu_y", kMu);
+      if (!truth.patches.empty() && patch.s_start_m < truth.patches.back().s_end_m) {
+        item.fail_at("s_start_m", "overlaps the previous patch (patches go in increasing s)");
+      }
+      truth.patches.push_back(patch);
+      item.finish();
+    }
+  }
+  map.finish();
+  return truth;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -88,6 +114,7 @@ Scenario load_scenario(const std::string& path) {
   if (auto profile = doc.optional_map("chest_lean_profile")) {
     s.chest_lean_profile_rad = read_profile(*profile, ProfileKind::kChestLean);
   }
+  if (auto truth = doc.optional_map("true_adhesion")) s.true_adhesion = read_true_adhesion(*truth);
   s.duration_s = doc.required_double("duration_s", {0.0, 3600.0, false, true});
   s.output_rate_hz = doc.required_double("output_rate_hz", Bounds::closed(1.0, 10000.0));
   if (auto tol = doc.optional_map("tolerances")) {

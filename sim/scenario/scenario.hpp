@@ -9,6 +9,7 @@
 #include "components/road/road.hpp"
 #include "sim/integrator/cvode_simulator.hpp"
 #include "sim/model/vehicle_parameters.hpp"
+#include "sim/rider/lane_tracking.hpp"
 #include "sim/rider/profile.hpp"
 #include "sim/rider/rider_parameters.hpp"
 
@@ -25,6 +26,8 @@ struct Scenario {
   rider::RiderParameters rider;
   rider::Profile speed_profile_mps{20.0};
   rider::Profile chest_lean_profile_rad{0.0};
+  // The plant's adhesion where it differs from the road file's map (`true_adhesion`).
+  rider::TrueAdhesion true_adhesion;
   double initial_s_m = 0.0;
   double initial_lateral_offset_m = 0.0;
   double initial_speed_mps = 20.0;

@@ -30,7 +30,8 @@ const Scenario& checked(const Scenario& sc) {
 ScenarioStepper::ScenarioStepper(const Scenario& sc, const RunOptions& options)
     : scenario_(checked(sc)),
       model_(sc.vehicle),
-      rider_(sc.vehicle, sc.rider, sc.road, sc.speed_profile_mps, sc.chest_lean_profile_rad) {
+      rider_(sc.vehicle, sc.rider, sc.road, sc.speed_profile_mps, sc.chest_lean_profile_rad,
+             sc.true_adhesion) {
   rider_.reset({}, sc.initial_s_m);
   state_ = initial_state(sc, rider_);
 
@@ -94,8 +95,9 @@ TraceRow ScenarioStepper::row() const {
   r.curvature_1pm = lane.lane.curvature_1pm;
   r.dcurvature_1pm2 = lane.lane.dcurvature_ds_1pm2;
   r.bank_rad = surface.bank_rad;
-  r.mu_x_true = surface.mu_x;
-  r.mu_y_true = surface.mu_y;
+  const model::TyreAdhesion truth = rider::true_adhesion_at(rider_.road(), scenario_.true_adhesion, lane.s_m);
+  r.mu_x_true = truth.mu_x;
+  r.mu_y_true = truth.mu_y;
   r.util_front = e.front.utilization;
   r.util_rear = e.rear.utilization;
   r.event = pending_event_;

@@ -21,6 +21,7 @@
 #include "components/road/road_yaml.hpp"
 #include "sim/model/vehicle_parameters_yaml.hpp"
 #include "sim/scenario/batch_run.hpp"
+#include "sim/scenario/scenario_stepper.hpp"
 
 namespace ls = leanguard::scenario;
 namespace lm = leanguard::model;
@@ -354,6 +355,55 @@ TEST(GripSpeedRamp, SlideWhereTheQuasiStaticUtilizationReachesTheCap) {
     std::cout << "[   held at " << u_hold << " m/s: utilization front / rear " << front << " / "
               << rear << ", closed form " << held.front << " / " << held.rear << " ]\n";
   }
+}
+
+// Map against truth (a scenario's true_adhesion): the plant's tyres ride on the true mu, the
+// road file's map is only the map. A steady turn at 0.6 g on R 60 (started in the turn) asks
+// 0.75 of a 0.8 map's grip: it holds on the map, and slides on a truth of half the map (its
+// linear force would ask 1.5 times the 0.4 cap: the detector's band). A mapped wet patch
+// (0.3, which the turn cannot ride: 2 times its cap) that is dry in truth (0.8) is ridden
+// through; the same road without the truth slides there.
+TEST(GripTrueAdhesion, TheTyresFollowTheTruthNotTheMap) {
+  const double radius = 60.0, speed = std::sqrt(0.6 * kG * radius);
+  const auto run = [&](std::shared_ptr<const leanguard::road::Road> road,
+                       const leanguard::rider::TrueAdhesion& truth, const char* label) {
+    ls::Scenario sc = ride("sport_tourer", std::move(road), speed, 6.0);
+    sc.initial_s_m = kStraight_m + 20.0;
+    sc.true_adhesion = truth;
+    ls::ScenarioStepper stepper(sc);
+    double mu_y_front = 0.0, peak = 0.0;
+    while (!stepper.done()) {
+      mu_y_front = std::max(mu_y_front, stepper.inputs().front_adhesion.mu_y);
+      const lm::DipEvaluation e = stepper.evaluation();
+      peak = std::max({peak, e.front.utilization, e.rear.utilization});
+      stepper.advance();
+    }
+    std::cout << "[ " << label << ": peak utilization " << peak << ", event "
+              << (stepper.first_event() ? li::kind_name(stepper.first_event()->kind) : "none")
+              << " ]\n";
+    return std::make_pair(stepper.first_event().has_value(), stepper.row().mu_y_true);
+  };
+  const auto dry = circle_road(radius, 0.8);
+  const auto on_map = run(dry, {}, "map 0.8, truth = map");
+  EXPECT_FALSE(on_map.first);
+  EXPECT_DOUBLE_EQ(on_map.second, 0.8);
+  const auto optimistic = run(dry, {0.5, {}}, "map 0.8, truth 0.4 (scale 0.5)");
+  EXPECT_TRUE(optimistic.first);
+  EXPECT_DOUBLE_EQ(optimistic.second, 0.4);
+
+  const double patch_start = kStraight_m + 60.0, patch_end = kStraight_m + 90.0;
+  std::ostringstream text;
+  text << "name: mapped_wet\nstart: {x_m: 0.0, y_m: 0.0, heading_deg: 0.0}\n"
+       << "defaults: {width_m: 3.5, mu_x: 0.8, mu_y: 0.8}\n"
+       << "segments:\n  - {type: line, length_m: " << kStraight_m << "}\n"
+       << "  - {type: arc, radius_m: " << radius << ", direction: left, angle_deg: " << kArc_deg
+       << "}\nadhesion_patches:\n  - {s_start_m: " << patch_start << ", s_end_m: " << patch_end
+       << ", mu_x: 0.8, mu_y: 0.3}\n";
+  const auto mapped_wet = std::make_shared<const leanguard::road::Road>(
+      leanguard::road::parse_road_yaml(text.str(), "mapped_wet.yaml"));
+  EXPECT_TRUE(run(mapped_wet, {}, "mapped wet patch 0.3, truth = map").first);
+  const leanguard::rider::TrueAdhesion dry_patch{1.0, {{patch_start, patch_end, 0.8, 0.8}}};
+  EXPECT_FALSE(run(mapped_wet, dry_patch, "mapped wet patch 0.3, dry in truth").first);
 }
 
 }  // namespace
