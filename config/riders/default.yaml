@@ -1,4 +1,5 @@
-# Default virtual rider (MODEL.md section 6), the same for every shipped vehicle: the roll gains
+# Default virtual rider: the average rider (config/riders/average.yaml has the same values; the
+# attentive and late profiles differ only in warning_reaction). The same for every shipped vehicle: the roll gains
 # are computed from the vehicle's A and B11 and scheduled as 1/u^2 (docs/rider.md), so one set
 # of wanted dynamics serves the sport tourer, the scooter and the paper vehicle.
 name: default
@@ -21,8 +22,8 @@ roll_control:
   # which leaves the STRONG warning its 2 s lead (tests/integration/scenario_warnings.sh).
   schedule:
     speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
-    roll_gain_scale: [1.0, 1.0, 1.0, 1.5, 3.0, 6.0, 10.0, 10.0]
-    roll_rate_gain_scale: [1.0, 1.5, 1.8, 2.5, 4.0, 8.0, 14.0, 14.0]
+    roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]
+    roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
 path_control:
   preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0
@@ -44,8 +45,22 @@ chest_control:
   damping_nmsprad: 180.0         # zeta ~0.8 on the chest's 4.1 kg m^2
   max_torque_nm: 400.0
 warning_reaction:
+  # Reaction times: Green (2000), "How long does it take to stop? Methodological analysis of
+  # driver perception-brake times", Transportation Human Factors 2(3) 195-216: about 0.70-0.75 s
+  # when the signal is fully expected, 1.25 s for an unexpected but common one, 1.5 s for a
+  # surprise. Decelerations: Ecker et al. (2001), "Braking deceleration of motorcycle riders",
+  # International Motorcycle Safety Conference, Orlando: in straight emergency stops from
+  # 60 km/h on a dry road, half the riders used 56 % or less of the possible deceleration (about
+  # 5.5 m/s^2 of a motorcycle able to brake at ~1 g). A warned rider slowing for a hazard ahead
+  # brakes firmly, not as in an emergency, so the chosen decelerations sit at and below that.
+  # Average: 1.0 s, between Green's expected and unexpected-but-common signals (a warning is
+  # an expected kind of signal at an unexpected moment); 4 m/s^2, firm but not an emergency.
   enabled: true
   min_level: low
-  reaction_time_s: 1.0           # MODEL.md default
+  reaction_time_s: 1.0
   deceleration_mps2: 4.0
+  lateral_limit_mps2: 7.85       # 0.8 g: the rider's idea of full lean (a dry road; a rider
+                                 # does not know the road's mu): no braking beyond engine braking
+  closed_throttle_mps2: 1.0      # what is left leaned that far: engine braking, ~0.1 g
+  capture_gain_1ps: 2.0          # eases off over the last a / 2 m/s above the cap (~0.5 s)
   min_speed_mps: 2.0

@@ -1,0 +1,66 @@
+# The average rider (docs/rider.md "Reaction to warnings"): the default rider's loops with its
+# own reaction to warnings. The loops, the same for every shipped vehicle: the roll gains
+# are computed from the vehicle's A and B11 and scheduled as 1/u^2 (docs/rider.md), so one set
+# of wanted dynamics serves the sport tourer, the scooter and the paper vehicle.
+name: average
+roll_control:
+  natural_frequency_radps: 4.0   # roll loop ~0.6 Hz: a calm road rider, settles in ~1 s
+  damping_ratio: 0.8
+  min_schedule_speed_mps: 2.0    # below this the 1/u^2 gains are held
+  max_steer_deg: 30.0
+  # Multipliers on the model-based schedule (docs/rider.md "Gain schedule"), tuned on 2 deg
+  # roll steps (settling <= 1.42 s at 5-60 m/s, 1.46 s at 3 m/s, every shipped vehicle) and
+  # the closed-loop eigenvalues (rider_tests). Above ~25 m/s the kinematic 1/u^2 law
+  # overstates the steer authority; the roll gain and the roll-rate gain rise together: rate
+  # gain alone overdamps the roll loop (a slow pole), roll gain alone undamps the 3.4 Hz
+  # steer-roll mode of the vehicle without wheel spin (paper.yaml: real part -0.74 at 60 m/s
+  # with 10/14, -0.003 with 6/8). At 15-20 m/s the rate gain above 1 and the roll gain held
+  # at 1 keep a curvature step's entry inside the grip (60 m circle at 60 km/h on mu 0.8: front
+  # 0.95 at the peak, 0.995 with rate gain 1; too_fast_bend braked by its warning: front 0.976,
+  # rear 0.96, a slide with roll gain 1.5 at 20 m/s). At 25 m/s 1.5 / 2.5, not 3 / 4: without
+  # a reaction the same bend (1.06 g on mu 0.8) slides 0.7 s into it, not at its first metre,
+  # which leaves the STRONG warning its 2 s lead (tests/integration/scenario_warnings.sh).
+  schedule:
+    speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
+    roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]
+    roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
+path_control:
+  preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
+  min_preview_distance_m: 1.0
+  natural_frequency_radps: 0.8   # offset loop five times slower than the roll loop
+  damping_ratio: 0.9
+  integral_rate_1ps: 0.2         # removes the steady offset on a circle (Routh: < 2 zeta w)
+  max_integral_offset_m: 1.0
+  max_roll_deg: 55.0
+  tyre_width_correction: true    # MODEL.md section 7
+  chest_lean_correction: true    # MODEL.md section 3
+speed_control:
+  proportional_gain_1ps: 0.8
+  integral_gain_1ps2: 0.1
+  max_acceleration_mps2: 3.0
+  max_deceleration_mps2: 7.0
+  front_brake_share: 0.7         # road riding: most braking on the front
+chest_control:
+  stiffness_nmprad: 3000.0       # holds 10 deg of chest lean to ~0.4 deg against gravity
+  damping_nmsprad: 180.0         # zeta ~0.8 on the chest's 4.1 kg m^2
+  max_torque_nm: 400.0
+warning_reaction:
+  # Reaction times: Green (2000), "How long does it take to stop? Methodological analysis of
+  # driver perception-brake times", Transportation Human Factors 2(3) 195-216: about 0.70-0.75 s
+  # when the signal is fully expected, 1.25 s for an unexpected but common one, 1.5 s for a
+  # surprise. Decelerations: Ecker et al. (2001), "Braking deceleration of motorcycle riders",
+  # International Motorcycle Safety Conference, Orlando: in straight emergency stops from
+  # 60 km/h on a dry road, half the riders used 56 % or less of the possible deceleration (about
+  # 5.5 m/s^2 of a motorcycle able to brake at ~1 g). A warned rider slowing for a hazard ahead
+  # brakes firmly, not as in an emergency, so the chosen decelerations sit at and below that.
+  # Average: 1.0 s, between Green's expected and unexpected-but-common signals (a warning is
+  # an expected kind of signal at an unexpected moment); 4 m/s^2, firm but not an emergency.
+  enabled: true
+  min_level: low
+  reaction_time_s: 1.0
+  deceleration_mps2: 4.0
+  lateral_limit_mps2: 7.85       # 0.8 g: the rider's idea of full lean (a dry road; a rider
+                                 # does not know the road's mu): no braking beyond engine braking
+  closed_throttle_mps2: 1.0      # what is left leaned that far: engine braking, ~0.1 g
+  capture_gain_1ps: 2.0          # eases off over the last a / 2 m/s above the cap (~0.5 s)
+  min_speed_mps: 2.0
