@@ -8,18 +8,17 @@ roll_control:
   damping_ratio: 0.8
   min_schedule_speed_mps: 2.0    # below this the 1/u^2 gains are held
   max_steer_deg: 30.0
-  # Multipliers on the model-based schedule (docs/rider.md "Gain schedule"), tuned on 2 deg
-  # roll steps (settling <= 1.42 s at 5-60 m/s, 1.46 s at 3 m/s, every shipped vehicle) and
-  # the closed-loop eigenvalues (rider_tests). Above ~25 m/s the kinematic 1/u^2 law
-  # overstates the steer authority; the roll gain and the roll-rate gain rise together: rate
-  # gain alone overdamps the roll loop (a slow pole), roll gain alone undamps the 3.4 Hz
-  # steer-roll mode of the vehicle without wheel spin (paper.yaml: real part -0.74 at 60 m/s
-  # with 10/14, -0.003 with 6/8). At 15-20 m/s the rate gain above 1 and the roll gain held
-  # at 1 keep a curvature step's entry inside the grip (60 m circle at 60 km/h on mu 0.8: front
-  # 0.95 at the peak, 0.995 with rate gain 1; too_fast_bend braked by its warning: front 0.976,
-  # rear 0.96, a slide with roll gain 1.5 at 20 m/s). At 25 m/s 1.5 / 2.5, not 3 / 4: without
-  # a reaction the same bend (1.06 g on mu 0.8) slides 0.7 s into it, not at its first metre,
-  # which leaves the STRONG warning its 2 s lead (tests/integration/scenario_warnings.sh).
+  # Multipliers on the model-based schedule (docs/rider.md "Gain schedule"), from physical
+  # criteria only: closed-loop eigenvalues in the open left half-plane at 3-60 m/s (steer-roll
+  # modes with real part < -0.5), 2 deg roll steps settled within 1.5 s, and bend entries that
+  # respect the grip (a curvature step asking half the grip stays out of the slide band at
+  # 10-25 m/s). At each speed the smallest multipliers found that meet the first two: more
+  # authority only makes a bend entry's countersteer transient harder on the tyres. Above
+  # ~25 m/s the kinematic 1/u^2 law overstates the steer authority; the roll gain and the
+  # roll-rate gain rise together there: rate gain alone overdamps the roll loop (a slow pole),
+  # roll gain alone undamps the 3.4 Hz steer-roll mode of the vehicle without wheel spin
+  # (paper.yaml: real part -0.74 at 60 m/s with 10/14, -0.003 with 6/8). At 15-25 m/s roll
+  # scale 1 with the rate scale at 1.5-1.8 settles in time (1.415 s at 20 m/s, the slowest).
   schedule:
     speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
     roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]

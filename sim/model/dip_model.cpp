@@ -11,6 +11,15 @@ namespace {
 
 // Rolling resistance changes sign with u through tanh(u / this): no force discontinuity at rest.
 constexpr double kRollingResistanceSpeedScale_mps = 0.5;
+// A brake is friction at the wheel: it opposes the motion and cannot drive the vehicle
+// backwards. Its force fades as tanh(u / scale) near standstill, so braking at rest holds the
+// vehicle at u = 0 (u_dot = -a tanh(u / scale) only decays u) instead of reversing it. Above
+// about 1 m/s the factor is 1 to the last bit. Drive forces (> 0) are what starts the vehicle.
+constexpr double kBrakeHoldSpeedScale_mps = 0.05;
+
+double applied_longitudinal_force(double force_n, double speed_mps) {
+  return force_n < 0.0 ? force_n * std::tanh(speed_mps / kBrakeHoldSpeedScale_mps) : force_n;
+}
 
 // Lateral offsets a_i (toward -y, i.e. to the right for positive roll) and heights b_i of the two
 // CoGs above O, their first moments and the trigonometry they share (MODEL.md section 2:
@@ -216,8 +225,8 @@ TyreOutputs DipModel::tyre_outputs(const DipState& state, const DipInputs& input
   const double r = state.yaw_rate_radps;
   TyreOutputs out;
   out.normal_load_n = normal_load_n;
-  out.longitudinal_force_n =
-      front ? inputs.front_longitudinal_force_n : inputs.rear_longitudinal_force_n;
+  out.longitudinal_force_n = applied_longitudinal_force(
+      front ? inputs.front_longitudinal_force_n : inputs.rear_longitudinal_force_n, u);
   out.lateral_force_n = front ? state.front_lateral_force_n : state.rear_lateral_force_n;
   out.slip_angle_rad =
       front ? inputs.steer_rad - std::atan2(v + parameters_.front_contact_ahead_m * r, u)
@@ -252,8 +261,8 @@ Vector5 DipModel::generalized_forces_at(const Pose& q, const DipState& state,
   const VehicleParameters& p = parameters_;
   const double mass = p.total_mass_kg();
   const Eigen::Vector2d loads = loads_at(q, inputs.bank_rad, longitudinal_acceleration_mps2);
-  const double fxf = inputs.front_longitudinal_force_n;
-  const double fxr = inputs.rear_longitudinal_force_n;
+  const double fxf = applied_longitudinal_force(inputs.front_longitudinal_force_n, state.speed_mps);
+  const double fxr = applied_longitudinal_force(inputs.rear_longitudinal_force_n, state.speed_mps);
   double fyf = 0.0, fyr = 0.0, mx = 0.0, mz = 0.0;
   if (options_.tyre_forces) {
     fyf = state.front_lateral_force_n;

@@ -9,6 +9,8 @@
 #include "components/plant/plant_core.hpp"
 #include "sim/scenario/batch_run.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/integrator/loss_of_control.hpp"
 
 namespace leanguard::plant {
 namespace {
@@ -41,6 +43,42 @@ TEST(StepperEquivalence, PlantCallPatternEqualsBatchRun) {
   EXPECT_EQ(k + 1, batch.rows.size());
   ASSERT_TRUE(stepper.first_event().has_value());
   EXPECT_EQ(stepper.first_event()->time_s, batch.first_event->time_s);
+}
+
+// Standstill: an external rider that keeps braking (-3 m/s^2) after the vehicle has stopped.
+// A brake is friction: it brings the speed to zero and holds it there, never reversing it, and
+// a vehicle held at rest is no loss of control.
+TEST(Standstill, BrakingAtRestHoldsTheVehicleWithoutAnEvent) {
+  scenario::Scenario sc =
+      scenario::load_scenario(std::string(LEANGUARD_TEST_SOURCE_DIR) +
+                              "/tests/data/plant_override/ride.yaml");
+  sc.initial_speed_mps = 3.0;
+  sc.speed_profile_mps = rider::Profile(3.0);
+  sc.duration_s = 6.0;
+  scenario::ScenarioStepper stepper(sc);
+  const rider::RiderParameters& rp = stepper.rider().parameters();
+  ExternalRider external(sc.vehicle, rp.chest, rp.speed.front_brake_share, rp.roll.max_steer_rad);
+  CommandSample brake;
+  brake.vehicle_id = 1;
+  brake.override_longitudinal = true;
+  brake.longitudinal_accel_mps2 = -3.0;
+  brake.valid_for_s = 1.0;
+  double lowest = 1e9, x_at_5s = 0.0;
+  while (true) {
+    external.accept(brake, stepper.time_s());
+    stepper.set_inputs(external.apply(stepper.inputs(), stepper.state(), stepper.time_s()));
+    lowest = std::min(lowest, stepper.state().speed_mps);
+    if (std::abs(stepper.time_s() - 5.0) < 1e-9) x_at_5s = stepper.state().x_m;
+    if (stepper.done()) break;
+    stepper.advance();
+  }
+  // 3 m/s at 3 m/s^2: at rest after about 1 s, then held for 5 s.
+  EXPECT_GE(lowest, 0.0);
+  EXPECT_LT(stepper.state().speed_mps, 1e-6);
+  EXPECT_LT(std::abs(stepper.state().x_m - x_at_5s), 1e-6);  // not creeping either way
+  EXPECT_FALSE(stepper.first_event().has_value())
+      << integrator::kind_name(stepper.first_event()->kind) << " at " << stepper.first_event()->time_s;
+  EXPECT_NEAR(stepper.time_s(), 6.0, 1e-9);
 }
 
 }  // namespace
