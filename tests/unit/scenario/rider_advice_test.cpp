@@ -68,7 +68,9 @@ TEST(RiderAdvice, EachProfileWarnedAtItsEnvelopeRidesTheBend) {
               << (in_time.event ? "loss of control" : "no event") << "; at half that distance -> "
               << late.speed_at_bend_mps << " m/s, " << (late.event ? "loss of control" : "no event")
               << " ]\n";
-    if (std::string(profile) == "late") EXPECT_GT(late.speed_at_bend_mps, v + 1.0);
+    if (std::string(profile) == "late") {
+      EXPECT_GT(late.speed_at_bend_mps, v + 1.0);
+    }
   }
 }
 
