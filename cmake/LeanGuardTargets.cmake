@@ -8,21 +8,56 @@ function(leanguard_warnings target)
   endif()
 endfunction()
 
-# A library of the project: C++20, warnings, one include root for the whole tree so that an
-# include names where the code lives: "components/road/road.hpp", "sim/model/dip_model.hpp".
+# Include layout: an include names where the code lives ("components/road/road.hpp",
+# "sim/model/dip_model.hpp"), but a target sees only the folders of the libraries it links.
+# Each target gets an include root of its own in the build tree, build/include/<target>, that
+# holds symbolic links, at their repo-relative paths, to the source folders of that target only;
+# a library exports its root PUBLIC (or INTERFACE), so the linker's dependency graph is also the
+# include graph. An include of a library that is not linked does not compile.
+function(leanguard_expose target scope)
+  set(root ${CMAKE_BINARY_DIR}/include/${target})
+  set(dirs "")
+  foreach(source ${ARGN})
+    get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR}/${source} DIRECTORY)
+    list(APPEND dirs ${dir})
+  endforeach()
+  if(NOT dirs)
+    list(APPEND dirs ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  list(REMOVE_DUPLICATES dirs)
+  foreach(dir ${dirs})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
+    get_filename_component(parent ${root}/${rel} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    if(NOT EXISTS ${root}/${rel})
+      file(CREATE_LINK ${dir} ${root}/${rel} SYMBOLIC)
+    endif()
+  endforeach()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+# A library of the project: C++20, warnings, its own source folder(s) as its include root.
 function(leanguard_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  leanguard_expose(${name} PUBLIC ${ARG_SOURCES})
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   leanguard_warnings(${name})
 endfunction()
 
+# Headers only (the folder of the calling CMakeLists.txt), with what they include.
+function(leanguard_header_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_library(${name} INTERFACE)
+  leanguard_expose(${name} INTERFACE)
+  target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+endfunction()
+
 function(leanguard_executable name)
   cmake_parse_arguments(ARG "" "OUTPUT_NAME" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  leanguard_expose(${name} PRIVATE ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   if(ARG_OUTPUT_NAME)
     set_target_properties(${name} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT_NAME})
@@ -56,8 +91,16 @@ endfunction()
 function(leanguard_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # Tests share their support headers across tests/ (tests/unit/risk/risk_test_support.hpp).
+  set(root ${CMAKE_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT EXISTS ${root}/tests)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tests ${root}/tests SYMBOLIC)
+  endif()
+  target_include_directories(${name} PRIVATE ${root})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  # Tests read the source tree's scenarios, configs and data at run time.
+  target_compile_definitions(${name} PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   leanguard_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   leanguard_test_environment(${name})

@@ -1,7 +1,8 @@
-# One folder per concept: shared config and DDS code, pure component libraries, node mains.
+# One folder per concept: shared config and DDS code, pure component libraries, node mains, and
+# the in-process deployment (batch) above both the nodes and the simulated world. Every folder is
+# listed: a missing one is a configure error, not a silently smaller build.
 add_subdirectory(common)
-foreach(component wire road risk arbiter plant road_map risk_estimator warning_arbiter recorder tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+foreach(component vehicle wire road risk arbiter plant road_map risk_estimator warning_arbiter
+                  recorder tools batch)
+  add_subdirectory(${component})
 endforeach()

@@ -1,6 +1,4 @@
-# The simulated world: DIP model, tyres, rider, integrator, scenario runner.
+# The simulated world: DIP model, tyres, rider, integrator, scenario stepping.
 foreach(part model rider integrator scenario)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -1,10 +1,9 @@
 # tests/unit/<component>: pure libraries in-process. tests/integration: real processes.
+# Every folder with a CMakeLists.txt is added: a test folder cannot be dropped silently.
 file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(dir ${unit_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  if(IS_DIRECTORY ${dir})
     add_subdirectory(${dir})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
-  add_subdirectory(integration)
-endif()
+add_subdirectory(integration)

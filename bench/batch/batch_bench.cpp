@@ -19,7 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/batch_run.hpp"
+#include "components/batch/batch_run.hpp"
+#include "components/common/config/config_error.hpp"
 
 namespace ls = leanguard::scenario;
 
@@ -93,15 +94,37 @@ Line report_cvode(const char* label, const ls::Scenario& sc, const ls::RunResult
 int main(int argc, char** argv) {
   std::string path = std::string(LEANGUARD_SOURCE_DIR) + "/config/scenarios/default.yaml";
   double profile_rtol = 0.0;
+  bool have_path = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--profile" && i + 1 < argc) {
-      profile_rtol = std::atof(argv[++i]);
+    if (arg == "--profile") {
+      char* end = nullptr;
+      profile_rtol = i + 1 < argc ? std::strtod(argv[++i], &end) : 0.0;
+      if (end == nullptr || *end != '\0' || !(profile_rtol > 0.0)) {
+        std::fprintf(stderr, "batch_bench: --profile needs a positive tolerance\n");
+        return 2;
+      }
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf("usage: batch_bench [SCENARIO.yaml] [--profile RTOL]\n");
+      return 0;
+    } else if (arg.starts_with("-") || have_path) {
+      std::fprintf(stderr,
+                   "batch_bench: unknown argument %s (usage: batch_bench [SCENARIO.yaml] "
+                   "[--profile RTOL])\n",
+                   arg.c_str());
+      return 2;
     } else {
       path = arg;
+      have_path = true;
     }
   }
-  const ls::Scenario sc = ls::load_scenario(path);
+  ls::Scenario sc;
+  try {
+    sc = ls::load_scenario(path);
+  } catch (const leanguard::config::ConfigError& e) {
+    std::fprintf(stderr, "batch_bench: %s\n", e.what());
+    return 2;
+  }
   if (profile_rtol > 0.0) {
     const Timed t = timed(with_tolerance(sc, profile_rtol), {}, 20);
     std::printf("profile rtol %.0e: %7.1f x real time (best of 20)\n", profile_rtol,

@@ -117,6 +117,10 @@ Options parse(int argc, char** argv) {
       std::exit(2);
     }
   }
+  if (argc % 2 == 0) {  // flags come in pairs: a last flag without its value
+    std::fprintf(stderr, "bare_chain: %s needs a value\n", argv[argc - 1]);
+    std::exit(2);
+  }
   if (o.stage.empty() || o.profiles.empty()) {
     std::fprintf(stderr, "bare_chain: --stage and --dds-profiles are required\n");
     std::exit(2);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "components/risk/risk.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace lr = leanguard::risk;
 using Clock = std::chrono::steady_clock;
@@ -103,7 +103,17 @@ double scan_assessment(const lr::RiskVehicle& v, const lr::OperatingPoint& now,
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // No options: anything on the command line is a mistake, reported like the nodes do.
+  if (argc > 1) {
+    const std::string arg = argv[1];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("usage: risk_bench (no options)\n");
+      return 0;
+    }
+    std::fprintf(stderr, "risk_bench: unknown argument %s (it takes none)\n", arg.c_str());
+    return 2;
+  }
   const lr::RiskVehicle v(leanguard::model::load_vehicle_parameters(
       std::string(LEANGUARD_SOURCE_DIR) + "/config/vehicles/sport_tourer.yaml"));
   const std::vector<lr::HorizonPoint> h = bend();

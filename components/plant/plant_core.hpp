@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
+#include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/model/dip_inputs.hpp"
 #include "sim/model/dip_state.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 #include "sim/rider/rider_parameters.hpp"
 #include "sim/rider/virtual_rider.hpp"
 

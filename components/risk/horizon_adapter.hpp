@@ -1,8 +1,6 @@
 #pragma once
-// road::Horizon -> risk::HorizonPoint. Header-only on purpose: leanguard_risk stays free of the
-// road library (HorizonSample is a plain struct), the node that has both links both.
-
-#include <vector>
+// road::HorizonSample -> risk::HorizonPoint. Header-only on purpose: leanguard_risk stays free of
+// the road library (HorizonSample is a plain struct), a caller that has both links both.
 
 #include "components/risk/risk.hpp"
 #include "components/road/horizon.hpp"
@@ -11,13 +9,6 @@ namespace leanguard::risk {
 
 inline HorizonPoint to_horizon_point(const road::HorizonSample& s) {
   return {s.s_m, s.curvature_1pm, s.dcurvature_ds_1pm2, s.bank_rad, s.mu_x, s.mu_y};
-}
-
-inline std::vector<HorizonPoint> to_horizon_points(const road::Horizon& horizon) {
-  std::vector<HorizonPoint> points;
-  points.reserve(horizon.samples.size());
-  for (const road::HorizonSample& s : horizon.samples) points.push_back(to_horizon_point(s));
-  return points;
 }
 
 }  // namespace leanguard::risk

@@ -13,8 +13,8 @@
 #include <span>
 #include <string>
 
-#include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_physics.hpp"
 
 namespace leanguard::risk {
 
@@ -159,7 +159,7 @@ RollAssessment assess_roll(const RiskVehicle& vehicle, const OperatingPoint& poi
                            const AssessmentOptions& options = {});
 
 // One sample of the road ahead (the fields of road::HorizonSample the risk model needs;
-// components/risk/horizon_adapter.hpp converts a road::Horizon).
+// components/risk/horizon_adapter.hpp converts a road::HorizonSample).
 struct HorizonPoint {
   double s_m = 0.0;
   double curvature_1pm = 0.0;

@@ -5,7 +5,7 @@
 #include <map>
 #include <memory>
 
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
 namespace {

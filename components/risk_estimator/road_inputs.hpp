@@ -1,7 +1,7 @@
 #pragma once
-// road library values -> RiskEstimatorCore inputs, for in-process callers (the batch runner)
-// that hold road::Horizon rather than the wire's RoadHorizon. Header-only on purpose, like
-// components/risk/horizon_adapter.hpp: leanguard_risk_estimator stays free of the road
+// road library values -> RiskEstimatorCore inputs, for in-process callers (today the core's
+// unit tests) that hold road::Horizon rather than the wire's RoadHorizon. Header-only on purpose,
+// like components/risk/horizon_adapter.hpp: leanguard_risk_estimator stays free of the road
 // library; a caller that has both links both. The fields copied are the ones the wire carries,
 // so the core sees the same bits in-process as through DDS.
 

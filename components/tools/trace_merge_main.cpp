@@ -1,6 +1,6 @@
 // trace_merge: a distributed run's trace.csv from the recorder's CSVs (docs/operations.md).
 // Joins vehicle_state, road_position, plant_truth, risk and warning by (vehicle_id, source_seq)
-// and writes the batch runner's columns (scenario::kTraceColumns, kExtraTraceColumns, then
+// and writes the batch runner's columns (wire::kTraceColumns, kExtraTraceColumns, then
 // wire::risk_column_names() and wire::warning_column_names()). The risk and warning cells are
 // parsed back into msg::RiskAssessment / msg::RiderWarning (every field re-formatted and checked
 // against the recorded text, so the round trip is exact) and formatted by
@@ -30,9 +30,9 @@
 #include <utility>
 #include <vector>
 
+#include "components/wire/plant_trace.hpp"
 #include "components/wire/trace_columns.hpp"
 #include "components/wire/wire_fields.hpp"
-#include "sim/scenario/batch_run.hpp"
 
 namespace leanguard {
 namespace {
@@ -340,9 +340,8 @@ int run(int argc, char** argv) {
   }
 
   // Columns: the batch runner's, then the risk and warning cells (unless already among them).
-  std::vector<std::string> columns = scenario::kTraceColumns;
-  columns.insert(columns.end(), scenario::kExtraTraceColumns.begin(),
-                 scenario::kExtraTraceColumns.end());
+  std::vector<std::string> columns = wire::kTraceColumns;
+  columns.insert(columns.end(), wire::kExtraTraceColumns.begin(), wire::kExtraTraceColumns.end());
   const auto add_missing = [&](const std::vector<std::string>& names) {
     for (const auto& n : names) {
       if (std::find(columns.begin(), columns.end(), n) == columns.end()) columns.push_back(n);

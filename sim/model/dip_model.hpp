@@ -9,14 +9,12 @@
 
 #include <Eigen/Core>
 
+#include "components/vehicle/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_physics.hpp"
 #include "sim/model/dip_inputs.hpp"
 #include "sim/model/dip_state.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 
 namespace leanguard::model {
-
-// Standard gravity (ISO 80000-3); the road's gravity vector is tilted by bank and grade.
-inline constexpr double kGravity_mps2 = 9.80665;
 
 using Vector5 = Eigen::Matrix<double, 5, 1>;
 using Matrix5 = Eigen::Matrix<double, 5, 5>;
@@ -28,16 +26,6 @@ struct MassMatrixTerms;  // M and its derivatives in phi and phi_r
 
 // Rows of M, f, Q and of the acceleration vector.
 enum GeneralizedIndex : int { kRowX = 0, kRowY, kRowYaw, kRowRoll, kRowChest };
-
-// How the wheels' spin momentum enters the equations (docs/model.md, "Wheel spin").
-enum class WheelSpinCoupling {
-  // Spin angular momentum kept out of the linear momentum: gyroscopic roll moment, its yaw
-  // counterpart and the spin inertia in the x equation, nothing else. Physically right, default.
-  kAngularMomentumOnly,
-  // MODEL.md's T taken literally with the spin rate u / R_w substituted before differentiating:
-  // also puts r * dT_spin/du into the lateral and -v * dT_spin/du into the yaw equation.
-  kLiteralLagrangian,
-};
 
 struct ModelOptions {
   bool tyre_forces = true;  // lateral tyre forces, overturning and aligning moments

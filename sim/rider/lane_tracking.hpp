@@ -7,8 +7,8 @@
 
 #include "components/road/curve_point.hpp"
 #include "components/road/road.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/model/dip_inputs.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 
 namespace leanguard::rider {
 

@@ -16,9 +16,9 @@
 #include <optional>
 
 #include "components/road/road.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/model/dip_inputs.hpp"
 #include "sim/model/dip_state.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 #include "sim/rider/lane_tracking.hpp"
 #include "sim/rider/profile.hpp"
 #include "sim/rider/rider_parameters.hpp"

@@ -7,7 +7,7 @@
 
 #include "components/common/config/yaml_reader.hpp"
 #include "components/road/road_file.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::scenario {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "components/road/road.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/integrator/cvode_simulator.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 #include "sim/rider/profile.hpp"
 #include "sim/rider/rider_parameters.hpp"
 

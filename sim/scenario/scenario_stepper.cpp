@@ -68,14 +68,14 @@ model::DipEvaluation ScenarioStepper::evaluation() const {
   return model_.evaluate(state_, inputs_);
 }
 
-TraceRow ScenarioStepper::row() const {
+wire::TraceRow ScenarioStepper::row() const {
   const rider::LanePosition& lane = rider_.last_lane();
   const rider::RiderCommand& c = rider_.last_command();
   const model::DipEvaluation e = evaluation();
   const road::RoadSurface surface = rider::surface_at(rider_.road(), lane.s_m);
   const model::DipState& st = state_;
   const model::DipInputs& in = inputs_;
-  TraceRow r;
+  wire::TraceRow r;
   r.t_s = time_s_;
   r.x_m = st.x_m;
   r.y_m = st.y_m;

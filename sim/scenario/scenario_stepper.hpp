@@ -12,15 +12,23 @@
 #include <optional>
 #include <string>
 
+#include "components/wire/plant_trace.hpp"
 #include "sim/integrator/cvode_simulator.hpp"
 #include "sim/integrator/loss_of_control.hpp"
 #include "sim/integrator/rk4_simulator.hpp"
 #include "sim/model/dip_model.hpp"
 #include "sim/rider/virtual_rider.hpp"
-#include "sim/scenario/batch_run.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace leanguard::scenario {
+
+enum class Integrator { kCvode, kRk4 };
+
+struct RunOptions {
+  Integrator integrator = Integrator::kCvode;
+  double rk4_max_step_s = 0.005;
+  bool keep_rows = true;  // false: only the last row (benchmarks)
+};
 
 class ScenarioStepper {
  public:
@@ -45,7 +53,7 @@ class ScenarioStepper {
   // The model evaluated at the current state and inputs (tyre loads, forces, utilization).
   model::DipEvaluation evaluation() const;
   // The trace row of the current sample, event column included.
-  TraceRow row() const;
+  wire::TraceRow row() const;
   // The kind of the first event in the interval that ended at this sample ("" for none).
   const std::string& event() const { return pending_event_; }
   const std::optional<integrator::LossOfControlEvent>& first_event() const { return first_event_; }

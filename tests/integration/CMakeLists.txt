@@ -8,6 +8,8 @@ leanguard_script_test(node_flags ${scripts}/node_flags.sh TIMEOUT 300)
 leanguard_script_test(node_shutdown ${scripts}/node_shutdown.sh TIMEOUT 120)
 leanguard_script_test(state_roundtrip ${scripts}/state_roundtrip.sh TIMEOUT 180)
 leanguard_script_test(recorder ${scripts}/recorder.sh TIMEOUT 180)
+# The layer lint (launch_scripts/lint_layers.sh) on this tree and on copies with an upward include.
+leanguard_script_test(lint_layers ${scripts}/lint_layers_test.sh TIMEOUT 60)
 leanguard_script_test(loopback_capture ${scripts}/loopback_capture.sh TIMEOUT 180)
 # The capture test watches the machine's interfaces for this test's ports only, but keep it
 # from overlapping the other network-heavy tests so its positive control is unambiguous.

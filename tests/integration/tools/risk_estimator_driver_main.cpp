@@ -36,11 +36,11 @@
 #include "components/risk/risk.hpp"
 #include "components/road/horizon.hpp"
 #include "components/road/road_file.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "leanguard_idl/RiskAssessment.h"
 #include "leanguard_idl/RoadHorizon.h"
 #include "leanguard_idl/RoadPosition.h"
 #include "leanguard_idl/VehicleState.h"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 
 namespace leanguard {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/integrator/cvode_simulator.hpp"
 #include "sim/integrator/rk4_simulator.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 
 namespace lm = leanguard::model;
 namespace li = leanguard::integrator;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 #include "tests/unit/model/reference_lagrangian.hpp"
 
 namespace lm = leanguard::model;

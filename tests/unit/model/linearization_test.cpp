@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 
 namespace lm = leanguard::model;
 

@@ -10,9 +10,9 @@
 #include <array>
 #include <cmath>
 
+#include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/model/dip_inputs.hpp"
 #include "sim/model/dip_state.hpp"
-#include "sim/model/vehicle_parameters.hpp"
 #include "tests/unit/model/hyper_dual.hpp"
 
 namespace leanguard::model::testing {

@@ -14,8 +14,8 @@
 #include <iostream>
 #include <string>
 
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 #include "tests/unit/model/steady_turn_equilibrium.hpp"
 
 namespace lm = leanguard::model;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "components/common/config/config_error.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 using leanguard::config::ConfigError;
 using leanguard::model::find_parameter_problems;

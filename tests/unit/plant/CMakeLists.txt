@@ -2,4 +2,3 @@ leanguard_gtest(plant_tests
   SOURCES plant_core_test.cpp plant_config_test.cpp stepper_equivalence_test.cpp
   DEPS leanguard_plant
   LABELS plant TIMEOUT 300)
-target_compile_definitions(plant_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "components/plant/plant_core.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/rider/rider_parameters.hpp"
 
 namespace leanguard::plant {

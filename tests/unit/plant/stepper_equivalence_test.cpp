@@ -1,13 +1,24 @@
 // The plant node's use of ScenarioStepper (evaluate, publish, feed a NONE warning, advance)
-// must leave the trajectory bit for bit the batch run's: independent truth is run_scenario.
+// must leave the trajectory bit for bit that of the stepping contract (scenario_stepper.hpp):
+// the rider samples the state at t_k = k / rate, its inputs are held over [t_k, t_k+1], the
+// integrator advances to t_k+1, the rider's integrators advance by one period. The reference
+// is that contract written out here on the model, rider and integrator directly, not through
+// ScenarioStepper or run_scenario, so a change to the stepper's loop cannot hide in both sides.
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "components/plant/plant_core.hpp"
-#include "sim/scenario/batch_run.hpp"
+#include "sim/integrator/cvode_simulator.hpp"
+#include "sim/integrator/loss_of_control.hpp"
+#include "sim/model/dip_model.hpp"
+#include "sim/rider/lane_tracking.hpp"
+#include "sim/rider/virtual_rider.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 namespace leanguard::plant {
@@ -19,28 +30,98 @@ bool same(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
-TEST(StepperEquivalence, PlantCallPatternEqualsBatchRun) {
+// One sample of the reference loop: what the plant publishes of it.
+struct Sample {
+  double t_s, x_m, roll_rad, steer_rad;
+  std::string event;
+};
+
+// The stepping contract on the parts: start on the lane at the scenario's offset and speed in
+// the steady turn of the local curvature (the scenario file's documented initial state).
+class ReferenceLoop {
+ public:
+  explicit ReferenceLoop(const scenario::Scenario& sc)
+      : sc_(sc),
+        model_(sc.vehicle),
+        rider_(sc.vehicle, sc.rider, sc.road, sc.speed_profile_mps, sc.chest_lean_profile_rad) {
+    rider_.reset({}, sc.initial_s_m);
+    const road::CurvePoint lane = rider::lane_point(*sc.road, sc.initial_s_m);
+    state_.x_m = lane.x_m - sc.initial_lateral_offset_m * std::sin(lane.heading_rad);
+    state_.y_m = lane.y_m + sc.initial_lateral_offset_m * std::cos(lane.heading_rad);
+    state_.yaw_rad = lane.heading_rad;
+    state_.speed_mps = sc.initial_speed_mps;
+    const double ay_mps2 = lane.curvature_1pm * state_.speed_mps * state_.speed_mps;
+    state_.yaw_rate_radps = lane.curvature_1pm * state_.speed_mps;
+    state_.roll_rad =
+        rider_.steady_roll(ay_mps2, 0.0) - rider::surface_at(*sc.road, sc.initial_s_m).bank_rad;
+    const rider::VirtualRider* r = &rider_;
+    integrator::RoadMarginFunction margin = [r](const model::DipState& s) {
+      const rider::LanePosition p = r->locate(s);
+      return 0.5 * rider::surface_at(r->road(), p.s_m).width_m - std::abs(p.lateral_offset_m);
+    };
+    cvode_.emplace(model_, state_, 0.0, scenario::cvode_settings(sc),
+                   integrator::LossOfControlLimits{}, margin);
+    period_s_ = 1.0 / sc.output_rate_hz;
+    last_index_ = static_cast<long>(std::floor(sc.duration_s * sc.output_rate_hz + 1e-9));
+    inputs_ = rider_.step(0.0, state_);
+  }
+
+  Sample sample() const {
+    return {static_cast<double>(k_) * period_s_, state_.x_m, state_.roll_rad, inputs_.steer_rad,
+            event_};
+  }
+  bool done() const { return k_ >= last_index_ || (!event_.empty() && sc_.stop_at_first_event); }
+  void advance() {
+    const double t_next_s = static_cast<double>(k_ + 1) * period_s_;
+    const integrator::AdvanceResult r = cvode_->advance_to(t_next_s, inputs_);
+    state_ = cvode_->state();
+    event_ = r.event ? integrator::kind_name(r.event->kind) : "";
+    if (r.event && !first_event_) first_event_ = r.event;
+    rider_.advance(period_s_);
+    ++k_;
+    inputs_ = rider_.step(t_next_s, state_);
+  }
+  const std::optional<integrator::LossOfControlEvent>& first_event() const { return first_event_; }
+
+ private:
+  const scenario::Scenario& sc_;
+  model::DipModel model_;
+  rider::VirtualRider rider_;
+  std::optional<integrator::CvodeSimulator> cvode_;
+  double period_s_ = 0.0;
+  long last_index_ = 0;
+  long k_ = 0;
+  model::DipState state_;
+  model::DipInputs inputs_;
+  std::string event_;
+  std::optional<integrator::LossOfControlEvent> first_event_;
+};
+
+TEST(StepperEquivalence, PlantCallPatternEqualsSteppingContract) {
   const scenario::Scenario sc = scenario::load_scenario(kDir + "too_fast_bend.yaml");
-  const scenario::RunResult batch = scenario::run_scenario(sc);
+  ReferenceLoop reference(sc);
   scenario::ScenarioStepper stepper(sc);
-  std::size_t k = 0;
+  long k = 0;
   for (;; ++k) {
-    ASSERT_LT(k, batch.rows.size());
     (void)stepper.evaluation();
-    const scenario::TraceRow row = stepper.row();
-    const scenario::TraceRow& want = batch.rows[k];
+    const wire::TraceRow row = stepper.row();
+    const Sample want = reference.sample();
     ASSERT_TRUE(same(row.t_s, want.t_s)) << k;
     ASSERT_TRUE(same(row.x_m, want.x_m)) << "x at sample " << k;
     ASSERT_TRUE(same(row.roll_rad, want.roll_rad)) << "roll at sample " << k;
     ASSERT_TRUE(same(row.steer_rad, want.steer_rad)) << "steer at sample " << k;
     ASSERT_EQ(row.event, want.event) << k;
+    ASSERT_EQ(stepper.done(), reference.done()) << k;
     stepper.set_warning_level(rider_level(0));
     if (stepper.done()) break;
     stepper.advance();
+    reference.advance();
   }
-  EXPECT_EQ(k + 1, batch.rows.size());
+  EXPECT_GT(k, 0);
+  // The scenario is too fast for its bend: the ride must end in an event, on both sides.
   ASSERT_TRUE(stepper.first_event().has_value());
-  EXPECT_EQ(stepper.first_event()->time_s, batch.first_event->time_s);
+  ASSERT_TRUE(reference.first_event().has_value());
+  EXPECT_TRUE(same(stepper.first_event()->time_s, reference.first_event()->time_s));
 }
 
 }  // namespace

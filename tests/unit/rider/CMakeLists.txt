@@ -2,4 +2,3 @@ leanguard_gtest(rider_tests
   SOURCES stability_test.cpp roll_step_test.cpp integrator_hold_test.cpp
   DEPS leanguard_rider leanguard_integrator
   LABELS rider)
-target_compile_definitions(rider_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "components/road/road_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 #include "sim/rider/virtual_rider.hpp"
 
 namespace leanguard::rider::test {

@@ -1,7 +1,6 @@
+# The risk library's tests; several check it against the simulated world's DIP model
+# (leanguard_model), an independent derivation of the same physics.
 foreach(t oracle brute_force plant_consistency preview bad_input fast_path equilibrium preview_scan)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cpp)
-    leanguard_gtest(risk_${t}_tests SOURCES ${t}_test.cpp DEPS leanguard_risk LABELS risk)
-    target_compile_definitions(risk_${t}_tests PRIVATE
-      LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  endif()
+  leanguard_gtest(risk_${t}_tests SOURCES ${t}_test.cpp DEPS leanguard_risk leanguard_model
+    LABELS risk)
 endforeach()

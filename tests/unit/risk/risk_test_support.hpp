@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "sim/model/vehicle_parameters.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace risk_test {
 

@@ -15,7 +15,7 @@
 #include "components/risk_estimator/risk_estimator_core.hpp"
 #include "components/risk_estimator/road_inputs.hpp"
 #include "components/road/road_file.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
 namespace {

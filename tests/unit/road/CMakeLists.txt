@@ -2,7 +2,6 @@ leanguard_gtest(road_tests
   SOURCES geometry_test.cpp yaml_test.cpp opendrive_test.cpp map_matching_test.cpp
           horizon_test.cpp bad_input_test.cpp
   DEPS leanguard_road tinyxml2::tinyxml2)
-target_compile_definitions(road_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Bad input through a real executable: exit code 2, file named.
 add_test(NAME road_tool_bad_input

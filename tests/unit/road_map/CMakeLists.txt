@@ -1,4 +1,3 @@
 leanguard_gtest(road_map_tests
   SOURCES road_map_core_test.cpp road_map_config_test.cpp
   DEPS leanguard_road_map)
-target_compile_definitions(road_map_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

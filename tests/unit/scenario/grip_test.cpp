@@ -18,9 +18,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "components/batch/batch_run.hpp"
 #include "components/road/road_yaml.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
-#include "sim/scenario/batch_run.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace ls = leanguard::scenario;
 namespace lm = leanguard::model;

@@ -1,8 +1,8 @@
-// The batch runner's in-process pipeline (sim/scenario/pipeline.hpp): its risk cells are the
+// The batch runner's in-process pipeline (components/batch/pipeline.hpp): its risk cells are the
 // risk library on the operating point the wire samples carry, with the map's adhesion; its
 // warning cells are the arbiter library on the assessment sequence; warning k reaches the
 // rider from sample k+1; the trace header is exact.
-#include "sim/scenario/pipeline.hpp"
+#include "components/batch/pipeline.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,7 @@ TEST(Pipeline, TraceHeaderIsExact) {
 
 TEST(Pipeline, RowWithoutAssessmentHasEmptyCells) {
   std::ostringstream out;
-  write_pipeline_trace_row(out, TraceRow{}, std::nullopt, std::nullopt);
+  write_pipeline_trace_row(out, wire::TraceRow{}, std::nullopt, std::nullopt);
   std::string line = out.str();
   ASSERT_EQ(line.back(), '\n');
   line.pop_back();
@@ -206,8 +206,8 @@ TEST(Pipeline, WarningKReachesTheRiderAtSampleKPlus1) {
   ScenarioStepper stepper(sc);
   for (std::size_t k = 0; k < closed.run.rows.size(); ++k) {
     std::ostringstream want, got;
-    write_trace_row(want, closed.run.rows[k]);
-    write_trace_row(got, stepper.row());
+    wire::write_trace_row(want, closed.run.rows[k]);
+    wire::write_trace_row(got, stepper.row());
     ASSERT_EQ(got.str(), want.str()) << "sample " << k;
     if (closed.warnings[k]) {
       stepper.set_warning_level(plant::rider_level(static_cast<int>(closed.warnings[k]->level())));
@@ -227,8 +227,8 @@ TEST(Pipeline, WarningKReachesTheRiderAtSampleKPlus1) {
   ASSERT_EQ(open.run.rows.size(), plain.rows.size());
   for (std::size_t k = 0; k < plain.rows.size(); ++k) {
     std::ostringstream want, got;
-    write_trace_row(want, plain.rows[k]);
-    write_trace_row(got, open.run.rows[k]);
+    wire::write_trace_row(want, plain.rows[k]);
+    wire::write_trace_row(got, open.run.rows[k]);
     ASSERT_EQ(got.str(), want.str()) << "sample " << k;
   }
   EXPECT_TRUE(open.run.first_event.has_value());

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "components/common/config/config_error.hpp"
-#include "sim/scenario/batch_run.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ls = leanguard::scenario;
 
@@ -19,10 +19,14 @@ std::string src(const std::string& p) {
 }
 
 TEST(ScenarioFiles, ShippedScenariosLoad) {
+  int count = 0;
   for (const auto& e : std::filesystem::directory_iterator(src("config/scenarios"))) {
     if (e.path().extension() != ".yaml") continue;
+    ++count;
     EXPECT_NO_THROW(ls::load_scenario(e.path().string())) << e.path();
   }
+  // An empty or moved folder must not pass as "every scenario loads".
+  EXPECT_GT(count, 0) << "no scenario file in " << src("config/scenarios");
 }
 
 TEST(ScenarioFiles, BadFilesNameFileLineAndKey) {

@@ -19,12 +19,12 @@
 #include <numbers>
 #include <vector>
 
+#include "components/batch/batch_run.hpp"
 #include "components/road/road_file.hpp"
 #include "components/road/road_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 #include "sim/model/dip_model.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
 #include "sim/rider/rider_parameters.hpp"
-#include "sim/scenario/batch_run.hpp"
 #include "tests/unit/model/steady_turn_equilibrium.hpp"
 
 namespace ls = leanguard::scenario;

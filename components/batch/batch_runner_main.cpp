@@ -10,10 +10,10 @@
 #include <exception>
 #include <iostream>
 
+#include "components/batch/batch_run.hpp"
+#include "components/batch/pipeline.hpp"
 #include "components/common/config/config_error.hpp"
 #include "sim/integrator/loss_of_control.hpp"
-#include "sim/scenario/batch_run.hpp"
-#include "sim/scenario/pipeline.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"LeanGuard batch runner: one scenario, one process, trace.csv"};

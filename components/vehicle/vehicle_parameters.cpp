@@ -1,4 +1,4 @@
-#include "sim/model/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
 
 #include <algorithm>
 #include <cmath>

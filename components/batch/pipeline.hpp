@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "components/batch/batch_run.hpp"
 #include "leanguard_idl/RiderWarning.h"
 #include "leanguard_idl/RiskAssessment.h"
 #include "leanguard_idl/RoadPosition.h"
 #include "leanguard_idl/VehicleState.h"
-#include "sim/scenario/batch_run.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace leanguard::scenario {
@@ -55,11 +55,11 @@ struct PipelineResult {
 PipelineResult run_pipeline(const Scenario& scenario, const PipelineConfig& config,
                             const RunOptions& options = {});
 
-// The trace's columns: kTraceColumns, kExtraTraceColumns, wire::risk_column_names(),
+// The trace's columns: wire::kTraceColumns, kExtraTraceColumns, wire::risk_column_names(),
 // wire::warning_column_names().
 std::vector<std::string> pipeline_trace_columns();
 void write_pipeline_trace_header(std::ostream& out);
-void write_pipeline_trace_row(std::ostream& out, const TraceRow& row,
+void write_pipeline_trace_row(std::ostream& out, const wire::TraceRow& row,
                               const std::optional<msg::RiskAssessment>& assessment,
                               const std::optional<msg::RiderWarning>& warning);
 // Writes DIR/trace.csv (creates DIR); throws std::runtime_error when it cannot.

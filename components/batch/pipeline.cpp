@@ -1,4 +1,4 @@
-#include "sim/scenario/pipeline.hpp"
+#include "components/batch/pipeline.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -187,9 +187,9 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
 }
 
 std::vector<std::string> pipeline_trace_columns() {
-  std::vector<std::string> columns = kTraceColumns;
+  std::vector<std::string> columns = wire::kTraceColumns;
   for (const auto* list :
-       {&kExtraTraceColumns, &wire::risk_column_names(), &wire::warning_column_names()}) {
+       {&wire::kExtraTraceColumns, &wire::risk_column_names(), &wire::warning_column_names()}) {
     columns.insert(columns.end(), list->begin(), list->end());
   }
   return columns;
@@ -201,12 +201,12 @@ void write_pipeline_trace_header(std::ostream& out) {
   out << '\n';
 }
 
-void write_pipeline_trace_row(std::ostream& out, const TraceRow& row,
+void write_pipeline_trace_row(std::ostream& out, const wire::TraceRow& row,
                               const std::optional<msg::RiskAssessment>& assessment,
                               const std::optional<msg::RiderWarning>& warning) {
   // The plant's columns exactly as the plant-only trace writes them, newline dropped.
   std::ostringstream plant;
-  write_trace_row(plant, row);
+  wire::write_trace_row(plant, row);
   std::string text = std::move(plant).str();
   text.pop_back();
   out << text;

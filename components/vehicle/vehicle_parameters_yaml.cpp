@@ -1,4 +1,4 @@
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 #include <deque>
 #include <map>

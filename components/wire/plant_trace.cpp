@@ -1,13 +1,8 @@
-#include "sim/scenario/batch_run.hpp"
+#include "components/wire/plant_trace.hpp"
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
-#include "sim/scenario/scenario_stepper.hpp"
-
-namespace leanguard::scenario {
+namespace leanguard::wire {
 
 const std::vector<std::string> kTraceColumns = {"t_s",
                                                 "x_m",
@@ -35,34 +30,6 @@ const std::vector<std::string> kTraceColumns = {"t_s",
 
 const std::vector<std::string> kExtraTraceColumns = {
     "desired_roll_rad", "target_speed_mps", "front_force_n", "rear_force_n", "rider_torque_nm"};
-
-RunResult run_scenario(const Scenario& sc, const RunOptions& options) {
-  ScenarioStepper stepper(sc, options);
-  RunResult result;
-  for (;;) {
-    if (options.keep_rows || stepper.index() == stepper.last_index()) {
-      result.rows.push_back(stepper.row());
-    }
-    ++result.samples;
-    if (stepper.done()) break;
-    stepper.advance();
-  }
-  result.first_event = stepper.first_event();
-  if (options.integrator == Integrator::kCvode) result.statistics = stepper.statistics();
-  return result;
-}
-
-void write_trace_header(std::ostream& out) {
-  bool first = true;
-  for (const auto* list : {&kTraceColumns, &kExtraTraceColumns}) {
-    for (const std::string& c : *list) {
-      if (!first) out << ',';
-      out << c;
-      first = false;
-    }
-  }
-  out << '\n';
-}
 
 void write_trace_row(std::ostream& out, const TraceRow& r) {
   // %.17g: every double round-trips, so traces can be compared byte for byte.
@@ -103,14 +70,4 @@ void write_trace_row(std::ostream& out, const TraceRow& r) {
   out << '\n';
 }
 
-void write_trace_csv(const std::string& directory, const std::vector<TraceRow>& rows) {
-  std::filesystem::create_directories(directory);
-  const std::string path = (std::filesystem::path(directory) / "trace.csv").string();
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  write_trace_header(out);
-  for (const TraceRow& r : rows) write_trace_row(out, r);
-  if (!out) throw std::runtime_error("write failed: " + path);
-}
-
-}  // namespace leanguard::scenario
+}  // namespace leanguard::wire

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sim/model/vehicle_parameters.hpp"
+#include "components/vehicle/vehicle_parameters.hpp"
 
 namespace leanguard::model {
 
