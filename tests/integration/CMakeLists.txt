@@ -10,6 +10,8 @@ leanguard_script_test(state_roundtrip ${scripts}/state_roundtrip.sh TIMEOUT 180)
 leanguard_script_test(recorder ${scripts}/recorder.sh TIMEOUT 180)
 # The layer lint (launch_scripts/lint_layers.sh) on this tree and on copies with an upward include.
 leanguard_script_test(lint_layers ${scripts}/lint_layers_test.sh TIMEOUT 60)
+# The build's side of the same rule: a target's include root holds only what it links.
+leanguard_script_test(include_roots ${scripts}/include_roots_test.sh TIMEOUT 120)
 leanguard_script_test(loopback_capture ${scripts}/loopback_capture.sh TIMEOUT 180)
 # The capture test watches the machine's interfaces for this test's ports only, but keep it
 # from overlapping the other network-heavy tests so its positive control is unambiguous.
