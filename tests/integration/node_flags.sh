@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every node rejects bad flags, bad files and bad DDS profiles with exit code 2 and a message
-# naming what is wrong (the flag, or file:line:key), and starts nothing; --help exits 0.
+# naming what is wrong (the flag, or file:line:key), and starts nothing; --help exits 0. The
+# bench programs reject bad flags alike.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 work="$LG_LOG_DIR/files"
@@ -65,4 +66,13 @@ for node in plant road_map risk_estimator warning_arbiter; do
   LG_CHECKS=$((LG_CHECKS + 1))
   if "$LG_BIN/$node" --help | grep -q -- "--dds-profiles"; then lg_pass "$node --help"; else lg_fail "$node --help"; fi
 done
+# The bench programs take flags like the nodes: a mistake exits 2 and names it, before any
+# measurement starts.
+expect_rejection risk_bench "--bogus" --bogus
+expect_rejection batch_bench "--bogus" --bogus
+expect_rejection batch_bench "--profile" --profile
+expect_rejection batch_bench "--profile" --profile fast
+expect_rejection batch_bench "stray" "$LG_REPO/config/scenarios/default.yaml" stray
+expect_rejection bare_chain "--bogus" --bogus x
+expect_rejection bare_chain "--stage needs a value" --stage
 lg_finish
