@@ -1,9 +1,10 @@
 # LeanGuard: rider-assistance middleware for powered two-wheelers.
 # Layout (fixed by the product design): idl/ (the wire contract), components/ (pure libraries plus
 # one thin node main per process), sim/ (the simulated world), config/, launch_scripts/, tests/,
-# bench/, docs/. Libraries stack: idl, common <- vehicle, wire, road, risk, arbiter <- sim/ (the
-# simulated world) <- plant; the node libraries (road_map, risk_estimator, warning_arbiter) sit on
-# the component libraries; batch (the in-process deployment) and the tools sit on top. The build
+# bench/, docs/. Libraries stack: idl and common at the bottom; vehicle, wire, road, risk and
+# arbiter on them; sim/ (the simulated world) on vehicle, road and wire; the node libraries on
+# the component libraries (plant, the simulated world's node, also on sim/); batch (the
+# in-process deployment) and the tools on top. Nothing below a node includes it. The build
 # enforces it (cmake/LeanGuardTargets.cmake: a target sees only the headers of what it links)
 # and launch_scripts/lint_layers.sh holds the table of allowed edges.
 cmake_minimum_required(VERSION 3.22)
