@@ -1,22 +1,28 @@
 #!/usr/bin/env bash
-# LeanGuard's main job on a fresh machine: installs and builds if needed, then runs the default
-# scenario (config/scenarios/default.yaml, 60 s of riding) through all four processes plus the
-# recorder on the loopback-only DDS profile (launch_scripts/run_scenario.sh, lockstep: as fast
-# as the processes go, ~10-20 s), and prints the summary; trace.csv, plots and logs in DIR.
-#   ./launch_scripts/demo.sh [--out DIR] [--mode lockstep|realtime] [--seconds N]
+# LeanGuard's main job on a fresh machine: installs and builds if needed, then shows the product
+# doing its job on a hazard met too fast (config/scenarios/hairpin_too_fast.yaml: 50 km/h into a
+# 20 m hairpin). The ride goes through all four processes plus the recorder on the loopback-only
+# DDS profile (launch_scripts/run_scenario.sh, lockstep: as fast as the processes go), with the
+# virtual rider reacting to the warnings; then the same ride without assistance (the in-process
+# batch, warnings computed but never shown to the rider), which ends in a loss of control.
+# Prints both summaries; trace.csv, plots and logs in DIR, the unassisted ride in DIR/unassisted.
+#   ./launch_scripts/demo.sh [--out DIR] [--mode lockstep|realtime] [--seconds N] [--scenario FILE]
 # --seconds N: how long to show the deployment's health before the ride (default 0; CI passes 2).
-# Exit code: run_scenario.sh's (0 all processes exited 0 and the trace was written).
+# Exit code: run_scenario.sh's (0 all processes exited 0 and the trace was written), else the
+# batch runner's.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=0
 mode=lockstep
 out="$repo/out/demo"
+scenario="$repo/config/scenarios/hairpin_too_fast.yaml"
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) [ $# -ge 2 ] || { echo "demo.sh: --seconds needs a value" >&2; exit 2; }; seconds="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || { echo "demo.sh: --out needs a value" >&2; exit 2; }; out="$2"; shift 2 ;;
     --mode) [ $# -ge 2 ] || { echo "demo.sh: --mode needs a value" >&2; exit 2; }; mode="$2"; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    --scenario) [ $# -ge 2 ] || { echo "demo.sh: --scenario needs a value" >&2; exit 2; }; scenario="$2"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -24,12 +30,13 @@ case "$seconds" in ''|*[!0-9]*) echo "demo.sh: --seconds: '$seconds' is not a wh
 
 build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
 bin="${LEANGUARD_BIN_DIR:-$build_dir/bin}"
-for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge; do
+for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge batch_runner; do
   if [ ! -x "$bin/$exe" ]; then LEANGUARD_BUILD_DIR="$build_dir" "$repo/launch_scripts/build.sh"; break; fi
 done
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
 export SKIP_DEFAULT_XML_FILE=1
-echo "LeanGuard demo: default scenario, $mode, domain $LEANGUARD_DOMAIN, profile localhost (loopback and shared memory only)"
+[ -f "$scenario" ] || { echo "demo.sh: --scenario: no such file '$scenario'" >&2; exit 2; }
+echo "LeanGuard demo: $(basename "$scenario" .yaml), $mode, domain $LEANGUARD_DOMAIN, profile localhost (loopback and shared memory only)"
 
 if [ "$seconds" -gt 0 ]; then
   # The health of whatever runs on the domain while the ride starts (health_monitor --follow).
@@ -39,8 +46,7 @@ if [ "$seconds" -gt 0 ]; then
   trap 'kill -TERM "$monitor_pid" 2> /dev/null || true' EXIT
 fi
 status=0
-"$repo/launch_scripts/run_scenario.sh" "$repo/config/scenarios/default.yaml" --mode "$mode" \
-  --out "$out" || status=$?
+"$repo/launch_scripts/run_scenario.sh" "$scenario" --mode "$mode" --out "$out" || status=$?
 if [ "$seconds" -gt 0 ]; then
   kill -TERM "$monitor_pid" 2> /dev/null || true
   wait "$monitor_pid" 2> /dev/null || true
@@ -48,4 +54,28 @@ if [ "$seconds" -gt 0 ]; then
   echo "--- health seen during the ride (first $seconds s of reports) ---"
   awk -v n="$seconds" 'NR <= 10 * n' "$out/health_follow.log"
 fi
-exit "$status"
+[ "$status" -eq 0 ] || exit "$status"
+
+echo "--- the same ride without assistance (batch, the rider never sees a warning) ---"
+"$bin/batch_runner" "$scenario" --open-loop --out "$out/unassisted" || exit $?
+# When each level would have been shown, and how long before the loss of control (columns by
+# name from the trace's header).
+awk -F, '
+  NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+  {
+    t = $col["t_s"]; level = $col["warning_level"]; sub(/^WARNING_/, "", level)
+    if (!(level in first) && level != "NONE") { first[level] = t; advice[level] = $col["recommended_speed_mps"] }
+    if (event == "" && $col["event"] != "" && $col["event"] != "NONE") { event = $col["event"]; event_t = t }
+  }
+  END {
+    if (event == "") { print "unassisted: no loss of control"; exit }
+    printf "unassisted: %s at t = %.2f s\n", event, event_t
+    n = split("LOW MEDIUM STRONG", levels, " ")
+    for (i = 1; i <= n; i++) {
+      l = levels[i]
+      if (l in first && first[l] <= event_t)
+        printf "  %-6s would have come at t = %.2f s: %.2f s before it (recommended %.1f km/h)\n", l, first[l], event_t - first[l], advice[l] * 3.6
+      else
+        printf "  %-6s not before it\n", l
+    }
+  }' "$out/unassisted/trace.csv"
