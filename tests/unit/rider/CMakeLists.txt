@@ -3,4 +3,3 @@ leanguard_gtest(rider_tests
     curvature_entry_test.cpp
   DEPS leanguard_rider leanguard_integrator
   LABELS rider)
-target_compile_definitions(rider_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

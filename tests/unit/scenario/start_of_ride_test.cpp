@@ -13,7 +13,7 @@
 #include <iostream>
 #include <string>
 
-#include "sim/scenario/batch_run.hpp"
+#include "components/batch/batch_run.hpp"
 
 namespace ls = leanguard::scenario;
 
