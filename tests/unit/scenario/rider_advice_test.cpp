@@ -37,7 +37,7 @@ Outcome ride(const std::string& profile, double warn_at_s_m, double safe_mps) {
   Outcome out;
   bool warned = false;
   while (true) {
-    const ls::TraceRow row = stepper.row();
+    const leanguard::wire::TraceRow row = stepper.row();
     if (row.s_m >= kBendStart_m && out.speed_at_bend_mps == 0.0) out.speed_at_bend_mps = row.speed_mps;
     if (row.s_m > kBendStart_m && row.s_m < kBendEnd_m) out.lowest_mps = std::min(out.lowest_mps, row.speed_mps);
     if (!warned && row.s_m >= warn_at_s_m) {

@@ -21,7 +21,7 @@ namespace {
 
 std::string src(const std::string& p) { return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + p; }
 
-double speed_rate(const ls::TraceRow& r) {
+double speed_rate(const leanguard::wire::TraceRow& r) {
   return r.ax_mps2 + r.yaw_rate_radps * r.lateral_speed_mps;
 }
 
@@ -55,7 +55,7 @@ TEST(StartOfRide, SteadyStraightStartReportsNoAcceleration) {
   ls::Scenario shorter = sc;
   shorter.duration_s = 1.0;
   const ls::RunResult run = ls::run_scenario(shorter);
-  for (const ls::TraceRow& r : run.rows) {
+  for (const leanguard::wire::TraceRow& r : run.rows) {
     ASSERT_LT(std::abs(r.ax_mps2), 1e-9) << r.t_s;
     ASSERT_NEAR(r.speed_mps, sc.initial_speed_mps, 1e-9) << r.t_s;
   }
