@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # paper_figures.sh [--out DIR] [--no-plots]: regenerates the DIP paper's studies (figures 4-9,
-# MODEL.md section 11, docs/paper_studies.md) from config/scenarios/paper/*.yaml.
+# docs/model.md section 11, docs/paper_studies.md) from config/scenarios/paper/*.yaml.
 #   - builds batch_runner first when it is missing (launch_scripts/build.sh; LEANGUARD_BUILD_DIR
 #     or LEANGUARD_BIN_DIR choose the build, as for run_batch.sh);
 #   - runs every variant with the batch runner: DIR/<fig>/<variant>.csv is that run's trace.csv;
@@ -16,7 +16,8 @@ out="$repo/out/paper"
 plots=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    --out) out="$2"; shift 2 ;;
+    --out) [ $# -ge 2 ] || { echo "paper_figures.sh: --out needs a value" >&2; exit 2; }
+           out="$2"; shift 2 ;;
     --out=*) out="${1#--out=}"; shift ;;
     --no-plots) plots=0; shift ;;
     -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
@@ -31,14 +32,6 @@ runner="$bin_dir/batch_runner"
 scenarios="$repo/config/scenarios/paper"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-# A batch_runner older than the trace's risk columns: rebuild once (build.sh) before the runs.
-probe="$out/.probe"
-if "$runner" "$scenarios/fig4_mu08.yaml" --out "$probe" > /dev/null 2>&1 &&
-   ! head -1 "$probe/trace.csv" | grep -q phi_equ_rad; then
-  echo "paper_figures.sh: $runner writes no risk columns: rebuilding" >&2
-  "$repo/launch_scripts/build.sh" >&2
-fi
-rm -rf "$probe"
 
 # figure | figure title
 FIGURES="fig4|Fig. 4: adhesion mu_max, 35 km/h, 40 m clothoid into R 60 m

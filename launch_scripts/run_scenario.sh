@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
 # run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots] [--no-recorder]
 #                 [--arbiter-latency-log FILE]
-# Runs one scenario through the four processes plus a recorder (docs/operations.md):
-# road_map (--road: the scenario's road), risk_estimator (the scenario's vehicle),
-# warning_arbiter and the recorder (DIR/recorded) are started and awaited RUNNING
-# (health_monitor), then the plant; when the plant has finished the others are stopped by PID
-# with SIGTERM (PIDs in DIR/pids.txt). Writes DIR/trace.csv (trace_merge: the batch runner's columns), DIR/summary.txt
-# (printed too) and PNG plots (gnuplot), logs in DIR/logs.
+# Runs one scenario through the four processes plus a recorder (docs/operations.md): the
+# scenario is read with scenario_info (the plant's loader); road_map (--road: the scenario's
+# road), risk_estimator (--vehicle: the scenario's vehicle), warning_arbiter and the recorder
+# (DIR/recorded, on a KEEP_ALL copy of the reader profiles: keep_all_profiles) are started and
+# awaited RUNNING (health_monitor), then the plant; when the plant has finished the others are
+# stopped by PID with SIGTERM (PIDs in DIR/pids.txt). Writes DIR/trace.csv (trace_merge: the
+# batch runner's columns), DIR/summary.txt (printed too) and PNG plots (gnuplot, columns by
+# name), logs in DIR/logs.
 # Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
 # (default build/bin; launch_scripts/build.sh is run when one is missing).
 # --arbiter-latency-log FILE: passed to warning_arbiter as --latency-log (every decision's
 # latency from the VehicleState's publication, CSV, written when the arbiter stops; docs/latency.md).
 # --no-recorder: the four processes only (another stack records, or a latency measurement):
 # no DIR/recorded, trace, summary or plots.
-# Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments; 1 otherwise.
+# Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments or scenario file;
+# 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
 scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log=""
@@ -36,7 +39,6 @@ done
 case "$mode" in lockstep|realtime) ;; *) die2 "--mode: '$mode' is neither lockstep nor realtime" ;; esac
 [ -f "$scenario" ] || die2 "$scenario: no such scenario file"
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
-scenario_dir="$(dirname "$scenario")"
 arbiter_args=()
 if [ -n "$latency_log" ]; then
   [ -d "$(dirname "$latency_log")" ] || die2 "--arbiter-latency-log: no such directory $(dirname "$latency_log")"
@@ -44,32 +46,10 @@ if [ -n "$latency_log" ]; then
   arbiter_args=(--latency-log "$latency_log")
 fi
 
-# A top-level scalar key of the scenario file (quotes and trailing comments removed).
-scenario_key() {
-  sed -n "s/^$1:[[:space:]]*//p" "$scenario" | head -n 1 | sed -e 's/[[:space:]]#.*$//' \
-    -e 's/^"\(.*\)"[[:space:]]*$/\1/' -e "s/^'\(.*\)'[[:space:]]*$/\1/" -e 's/[[:space:]]*$//'
-}
-# A path from the scenario file, made absolute (relative paths resolve against its folder).
-scenario_path() {
-  local p
-  p="$(scenario_key "$1")"
-  [ -n "$p" ] || die2 "$scenario: no '$1' key"
-  case "$p" in /*) ;; *) p="$scenario_dir/$p" ;; esac
-  [ -f "$p" ] || die2 "$scenario: $1: no such file $p"
-  echo "$(cd "$(dirname "$p")" && pwd)/$(basename "$p")"
-}
-name="$(scenario_key name)"
-[ -n "$name" ] || name="$(basename "$scenario" .yaml)"
-vehicle="$(scenario_path vehicle)"
-road="$(scenario_path road)"
-duration="$(scenario_key duration_s)"
-out="${out:-$repo/out/$name}"
-mkdir -p "$out"
-out="$(cd "$out" && pwd)"
-
 build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
 bin="${LEANGUARD_BIN_DIR:-$build_dir/bin}"
-for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge; do
+for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge \
+           scenario_info keep_all_profiles; do
   if [ ! -x "$bin/$exe" ]; then
     echo "run_scenario.sh: $bin/$exe missing; building" >&2
     LEANGUARD_BUILD_DIR="$build_dir" "$repo/launch_scripts/build.sh" >&2
@@ -77,22 +57,25 @@ for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor
   fi
 done
 
+# The scenario as the plant will read it (its own loader; paths resolved against the scenario's
+# folder): a bad file stops here with the loader's file:line:col message, before any process.
+declare -A info=()
+info_text="$("$bin/scenario_info" "$scenario" --field name --field vehicle_file --field road_file \
+  --field duration_s)" || exit $?
+while IFS='=' read -r key value; do info[$key]="$value"; done <<< "$info_text"
+name="${info[name]}"
+vehicle="${info[vehicle_file]}"
+road="${info[road_file]}"
+duration="${info[duration_s]}"
+out="${out:-$repo/out/$name}"
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
 export SKIP_DEFAULT_XML_FILE=1
 rm -rf "$out/recorded" "$out/logs"
 export LG_LOG_DIR="$out/logs"
 source "$repo/launch_scripts/lib/processes.sh"
-
-# The scenario's vehicle for the risk estimator: --vehicle when the node has it, else a copy of
-# the shipped config with vehicle_file set to it.
-risk_args=()
-if "$bin/risk_estimator" --help 2>/dev/null | grep -q -- '--vehicle\b'; then
-  risk_args=(--vehicle "$vehicle")
-else
-  sed -e "s|^vehicle_file:.*|vehicle_file: $vehicle|" "$repo/config/nodes/risk_estimator.yaml" \
-    > "$out/risk_estimator.yaml"
-  risk_args=(--config "$out/risk_estimator.yaml")
-fi
 
 # The recorder keeps every sample it receives: the shipped reader profiles of the per-sample
 # realtime topics and of the warning keep the last sample per vehicle (what a consumer needs),
@@ -101,15 +84,10 @@ fi
 # process's profiles are unchanged.
 if [ "$recorder" = 1 ]; then
   profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
-  awk '
-    /<data_reader profile_name="((vehicle_state|road_position|risk|plant_truth)\.realtime|warning)">/ {
-      inside = 1 }
-    inside && /<kind>KEEP_LAST<\/kind>/ { sub(/KEEP_LAST/, "KEEP_ALL") }
-    inside && /<max_samples>/ { sub(/<max_samples>[0-9]+/, "<max_samples>102400000") }
-    inside && /<max_samples_per_instance>/ {
-      sub(/<max_samples_per_instance>[0-9]+/, "<max_samples_per_instance>100000") }
-    inside && /<\/data_reader>/ { inside = 0 }
-    { print }' "$profiles" > "$out/recorder_profiles.xml"
+  "$bin/keep_all_profiles" --profiles "$profiles" --out "$out/recorder_profiles.xml" \
+    --reader vehicle_state.realtime --reader road_position.realtime --reader risk.realtime \
+    --reader plant_truth.realtime --reader warning \
+    --max-samples 102400000 --max-samples-per-instance 100000 || exit $?
 fi
 
 echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, output $out"
@@ -118,7 +96,7 @@ common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
 nodes=(road_map risk_estimator warning_arbiter)
 lg_start road_map "$bin/road_map" "${common[@]}" --road "$road"
 expect="road_map@$LG_LAST_PID"
-lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" "${risk_args[@]}"
+lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" --vehicle "$vehicle"
 expect="$expect,risk_estimator@$LG_LAST_PID"
 lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}" "${arbiter_args[@]}"
 expect="$expect,warning_arbiter@$LG_LAST_PID"
@@ -175,7 +153,22 @@ if [ "$recorder" = 1 ]; then
 fi
 echo "run time: $(awk -v ms="$run_ms" 'BEGIN { printf "%.1f", ms / 1000 }') s wall clock"
 
-if [ "$plots" = 1 ] && [ "$merge_rc" -eq 0 ]; then
+# Plot columns by name, from plot.dat's header line ("# vehicle t_s x_m ..."): c[NAME] is the
+# column's number for gnuplot's `using`; a name the header lacks skips the plots with a message
+# (a renamed column, rather than a plot of the wrong one).
+plot_columns() {
+  local index column_name missing=""
+  declare -gA c=()
+  while read -r index column_name; do c[$column_name]=$index; done < <(
+    head -n 1 "$1" | awk '{ sub(/^#[[:space:]]*/, ""); for (i = 1; i <= NF; i++) print i, $i }')
+  for column_name in t_s x_m y_m roll_deg phi_min_deg phi_max_deg util_front util_rear \
+                     util_now_max util_equ_max speed_kph recommended_kph level; do
+    [ -n "${c[$column_name]:-}" ] || missing="$missing $column_name"
+  done
+  [ -z "$missing" ] || { echo "run_scenario: $1 has no column(s)$missing; plots skipped" >&2; return 1; }
+}
+
+if [ "$plots" = 1 ] && [ "$merge_rc" -eq 0 ] && plot_columns "$out/plot.dat"; then
   if command -v gnuplot > /dev/null; then
     terminal="pngcairo size 1000,500"
     gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1 || terminal="png size 1000,500"
@@ -189,32 +182,32 @@ d = "$out/plot.dat"
 set output "$out/roll.png"
 set title "$name: roll and its admissible interval"
 set ylabel "roll [deg]"
-plot d using 2:6:7 with filledcurves fillcolor rgb "#c8e6c9" title "admissible", \
-     d using 2:5 with lines linewidth 2 linecolor rgb "#1565c0" title "roll"
+plot d using ${c[t_s]}:${c[phi_min_deg]}:${c[phi_max_deg]} with filledcurves fillcolor rgb "#c8e6c9" title "admissible", \
+     d using ${c[t_s]}:${c[roll_deg]} with lines linewidth 2 linecolor rgb "#1565c0" title "roll"
 set output "$out/utilization.png"
 set title "$name: friction utilization"
 set ylabel "utilization [-]"
 set yrange [0:*]
-plot d using 2:8 with lines title "front (truth)", d using 2:9 with lines title "rear (truth)", \
-     d using 2:10 with lines dashtype 2 title "now (estimated)", \
-     d using 2:11 with lines dashtype 3 title "path (estimated)", 1 with lines linecolor rgb "red" title "limit"
+plot d using ${c[t_s]}:${c[util_front]} with lines title "front (truth)", d using ${c[t_s]}:${c[util_rear]} with lines title "rear (truth)", \
+     d using ${c[t_s]}:${c[util_now_max]} with lines dashtype 2 title "now (estimated)", \
+     d using ${c[t_s]}:${c[util_equ_max]} with lines dashtype 3 title "path (estimated)", 1 with lines linecolor rgb "red" title "limit"
 set output "$out/speed.png"
 set title "$name: speed and recommended speed"
 set ylabel "speed [km/h]"
-plot d using 2:12 with lines linewidth 2 title "speed", \
-     d using 2:(\$13 < 250 ? \$13 : NaN) with lines title "recommended"
+plot d using ${c[t_s]}:${c[speed_kph]} with lines linewidth 2 title "speed", \
+     d using ${c[t_s]}:(\$${c[recommended_kph]} < 250 ? \$${c[recommended_kph]} : NaN) with lines title "recommended"
 set output "$out/warning_level.png"
 set title "$name: warning level (-1 unavailable, 0 none, 1 low, 2 medium, 3 strong)"
 set ylabel "level"
 set yrange [-1.5:3.5]
 set ytics ("UNAVAIL" -1, "NONE" 0, "LOW" 1, "MEDIUM" 2, "STRONG" 3)
-plot d using 2:14 with steps linewidth 2 title "warning"
+plot d using ${c[t_s]}:${c[level]} with steps linewidth 2 title "warning"
 set output "$out/path.png"
 set title "$name: path (colour: warning level)"
 set xlabel "x [m]"; set ylabel "y [m]"
 set autoscale y; set ytics auto; set size ratio -1
 set cbrange [-1:3]
-plot d using 3:4:14 with lines linewidth 2 linecolor palette title "path"
+plot d using ${c[x_m]}:${c[y_m]}:${c[level]} with lines linewidth 2 linecolor palette title "path"
 EOF
     then
       echo "plots: $out/{roll,utilization,speed,warning_level,path}.png"

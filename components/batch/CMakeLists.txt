@@ -11,3 +11,8 @@ target_compile_definitions(leanguard_batch PRIVATE
 leanguard_executable(batch_runner
   SOURCES batch_runner_main.cpp
   DEPS leanguard_batch CLI11::CLI11)
+# scenario_info: a scenario's resolved files and settings for the launch scripts (the loader's
+# own reading, instead of a script parsing YAML).
+leanguard_executable(scenario_info
+  SOURCES scenario_info_main.cpp
+  DEPS leanguard_scenario CLI11::CLI11)
