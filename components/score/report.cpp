@@ -238,7 +238,9 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
   out << "# Effectiveness score: suite " << suite.name << "\n\n";
   out << "Suite file: " << suite.file << " (seed " << suite.seed << ")\n\n";
   out << rides.size() << " rides, " << c.runs << " pipeline runs (" << fmt(c.simulated_s, "%.0f")
-      << " s simulated) in " << fmt(c.wall_s, "%.1f") << " s wall on " << c.jobs << " jobs\n\n";
+      << " s simulated) in " << fmt(c.wall_s, "%.1f") << " s wall on " << c.jobs << " jobs, "
+      << fmt(c.cpu_s, "%.1f") << " s CPU (" << fmt(c.cpu_s > 0 ? c.simulated_s / c.cpu_s : kNaN, "%.0f")
+      << "x real time per core)\n\n";
 
   out << "## Families\n\n| family | type | rides | dropped (speed range) | note |\n|---|---|---|---|---|\n";
   for (const auto& f : c.generation->families) {
@@ -438,6 +440,8 @@ void write_plot_files(const std::string& directory, const Suite& suite,
         "set title 'Dangerous rides saved against the speed ratio'\n"
         "set xlabel 'speed / limiting speed'\nset ylabel 'fraction saved'\n"
         "set yrange [0:1.05]\nset key bottom left\n"
+        "set xrange [" << csv_num(*ratios.begin() - 0.05) << ":" << csv_num(*ratios.rbegin() + 0.05)
+     << "]\n"
         "plot for [i=2:"
      << suite.riders.size() + 1
      << "] 'saved_vs_ratio.dat' using 1:i with linespoints linewidth 2 title columnheader(i)\n";

@@ -73,6 +73,7 @@ struct ReportContext {
   int jobs = 1;
   long runs = 0;  // pipeline runs actually made (open loops shared between riders)
   double simulated_s = 0.0;
+  double cpu_s = 0.0;  // process CPU time over the runs (all threads)
 };
 
 // The summary (markdown: the same text on stdout and in summary.md).

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -153,6 +154,7 @@ int main(int argc, char** argv) {
     }
 
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();  // process CPU time: the figure a busy machine keeps
     score::Generation generation = score::generate_rides(suite);
     if (!only.empty()) {
       std::erase_if(generation.rides,
@@ -184,7 +186,9 @@ int main(int argc, char** argv) {
     }
     std::erase_if(generation.rides, [&](const score::RideSpec& r) {
       const auto it = unloadable.find(r.family);
-      return it != unloadable.end() && !it->second.empty();
+      const bool skip = it != unloadable.end() && !it->second.empty();
+      if (skip) fs::remove_all(out / "rides" / r.id);
+      return skip;
     });
     for (std::size_t i = 0; i < generation.rides.size(); ++i) generation.rides[i].index = i;
 
@@ -249,11 +253,12 @@ int main(int argc, char** argv) {
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 
     const score::Score result = score::compute_score(suite, outcomes);
     const std::vector<score::FloorResult> floor_results = score::check_floors(result, floors);
     score::ReportContext context{&suite, &generation, wall_s, static_cast<int>(jobs),
-                                 static_cast<long>(work.size()), simulated};
+                                 static_cast<long>(work.size()), simulated, cpu_s};
     std::ostringstream summary;
     score::write_summary(summary, context, outcomes, result, floor_results);
     std::cout << summary.str();

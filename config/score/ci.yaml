@@ -27,3 +27,21 @@ families:
   - {type: decreasing_radius, radius_m: [30, 80], angle_deg: [45, 75], entry_radius_ratio: [2, 2.5], clothoid_length_m: [25, 40]}
   - {type: hairpin, radius_m: [15, 22], angle_deg: [140, 160], clothoid_length_m: [15, 25]}
   - {type: mapped_wet_patch, radius_m: [50, 120], angle_deg: [90, 120], patch_mu: [0.35, 0.45], patch_length_m: [20, 30]}
+# Floors: what the product must keep meeting once the hazard-anchored advice and the reacting
+# rider are in (docs/score.md "Targets and figures"). Each sits below the issue's target by a
+# margin for a 90-ride suite, where one distinct road-vehicle-speed case is 3 rides (one per
+# rider profile) and so 3-10 % of a figure; the sanity floors keep the suite from passing
+# vacuously (a generator change that made every ride safe, or every ride fail to run).
+floors:
+  - {metric: failed_rides, max: 0, why: "every ride runs"}
+  - {metric: dangerous_rides, min: 20, why: "the suite keeps testing dangerous rides (about 60 now)"}
+  - {metric: safe_rides, min: 10, why: "and safe ones (about 24 now)"}
+  - {metric: strong_lead_met_fraction, min: 0.8,
+     why: "target 1.0; room for the few marginal rides at ratio 1.0 whose loss comes from the dynamics, not the steady demand"}
+  - {metric: saved_fraction_savable_average, min: 0.8, why: "target 0.95"}
+  - {metric: saved_fraction_savable_late, min: 0.6, why: "target 0.80"}
+  - {metric: safe_false_alarm_rate, max: 0.1, why: "target 0: at most one distinct safe case (3 rides of 24) with MEDIUM or STRONG"}
+  - {metric: safe_low_rate_055, max: 0.15, why: "target 0.05, the same allowance"}
+  - {metric: max_changes_per_hazard, max: 4, why: "target 2: one extra step up and down"}
+  - {metric: rides_with_brake_release_cycles, max: 9, why: "target no cycle: at most 10 % of the rides with one"}
+  - {metric: recommended_above_limit_rides, max: 0, why: "a speed above the limit is a bug, not a tolerance: no slack"}
