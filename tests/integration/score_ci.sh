@@ -12,7 +12,7 @@ score="$LG_REPO/launch_scripts/score.sh"
 lg_require_executables "$LG_BIN/score" "$LG_BIN/batch_runner"
 
 # Bad input first (cheap).
-cp "$LG_REPO/config/score/ci.yaml" "$out/bad_suite.yaml"
+sed -e "s|\.\./|$LG_REPO/config/|g" "$LG_REPO/config/score/ci.yaml" > "$out/bad_suite.yaml"
 printf 'no_such_key: 1\n' >> "$out/bad_suite.yaml"
 bad_line="$(wc -l < "$out/bad_suite.yaml")"
 err="$("$score" --suite "$out/bad_suite.yaml" --out "$out/bad" 2>&1 >/dev/null)"; code=$?
