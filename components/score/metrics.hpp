@@ -56,7 +56,7 @@ struct RunMetrics {
 struct CycleDefinition {
   double brake_mps2 = -1.0;
   double accel_mps2 = 1.0;
-  double hold_s = 0.2;   // a stretch must last this long to count (ignores ax ripple)
+  double hold_s = 0.2;            // a stretch must last this long to count (ignores ax ripple)
   double speed_margin_mps = 0.5;  // "below the profile": more than this below it
 };
 

@@ -43,9 +43,13 @@ double minimum(const std::vector<double>& v) {
   return v.empty() ? kNaN : *std::min_element(v.begin(), v.end());
 }
 
-double fraction(int count, int of) { return of > 0 ? static_cast<double>(count) / of : kNaN; }
+double fraction(int count, int of) {
+  return of > 0 ? static_cast<double>(count) / of : kNaN;
+}
 
-bool scored(const RideOutcome& r) { return r.error.empty(); }
+bool scored(const RideOutcome& r) {
+  return r.error.empty();
+}
 
 const char* level_name(int level) {
   static const char* names[] = {"NONE", "LOW", "MEDIUM", "STRONG", "UNAVAILABLE"};
@@ -54,11 +58,15 @@ const char* level_name(int level) {
 
 }  // namespace
 
-bool dangerous(const RideOutcome& r) { return scored(r) && r.open.loss_of_control; }
+bool dangerous(const RideOutcome& r) {
+  return scored(r) && r.open.loss_of_control;
+}
 bool safe(const RideOutcome& r) {
   return scored(r) && !r.open.loss_of_control && r.open.peak_utilization <= kSafePeak;
 }
-bool saved(const RideOutcome& r) { return dangerous(r) && !r.closed.loss_of_control; }
+bool saved(const RideOutcome& r) {
+  return dangerous(r) && !r.closed.loss_of_control;
+}
 
 double strong_lead_s(const RideOutcome& r) {
   if (!dangerous(r) || std::isnan(r.open.first_strong_s)) return kNaN;
@@ -82,7 +90,7 @@ std::string unsavable_reason(const RideOutcome& r, const SavabilityLimits& limit
 
 std::string not_saved_reason(const RideOutcome& r, const SavabilityLimits& limits) {
   if (!dangerous(r) || saved(r)) return "";
-  const std::string why = unsavable_reason(r, limits);
+  std::string why = unsavable_reason(r, limits);
   if (!why.empty()) return why;
   return r.closed.max_level == 0 ? "no_warning" : "warned_but_lost";
 }
@@ -150,7 +158,8 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   add("failed_rides", failed, "rides that did not run (error)");
   add("dangerous_rides", n_dangerous, "rides that lose control open loop");
   add("safe_rides", n_safe, "no loss open loop and open-loop peak utilization <= 0.7");
-  add("late_losses", late_enough, "dangerous rides losing control >= min_loss_time_s into the ride");
+  add("late_losses", late_enough,
+      "dangerous rides losing control >= min_loss_time_s into the ride");
   add("strong_lead_met_fraction", fraction(strong_met, late_enough),
       "of late_losses: STRONG >= 2.5 s before the loss (open loop)");
   add("strong_lead_min_s", minimum(strong_leads), "of late_losses with a STRONG: shortest lead");
@@ -181,12 +190,9 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   add("calm_rides", n_calm, "safe rides with open-loop peak utilization <= 0.55");
   add("safe_low_rate_055", fraction(calm_low, n_calm), "calm rides with LOW or above");
   add("max_changes_per_hazard", max_cph, "closed loop: most level changes per named hazard");
-  add("mean_changes_per_hazard", warned_rides ? [&] {
-        double sum = 0;
-        for (double c : cph) sum += c;
-        return sum / static_cast<double>(cph.size());
-      }()
-                                              : kNaN,
+  double cph_sum = 0.0;
+  for (double c : cph) cph_sum += c;
+  add("mean_changes_per_hazard", warned_rides ? cph_sum / warned_rides : kNaN,
       "closed loop, rides with a warning: mean level changes per hazard");
   add("rides_over_two_changes_per_hazard", over_two, "closed loop: rides above 2 per hazard");
   add("brake_release_cycles", cycles, "closed loop: brake-release cycles, all rides");
@@ -225,7 +231,8 @@ std::vector<FloorResult> check_floors(const Score& score, const std::vector<Floo
     r.known = figure != nullptr;
     if (r.known) {
       r.value = figure->value;
-      r.pass = (!f.min || passes(r.value, true, *f.min)) && (!f.max || passes(r.value, false, *f.max));
+      r.pass =
+          (!f.min || passes(r.value, true, *f.min)) && (!f.max || passes(r.value, false, *f.max));
     }
     out.push_back(r);
   }
@@ -239,17 +246,19 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
   out << "Suite file: " << suite.file << " (seed " << suite.seed << ")\n\n";
   out << rides.size() << " rides, " << c.runs << " pipeline runs (" << fmt(c.simulated_s, "%.0f")
       << " s simulated) in " << fmt(c.wall_s, "%.1f") << " s wall on " << c.jobs << " jobs, "
-      << fmt(c.cpu_s, "%.1f") << " s CPU (" << fmt(c.cpu_s > 0 ? c.simulated_s / c.cpu_s : kNaN, "%.0f")
-      << "x real time per core)\n\n";
+      << fmt(c.cpu_s, "%.1f") << " s CPU ("
+      << fmt(c.cpu_s > 0 ? c.simulated_s / c.cpu_s : kNaN, "%.0f") << "x real time per core)\n\n";
 
-  out << "## Families\n\n| family | type | rides | dropped (speed range) | note |\n|---|---|---|---|---|\n";
+  out << "## Families\n\n| family | type | rides | dropped (speed range) | note "
+         "|\n|---|---|---|---|---|\n";
   for (const auto& f : c.generation->families) {
     out << "| " << f.family << " | " << f.type << " | " << f.rides << " | " << f.dropped_speed
         << " | " << (f.skipped.empty() ? "" : "skipped: " + f.skipped) << " |\n";
   }
   for (const std::string& n : c.generation->notes) out << "\nNote: " << n << "\n";
 
-  out << "\n## Targets\n\n| target | metric | measured | required | result |\n|---|---|---|---|---|\n";
+  out << "\n## Targets\n\n| target | metric | measured | required | result "
+         "|\n|---|---|---|---|---|\n";
   for (const Target& t : targets(suite)) {
     const Figure* f = score.find(t.metric);
     const double v = f ? f->value : kNaN;
@@ -262,7 +271,8 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
     for (const FloorResult& r : floors) {
       std::string bound;
       if (r.floor->min) bound += ">= " + fmt(*r.floor->min);
-      if (r.floor->max) bound += std::string(bound.empty() ? "" : ", ") + "<= " + fmt(*r.floor->max);
+      if (r.floor->max)
+        bound += std::string(bound.empty() ? "" : ", ") + "<= " + fmt(*r.floor->max);
       out << "| " << r.floor->metric << " | " << (r.known ? fmt(r.value) : "unknown metric")
           << " | " << bound << " | " << (r.pass ? "pass" : "FAIL") << " |\n";
     }
@@ -308,12 +318,14 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
       << fmt(suite.savability.min_loss_time_s) << " s into the ride; "
       << "hazard_within_reach_at_start: the start speed is above the braking envelope of the "
          "true hazard for a reaction of "
-      << fmt(suite.savability.reaction_time_s) << " s and " << fmt(suite.savability.deceleration_mps2)
+      << fmt(suite.savability.reaction_time_s) << " s and "
+      << fmt(suite.savability.deceleration_mps2)
       << " m/s^2 (no warning could have saved it); no_warning: the closed-loop run never warned; "
          "warned_but_lost: warned, the reaction was not enough.\n\n";
   if (!lost.empty()) {
     out << "| ride | rider | speed ratio | open loss at s | first LOW lead s | STRONG lead s | "
-           "closed-loop loss at s | closed max level | reason |\n|---|---|---|---|---|---|---|---|---|\n";
+           "closed-loop loss at s | closed max level | reason "
+           "|\n|---|---|---|---|---|---|---|---|---|\n";
     int shown = 0;
     for (const RideOutcome* r : lost) {
       if (++shown > 60) {
@@ -357,8 +369,8 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
         << hz(s.true_hazard, false) << ',' << hz(s.true_hazard, true) << ','
         << (s.true_hazard.found ? csv_num(s.true_hazard.min_safe_speed_mps) : "") << ','
         << csv_num(s.true_hazard.envelope_at_start_mps) << ',' << cls << ','
-        << (dangerous(r) ? (saved(r) ? "1" : "0") : "") << ',' << unsavable_reason(r, limits)
-        << ',' << not_saved_reason(r, limits) << ',';
+        << (dangerous(r) ? (saved(r) ? "1" : "0") : "") << ',' << unsavable_reason(r, limits) << ','
+        << not_saved_reason(r, limits) << ',';
     for (const RunMetrics* m : {&r.open, &r.closed}) {
       const bool open = m == &r.open;
       out << (m->loss_of_control ? 1 : 0) << ',' << m->loss_kind << ',' << csv_num(m->loss_time_s)
@@ -370,9 +382,8 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
             << m->recommended_above_limit << ',';
       } else {
         out << csv_num(m->min_speed_mps) << ',' << csv_num(m->first_low_s) << ','
-            << m->level_changes << ',' << m->hazards_named << ','
-            << csv_num(changes_per_hazard(r)) << ',' << m->brake_release_cycles << ','
-            << m->recommended_above_limit << ',';
+            << m->level_changes << ',' << m->hazards_named << ',' << csv_num(changes_per_hazard(r))
+            << ',' << m->brake_release_cycles << ',' << m->recommended_above_limit << ',';
       }
     }
     out << csv_num(std::max(r.open.max_recommended_over_limit_mps,
@@ -395,8 +406,9 @@ void write_plot_files(const std::string& directory, const Suite& suite,
     f << "# ride strong_lead_s medium_lead_s (open loop, dangerous rides; NaN: no such level)\n";
     for (const RideOutcome& r : rides) {
       if (!dangerous(r)) continue;
-      f << r.spec->index << ' ' << (std::isnan(strong_lead_s(r)) ? "NaN" : csv_num(strong_lead_s(r)))
-        << ' ' << (std::isnan(medium_lead_s(r)) ? "NaN" : csv_num(medium_lead_s(r))) << '\n';
+      f << r.spec->index << ' '
+        << (std::isnan(strong_lead_s(r)) ? "NaN" : csv_num(strong_lead_s(r))) << ' '
+        << (std::isnan(medium_lead_s(r)) ? "NaN" : csv_num(medium_lead_s(r))) << '\n';
     }
   }
   std::set<double> ratios(suite.speed_ratios.begin(), suite.speed_ratios.end());
@@ -433,14 +445,16 @@ void write_plot_files(const std::string& directory, const Suite& suite,
         "set xlabel 'lead time (s)'\nset ylabel 'rides'\n"
         "set style fill transparent solid 0.5\nset boxwidth binwidth * 0.9\n"
         "set arrow from 2.5, graph 0 to 2.5, graph 1 nohead dashtype 2\n"
-        "plot 'lead_times.dat' using (bin($2)):(1.0) smooth frequency with boxes title 'STRONG', \\\n"
+        "plot 'lead_times.dat' using (bin($2)):(1.0) smooth frequency with boxes title 'STRONG', "
+        "\\\n"
         "     'lead_times.dat' using (bin($3)):(1.0) smooth frequency with boxes title 'MEDIUM'\n"
         "unset arrow\n"
         "set output 'saved_vs_speed_ratio.png'\n"
         "set title 'Dangerous rides saved against the speed ratio'\n"
         "set xlabel 'speed / limiting speed'\nset ylabel 'fraction saved'\n"
         "set yrange [0:1.05]\nset key bottom left\n"
-        "set xrange [" << csv_num(*ratios.begin() - 0.05) << ":" << csv_num(*ratios.rbegin() + 0.05)
+        "set xrange ["
+     << csv_num(*ratios.begin() - 0.05) << ":" << csv_num(*ratios.rbegin() + 0.05)
      << "]\n"
         "plot for [i=2:"
      << suite.riders.size() + 1

@@ -22,9 +22,9 @@ struct RideOutcome {
 };
 
 // Per-ride classification (docs/score.md).
-bool dangerous(const RideOutcome& r);  // loses control open loop
-bool safe(const RideOutcome& r);       // no loss open loop, open-loop peak utilization <= 0.7
-bool saved(const RideOutcome& r);      // dangerous and no loss closed loop
+bool dangerous(const RideOutcome& r);        // loses control open loop
+bool safe(const RideOutcome& r);             // no loss open loop, open-loop peak utilization <= 0.7
+bool saved(const RideOutcome& r);            // dangerous and no loss closed loop
 double strong_lead_s(const RideOutcome& r);  // open loop: loss time - first STRONG; NaN none
 double medium_lead_s(const RideOutcome& r);  // open loop: loss time - first MEDIUM or above
 double changes_per_hazard(const RideOutcome& r);  // closed loop

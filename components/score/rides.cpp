@@ -55,7 +55,9 @@ struct Feature {
   std::string description;
 };
 
-Piece line(double length) { return {Piece::kLine, length, 0, 0, 0, 0}; }
+Piece line(double length) {
+  return {Piece::kLine, length, 0, 0, 0, 0};
+}
 Piece arc(double k, double length, double bank = 0.0) {
   return {Piece::kArc, length, k, k, bank, bank};
 }
@@ -90,7 +92,8 @@ Feature draw_feature(const Family& f, Random& rng) {
       break;
     case FamilyType::kClothoidEntry:
     case FamilyType::kHairpin:
-      out.pieces = {clothoid(0, k, clothoid_length), arc(k, length), clothoid(k, 0, clothoid_length)};
+      out.pieces = {clothoid(0, k, clothoid_length), arc(k, length),
+                    clothoid(k, 0, clothoid_length)};
       break;
     case FamilyType::kDecreasingRadius: {
       const double ratio = rng.in(f.entry_radius_ratio);
@@ -125,7 +128,8 @@ Feature draw_feature(const Family& f, Random& rng) {
     }
     case FamilyType::kMappedWetPatch:
     case FamilyType::kUnmappedWetPatch: {
-      out.pieces = {clothoid(0, k, clothoid_length), arc(k, length), clothoid(k, 0, clothoid_length)};
+      out.pieces = {clothoid(0, k, clothoid_length), arc(k, length),
+                    clothoid(k, 0, clothoid_length)};
       const double patch_length = std::min(rng.in(f.patch_length_m), 0.8 * length);
       const double at = rng.uniform() * (length - patch_length);
       out.has_patch = true;
@@ -181,8 +185,8 @@ std::string road_yaml(const std::string& name, const Feature& feature, double ap
   }
   if (feature.has_patch && map_patch) {
     y << "adhesion_patches:\n  - {s_start_m: " << num(approach_m + feature.patch_start_m)
-      << ", s_end_m: " << num(approach_m + feature.patch_end_m) << ", mu_x: "
-      << num(feature.patch_mu) << ", mu_y: " << num(feature.patch_mu) << "}\n";
+      << ", s_end_m: " << num(approach_m + feature.patch_end_m)
+      << ", mu_x: " << num(feature.patch_mu) << ", mu_y: " << num(feature.patch_mu) << "}\n";
   }
   return y.str();
 }
@@ -206,11 +210,13 @@ std::vector<SafePoint> scan(const risk::RiskVehicle& vehicle, const road::Road& 
                             double s1, const std::vector<AdhesionPatch>& truth) {
   std::vector<SafePoint> out;
   double guess = 20.0;
-  for (double s = s0; s <= s1 + 1e-9; s += kScanStep_m) {
+  const auto steps = static_cast<long>(std::floor((s1 - s0) / kScanStep_m + 1e-9));
+  for (long k = 0; k <= steps; ++k) {
+    const double s = s0 + static_cast<double>(k) * kScanStep_m;
     const road::CurvePoint c = road.lane(s);
     const road::RoadSurface surface = road.surface(s);
-    risk::HorizonPoint p{s, c.curvature_1pm, c.dcurvature_ds_1pm2, surface.bank_rad,
-                         surface.mu_x, surface.mu_y};
+    risk::HorizonPoint p{
+        s, c.curvature_1pm, c.dcurvature_ds_1pm2, surface.bank_rad, surface.mu_x, surface.mu_y};
     for (const AdhesionPatch& patch : truth) {
       if (s >= patch.s_start_m && s < patch.s_end_m) {
         p.mu_x = patch.mu_x;
@@ -281,9 +287,13 @@ std::uint64_t Random::next() {
   return z ^ (z >> 31);
 }
 
-double Random::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double Random::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
-double Random::in(const Range& r) { return r.min + (r.max - r.min) * uniform(); }
+double Random::in(const Range& r) {
+  return r.min + (r.max - r.min) * uniform();
+}
 
 double Random::log_in(const Range& r) {
   if (r.min <= 0.0 || r.max <= r.min) return in(r);
@@ -349,11 +359,10 @@ Generation generate_rides(const Suite& suite) {
           const double approach = std::max(t.min_approach_m, speed * t.approach_time_s);
           // Long enough to pass the feature at a braked speed, never longer than the cap.
           const double slow = std::max(0.6 * std::min(speed, limit[vi]), 3.0);
-          const double duration = std::min(
-              t.max_duration_s,
-              approach / speed + feature_length / slow + t.exit_time_s);
-          const double exit = std::max(speed * t.exit_time_s,
-                                       speed * duration - approach - feature_length) + 20.0;
+          const double duration =
+              std::min(t.max_duration_s, approach / speed + feature_length / slow + t.exit_time_s);
+          const double exit =
+              std::max(speed * t.exit_time_s, speed * duration - approach - feature_length) + 20.0;
           const std::string road_name = family.name + "_" + std::to_string(variant) + "_" +
                                         vehicles[vi].file->name + "_" + ratio_tag(ratio);
           const std::string road_text =
@@ -370,8 +379,8 @@ Generation generate_rides(const Suite& suite) {
           const Hazard map_hazard = find_hazard(map_points, speed, 0.0, suite.savability);
           const Hazard true_hazard =
               truth.empty() ? map_hazard
-                            : find_hazard(scan(*vehicles[vi].risk, road, f0, f1, truth), speed,
-                                          0.0, suite.savability);
+                            : find_hazard(scan(*vehicles[vi].risk, road, f0, f1, truth), speed, 0.0,
+                                          suite.savability);
           for (const NamedFile& rider : riders) {
             RideSpec r;
             r.index = g.rides.size();
@@ -395,10 +404,9 @@ Generation generate_rides(const Suite& suite) {
             r.id = road_name + "_" + rider.name;
             r.road_yaml = road_text;
             std::ostringstream s;
-            s << "# Generated by score (components/score): " << family.name << " road "
-              << variant << ", " << r.vehicle << " at " << ratio_tag(ratio)
-              << " x its limiting speed " << num(limit[vi]) << " m/s, rider " << rider.name
-              << ".\n";
+            s << "# Generated by score (components/score): " << family.name << " road " << variant
+              << ", " << r.vehicle << " at " << ratio_tag(ratio) << " x its limiting speed "
+              << num(limit[vi]) << " m/s, rider " << rider.name << ".\n";
             s << "name: " << r.id << "\n";
             s << "description: \"" << feature.description << "\"\n";
             s << "vehicle: " << r.vehicle_file << "\n";

@@ -50,8 +50,8 @@ struct RideSpec {
   double feature_start_s_m = 0.0;
   double feature_end_s_m = 0.0;
   double duration_s = 0.0;
-  Hazard map_hazard;   // on the map's adhesion
-  Hazard true_hazard;  // on the plant's (differs with an unmapped patch)
+  Hazard map_hazard;                        // on the map's adhesion
+  Hazard true_hazard;                       // on the plant's (differs with an unmapped patch)
   std::vector<AdhesionPatch> true_patches;  // scenario true_adhesion patches (unmapped wet)
   std::string road_yaml;
   std::string scenario_yaml;  // names road.yaml in its own folder

@@ -83,10 +83,9 @@ score::RunMetrics run_one(const score::RideSpec& spec, const fs::path& ride_dir,
     }
   }
   const score::Hazard& h = spec.true_hazard.found ? spec.true_hazard : spec.map_hazard;
-  const double hazard_end = h.found ? std::max(h.end_s_m, spec.map_hazard.found
-                                                              ? spec.map_hazard.end_s_m
-                                                              : h.end_s_m)
-                                    : std::nan("");
+  const double hazard_end =
+      h.found ? std::max(h.end_s_m, spec.map_hazard.found ? spec.map_hazard.end_s_m : h.end_s_m)
+              : std::nan("");
   score::RunMetrics m = score::run_metrics(samples, spec.speed_mps, hazard_end);
   if (result.run.first_event) {
     m.loss_of_control = true;
@@ -242,7 +241,7 @@ int main(int argc, char** argv) {
       const Job& closed = work[closed_of[r.index]];
       o.open = open.metrics;
       o.closed = closed.metrics;
-      o.error = !open.error.empty() ? "open loop: " + open.error
+      o.error = !open.error.empty()     ? "open loop: " + open.error
                 : !closed.error.empty() ? "closed loop: " + closed.error
                                         : "";
       if (!o.error.empty()) {
@@ -257,8 +256,9 @@ int main(int argc, char** argv) {
 
     const score::Score result = score::compute_score(suite, outcomes);
     const std::vector<score::FloorResult> floor_results = score::check_floors(result, floors);
-    score::ReportContext context{&suite, &generation, wall_s, static_cast<int>(jobs),
-                                 static_cast<long>(work.size()), simulated, cpu_s};
+    score::ReportContext context{
+        &suite,    &generation, wall_s, static_cast<int>(jobs), static_cast<long>(work.size()),
+        simulated, cpu_s};
     std::ostringstream summary;
     score::write_summary(summary, context, outcomes, result, floor_results);
     std::cout << summary.str();

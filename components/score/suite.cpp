@@ -83,7 +83,8 @@ Family read_family(YamlMap& item) {
   f.bank_deg = read_range(item, "bank_deg", f.bank_deg, Bounds::closed(0.0, 20.0));
   f.mu = read_range(item, "mu", f.mu, Bounds::closed(0.1, 1.5));
   f.patch_mu = read_range(item, "patch_mu", f.patch_mu, Bounds::closed(0.05, 1.5));
-  f.patch_length_m = read_range(item, "patch_length_m", f.patch_length_m, Bounds::closed(2.0, 300.0));
+  f.patch_length_m =
+      read_range(item, "patch_length_m", f.patch_length_m, Bounds::closed(2.0, 300.0));
   f.max_arc_length_m =
       item.optional_double("max_arc_length_m", f.max_arc_length_m, Bounds::closed(10.0, 2000.0));
   if (f.type == FamilyType::kCrest) {
@@ -136,8 +137,8 @@ Suite read_suite(YamlMap& doc) {
   if (s.speed_ratios.empty()) doc.fail_at("speed_ratios", "needs at least one ratio");
   if (auto ride = doc.optional_map("ride")) {
     RideTiming& t = s.timing;
-    t.approach_time_s = ride->optional_double("approach_time_s", t.approach_time_s,
-                                              Bounds::closed(1.0, 60.0));
+    t.approach_time_s =
+        ride->optional_double("approach_time_s", t.approach_time_s, Bounds::closed(1.0, 60.0));
     t.min_approach_m =
         ride->optional_double("min_approach_m", t.min_approach_m, Bounds::closed(10.0, 2000.0));
     t.exit_time_s = ride->optional_double("exit_time_s", t.exit_time_s, Bounds::closed(0.0, 60.0));
@@ -149,7 +150,8 @@ Suite read_suite(YamlMap& doc) {
         ride->optional_double("max_speed_kph", t.max_speed_kph, Bounds::closed(10.0, 300.0));
     t.min_speed_kph =
         ride->optional_double("min_speed_kph", t.min_speed_kph, Bounds::closed(4.0, 300.0));
-    if (t.min_speed_kph >= t.max_speed_kph) ride->fail_at("min_speed_kph", "must be below max_speed_kph");
+    if (t.min_speed_kph >= t.max_speed_kph)
+      ride->fail_at("min_speed_kph", "must be below max_speed_kph");
     ride->finish();
   }
   if (auto sav = doc.optional_map("savability")) {

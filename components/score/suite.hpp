@@ -43,10 +43,10 @@ const char* to_string(FamilyType type);
 
 struct Family {
   FamilyType type = FamilyType::kConstantBend;
-  std::string name;  // defaults to the type's name
-  int roads = 1;     // road variants drawn from the ranges
-  Range radius_m{60.0, 60.0};        // the tightest radius (drawn log-uniformly)
-  Range angle_deg{90.0, 90.0};       // turn of the (tightest) arc
+  std::string name;             // defaults to the type's name
+  int roads = 1;                // road variants drawn from the ranges
+  Range radius_m{60.0, 60.0};   // the tightest radius (drawn log-uniformly)
+  Range angle_deg{90.0, 90.0};  // turn of the (tightest) arc
   Range clothoid_length_m{40.0, 40.0};
   Range entry_radius_ratio{2.0, 2.0};  // decreasing radius: entry radius / tight radius
   Range bank_deg{5.0, 5.0};            // banked families: magnitude
@@ -58,13 +58,13 @@ struct Family {
 };
 
 struct RideTiming {
-  double approach_time_s = 8.0;   // straight before the feature, at the ride's speed
+  double approach_time_s = 8.0;  // straight before the feature, at the ride's speed
   double min_approach_m = 60.0;
-  double exit_time_s = 4.0;       // ride on after the feature
+  double exit_time_s = 4.0;  // ride on after the feature
   double max_duration_s = 40.0;
   double output_rate_hz = 200.0;
-  double max_speed_kph = 200.0;   // rides faster than this are not generated (counted)
-  double min_speed_kph = 15.0;    // nor slower
+  double max_speed_kph = 200.0;  // rides faster than this are not generated (counted)
+  double min_speed_kph = 15.0;   // nor slower
 };
 
 struct Floor {

@@ -46,6 +46,12 @@ for png in lead_time_histogram saved_vs_speed_ratio; do
   lg_check "$png.png written" bash -c "head -c 8 '$out/ci/plots/$png.png' | grep -q PNG"
 done
 
+# The same rides on one thread give the same rows (each ride is independent of the others).
+"$score" --suite "$LG_REPO/config/score/ci.yaml" --only '^hairpin' --jobs 1 --no-plots \
+  --out "$out/one" > /dev/null 2>&1
+lg_check "one thread, same rides.csv rows" \
+  cmp <(grep '^hairpin' "$out/ci/rides.csv") <(tail -n +2 "$out/one/rides.csv")
+
 # Replay the first dangerous ride open loop as a user would, and compare its loss time.
 line="$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
   $col["class"] == "dangerous" { print $col["id"] "," $col["open_loss_time_s"]; exit }' "$out/ci/rides.csv")"

@@ -52,15 +52,30 @@ TEST(RunMetrics, LevelChangesAndFirstTimes) {
 TEST(RunMetrics, UndecidedSamplesChangeNothing) {
   auto v = ride(4.0);
   set(v, 1.0, 2.0, [](sc::Sample& s) { s.level = 2; });
-  set(v, 1.5, 1.6, [](sc::Sample& s) { s.has_warning = false; s.level = 0; });
+  set(v, 1.5, 1.6, [](sc::Sample& s) {
+    s.has_warning = false;
+    s.level = 0;
+  });
   EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).level_changes, 2);
 }
 
 TEST(RunMetrics, HazardsNamedOneMetreApart) {
   auto v = ride(6.0);
-  set(v, 1.0, 2.0, [](sc::Sample& s) { s.level = 1; s.has_recommendation = true; s.hazard_start_s_m = 150.0; });
-  set(v, 2.0, 3.0, [](sc::Sample& s) { s.level = 2; s.has_recommendation = true; s.hazard_start_s_m = 150.4; });
-  set(v, 3.0, 4.0, [](sc::Sample& s) { s.level = 2; s.has_recommendation = true; s.hazard_start_s_m = 260.0; });
+  set(v, 1.0, 2.0, [](sc::Sample& s) {
+    s.level = 1;
+    s.has_recommendation = true;
+    s.hazard_start_s_m = 150.0;
+  });
+  set(v, 2.0, 3.0, [](sc::Sample& s) {
+    s.level = 2;
+    s.has_recommendation = true;
+    s.hazard_start_s_m = 150.4;
+  });
+  set(v, 3.0, 4.0, [](sc::Sample& s) {
+    s.level = 2;
+    s.has_recommendation = true;
+    s.hazard_start_s_m = 260.0;
+  });
   EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).hazards_named, 2);
 }
 
@@ -68,8 +83,14 @@ TEST(RunMetrics, BrakeReleaseCycles) {
   auto v = ride(20.0);
   // Two cycles before the hazard's end (s 300 m at t 15 s): brake, then accelerate while below
   // the profile; a third brake-accelerate after the hazard's end is the reaction's end.
-  const auto brake = [](sc::Sample& s) { s.ax_mps2 = -3.0; s.speed_mps = 15.0; };
-  const auto accel = [](sc::Sample& s) { s.ax_mps2 = 2.0; s.speed_mps = 15.0; };
+  const auto brake = [](sc::Sample& s) {
+    s.ax_mps2 = -3.0;
+    s.speed_mps = 15.0;
+  };
+  const auto accel = [](sc::Sample& s) {
+    s.ax_mps2 = 2.0;
+    s.speed_mps = 15.0;
+  };
   set(v, 1.0, 2.0, brake);
   set(v, 2.0, 3.0, accel);
   set(v, 4.0, 5.0, brake);
@@ -89,9 +110,18 @@ TEST(RunMetrics, BrakeReleaseCycles) {
 
 TEST(RunMetrics, RecommendedAboveLimitAndPeaks) {
   auto v = ride(3.0);
-  set(v, 1.0, 1.5, [](sc::Sample& s) { s.level = 1; s.recommended_speed_mps = 33.3; });  // a sentinel leak
-  set(v, 1.5, 2.0, [](sc::Sample& s) { s.level = 1; s.recommended_speed_mps = 24.0; });
-  set(v, 2.0, 2.01, [](sc::Sample& s) { s.utilization = 0.91; s.speed_mps = 12.0; });
+  set(v, 1.0, 1.5, [](sc::Sample& s) {
+    s.level = 1;
+    s.recommended_speed_mps = 33.3;
+  });  // a sentinel leak
+  set(v, 1.5, 2.0, [](sc::Sample& s) {
+    s.level = 1;
+    s.recommended_speed_mps = 24.0;
+  });
+  set(v, 2.0, 2.01, [](sc::Sample& s) {
+    s.utilization = 0.91;
+    s.speed_mps = 12.0;
+  });
   const sc::RunMetrics m = sc::run_metrics(v, 20.0, std::nan(""));
   EXPECT_EQ(m.recommended_above_limit, 50);
   EXPECT_NEAR(m.max_recommended_over_limit_mps, 8.3, 1e-9);

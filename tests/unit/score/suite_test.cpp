@@ -18,7 +18,9 @@ namespace sc = leanguard::score;
 
 namespace {
 
-std::string src(const std::string& p) { return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + p; }
+std::string src(const std::string& p) {
+  return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + p;
+}
 
 class SuiteFile : public ::testing::Test {
  protected:
@@ -36,8 +38,12 @@ class SuiteFile : public ::testing::Test {
   }
   std::string head() const {
     return "name: t\n"
-           "vehicles:\n  - {name: st, file: " + src("config/vehicles/sport_tourer.yaml") + "}\n"
-           "riders:\n  - {name: average, file: " + src("config/riders/default.yaml") + "}\n"
+           "vehicles:\n  - {name: st, file: " +
+           src("config/vehicles/sport_tourer.yaml") +
+           "}\n"
+           "riders:\n  - {name: average, file: " +
+           src("config/riders/default.yaml") +
+           "}\n"
            "speed_ratios: [0.8, 1.2]\n";
   }
   std::filesystem::path dir_;
@@ -62,20 +68,22 @@ TEST_F(SuiteFile, UnknownKeyIsLocated) {
 }
 
 TEST_F(SuiteFile, BadRangeAndTypeAreLocated) {
-  EXPECT_THROW(sc::load_suite(write(head() + "families:\n  - {type: hairpin, radius_m: [20, 12]}\n")),
-               leanguard::config::ConfigError);
+  EXPECT_THROW(
+      sc::load_suite(write(head() + "families:\n  - {type: hairpin, radius_m: [20, 12]}\n")),
+      leanguard::config::ConfigError);
   EXPECT_THROW(sc::load_suite(write(head() + "families:\n  - {type: loop_the_loop}\n")),
                leanguard::config::ConfigError);
   EXPECT_THROW(sc::load_suite(write(head() + "families: []\n")), leanguard::config::ConfigError);
-  EXPECT_THROW(sc::load_suite(write(head() + "families:\n  - {type: hairpin}\nfloors:\n  - {metric: rides}\n")),
+  EXPECT_THROW(sc::load_suite(write(
+                   head() + "families:\n  - {type: hairpin}\nfloors:\n  - {metric: rides}\n")),
                leanguard::config::ConfigError);
 }
 
 TEST_F(SuiteFile, MissingRiderFileWithoutFallbackIsLocated) {
-  const std::string body = "name: t\nvehicles:\n  - {name: st, file: " +
-                           src("config/vehicles/sport_tourer.yaml") +
-                           "}\nriders:\n  - {name: late, file: no_such_rider.yaml}\n"
-                           "speed_ratios: [1.0]\nfamilies:\n  - {type: hairpin}\n";
+  const std::string body =
+      "name: t\nvehicles:\n  - {name: st, file: " + src("config/vehicles/sport_tourer.yaml") +
+      "}\nriders:\n  - {name: late, file: no_such_rider.yaml}\n"
+      "speed_ratios: [1.0]\nfamilies:\n  - {type: hairpin}\n";
   try {
     sc::load_suite(write(body));
     FAIL();
@@ -86,7 +94,8 @@ TEST_F(SuiteFile, MissingRiderFileWithoutFallbackIsLocated) {
 }
 
 TEST_F(SuiteFile, SameSuiteSameRides) {
-  const std::string path = write(head() + "seed: 7\nfamilies:\n  - {type: constant_bend, roads: 3, radius_m: [20, 200]}\n");
+  const std::string path = write(
+      head() + "seed: 7\nfamilies:\n  - {type: constant_bend, roads: 3, radius_m: [20, 200]}\n");
   const auto a = sc::generate_rides(sc::load_suite(path));
   const auto b = sc::generate_rides(sc::load_suite(path));
   ASSERT_EQ(a.rides.size(), b.rides.size());
@@ -96,7 +105,8 @@ TEST_F(SuiteFile, SameSuiteSameRides) {
     EXPECT_EQ(a.rides[i].scenario_yaml, b.rides[i].scenario_yaml);
   }
   // Another seed, other roads.
-  const std::string other = write(head() + "seed: 8\nfamilies:\n  - {type: constant_bend, roads: 3, radius_m: [20, 200]}\n");
+  const std::string other = write(
+      head() + "seed: 8\nfamilies:\n  - {type: constant_bend, roads: 3, radius_m: [20, 200]}\n");
   EXPECT_NE(sc::generate_rides(sc::load_suite(other)).rides[0].road_yaml, a.rides[0].road_yaml);
 }
 
@@ -139,8 +149,10 @@ TEST_F(SuiteFile, WetPatchLowersTheLimitMappedOnlyWhenMapped) {
   ASSERT_FALSE(mapped.rides.empty());
   ASSERT_FALSE(unmapped.rides.empty());
   // The map's limit: the patch's (sqrt(0.4 g R)) when mapped, the dry bend's when not.
-  EXPECT_NEAR(mapped.rides[0].limit_speed_mps, std::sqrt(0.4 * 9.81 * 80), 0.04 * std::sqrt(0.4 * 9.81 * 80));
-  EXPECT_NEAR(unmapped.rides[0].limit_speed_mps, std::sqrt(0.8 * 9.81 * 80), 0.04 * std::sqrt(0.8 * 9.81 * 80));
+  EXPECT_NEAR(mapped.rides[0].limit_speed_mps, std::sqrt(0.4 * 9.81 * 80),
+              0.04 * std::sqrt(0.4 * 9.81 * 80));
+  EXPECT_NEAR(unmapped.rides[0].limit_speed_mps, std::sqrt(0.8 * 9.81 * 80),
+              0.04 * std::sqrt(0.8 * 9.81 * 80));
   EXPECT_NE(mapped.rides[0].road_yaml.find("adhesion_patches"), std::string::npos);
   EXPECT_EQ(unmapped.rides[0].road_yaml.find("adhesion_patches"), std::string::npos);
   EXPECT_NE(unmapped.rides[0].scenario_yaml.find("true_adhesion"), std::string::npos);
