@@ -65,7 +65,7 @@ score::RunMetrics run_one(const score::RideSpec& spec, const fs::path& ride_dir,
   }
   std::vector<score::Sample> samples(result.run.rows.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const scenario::TraceRow& row = result.run.rows[i];
+    const auto& row = result.run.rows[i];  // the plant's trace row
     score::Sample& s = samples[i];
     s.t_s = row.t_s;
     s.s_m = row.s_m;
