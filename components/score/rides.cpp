@@ -13,7 +13,7 @@
 
 #include "components/risk/risk.hpp"
 #include "components/road/road_yaml.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::score {
 namespace {

@@ -23,13 +23,13 @@
 #include <sstream>
 #include <thread>
 
+#include "components/batch/pipeline.hpp"
 #include "components/common/config/config_error.hpp"
 #include "components/score/metrics.hpp"
 #include "components/score/report.hpp"
 #include "components/score/rides.hpp"
 #include "components/score/suite.hpp"
 #include "sim/integrator/loss_of_control.hpp"
-#include "sim/scenario/pipeline.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
