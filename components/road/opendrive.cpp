@@ -5,13 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/config_file.hpp"
 
 namespace leanguard::road {
 namespace {
@@ -515,11 +514,7 @@ Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
 }
 
 Road load_opendrive(const std::string& path, const OpenDriveSelection& selection) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_opendrive(text.str(), path, selection);
+  return parse_opendrive(config::read_config_file(path), path, selection);
 }
 
 }  // namespace leanguard::road

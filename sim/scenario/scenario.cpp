@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "components/common/config/config_file.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/road/road_file.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
@@ -21,7 +22,8 @@ constexpr double kKph = 1.0 / 3.6;
 std::string resolve(const YamlMap& doc, const std::string& key, const std::string& relative) {
   std::filesystem::path p(relative);
   if (p.is_relative()) p = std::filesystem::path(doc.file()).parent_path() / p;
-  if (!std::filesystem::exists(p)) doc.fail_at(key, "file not found: " + p.string());
+  if (auto problem = config::config_file_problem(p.string()))
+    doc.fail_at(key, *problem + ": " + p.string());
   return p.lexically_normal().string();
 }
 

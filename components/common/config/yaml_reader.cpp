@@ -1,10 +1,15 @@
 #include "components/common/config/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <sstream>
 #include <utility>
+
+#include "components/common/config/config_file.hpp"
 
 namespace leanguard::config {
 namespace {
@@ -30,6 +35,82 @@ std::string node_kind(const YAML::Node& node) {
   }
 }
 
+// yaml-cpp keeps only the first of two equal keys in a mapping, silently, so a second value
+// given further down a file would be ignored. This pass over the parser's events (which, unlike
+// a walk of the loaded tree, does not expand aliases) refuses any mapping, at any depth, that
+// repeats a key, naming the repeated key's position and the first one's line.
+class DuplicateKeyCheck final : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node_starts(mark, "null"); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node_starts(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    node_starts(mark, value.c_str());
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    open(false, node_starts(mark, nullptr));
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    open(true, node_starts(mark, nullptr));
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool is_map = false;
+    std::string key_path;  // of this mapping or list, as YamlMap names it
+    bool expect_key = true;
+    std::string current_key;
+    std::size_t next_index = 0;
+    std::map<std::string, int> key_lines;
+  };
+
+  // A node begins inside the innermost open collection; `key` is its text when it is a scalar.
+  // Returns the key path of that node.
+  std::string node_starts(const YAML::Mark& mark, const char* key) {
+    if (frames_.empty()) return "";
+    Frame& parent = frames_.back();
+    if (!parent.is_map) {
+      return parent.key_path + "[" + std::to_string(parent.next_index++) + "]";
+    }
+    if (!parent.expect_key) {
+      parent.expect_key = true;
+      return join(parent.key_path, parent.current_key);
+    }
+    parent.expect_key = false;
+    parent.current_key = key ? key : "";
+    if (!key) return parent.key_path;  // an alias or a collection used as a key
+    const int line = mark.line + 1;
+    const auto [first, inserted] = parent.key_lines.emplace(key, line);
+    if (!inserted) {
+      throw ConfigError(
+          file_, line, mark.column + 1, join(parent.key_path, key),
+          "duplicate key (first given at line " + std::to_string(first->second) + ")");
+    }
+    return parent.key_path;
+  }
+
+  void open(bool is_map, std::string key_path) {
+    Frame& frame = frames_.emplace_back();
+    frame.is_map = is_map;
+    frame.key_path = std::move(key_path);
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  const std::string& file_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 bool Bounds::contains(double value) const {
@@ -48,16 +129,16 @@ std::string Bounds::describe() const {
 }
 
 YamlMap YamlMap::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), path);
+  return load_string(read_config_file(path), path);
 }
 
 YamlMap YamlMap::load_string(const std::string& text, const std::string& file_name) {
   YAML::Node root;
   try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    DuplicateKeyCheck check(file_name);
+    parser.HandleNextDocument(check);
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(file_name, e.mark.line + 1, e.mark.column + 1, "",

@@ -1,8 +1,9 @@
 #pragma once
 // Schema-checked reading of LeanGuard's YAML files (vehicles, roads, scenarios, thresholds).
 // A YamlMap hands out typed, range-checked values and remembers which keys were read, so that
-// finish() can reject unknown keys (a typo must never silently fall back to a default). Every
-// failure is a ConfigError located at the offending node.
+// finish() can reject unknown keys (a typo must never silently fall back to a default). A key
+// given twice in one mapping is refused at parse time, whatever its depth. Every failure is a
+// ConfigError located at the offending node.
 
 #include <yaml-cpp/yaml.h>
 
@@ -34,7 +35,8 @@ struct Bounds {
 
 class YamlMap {
  public:
-  // Parses a whole file whose top level must be a mapping.
+  // Parses a whole file whose top level must be a mapping; the file passes read_config_file()
+  // first (regular, bounded size).
   static YamlMap load_file(const std::string& path);
   // Parses text as if it were the named file (tests, embedded defaults).
   static YamlMap load_string(const std::string& text, const std::string& file_name);

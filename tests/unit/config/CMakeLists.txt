@@ -1,1 +1,1 @@
-leanguard_gtest(config_tests SOURCES yaml_reader_test.cpp DEPS leanguard_config)
+leanguard_gtest(config_tests SOURCES yaml_reader_test.cpp config_file_test.cpp DEPS leanguard_config)

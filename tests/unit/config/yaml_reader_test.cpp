@@ -79,7 +79,7 @@ TEST(YamlReader, SyntaxErrorAndMissingFile) {
   EXPECT_GT(syntax.line(), 0);
   const auto missing = error_of([] { YamlMap::load_file("/nonexistent/leanguard.yaml"); });
   EXPECT_EQ(missing.file(), "/nonexistent/leanguard.yaml");
-  EXPECT_EQ(missing.reason(), "cannot open file");
+  EXPECT_EQ(missing.reason(), "no such file");
   EXPECT_THROW(YamlMap::load_string("- 1\n- 2\n", "list.yaml"), ConfigError);
 }
 
@@ -88,4 +88,52 @@ TEST(YamlReader, BoundsOpenAndClosedEnds) {
   EXPECT_TRUE(Bounds::non_negative().contains(0.0));
   EXPECT_TRUE(Bounds::closed(-1, 1).contains(1.0));
   EXPECT_FALSE(Bounds::closed(-1, 1).contains(std::nextafter(1.0, 2.0)));
+}
+
+// A key given twice is refused at the second occurrence, naming the first one's line, in every
+// mapping whatever its depth (yaml-cpp alone would keep the first value silently).
+TEST(YamlReader, DuplicateKeyAtTopLevel) {
+  const auto e = error_of([] { YamlMap::load_string("a: 1\nb: 2\na: 3\n", "d.yaml"); });
+  EXPECT_EQ(e.file(), "d.yaml");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 1);
+  EXPECT_EQ(e.key(), "a");
+  EXPECT_EQ(e.reason(), "duplicate key (first given at line 1)");
+  EXPECT_NE(std::string(e.what()).find("d.yaml:3:1: a: duplicate key"), std::string::npos)
+      << e.what();
+}
+
+TEST(YamlReader, DuplicateKeyNested) {
+  const auto e = error_of([] {
+    YamlMap::load_string("outer:\n  x: 1\n  inner:\n    y: 2\n    z: 3\n    y: 4\n", "d.yaml");
+  });
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.column(), 5);
+  EXPECT_EQ(e.key(), "outer.inner.y");
+  EXPECT_EQ(e.reason(), "duplicate key (first given at line 4)");
+}
+
+TEST(YamlReader, DuplicateKeyInASequenceOfMaps) {
+  const auto block = error_of([] {
+    YamlMap::load_string("points:\n  - {t_s: 0, v: 1}\n  - t_s: 1\n    v: 2\n    t_s: 3\n",
+                         "d.yaml");
+  });
+  EXPECT_EQ(block.line(), 5);
+  EXPECT_EQ(block.column(), 5);
+  EXPECT_EQ(block.key(), "points[1].t_s");
+  EXPECT_EQ(block.reason(), "duplicate key (first given at line 3)");
+  // Flow style, and a quoted key equal to a plain one.
+  const auto flow = error_of([] { YamlMap::load_string("a: [{x: 1, \"x\": 2}]\n", "f.yaml"); });
+  EXPECT_EQ(flow.line(), 1);
+  EXPECT_EQ(flow.column(), 12);
+  EXPECT_EQ(flow.key(), "a[0].x");
+}
+
+TEST(YamlReader, EqualKeysInDifferentMappingsAreNotDuplicates) {
+  EXPECT_NO_THROW(YamlMap::load_string("a: {x: 1}\nb: {x: 2}\nl: [{x: 1}, {x: 2}]\n", "ok.yaml"));
+  // An alias repeats a mapping's content, not its keys inside one mapping.
+  auto doc = YamlMap::load_string("base: &b {x: 1}\nother: *b\n", "ok.yaml");
+  EXPECT_DOUBLE_EQ(doc.required_map("other").required_double("x"), 1.0);
+  // A key equal to a value elsewhere in the mapping is no duplicate either.
+  EXPECT_NO_THROW(YamlMap::load_string("a: b\nb: a\n", "ok.yaml"));
 }
