@@ -4,7 +4,8 @@
 # too fast into the bend, the warnings make the rider brake in time (closed loop, as in a
 # lockstep run) while with --open-loop the ride ends with a loss-of-control event in the event
 # column; the node config flags take the scenario's road and vehicle; every bad scenario and
-# node config exits 2 naming its file and line; risk_estimator has --vehicle.
+# node config exits 2 naming its file and line, so does a vehicle that is a directory, a device,
+# a FIFO or an oversized file; risk_estimator has --vehicle.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
@@ -78,4 +79,23 @@ for f in "$LG_REPO"/tests/data/bad_vehicles/*.yaml; do
   lg_check "vehicle $name exits 2 ($code)" test "$code" -eq 2
   lg_check "vehicle $name names file:line ($err)" bash -c "grep -q '$name:[0-9][0-9]*:' <<< \"\$1\"" _ "$err"
 done
+# Files that are no configuration at all, named by a scenario as its vehicle (line 8 of
+# default.yaml): refused at that line before being opened or read, never a hang (a FIFO with no
+# writer) or unbounded memory; a scenario given directly as /dev/zero is refused naming it.
+head -c $((5 * 1024 * 1024)) /dev/zero | tr '\0' '#' > "$out/huge.yaml"
+mkfifo "$out/fifo.yaml"
+for v in "$out/huge.yaml" "$out/fifo.yaml" /dev/zero "$LG_REPO/config/vehicles"; do
+  name="$(basename "$v")"
+  sc="$out/not_a_config_$name.yaml"
+  sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^vehicle:.*|vehicle: $v|" \
+    "$LG_REPO/config/scenarios/default.yaml" > "$sc"
+  err="$(timeout 60 "$run" "$sc" --out "$out/not_a_config" 2>&1 >/dev/null)"; code=$?
+  lg_check "vehicle $name exits 2 ($code)" test "$code" -eq 2
+  lg_check "vehicle $name refused at the scenario's line 8 ($err)" \
+    bash -c "grep -q 'not_a_config_$name.yaml:8:[0-9]*: vehicle: .*$name' <<< \"\$1\"" _ "$err"
+done
+err="$(timeout 60 "$run" /dev/zero --out "$out/not_a_config" 2>&1 >/dev/null)"; code=$?
+lg_check "scenario /dev/zero exits 2 ($code)" test "$code" -eq 2
+lg_check "scenario /dev/zero named with the reason ($err)" \
+  bash -c "grep -q '/dev/zero: not a regular file (a character device)' <<< \"\$1\"" _ "$err"
 lg_finish
