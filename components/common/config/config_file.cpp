@@ -37,7 +37,8 @@ std::optional<std::string> config_file_problem(const std::string& path) {
   std::error_code error;
   // status() follows symbolic links: what counts is the file finally opened.
   const auto status = std::filesystem::status(path, error);
-  if (status.type() == std::filesystem::file_type::not_found) return "no such file";
+  if (status.type() == std::filesystem::file_type::not_found)
+    return "cannot open file (no such file)";
   if (error) return "cannot inspect file (" + error.message() + ")";
   if (status.type() != std::filesystem::file_type::regular) {
     return "not a regular file (" + kind_of(status.type()) + ")";

@@ -14,8 +14,8 @@ namespace leanguard::config {
 // mistaken path (a log, a trace, a device) from being read into memory and parsed.
 inline constexpr std::uintmax_t kMaxConfigFileBytes = 4u * 1024u * 1024u;
 
-// Why `path` cannot be read as a configuration file ("no such file", "not a regular file (a
-// directory)", "too large ..."), or nothing when it can. Never opens the file.
+// Why `path` cannot be read as a configuration file ("cannot open file (no such file)", "not a
+// regular file (a directory)", "too large ..."), or nothing when it can. Never opens the file.
 std::optional<std::string> config_file_problem(const std::string& path);
 
 // The whole text of a configuration file; a ConfigError naming the file when

@@ -45,11 +45,14 @@ class DuplicateKeyCheck final : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node_starts(mark, "null"); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    const std::string null_key = "null";
+    node_starts(mark, &null_key);
+  }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node_starts(mark, nullptr); }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                 const std::string& value) override {
-    node_starts(mark, value.c_str());
+    node_starts(mark, &value);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
@@ -72,9 +75,10 @@ class DuplicateKeyCheck final : public YAML::EventHandler {
     std::map<std::string, int> key_lines;
   };
 
-  // A node begins inside the innermost open collection; `key` is its text when it is a scalar.
+  // A node begins inside the innermost open collection; `key` is its text when it is a scalar
+  // (or null).
   // Returns the key path of that node.
-  std::string node_starts(const YAML::Mark& mark, const char* key) {
+  std::string node_starts(const YAML::Mark& mark, const std::string* key) {
     if (frames_.empty()) return "";
     Frame& parent = frames_.back();
     if (!parent.is_map) {
@@ -85,13 +89,13 @@ class DuplicateKeyCheck final : public YAML::EventHandler {
       return join(parent.key_path, parent.current_key);
     }
     parent.expect_key = false;
-    parent.current_key = key ? key : "";
+    parent.current_key = key ? *key : "";
     if (!key) return parent.key_path;  // an alias or a collection used as a key
     const int line = mark.line + 1;
-    const auto [first, inserted] = parent.key_lines.emplace(key, line);
+    const auto [first, inserted] = parent.key_lines.emplace(*key, line);
     if (!inserted) {
       throw ConfigError(
-          file_, line, mark.column + 1, join(parent.key_path, key),
+          file_, line, mark.column + 1, join(parent.key_path, *key),
           "duplicate key (first given at line " + std::to_string(first->second) + ")");
     }
     return parent.key_path;

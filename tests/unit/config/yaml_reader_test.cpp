@@ -79,7 +79,7 @@ TEST(YamlReader, SyntaxErrorAndMissingFile) {
   EXPECT_GT(syntax.line(), 0);
   const auto missing = error_of([] { YamlMap::load_file("/nonexistent/leanguard.yaml"); });
   EXPECT_EQ(missing.file(), "/nonexistent/leanguard.yaml");
-  EXPECT_EQ(missing.reason(), "no such file");
+  EXPECT_EQ(missing.reason(), "cannot open file (no such file)");
   EXPECT_THROW(YamlMap::load_string("- 1\n- 2\n", "list.yaml"), ConfigError);
 }
 
