@@ -85,7 +85,7 @@ done
 head -c $((5 * 1024 * 1024)) /dev/zero | tr '\0' '#' > "$out/huge.yaml"
 mkfifo "$out/fifo.yaml"
 for v in "$out/huge.yaml" "$out/fifo.yaml" /dev/zero "$LG_REPO/config/vehicles"; do
-  name="$(basename "$v")"
+  name="$(basename "$v" .yaml)"
   sc="$out/not_a_config_$name.yaml"
   sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^vehicle:.*|vehicle: $v|" \
     "$LG_REPO/config/scenarios/default.yaml" > "$sc"
