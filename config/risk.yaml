@@ -1,21 +1,36 @@
-# Warning zones (MODEL.md section 9; components/arbiter/arbiter_config.hpp, docs/arbiter.md).
-# A level applies when ANY of its conditions holds:
-#   utilization          max of the front/rear friction-ellipse utilization now and at phi_equ
-#   exceedance_time_s    the preview predicts utilization 1 at phi_equ within this time
-#   required_decel_mps2  constant deceleration needed to reach the safe speed at the binding point
-# Stronger levels need more utilization, a nearer exceedance and harder braking.
+# Warning levels (docs/model.md section 9; components/arbiter/arbiter_config.hpp, docs/arbiter.md).
+# Read by warning_arbiter (the triggers) and by risk_estimator (the braking envelopes), so that one
+# file defines each level. A level applies when ANY of its triggers holds:
+#   utilization          now: max of the front/rear friction-ellipse utilization now and at phi_equ
+#   exceedance_time_s    second opinion: with the current acceleration held, utilization 1 at
+#                        phi_equ is reached within this time
+#   envelope             ahead: the speed is above the level's braking envelope, the largest speed
+#                        from which a rider who reacts after reaction_time_s and then brakes at
+#                        deceleration_mps2 (upright; less when leaned, see ellipse_share) keeps the
+#                        steady utilization at every point ahead at or below hazard_utilization
+#                        (docs/risk.md, "Speed advice").
+# The LOW level's hazard_utilization defines the hazards and the recommended speed.
 low:
   utilization: 0.60
   exceedance_time_s: 5.0
-  required_decel_mps2: 2.0    # moderate braking, ~0.2 g
+  reaction_time_s: 2.5        # generous: a rider not expecting anything
+  deceleration_mps2: 2.5      # gentle, ~0.25 g
+  hazard_utilization: 0.70    # the advice: the bend ridden at 70 % of the grip
 medium:
   utilization: 0.75
   exceedance_time_s: 3.0
-  required_decel_mps2: 3.5    # firm braking, ~0.35 g
+  reaction_time_s: 1.5        # nominal reaction time of road users to an expected signal
+  deceleration_mps2: 3.5      # comfortable braking, ~0.35 g
+  hazard_utilization: 0.85
 strong:
   utilization: 0.90
   exceedance_time_s: 1.5
-  required_decel_mps2: 5.0    # hard braking in a lean is near the ellipse, ~0.5 g
+  reaction_time_s: 1.0        # an alert rider
+  deceleration_mps2: 5.0      # firm braking, ~0.5 g
+  hazard_utilization: 1.0     # the grip itself: only this is loss of control
+# Braking while leaned: the envelopes' rider uses at most this share of the longitudinal grip the
+# lateral demand leaves, a_c = min(deceleration_mps2, ellipse_share g mu_x sqrt(1 - l^2)).
+ellipse_share: 0.7
 # Hysteresis: a level is shown at least min_on_time_s; a lower level is taken only after the
 # inputs asked for it (or less) for hold_s. Escalation is always immediate.
 min_on_time_s: 1.5

@@ -36,8 +36,12 @@ void check_level(const LevelThresholds& l, const std::string& name) {
     throw std::invalid_argument(name + ".utilization must be finite and > 0");
   if (!std::isfinite(l.exceedance_time_s) || l.exceedance_time_s < 0.0)
     throw std::invalid_argument(name + ".exceedance_time_s must be finite and >= 0");
-  if (!std::isfinite(l.required_decel_mps2) || !(l.required_decel_mps2 > 0.0))
-    throw std::invalid_argument(name + ".required_decel_mps2 must be finite and > 0");
+  if (!std::isfinite(l.reaction_time_s) || l.reaction_time_s < 0.0)
+    throw std::invalid_argument(name + ".reaction_time_s must be finite and >= 0");
+  if (!std::isfinite(l.deceleration_mps2) || !(l.deceleration_mps2 > 0.0))
+    throw std::invalid_argument(name + ".deceleration_mps2 must be finite and > 0");
+  if (!std::isfinite(l.hazard_utilization) || !(l.hazard_utilization > 0.0))
+    throw std::invalid_argument(name + ".hazard_utilization must be finite and > 0");
 }
 
 void check_time(double value, const char* name, bool positive) {
@@ -119,9 +123,19 @@ void validate(const ArbiterConfig& config) {
   if (!(t.low.exceedance_time_s > t.medium.exceedance_time_s &&
         t.medium.exceedance_time_s > t.strong.exceedance_time_s))
     throw std::invalid_argument("exceedance times must decrease from low to strong");
-  if (!(t.low.required_decel_mps2 < t.medium.required_decel_mps2 &&
-        t.medium.required_decel_mps2 < t.strong.required_decel_mps2))
-    throw std::invalid_argument("required decelerations must increase from low to strong");
+  // Concentric envelopes: a stronger level's rider reacts no later, brakes no softer and aims
+  // at no lower utilization, so its envelope is never below a weaker one's.
+  if (!(t.low.reaction_time_s >= t.medium.reaction_time_s &&
+        t.medium.reaction_time_s >= t.strong.reaction_time_s))
+    throw std::invalid_argument("reaction times must not increase from low to strong");
+  if (!(t.low.deceleration_mps2 <= t.medium.deceleration_mps2 &&
+        t.medium.deceleration_mps2 <= t.strong.deceleration_mps2))
+    throw std::invalid_argument("decelerations must not decrease from low to strong");
+  if (!(t.low.hazard_utilization <= t.medium.hazard_utilization &&
+        t.medium.hazard_utilization <= t.strong.hazard_utilization))
+    throw std::invalid_argument("hazard utilizations must not decrease from low to strong");
+  if (!std::isfinite(t.ellipse_share) || !(t.ellipse_share > 0.0 && t.ellipse_share <= 1.0))
+    throw std::invalid_argument("ellipse_share must be in (0, 1]");
   check_time(t.min_on_time_s, "min_on_time_s", false);
   check_time(t.hold_s, "hold_s", false);
   check_time(t.longitudinal_lean_max_rad, "longitudinal_lean_max_rad", false);
@@ -130,7 +144,11 @@ void validate(const ArbiterConfig& config) {
 }
 
 bool same_message(const Warning& a, const Warning& b) {
-  return a.level == b.level && a.cause == b.cause && a.reason == b.reason;
+  // The advice is part of the message: a rider who holds a recommended speed must learn of a
+  // lower one (or of its end) at once, not at the next heartbeat.
+  return a.level == b.level && a.cause == b.cause && a.reason == b.reason &&
+         a.has_recommendation == b.has_recommendation &&
+         a.recommended_speed_mps == b.recommended_speed_mps;
 }
 
 const char* find_invalid_field(const Assessment& a, DropReason* reason) {
@@ -155,7 +173,17 @@ const char* find_invalid_field(const Assessment& a, DropReason* reason) {
       {"peak_distance_m", a.peak_distance_m, false, 1.0e7},
       {"safe_speed_mps", a.safe_speed_mps, true, kInf},
       {"required_decel_mps2", a.required_decel_mps2, true, kInf},
+      {"s_m", std::fabs(a.s_m), false, 1.0e8},
       {"speed_mps", a.speed_mps, false, 150.0},
+      {"ax_mps2", std::fabs(a.ax_mps2), false, 100.0},
+      {"hazard_start_s_m", std::fabs(a.hazard_start_s_m), false, 1.0e8},
+      {"hazard_end_s_m", std::fabs(a.hazard_end_s_m), false, 1.0e8},
+      {"hazard_binding_s_m", std::fabs(a.hazard_binding_s_m), false, 1.0e8},
+      {"hazard_safe_speed_mps", a.hazard_safe_speed_mps, false, 150.0},
+      {"envelope_low_mps", a.envelope_low_mps, false, 150.0},
+      {"envelope_medium_mps", a.envelope_medium_mps, false, 150.0},
+      {"envelope_strong_mps", a.envelope_strong_mps, false, 150.0},
+      {"hazard_required_decel_mps2", a.hazard_required_decel_mps2, false, 1.0e4},
   };
   for (const Field& f : fields) {
     const bool finite = std::isfinite(f.value);
@@ -169,16 +197,31 @@ const char* find_invalid_field(const Assessment& a, DropReason* reason) {
       return f.name;
     }
   }
+  // A hazard's stretch runs forward and contains its binding point.
+  if (a.hazard_ahead &&
+      !(a.hazard_start_s_m <= a.hazard_binding_s_m && a.hazard_binding_s_m <= a.hazard_end_s_m)) {
+    if (reason) *reason = DropReason::kOutOfRange;
+    return "hazard_binding_s_m";
+  }
   if (reason) *reason = DropReason::kNone;
   return nullptr;
 }
 
-RawDecision classify(const Assessment& a, const Thresholds& t) {
+bool braking_suffices(const Assessment& a) {
+  if (!a.hazard_ahead) return true;
+  const double u = a.speed_mps, v = a.hazard_safe_speed_mps;
+  if (u <= v) return true;
+  const double distance = a.hazard_binding_s_m - a.s_m;
+  if (!(distance > 0.0)) return false;
+  return -a.ax_mps2 * 2.0 * distance >= u * u - v * v;
+}
+
+RawDecision classify(const Assessment& a, const Thresholds& t, Level envelope_cap) {
   if (a.status == RiskStatus::kInvalidInput)
-    return {Level::kUnavailable, Cause::kNone, UnavailableReason::kInvalidInput};
+    return {Level::kUnavailable, Cause::kNone, UnavailableReason::kInvalidInput, Level::kNone};
   // Braking or accelerating harder than the ellipse allows even upright: no lean is safe.
   if (a.status == RiskStatus::kNoAdmissibleLean)
-    return {Level::kStrong, Cause::kLongitudinalDemand, UnavailableReason::kNone};
+    return {Level::kStrong, Cause::kLongitudinalDemand, UnavailableReason::kNone, Level::kNone};
 
   const double util_now =
       std::max({a.util_now_front, a.util_now_rear, a.util_equ_front, a.util_equ_rear});
@@ -193,8 +236,9 @@ RawDecision classify(const Assessment& a, const Thresholds& t) {
     // the reason, so the rider's display can say the preview is off); otherwise UNAVAILABLE,
     // because NONE would claim the road ahead is fine.
     if (now_level == Level::kNone)
-      return {Level::kUnavailable, Cause::kNone, UnavailableReason::kHorizonMissing};
-    return {now_level, now_cause, UnavailableReason::kHorizonMissing};
+      return {Level::kUnavailable, Cause::kNone, UnavailableReason::kHorizonMissing,
+              Level::kNone};
+    return {now_level, now_cause, UnavailableReason::kHorizonMissing, Level::kNone};
   }
 
   const Level time_level =
@@ -202,16 +246,28 @@ RawDecision classify(const Assessment& a, const Thresholds& t) {
           ? zone(t,
                  [&](const LevelThresholds& l) { return a.exceed_time_s <= l.exceedance_time_s; })
           : Level::kNone;
-  const Level decel_level = zone(
-      t, [&](const LevelThresholds& l) { return a.required_decel_mps2 >= l.required_decel_mps2; });
-  const Level ahead_level = rank(time_level) >= rank(decel_level) ? time_level : decel_level;
+  // The speed above a level's braking envelope: a rider of that level acting now is just in
+  // time (an envelope equal to the speed is not reached).
+  Level envelope_level = Level::kNone;
+  if (a.hazard_ahead) {
+    const double u = a.speed_mps;
+    if (u > a.envelope_strong_mps) {
+      envelope_level = Level::kStrong;
+    } else if (u > a.envelope_medium_mps) {
+      envelope_level = Level::kMedium;
+    } else if (u > a.envelope_low_mps) {
+      envelope_level = Level::kLow;
+    }
+  }
+  const Level capped = rank(envelope_level) <= rank(envelope_cap) ? envelope_level : envelope_cap;
+  const Level ahead_level = rank(time_level) >= rank(capped) ? time_level : capped;
 
   // Ties go to the present: it needs the rider's action first.
   if (rank(now_level) >= rank(ahead_level)) {
     return {now_level, now_level == Level::kNone ? Cause::kNone : now_cause,
-            UnavailableReason::kNone};
+            UnavailableReason::kNone, envelope_level};
   }
-  return {ahead_level, Cause::kCurveAhead, UnavailableReason::kNone};
+  return {ahead_level, Cause::kCurveAhead, UnavailableReason::kNone, envelope_level};
 }
 
 Arbiter::Arbiter(ArbiterConfig config) : config_(config) {
@@ -253,10 +309,27 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   w.source_seq = a.seq;
   w.source_sim_time_s = a.sim_time_s;
 
-  RawDecision raw = classify(a, config_.thresholds);
+  // The hazard remembered from earlier assessments is behind once the vehicle is past its end.
+  if (track.hazard.active && a.s_m > track.hazard.end_s_m) track.hazard = HazardMemory{};
+
+  // A rider already braking hard enough for the hazard is not escalated by the envelopes: the
+  // envelopes assume a reaction still to come, and the warning shown has had its effect.
+  const Level shown = on_scale(w.level) ? w.level : Level::kNone;
+  const Level envelope_cap = braking_suffices(a)
+                                 ? (rank(shown) >= rank(Level::kLow) ? shown : Level::kLow)
+                                 : Level::kStrong;
+  RawDecision raw = classify(a, config_.thresholds, envelope_cap);
   if (now_s - track.last_advance_now_s > config_.supervision.state_deadline_s) {
     // Assessments still come, but of a state that no longer advances: they describe the past.
-    raw = {Level::kUnavailable, Cause::kNone, UnavailableReason::kStateMissing};
+    raw = {Level::kUnavailable, Cause::kNone, UnavailableReason::kStateMissing, Level::kNone};
+  }
+  if (raw.level != Level::kUnavailable) {
+    remember_hazard(track, a, raw.envelope_level);
+    // Floors: a remembered hazard keeps at least LOW (its advice stands until it is behind),
+    // and the level shown stays while the speed is still above that level's envelope.
+    Level floor = track.hazard.active ? Level::kLow : Level::kNone;
+    if (rank(shown) > rank(floor) && rank(raw.envelope_level) >= rank(shown)) floor = shown;
+    if (rank(raw.level) < rank(floor)) raw = {floor, Cause::kCurveAhead, raw.reason, raw.envelope_level};
   }
 
   const double sim_s = a.sim_time_s;
@@ -293,24 +366,59 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   w.reason = w.level == Level::kUnavailable || raw.reason == UnavailableReason::kHorizonMissing
                  ? raw.reason
                  : UnavailableReason::kNone;
+  fill_advice(track, a, w);
+  return w;
+}
 
-  // Advice from the newest assessment, whenever it has a usable preview.
+void Arbiter::remember_hazard(Track& track, const Assessment& a, Level envelope_level) {
+  if (!a.hazard_ahead) return;
+  HazardMemory& h = track.hazard;
+  const bool overlaps = h.active && a.hazard_start_s_m <= h.end_s_m && a.hazard_end_s_m >= h.start_s_m;
+  if (!h.active) {
+    // A hazard becomes the warning's once a level's envelope asks for action on it.
+    if (rank(envelope_level) < rank(Level::kLow)) return;
+    h = {true, a.hazard_start_s_m, a.hazard_end_s_m, a.hazard_binding_s_m,
+         a.hazard_safe_speed_mps};
+    return;
+  }
+  // The same hazard seen again (its stretch shrinks as the rider slows), or another one that
+  // now asks for action before the first is behind: the advice covers both, so the rider is
+  // never released between them at a speed the second does not allow.
+  if (!overlaps && rank(envelope_level) < rank(Level::kLow)) return;
+  h.start_s_m = std::min(h.start_s_m, a.hazard_start_s_m);
+  h.end_s_m = std::max(h.end_s_m, a.hazard_end_s_m);
+  if (a.hazard_safe_speed_mps < h.safe_speed_mps) {
+    h.safe_speed_mps = a.hazard_safe_speed_mps;
+    h.binding_s_m = a.hazard_binding_s_m;
+  }
+}
+
+void Arbiter::fill_advice(const Track& track, const Assessment& a, Warning& w) {
+  w.has_recommendation = false;
   w.recommended_speed_mps = 0.0;
   w.binding_distance_m = 0.0;
   w.time_to_binding_s = 0.0;
-  if (w.level != Level::kUnavailable && preview_usable(a.horizon_status) &&
-      a.status == RiskStatus::kOk) {
-    if (std::isfinite(a.safe_speed_mps)) w.recommended_speed_mps = a.safe_speed_mps;
-    if (a.exceedance_ahead) {
-      // Where the grip runs out is the point to get ready for.
-      w.binding_distance_m = a.exceed_distance_m;
-      if (std::isfinite(a.exceed_time_s)) w.time_to_binding_s = a.exceed_time_s;
-    } else if (a.peak_util > 0.0) {
-      w.binding_distance_m = a.peak_distance_m;
-      if (a.speed_mps > 0.0) w.time_to_binding_s = a.peak_distance_m / a.speed_mps;
-    }
+  w.hazard_start_s_m = 0.0;
+  w.hazard_end_s_m = 0.0;
+  w.hazard_distance_m = 0.0;
+  w.hazard_end_distance_m = 0.0;
+  if (w.level == Level::kUnavailable) return;
+  const HazardMemory& h = track.hazard;
+  if (h.active) {
+    w.has_recommendation = true;
+    w.recommended_speed_mps = h.safe_speed_mps;
+    w.hazard_start_s_m = h.start_s_m;
+    w.hazard_end_s_m = h.end_s_m;
+    w.hazard_distance_m = std::max(0.0, h.start_s_m - a.s_m);
+    w.hazard_end_distance_m = std::max(0.0, h.end_s_m - a.s_m);
+    w.binding_distance_m = std::max(0.0, h.binding_s_m - a.s_m);
+    if (a.speed_mps > 0.0) w.time_to_binding_s = w.binding_distance_m / a.speed_mps;
+  } else if (preview_usable(a.horizon_status) && a.exceedance_ahead) {
+    // No hazard at the steady safe speed, but the present course (acceleration held) runs out
+    // of grip: where, and when.
+    w.binding_distance_m = a.exceed_distance_m;
+    if (std::isfinite(a.exceed_time_s)) w.time_to_binding_s = a.exceed_time_s;
   }
-  return w;
 }
 
 std::vector<Warning> Arbiter::supervise(double now_s) {
@@ -330,9 +438,12 @@ std::vector<Warning> Arbiter::supervise(double now_s) {
     const double sim_s = track.last_input_sim_s + (now_s - track.last_input_now_s);
     set_level(track, Level::kUnavailable, Cause::kNone, now_s, sim_s);
     w.reason = reason;
+    w.has_recommendation = false;
     w.recommended_speed_mps = 0.0;
     w.binding_distance_m = 0.0;
     w.time_to_binding_s = 0.0;
+    w.hazard_start_s_m = w.hazard_end_s_m = 0.0;
+    w.hazard_distance_m = w.hazard_end_distance_m = 0.0;
     changed.push_back(w);
   }
   return changed;

@@ -48,22 +48,43 @@ struct Assessment {
   double peak_distance_m = 0.0;
   double safe_speed_mps = 0.0;       // +inf allowed: no speed reaches the target (straight)
   double required_decel_mps2 = 0.0;  // +inf allowed: at the binding point and too fast
-  // Optional (0 = unknown): the vehicle's speed, for the time to a binding point that is not
-  // an exceedance (the assessment carries the time only for the exceedance).
+  // The assessed state: its s on the horizon's axis, speed and longitudinal acceleration.
+  double s_m = 0.0;
   double speed_mps = 0.0;
+  double ax_mps2 = 0.0;
+  // The hazard-anchored advice (all 0 with hazard_ahead false).
+  bool hazard_ahead = false;
+  double hazard_start_s_m = 0.0;
+  double hazard_end_s_m = 0.0;
+  double hazard_binding_s_m = 0.0;
+  double hazard_safe_speed_mps = 0.0;
+  double envelope_low_mps = 0.0;
+  double envelope_medium_mps = 0.0;
+  double envelope_strong_mps = 0.0;
+  double hazard_required_decel_mps2 = 0.0;
 };
 
-// One zone of MODEL.md section 9: a level applies when any of its conditions holds.
+// One zone of docs/model.md section 9: a level applies when any of its conditions holds.
 struct LevelThresholds {
-  double utilization = 0.0;          // max current utilization >= this [-]
-  double exceedance_time_s = 0.0;    // predicted exceedance within this time [s]
-  double required_decel_mps2 = 0.0;  // deceleration needed to reach the safe speed >= this
+  double utilization = 0.0;        // max current utilization >= this [-]
+  double exceedance_time_s = 0.0;  // predicted exceedance (current ax held) within this time [s]
+  // The level's braking envelope, computed by the risk estimator (risk::EnvelopeLevel): the
+  // speed is above it when a rider reacting after reaction_time_s and braking at
+  // deceleration_mps2 no longer keeps the utilization ahead at hazard_utilization. The arbiter
+  // compares the speed with the envelope the assessment carries; it reads these values only
+  // so that one file defines a level.
+  double reaction_time_s = 0.0;
+  double deceleration_mps2 = 0.0;
+  double hazard_utilization = 0.0;
 };
 
 struct Thresholds {
-  LevelThresholds low{0.60, 5.0, 2.0};
-  LevelThresholds medium{0.75, 3.0, 3.5};
-  LevelThresholds strong{0.90, 1.5, 5.0};
+  LevelThresholds low{0.60, 5.0, 2.5, 2.5, 0.70};
+  LevelThresholds medium{0.75, 3.0, 1.5, 3.5, 0.85};
+  LevelThresholds strong{0.90, 1.5, 1.0, 5.0, 1.0};
+  // Share of the longitudinal grip left at the lateral demand that the envelopes' rider uses
+  // (risk::AdviceOptions::ellipse_share), (0, 1].
+  double ellipse_share = 0.7;
   // A level is shown at least this long once it began, whatever the inputs do [s].
   double min_on_time_s = 1.5;
   // The inputs must justify a lower level for this long before the level drops [s].
@@ -100,11 +121,17 @@ struct Warning {
   // Non-NONE with level UNAVAILABLE: why. Non-NONE (HORIZON_MISSING) with another level: the
   // preview is unavailable and the level comes from the current state alone.
   UnavailableReason reason = UnavailableReason::kNone;
-  double recommended_speed_mps = 0.0;  // 0: no advice
-  double binding_distance_m = 0.0;     // 0: none
-  double time_to_binding_s = 0.0;      // 0: none
+  double recommended_speed_mps = 0.0;  // the hazard's safe speed; 0 without a recommendation
+  double binding_distance_m = 0.0;     // to the hazard's binding point (else the exceedance); 0: none
+  double time_to_binding_s = 0.0;      // at the current speed; 0: none
   double level_since_s = 0.0;          // simulation time at which the level began
   std::uint32_t level_changes = 0;
+  // The hazard the warning names, held until the vehicle is past its end.
+  bool has_recommendation = false;
+  double hazard_start_s_m = 0.0;
+  double hazard_end_s_m = 0.0;
+  double hazard_distance_m = 0.0;      // to its start, 0 inside it
+  double hazard_end_distance_m = 0.0;  // to its end
 };
 
 // Whether a is what b tells the rider (level, cause, reason): the node publishes on change.
@@ -118,13 +145,22 @@ const char* to_string(DropReason reason);
 // safe_speed_mps, required_decel_mps2), NaN nowhere.
 const char* find_invalid_field(const Assessment& assessment, DropReason* reason = nullptr);
 
-// The level the thresholds give one assessment, before hysteresis (exposed for tests/tools).
+// The level the thresholds give one assessment, before the hazard memory and hysteresis
+// (exposed for tests/tools). envelope_cap limits the level the braking envelopes alone can ask
+// for (Arbiter::decide lowers it while the rider's present braking already suffices).
 struct RawDecision {
   Level level = Level::kNone;
   Cause cause = Cause::kNone;
   UnavailableReason reason = UnavailableReason::kNone;
+  Level envelope_level = Level::kNone;  // the highest level whose envelope the speed exceeds
 };
-RawDecision classify(const Assessment& assessment, const Thresholds& thresholds);
+RawDecision classify(const Assessment& assessment, const Thresholds& thresholds,
+                     Level envelope_cap = Level::kStrong);
+
+// Whether the rider's present deceleration, held, brings the speed to the hazard's safe speed
+// by its binding point (no reaction time: the rider is already acting). True without a hazard
+// or when the speed is already at or below the safe speed.
+bool braking_suffices(const Assessment& assessment);
 
 class Arbiter {
  public:
@@ -152,8 +188,14 @@ class Arbiter {
   const ArbiterConfig& config() const { return config_; }
 
  private:
+  // The hazard the warning names, remembered by its stretch of s.
+  struct HazardMemory {
+    bool active = false;
+    double start_s_m = 0.0, end_s_m = 0.0, binding_s_m = 0.0, safe_speed_mps = 0.0;
+  };
   struct Track {
     Warning warning;
+    HazardMemory hazard;
     double level_began_now_s = 0.0;  // arbiter time at which the displayed level began
     bool below = false;              // the inputs have asked for less since below_since_now_s
     double below_since_now_s = 0.0;
@@ -166,6 +208,8 @@ class Arbiter {
   };
 
   void set_level(Track& track, Level level, Cause cause, double now_s, double sim_s);
+  static void remember_hazard(Track& track, const Assessment& a, Level envelope_level);
+  static void fill_advice(const Track& track, const Assessment& a, Warning& w);
 
   ArbiterConfig config_;
   // Ordered, so that supervise() and heartbeats visit vehicles in a reproducible order.

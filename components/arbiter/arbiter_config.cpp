@@ -13,7 +13,10 @@ LevelThresholds read_level(config::YamlMap& map) {
   // could never be reached.
   l.utilization = map.required_double("utilization", {0.0, 10.0, false, true});
   l.exceedance_time_s = map.required_double("exceedance_time_s", config::Bounds::non_negative());
-  l.required_decel_mps2 = map.required_double("required_decel_mps2", config::Bounds::positive());
+  l.reaction_time_s = map.required_double("reaction_time_s", config::Bounds::closed(0.0, 10.0));
+  // 30 m/s^2 is the risk model's bound on any acceleration (about 3 g).
+  l.deceleration_mps2 = map.required_double("deceleration_mps2", {0.0, 30.0, false, true});
+  l.hazard_utilization = map.required_double("hazard_utilization", {0.0, 10.0, false, true});
   map.finish();
   return l;
 }
@@ -25,14 +28,34 @@ std::string number(double value) {
   return s;
 }
 
+enum class Order { kRise, kFall, kNotFall, kNotRise };
+
 // Located at `stronger`'s key: the value that breaks the order is the one to fix.
 void check_order(const config::YamlMap& stronger, const char* key, double weaker_value,
-                 double stronger_value, bool must_rise, const char* weaker_name) {
-  const bool ok = must_rise ? stronger_value > weaker_value : stronger_value < weaker_value;
+                 double stronger_value, Order order, const char* weaker_name) {
+  bool ok = false;
+  const char* what = "";
+  switch (order) {
+    case Order::kRise:
+      ok = stronger_value > weaker_value;
+      what = "above";
+      break;
+    case Order::kFall:
+      ok = stronger_value < weaker_value;
+      what = "below";
+      break;
+    case Order::kNotFall:
+      ok = stronger_value >= weaker_value;
+      what = "at least";
+      break;
+    case Order::kNotRise:
+      ok = stronger_value <= weaker_value;
+      what = "at most";
+      break;
+  }
   if (!ok) {
-    stronger.fail_at(key, std::string("must be ") + (must_rise ? "above" : "below") + " " +
-                              weaker_name + "." + key + " (" + number(weaker_value) +
-                              "): the zones are concentric");
+    stronger.fail_at(key, std::string("must be ") + what + " " + weaker_name + "." + key + " (" +
+                              number(weaker_value) + "): the zones are concentric");
   }
 }
 
@@ -51,11 +74,15 @@ Thresholds read_thresholds(config::YamlMap& map) {
   const LevelThresholds* weaker = &t.low;
   const char* weaker_name = "low";
   for (const auto& [m, l] : pairs) {
-    check_order(*m, "utilization", weaker->utilization, l->utilization, true, weaker_name);
-    check_order(*m, "exceedance_time_s", weaker->exceedance_time_s, l->exceedance_time_s, false,
-                weaker_name);
-    check_order(*m, "required_decel_mps2", weaker->required_decel_mps2, l->required_decel_mps2,
-                true, weaker_name);
+    check_order(*m, "utilization", weaker->utilization, l->utilization, Order::kRise, weaker_name);
+    check_order(*m, "exceedance_time_s", weaker->exceedance_time_s, l->exceedance_time_s,
+                Order::kFall, weaker_name);
+    check_order(*m, "reaction_time_s", weaker->reaction_time_s, l->reaction_time_s,
+                Order::kNotRise, weaker_name);
+    check_order(*m, "deceleration_mps2", weaker->deceleration_mps2, l->deceleration_mps2,
+                Order::kNotFall, weaker_name);
+    check_order(*m, "hazard_utilization", weaker->hazard_utilization, l->hazard_utilization,
+                Order::kNotFall, weaker_name);
     weaker = l;
     weaker_name = "medium";
   }
@@ -64,6 +91,7 @@ Thresholds read_thresholds(config::YamlMap& map) {
   t.hold_s = map.optional_double("hold_s", t.hold_s, config::Bounds::closed(0.0, 60.0));
   t.longitudinal_lean_max_rad = map.optional_double(
       "longitudinal_lean_max_rad", t.longitudinal_lean_max_rad, config::Bounds::closed(0.0, 1.0));
+  t.ellipse_share = map.optional_double("ellipse_share", t.ellipse_share, {0.0, 1.0, false, true});
   return t;
 }
 
@@ -74,15 +102,19 @@ Thresholds load_thresholds_file(const std::string& path) {
   return t;
 }
 
+std::string resolve_thresholds_file(config::YamlMap& map, const char* key) {
+  // Relative to the config file, so a deployment's folder can move as a whole.
+  std::filesystem::path path(map.required_string(key));
+  if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
+  const std::string resolved = path.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(resolved)) map.fail_at(key, "no such file: " + resolved);
+  return resolved;
+}
+
 ArbiterNodeConfig read_arbiter_node_config(config::YamlMap& map) {
   ArbiterNodeConfig config;
   if (map.has("risk_thresholds_file")) {
-    // Relative to the config file, so a deployment's folder can move as a whole.
-    std::filesystem::path path(map.required_string("risk_thresholds_file"));
-    if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
-    config.thresholds_file = path.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(config.thresholds_file))
-      map.fail_at("risk_thresholds_file", "no such file: " + config.thresholds_file);
+    config.thresholds_file = resolve_thresholds_file(map, "risk_thresholds_file");
     config.arbiter.thresholds = load_thresholds_file(config.thresholds_file);
   }
   // Open at the QoS deadline: a heartbeat exactly at it would miss it on any jitter.

@@ -4,14 +4,21 @@
 // before any DDS entity exists, so a bad file ends the process with exit code 2 and a located
 // message ("file:line:col: key: what is wrong") before anything has started.
 //
-// Thresholds file (every level key required; a missing one is an error, not a default):
-//   low:    {utilization: 0.60, exceedance_time_s: 5.0, required_decel_mps2: 2.0}
-//   medium: {utilization: 0.75, exceedance_time_s: 3.0, required_decel_mps2: 3.5}
-//   strong: {utilization: 0.90, exceedance_time_s: 1.5, required_decel_mps2: 5.0}
+// Thresholds file (every level key required; a missing one is an error, not a default). The
+// risk_estimator reads the same file for the envelopes (reaction_time_s, deceleration_mps2,
+// hazard_utilization, ellipse_share), so that one file defines each level:
+//   low:    {utilization: 0.60, exceedance_time_s: 5.0,
+//            reaction_time_s: 2.5, deceleration_mps2: 2.5, hazard_utilization: 0.70}
+//   medium: {utilization: 0.75, exceedance_time_s: 3.0,
+//            reaction_time_s: 1.5, deceleration_mps2: 3.5, hazard_utilization: 0.85}
+//   strong: {utilization: 0.90, exceedance_time_s: 1.5,
+//            reaction_time_s: 1.0, deceleration_mps2: 5.0, hazard_utilization: 1.0}
+//   ellipse_share: 0.7               # optional, (0, 1]
 //   min_on_time_s: 1.5               # optional, >= 0
 //   hold_s: 1.0                      # optional, >= 0
 //   longitudinal_lean_max_rad: 0.1   # optional, >= 0
-// Utilization must rise, exceedance time fall and deceleration rise from low to strong.
+// From low to strong: utilization rises and exceedance time falls; reaction time does not
+// rise, deceleration and hazard utilization do not fall (concentric envelopes).
 //
 // Node config:
 //   risk_thresholds_file: ../risk.yaml  # relative to this file's folder, or absolute
@@ -35,6 +42,10 @@ inline constexpr double kWarningDeadline_s = 0.5;
 Thresholds read_thresholds(config::YamlMap& map);
 // Loads, reads and finishes a thresholds file.
 Thresholds load_thresholds_file(const std::string& path);
+
+// The thresholds file named at `key` of `map`, relative to the file's folder (or absolute).
+// Returns the resolved path; throws config::ConfigError at the key when there is no such file.
+std::string resolve_thresholds_file(config::YamlMap& map, const char* key);
 
 struct ArbiterNodeConfig {
   std::string thresholds_file;  // resolved path; empty: built-in defaults (MODEL.md)

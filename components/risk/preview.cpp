@@ -244,8 +244,178 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
   return out;
 }
 
+double envelope_speed_mps(double v_mps, double distance_m, double reaction_time_s,
+                          double deceleration_mps2) {
+  const double a = deceleration_mps2, t = reaction_time_s;
+  const double d = std::max(distance_m, 0.0);
+  // The positive root of u^2 + 2 a t u - (v^2 + 2 a d) = 0.
+  const double u = -a * t + std::sqrt(a * a * t * t + v_mps * v_mps + 2.0 * a * d);
+  return std::max(u, v_mps);
+}
+
+double lean_aware_deceleration_mps2(double deceleration_mps2, double ellipse_share, double mu_x,
+                                    double lateral_utilization) {
+  const double l = std::clamp(lateral_utilization, 0.0, 1.0);
+  return std::min(deceleration_mps2, ellipse_share * detail::kG * mu_x * std::sqrt(1.0 - l * l));
+}
+
+namespace {
+
+bool valid_level(const EnvelopeLevel& l) {
+  return std::isfinite(l.reaction_time_s) && l.reaction_time_s >= 0.0 &&
+         l.reaction_time_s <= 100.0 && std::isfinite(l.deceleration_mps2) &&
+         l.deceleration_mps2 > 0.0 && l.deceleration_mps2 <= detail::kMaxAcceleration_mps2 &&
+         std::isfinite(l.hazard_utilization) && l.hazard_utilization > 0.0 &&
+         l.hazard_utilization <= 10.0;
+}
+
+bool concentric(const EnvelopeLevel& weaker, const EnvelopeLevel& stronger) {
+  return stronger.reaction_time_s <= weaker.reaction_time_s &&
+         stronger.deceleration_mps2 >= weaker.deceleration_mps2 &&
+         stronger.hazard_utilization >= weaker.hazard_utilization;
+}
+
+bool valid_advice(const AdviceOptions& a) {
+  return valid_level(a.low) && valid_level(a.medium) && valid_level(a.strong) &&
+         concentric(a.low, a.medium) && concentric(a.medium, a.strong) &&
+         std::isfinite(a.ellipse_share) && a.ellipse_share > 0.0 && a.ellipse_share <= 1.0;
+}
+
+// Two samples with the same road (a constant arc) have the same v_safe.
+bool same_road(const HorizonPoint& a, const HorizonPoint& b) {
+  return a.curvature_1pm == b.curvature_1pm && a.dcurvature_ds_1pm2 == b.dcurvature_ds_1pm2 &&
+         a.bank_rad == b.bank_rad && a.mu_x == b.mu_x && a.mu_y == b.mu_y;
+}
+
+// v_safe of one sample at each level's hazard utilization; binds[i]: below the speed.
+struct PointSafeSpeeds {
+  double v[3] = {0.0, 0.0, 0.0};
+  bool binds[3] = {false, false, false};
+};
+
+// One hazard stretch (at the LOW level's utilization) and its lowest envelope per level.
+struct Stretch {
+  Hazard hazard;
+  double limit_mps = kInfinity;
+  double envelope[3] = {kInfinity, kInfinity, kInfinity};
+  // Ordering for the report: the MEDIUM envelope first, the LOW one for ties (and when no
+  // point of either stretch binds MEDIUM).
+  bool binds_earlier_than(const Stretch& other) const {
+    if (envelope[1] != other.envelope[1]) return envelope[1] < other.envelope[1];
+    return envelope[0] < other.envelope[0];
+  }
+};
+
+}  // namespace
+
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                    const AdviceOptions& advice) {
+  AdviceResult out;
+  if (!vehicle.valid() || !detail::is_valid(point) || !std::isfinite(s_m) ||
+      !detail::is_valid(options) || !valid_advice(advice)) {
+    return out;
+  }
+  for (const HorizonPoint& h : horizon) {
+    if (!detail::is_valid(h)) return out;
+  }
+  out.status = RiskStatus::kOk;
+  const double u = point.speed_mps;
+  // Lateral utilization of the present state (point mass: kappa u^2 against g mu_y).
+  const double lateral_now =
+      std::abs(point.curvature_1pm) * u * u / (detail::kG * point.mu_y_max);
+  const EnvelopeLevel* levels[3] = {&advice.low, &advice.medium, &advice.strong};
+  double envelope[3] = {kInfinity, kInfinity, kInfinity};
+  bool in_stretch = false;
+  Stretch current, reported;
+  bool have_reported = false;
+  const HorizonPoint* previous = nullptr;
+  PointSafeSpeeds speeds;
+  const auto close_stretch = [&] {
+    if (!in_stretch) return;
+    in_stretch = false;
+    ++out.hazard_count;
+    if (!have_reported || current.binds_earlier_than(reported)) {
+      reported = current;
+      have_reported = true;
+    }
+  };
+  for (const HorizonPoint& h : horizon) {
+    const double distance = h.s_m - s_m;
+    if (distance < 0.0) continue;
+    ++out.points_assessed;
+    if (previous == nullptr || !same_road(*previous, h)) {
+      speeds = PointSafeSpeeds{};
+      // Pre-check: within a level's utilization at the present speed, that level's v_safe is
+      // at least u and the point cannot bind it; only the others need the root find (seeded
+      // at u, it finds the crossing below u). Utilization targets rise from LOW to STRONG.
+      SteadyProbe probe(vehicle, h, point.chest_lean_rad, options);
+      probe.phi = detail::initial_roll(vehicle.constants(), h.curvature_1pm * u * u, h.bank_rad,
+                                       point.chest_lean_rad);
+      const double zeta = u > 0.0 ? probe.utilization_at(u) : 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double target = levels[i]->hazard_utilization;
+        if (!(zeta > target)) break;
+        if (i > 0 && target == levels[i - 1]->hazard_utilization) {
+          speeds.v[i] = speeds.v[i - 1];
+        } else {
+          ++out.root_finds;
+          speeds.v[i] = safe_speed_mps(vehicle, h, point.chest_lean_rad, target, u, options);
+        }
+        speeds.binds[i] = speeds.v[i] < u;
+      }
+    }
+    previous = &h;
+    if (!speeds.binds[0]) {
+      close_stretch();
+      continue;
+    }
+    ++out.hazard_points;
+    const double v_low = speeds.v[0];
+    if (!in_stretch) {
+      in_stretch = true;
+      current = Stretch{};
+      current.hazard = Hazard{h.s_m, h.s_m, h.s_m, v_low, v_low};
+    }
+    current.hazard.end_s_m = h.s_m;
+    if (v_low < current.hazard.v_safe_mps) {
+      current.hazard.v_safe_mps = v_low;
+      current.hazard.binding_s_m = h.s_m;
+    }
+    if (h.speed_limit_mps > 0.0) current.limit_mps = std::min(current.limit_mps, h.speed_limit_mps);
+    // The braking happens between here and the point, starting at the present lean and on
+    // the lower of the two adhesions; it is over at the point (v_safe is a steady speed), so
+    // the point's own lateral demand does not limit it.
+    const double mu_x = std::min(point.mu_x_max, h.mu_x);
+    for (int i = 0; i < 3; ++i) {
+      if (!speeds.binds[i]) break;
+      const double v = speeds.v[i];
+      const double a = lean_aware_deceleration_mps2(levels[i]->deceleration_mps2,
+                                                    advice.ellipse_share, mu_x, lateral_now);
+      const double e = envelope_speed_mps(v, distance, levels[i]->reaction_time_s, a);
+      envelope[i] = std::min(envelope[i], e);
+      current.envelope[i] = std::min(current.envelope[i], e);
+    }
+  }
+  close_stretch();
+  if (!have_reported) return out;
+  out.hazard_ahead = true;
+  out.hazard = reported.hazard;
+  out.hazard.recommended_speed_mps = std::min(reported.hazard.v_safe_mps, reported.limit_mps);
+  // Points that do not bind a level have envelopes at or above u, so min(u, min over binding
+  // points) is min(u, the envelope over every point) without solving the rest.
+  out.envelope_low_mps = std::min(u, envelope[0]);
+  out.envelope_medium_mps = std::min(u, envelope[1]);
+  out.envelope_strong_mps = std::min(u, envelope[2]);
+  const double v = out.hazard.v_safe_mps;
+  const double room = out.hazard.binding_s_m - s_m - u * advice.medium.reaction_time_s;
+  out.required_deceleration_mps2 = room > 0.0 ? (u * u - v * v) / (2.0 * room) : kInfinity;
+  return out;
+}
+
 RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options) {
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                      const AdviceOptions& advice) {
   RiskAssessment a;
   a.now = assess_roll(vehicle, point, options);
   if (a.now.status == RiskStatus::kInvalidInput) return a;
@@ -255,6 +425,7 @@ RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, d
   state.longitudinal_acceleration_mps2 = point.longitudinal_acceleration_mps2;
   state.chest_lean_rad = point.chest_lean_rad;
   a.ahead = preview(vehicle, state, horizon, options);
+  a.advice = advise(vehicle, point, s_m, horizon, options, advice);
   return a;
 }
 

@@ -167,6 +167,7 @@ struct HorizonPoint {
   double bank_rad = 0.0;
   double mu_x = 1.0;
   double mu_y = 1.0;
+  double speed_limit_mps = 0.0;  // the road's limit there; 0: none mapped
 };
 
 struct PreviewState {
@@ -208,13 +209,93 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
 double safe_speed_mps(const RiskVehicle& vehicle, const HorizonPoint& point, double chest_lean_rad,
                       double target, double guess_mps, const AssessmentOptions& options = {});
 
+// Hazard-anchored advice (docs/risk.md, "Speed advice"): the steady safe-speed profile
+// v_safe(s_k) along the horizon at the utilization target, the hazards (stretches with v_safe
+// below the current speed) and the braking envelope of each warning level. Nothing here depends
+// on the current longitudinal acceleration.
+
+// One warning level's envelope: the largest speed from which a rider who reacts after
+// reaction_time_s and then brakes at deceleration_mps2 (upright; the lean-aware cap of
+// AdviceOptions::ellipse_share applies on top) keeps the utilization at every point ahead at
+// or below hazard_utilization.
+struct EnvelopeLevel {
+  double reaction_time_s = 1.5;
+  double deceleration_mps2 = 3.5;
+  double hazard_utilization = 0.85;
+};
+
+struct AdviceOptions {
+  // The LOW level's hazard_utilization is also the advice's: its stretches are the hazards and
+  // its v_safe the recommended speed. Levels must be concentric: reaction times not rising,
+  // decelerations and hazard utilizations not falling from LOW to STRONG.
+  EnvelopeLevel low{2.5, 2.5, 0.70};
+  EnvelopeLevel medium{1.5, 3.5, 0.85};
+  EnvelopeLevel strong{1.0, 5.0, 1.0};
+  // Fraction of the longitudinal grip left by the lateral demand that a braking rider uses:
+  // a_c = min(deceleration_mps2, ellipse_share g mu_x sqrt(1 - l^2)), l the present state's
+  // lateral utilization kappa u^2 / (g mu_y), mu_x the lower of the present and the point's
+  // (docs/risk.md, "Speed advice", for why not the point's lean). In (0, 1].
+  double ellipse_share = 0.7;
+};
+
+// The largest speed now from which a rider reacting after t_r and braking at a_c reaches v at
+// distance d (u t_r + (u^2 - v^2) / (2 a_c) = d), never below v: closer than v t_r the point is
+// already reached at v, no braking needed.
+double envelope_speed_mps(double v_mps, double distance_m, double reaction_time_s,
+                          double deceleration_mps2);
+
+// The lean-aware comfortable deceleration of MODEL's envelope (see AdviceOptions).
+double lean_aware_deceleration_mps2(double deceleration_mps2, double ellipse_share, double mu_x,
+                                    double lateral_utilization);
+
+struct Hazard {
+  double start_s_m = 0.0;    // first horizon sample of the stretch with v_safe < speed
+  double end_s_m = 0.0;      // last sample of it
+  double binding_s_m = 0.0;  // where v_safe is lowest inside it (the first such sample)
+  double v_safe_mps = 0.0;   // that lowest v_safe
+  // v_safe capped at the lowest mapped speed limit over the stretch: what the rider is told.
+  double recommended_speed_mps = 0.0;
+};
+
+struct AdviceResult {
+  RiskStatus status = RiskStatus::kInvalidInput;  // kOk or kInvalidInput
+  std::size_t points_assessed = 0;                // samples at or ahead of the vehicle
+  std::size_t hazard_points = 0;                  // of which with v_safe below the speed
+  std::size_t root_finds = 0;                     // v_safe solves (the rest passed the pre-check)
+  std::size_t hazard_count = 0;                   // stretches
+  bool hazard_ahead = false;
+  // The hazard whose stretch binds the MEDIUM envelope (the one a nominal rider must act on
+  // first); without any MEDIUM-binding point, the one that binds the LOW envelope.
+  Hazard hazard;
+  // Each level's braking envelope, capped at the present speed: min(u, min over every point
+  // ahead). Only the points that bind the level (v_safe at its hazard_utilization below u) are
+  // solved; the others' envelopes are at or above u. u > envelope is the level's trigger; equal
+  // to u: not reached. 0 with no hazard.
+  double envelope_low_mps = 0.0;
+  double envelope_medium_mps = 0.0;
+  double envelope_strong_mps = 0.0;
+  // Constant deceleration that, after the MEDIUM reaction time, brings the speed to the
+  // hazard's v_safe at its binding point; +inf when the binding point comes within that
+  // reaction time; 0 when no hazard.
+  double required_deceleration_mps2 = 0.0;
+};
+
+// point: the present state (speed, chest lean; curvature, mu_x and mu_y for the braking it
+// allows); its longitudinal acceleration and measured roll are not read.
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
+                    const AdviceOptions& advice = {});
+
 struct RiskAssessment {
   RollAssessment now;
   PreviewResult ahead;
+  AdviceResult advice;
 };
 
-// Section 7 now plus section 8 ahead (the horizon's mu is used ahead; the point's mu now).
+// Section 7 now plus section 8 ahead (the horizon's mu is used ahead; the point's mu now): the
+// current-acceleration preview and the hazard-anchored advice.
 RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {});
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
+                      const AdviceOptions& advice = {});
 
 }  // namespace leanguard::risk

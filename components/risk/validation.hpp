@@ -44,7 +44,8 @@ inline bool is_valid(const AssessmentOptions& o) {
 inline bool is_valid(const HorizonPoint& h) {
   return std::isfinite(h.s_m) && within(h.curvature_1pm, kMaxCurvature_1pm) &&
          within(h.dcurvature_ds_1pm2, kMaxCurvatureRate_1pm2) && within(h.bank_rad, kMaxBank_rad) &&
-         valid_mu(h.mu_x) && valid_mu(h.mu_y);
+         valid_mu(h.mu_x) && valid_mu(h.mu_y) && std::isfinite(h.speed_limit_mps) &&
+         h.speed_limit_mps >= 0.0;
 }
 
 inline bool is_valid(const PreviewState& s) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "components/arbiter/arbiter_config.hpp"
 #include "sim/model/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
@@ -41,7 +42,20 @@ std::shared_ptr<const risk::RiskVehicle> load_vehicle_at(config::YamlMap& map,
   return vehicle;
 }
 
+risk::EnvelopeLevel envelope_level(const arbiter::LevelThresholds& l) {
+  return {l.reaction_time_s, l.deceleration_mps2, l.hazard_utilization};
+}
+
 }  // namespace
+
+risk::AdviceOptions advice_options(const arbiter::Thresholds& t) {
+  risk::AdviceOptions a;
+  a.low = envelope_level(t.low);
+  a.medium = envelope_level(t.medium);
+  a.strong = envelope_level(t.strong);
+  a.ellipse_share = t.ellipse_share;
+  return a;
+}
 
 RiskEstimatorNodeConfig default_risk_estimator_config(const std::string& default_vehicle_file) {
   config::YamlMap empty = config::YamlMap::load_string("{}", "(defaults)");
@@ -102,6 +116,14 @@ RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
     map.fail_at("front_brake_share", "applies to longitudinal_split: brake_distribution only");
   core.join_buffer_size = static_cast<std::size_t>(
       map.optional_int("join_buffer_size", static_cast<long long>(core.join_buffer_size), 1, 1024));
+  // The warning levels' envelopes come from the arbiter's thresholds file, read by the same
+  // loader, so that a level's reaction time and deceleration have one home.
+  if (map.has("risk_thresholds_file")) {
+    config.thresholds_file = arbiter::resolve_thresholds_file(map, "risk_thresholds_file");
+    core.advice = advice_options(arbiter::load_thresholds_file(config.thresholds_file));
+  } else {
+    core.advice = advice_options(arbiter::Thresholds{});
+  }
   return config;
 }
 

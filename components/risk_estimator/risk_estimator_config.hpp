@@ -13,16 +13,20 @@
 //   longitudinal_split: paper       # or brake_distribution (MODEL.md section 7 step 3)
 //   front_brake_share: 0.7          # brake_distribution only, [0, 1]
 //   join_buffer_size: 8             # unmatched states / positions kept per vehicle, [1, 1024]
+//   risk_thresholds_file: ../risk.yaml  # the warning levels (the arbiter's file): their braking
+//                                       # envelopes; absent: the built-in defaults
 
 #include <string>
 
+#include "components/arbiter/arbiter.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/risk_estimator/risk_estimator_core.hpp"
 
 namespace leanguard::risk_estimator {
 
 struct RiskEstimatorNodeConfig {
-  std::string vehicle_file;  // resolved path of the default vehicle
+  std::string vehicle_file;     // resolved path of the default vehicle
+  std::string thresholds_file;  // resolved path of the warning levels; empty: defaults
   std::map<std::uint32_t, std::string> override_files;
   CoreConfig core;  // vehicles loaded, options set
 };
@@ -35,6 +39,9 @@ struct RiskEstimatorNodeConfig {
 RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
                                                    const std::string& default_vehicle_file,
                                                    const std::string& vehicle_override = "");
+
+// The envelopes of the warning levels a thresholds file defines.
+risk::AdviceOptions advice_options(const arbiter::Thresholds& thresholds);
 
 // No config file at all: defaults with the given vehicle. Throws config::ConfigError for a bad
 // vehicle file.

@@ -47,7 +47,10 @@ bool all_finite(const Assessment& a) {
       a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
       a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
       a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2};
+      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
+      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
+      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps, a.envelope_low_mps,
+      a.envelope_medium_mps, a.envelope_strong_mps, a.hazard_required_decel_mps2};
   return std::all_of(std::begin(fields), std::end(fields),
                      [](double x) { return std::isfinite(x); });
 }
@@ -121,6 +124,8 @@ const char* find_invalid_field(const HorizonInput& h, const ValidationLimits& l)
     if (!bounded(s.bank_rad, l.max_abs_bank_rad)) return "samples.bank_rad";
     if (!valid_mu(s.mu_x_map, l.max_mu)) return "samples.mu_x_map";
     if (!valid_mu(s.mu_y_map, l.max_mu)) return "samples.mu_y_map";
+    if (!(s.speed_limit_mps >= 0.0 && s.speed_limit_mps <= l.max_abs_speed_mps))
+      return "samples.speed_limit_mps";
   }
   return nullptr;
 }
@@ -146,7 +151,8 @@ PreviewWindow preview_window(const HorizonInput* horizon, double s_m, double pre
     if (s > end_m) break;
     const HorizonSampleValue& h = horizon->samples[i];
     w.points.push_back(
-        {s, h.curvature_1pm, h.dcurvature_ds_1pm2, h.bank_rad, h.mu_x_map, h.mu_y_map});
+        {s, h.curvature_1pm, h.dcurvature_ds_1pm2, h.bank_rad, h.mu_x_map, h.mu_y_map,
+         h.speed_limit_mps});
   }
   return w;
 }
@@ -168,7 +174,7 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
 }
 
 Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::AssessmentOptions& options,
-                         double preview_length_m, const StateSample& state,
+                         const risk::AdviceOptions& advice, double preview_length_m, const StateSample& state,
                          const PositionSample& position, const HorizonInput* horizon,
                          CoreEvents* events) {
   // Off the map the position carries no road (zeros): nothing ahead is known either.
@@ -180,7 +186,7 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
       window.status == HorizonStatus::kOk || window.status == HorizonStatus::kShort;
   risk::RiskAssessment r;
   if (previewable) {
-    r = risk::assess(vehicle, point, position.s_m, window.points, options);
+    r = risk::assess(vehicle, point, position.s_m, window.points, options, advice);
   } else {
     r.now = risk::assess_roll(vehicle, point, options);
   }
@@ -203,6 +209,9 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
   a.util_now_front = r.now.utilization_measured.front;
   a.util_now_rear = r.now.utilization_measured.rear;
   a.margin_rad = r.now.roll_margin_rad;
+  a.s_m = position.s_m;
+  a.speed_mps = state.speed_mps;
+  a.ax_mps2 = state.ax_mps2;
   if (previewable && r.ahead.status == risk::RiskStatus::kInvalidInput) {
     // Map samples outside the model's domain: no preview rather than a guess.
     a.horizon_status = HorizonStatus::kMissing;
@@ -219,6 +228,19 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
     a.peak_distance_m = p.peak_distance_m;
     a.safe_speed_mps = finite_or(p.safe_speed_mps, kUnboundedSafeSpeed_mps);
     a.required_decel_mps2 = finite_or(p.required_deceleration_mps2, kUnreachableDeceleration_mps2);
+    const risk::AdviceResult& d = r.advice;
+    if (d.status == risk::RiskStatus::kOk && d.hazard_ahead) {
+      a.hazard_ahead = true;
+      a.hazard_start_s_m = d.hazard.start_s_m;
+      a.hazard_end_s_m = d.hazard.end_s_m;
+      a.hazard_binding_s_m = d.hazard.binding_s_m;
+      a.hazard_safe_speed_mps = d.hazard.recommended_speed_mps;
+      a.envelope_low_mps = d.envelope_low_mps;
+      a.envelope_medium_mps = d.envelope_medium_mps;
+      a.envelope_strong_mps = d.envelope_strong_mps;
+      a.hazard_required_decel_mps2 =
+          finite_or(d.required_deceleration_mps2, kUnreachableDeceleration_mps2);
+    }
   }
   // The library promises finite numbers on valid input; this keeps the wire free of NaN even if
   // that promise were ever broken.
@@ -244,6 +266,10 @@ RiskEstimatorCore::RiskEstimatorCore(CoreConfig config) : config_(std::move(conf
     throw std::invalid_argument("front_brake_share must be in [0, 1]");
   if (!(o.utilization_target > 0.0 && o.utilization_target <= 10.0))
     throw std::invalid_argument("utilization_target must be in (0, 10]");
+  // The advice's own checks (the library reports kInvalidInput for the rest).
+  const risk::AdviceOptions& d = config_.advice;
+  if (!(d.ellipse_share > 0.0 && d.ellipse_share <= 1.0))
+    throw std::invalid_argument("ellipse_share must be in (0, 1]");
 }
 
 const risk::RiskVehicle& RiskEstimatorCore::vehicle_for(std::uint32_t vehicle_id) const {
@@ -315,7 +341,8 @@ void RiskEstimatorCore::release_ready(std::uint32_t vehicle_id, Track& t,
         horizon = t.horizons.empty() ? nullptr : &t.horizons.back();
       }
     }
-    out.push_back(assess_joined(vehicle, config_.options, config_.preview_length_m, j.state,
+    out.push_back(assess_joined(vehicle, config_.options, config_.advice, config_.preview_length_m,
+                                j.state,
                                 j.position, horizon, &events_));
     t.waiting.pop_front();
   }

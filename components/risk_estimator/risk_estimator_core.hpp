@@ -73,6 +73,7 @@ struct HorizonSampleValue {
   double bank_rad = 0.0;
   double mu_x_map = 0.0;
   double mu_y_map = 0.0;
+  double speed_limit_mps = 0.0;  // 0: none mapped
 };
 
 struct HorizonInput {
@@ -116,6 +117,20 @@ struct Assessment {
   double peak_distance_m = 0.0;
   double safe_speed_mps = 0.0;
   double required_decel_mps2 = 0.0;
+  // Hazard-anchored advice (risk::advise). With hazard_ahead false every hazard field and
+  // envelope is 0: no advice, never a sentinel.
+  double s_m = 0.0;
+  double speed_mps = 0.0;
+  double ax_mps2 = 0.0;
+  bool hazard_ahead = false;
+  double hazard_start_s_m = 0.0;
+  double hazard_end_s_m = 0.0;
+  double hazard_binding_s_m = 0.0;
+  double hazard_safe_speed_mps = 0.0;  // the recommended speed (v_safe capped at the limit)
+  double envelope_low_mps = 0.0;
+  double envelope_medium_mps = 0.0;
+  double envelope_strong_mps = 0.0;
+  double hazard_required_decel_mps2 = 0.0;
 };
 
 // Caps for the library's infinities (the wire carries no infinity, consumers compare numbers):
@@ -153,6 +168,8 @@ struct CoreConfig {
   std::shared_ptr<const risk::RiskVehicle> vehicle;
   std::map<std::uint32_t, std::shared_ptr<const risk::RiskVehicle>> vehicle_overrides;
   risk::AssessmentOptions options;
+  // The warning levels' braking envelopes (from the warning thresholds file, config/risk.yaml).
+  risk::AdviceOptions advice;
   double preview_length_m = 150.0;
   // Unmatched states and positions kept per vehicle and topic; also bounds the joined pairs
   // waiting for their horizon.
@@ -203,7 +220,7 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
 // Section 7 now and section 8 over the window, mapped to the wire's content with the caps.
 // What RiskEstimatorCore publishes for a joined pair whose horizon is `horizon` (nullptr: none).
 Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::AssessmentOptions& options,
-                         double preview_length_m, const StateSample& state,
+                         const risk::AdviceOptions& advice, double preview_length_m, const StateSample& state,
                          const PositionSample& position, const HorizonInput* horizon,
                          CoreEvents* events = nullptr);
 

@@ -137,9 +137,10 @@ int run(int argc, char** argv) {
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions, horizons))
       spdlog::warn("no RoadPosition and RoadHorizon writers matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
-    spdlog::info("assessing with {} ({} override(s)), preview {} m, target {}, split {}",
+    spdlog::info("assessing with {} ({} override(s)), preview {} m, target {}, levels {}, split {}",
                  node_config->vehicle_file, node_config->override_files.size(),
                  node_config->core.preview_length_m, node_config->core.options.utilization_target,
+                 node_config->thresholds_file.empty() ? "built-in" : node_config->thresholds_file,
                  node_config->core.options.split == risk::LongitudinalSplit::kPaper
                      ? "paper"
                      : "brake_distribution");

@@ -90,7 +90,7 @@ void to_input(const msg::RoadHorizon& h, HorizonInput& out) {
   for (std::size_t i = 0; i < out.samples.size(); ++i) {
     const msg::HorizonSample& in = h.samples()[i];
     out.samples[i] = {in.curvature_1pm(), in.dcurvature_1pm2(), in.bank_rad(), in.mu_x_map(),
-                      in.mu_y_map()};
+                      in.mu_y_map(), in.speed_limit_mps()};
   }
 }
 
@@ -121,6 +121,18 @@ void to_message(const Assessment& a, msg::RiskAssessment& out) {
   out.peak_distance_m(a.peak_distance_m);
   out.safe_speed_mps(a.safe_speed_mps);
   out.required_decel_mps2(a.required_decel_mps2);
+  out.s_m(a.s_m);
+  out.speed_mps(a.speed_mps);
+  out.hazard_ahead(a.hazard_ahead);
+  out.hazard_start_s_m(a.hazard_start_s_m);
+  out.hazard_end_s_m(a.hazard_end_s_m);
+  out.hazard_binding_s_m(a.hazard_binding_s_m);
+  out.hazard_safe_speed_mps(a.hazard_safe_speed_mps);
+  out.envelope_low_mps(a.envelope_low_mps);
+  out.envelope_medium_mps(a.envelope_medium_mps);
+  out.envelope_strong_mps(a.envelope_strong_mps);
+  out.hazard_required_decel_mps2(a.hazard_required_decel_mps2);
+  out.ax_mps2(a.ax_mps2);
 }
 
 }  // namespace leanguard::risk_estimator

@@ -218,6 +218,18 @@ msg::RiskAssessment read_risk(const Row& r) {
   a.peak_distance_m(r.d("peak_distance_m"));
   a.safe_speed_mps(r.d("safe_speed_mps"));
   a.required_decel_mps2(r.d("required_decel_mps2"));
+  a.s_m(r.d("s_m"));
+  a.speed_mps(r.d("speed_mps"));
+  a.hazard_ahead(r.b("hazard_ahead"));
+  a.hazard_start_s_m(r.d("hazard_start_s_m"));
+  a.hazard_end_s_m(r.d("hazard_end_s_m"));
+  a.hazard_binding_s_m(r.d("hazard_binding_s_m"));
+  a.hazard_safe_speed_mps(r.d("hazard_safe_speed_mps"));
+  a.envelope_low_mps(r.d("envelope_low_mps"));
+  a.envelope_medium_mps(r.d("envelope_medium_mps"));
+  a.envelope_strong_mps(r.d("envelope_strong_mps"));
+  a.hazard_required_decel_mps2(r.d("hazard_required_decel_mps2"));
+  a.ax_mps2(r.d("ax_mps2"));
   check_round_trip(a, r);
   return a;
 }
@@ -235,6 +247,11 @@ msg::RiderWarning read_warning(const Row& r) {
   w.level_since_s(r.d("level_since_s"));
   w.level_changes(r.u32("level_changes"));
   w.heartbeat(r.b("heartbeat"));
+  w.has_recommendation(r.b("has_recommendation"));
+  w.hazard_start_s_m(r.d("hazard_start_s_m"));
+  w.hazard_end_s_m(r.d("hazard_end_s_m"));
+  w.hazard_distance_m(r.d("hazard_distance_m"));
+  w.hazard_end_distance_m(r.d("hazard_end_distance_m"));
   check_round_trip(w, r);
   return w;
 }
@@ -488,23 +505,23 @@ int run(int argc, char** argv) {
       max_level = std::max(max_level, level);
       if (level == 3 && !first_strong_s) first_strong_s = t;
       if (level != last_level) {
-        double lead = warning->time_to_binding_s();
-        if (lead <= 0.0 && speed > 0.0) lead = warning->binding_distance_m() / speed;
         summary << "warning: vehicle " << key.first << " t = " << fixed(t, 3) << " s  "
                 << wire::to_string(warning->level()) << "  " << wire::to_string(warning->cause());
         if (warning->level() == msg::WARNING_UNAVAILABLE) {
           summary << "  " << wire::to_string(warning->unavailable_reason());
         }
-        // A lead time belongs to a warning: NONE's binding point is only the horizon's least
-        // comfortable point, and a lead and a recommended speed there would read as advice.
-        if (warning->level() != msg::WARNING_NONE) {
-          if (warning->binding_distance_m() > 0.0) {
-            summary << "  lead " << fixed(lead, 2) << " s before the binding point ("
-                    << fixed(warning->binding_distance_m(), 1) << " m ahead, recommended "
-                    << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h)";
-          } else {
-            summary << "  no binding point ahead";
-          }
+        if (warning->has_recommendation()) {
+          // The lead: time to the hazard's start at the present speed.
+          const double lead = speed > 0.0 ? warning->hazard_distance_m() / speed : 0.0;
+          summary << "  lead " << fixed(lead, 2) << " s before the hazard ("
+                  << fixed(warning->hazard_distance_m(), 1) << " m ahead, s = "
+                  << fixed(warning->hazard_start_s_m(), 1) << " .. "
+                  << fixed(warning->hazard_end_s_m(), 1) << " m), recommended "
+                  << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h at "
+                  << fixed(speed * 3.6, 1) << " km/h";
+        } else if (warning->level() != msg::WARNING_NONE &&
+                   warning->level() != msg::WARNING_UNAVAILABLE) {
+          summary << "  no hazard ahead (the present state itself)";
         }
         summary << '\n';
         last_level = level;
@@ -523,7 +540,7 @@ int run(int argc, char** argv) {
            << (a ? num(std::max(a->util_now_front(), a->util_now_rear())) : nan) << ' '
            << (a ? num(std::max(a->util_equ_front(), a->util_equ_rear())) : nan) << ' '
            << num(speed * 3.6) << ' '
-           << (warning && warning->recommended_speed_mps() > 0.0
+           << (warning && warning->has_recommendation()
                    ? num(warning->recommended_speed_mps() * 3.6)
                    : nan)
            << ' ' << (warning ? std::to_string(level_number(warning->level())) : nan) << '\n';

@@ -49,6 +49,18 @@ inline std::optional<arbiter::Assessment> to_assessment(const msg::RiskAssessmen
   a.peak_distance_m = in.peak_distance_m();
   a.safe_speed_mps = in.safe_speed_mps();
   a.required_decel_mps2 = in.required_decel_mps2();
+  a.s_m = in.s_m();
+  a.speed_mps = in.speed_mps();
+  a.ax_mps2 = in.ax_mps2();
+  a.hazard_ahead = in.hazard_ahead();
+  a.hazard_start_s_m = in.hazard_start_s_m();
+  a.hazard_end_s_m = in.hazard_end_s_m();
+  a.hazard_binding_s_m = in.hazard_binding_s_m();
+  a.hazard_safe_speed_mps = in.hazard_safe_speed_mps();
+  a.envelope_low_mps = in.envelope_low_mps();
+  a.envelope_medium_mps = in.envelope_medium_mps();
+  a.envelope_strong_mps = in.envelope_strong_mps();
+  a.hazard_required_decel_mps2 = in.hazard_required_decel_mps2();
   return a;
 }
 
@@ -71,6 +83,18 @@ inline void to_risk_assessment(const arbiter::Assessment& a, msg::RiskAssessment
   out.peak_distance_m(a.peak_distance_m);
   out.safe_speed_mps(a.safe_speed_mps);
   out.required_decel_mps2(a.required_decel_mps2);
+  out.s_m(a.s_m);
+  out.speed_mps(a.speed_mps);
+  out.ax_mps2(a.ax_mps2);
+  out.hazard_ahead(a.hazard_ahead);
+  out.hazard_start_s_m(a.hazard_start_s_m);
+  out.hazard_end_s_m(a.hazard_end_s_m);
+  out.hazard_binding_s_m(a.hazard_binding_s_m);
+  out.hazard_safe_speed_mps(a.hazard_safe_speed_mps);
+  out.envelope_low_mps(a.envelope_low_mps);
+  out.envelope_medium_mps(a.envelope_medium_mps);
+  out.envelope_strong_mps(a.envelope_strong_mps);
+  out.hazard_required_decel_mps2(a.hazard_required_decel_mps2);
 }
 
 // The decision's content; the caller fills the header (the assessment's provenance).
@@ -85,6 +109,11 @@ inline void to_rider_warning(const arbiter::Warning& w, bool heartbeat, msg::Rid
   out.level_since_s(w.level_since_s);
   out.level_changes(w.level_changes);
   out.heartbeat(heartbeat);
+  out.has_recommendation(w.has_recommendation);
+  out.hazard_start_s_m(w.hazard_start_s_m);
+  out.hazard_end_s_m(w.hazard_end_s_m);
+  out.hazard_distance_m(w.hazard_distance_m);
+  out.hazard_end_distance_m(w.hazard_end_distance_m);
 }
 
 inline arbiter::Warning from_rider_warning(const msg::RiderWarning& in) {
@@ -100,6 +129,11 @@ inline arbiter::Warning from_rider_warning(const msg::RiderWarning& in) {
   w.time_to_binding_s = in.time_to_binding_s();
   w.level_since_s = in.level_since_s();
   w.level_changes = in.level_changes();
+  w.has_recommendation = in.has_recommendation();
+  w.hazard_start_s_m = in.hazard_start_s_m();
+  w.hazard_end_s_m = in.hazard_end_s_m();
+  w.hazard_distance_m = in.hazard_distance_m();
+  w.hazard_end_distance_m = in.hazard_end_distance_m();
   return w;
 }
 

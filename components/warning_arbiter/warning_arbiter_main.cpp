@@ -7,6 +7,7 @@
 // wires the endpoints.
 //   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep]
 //                   [--latency-log FILE [--latency-log-capacity N]] ...
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -185,19 +186,18 @@ int run(int argc, char** argv) {
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))
       spdlog::warn("no RiskAssessment writer matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, "deciding");
+    const auto level_text = [](const arbiter::LevelThresholds& l) {
+      return fmt::format("now {} / exceedance {} s / envelope {} s {} m/s2 at {}", l.utilization,
+                         l.exceedance_time_s, l.reaction_time_s, l.deceleration_mps2,
+                         l.hazard_utilization);
+    };
     spdlog::info(
-        "thresholds {} (LOW {}/{} s/{} m/s2, MEDIUM {}/{} s/{} m/s2, STRONG {}/{} s/{} m/s2), "
+        "thresholds {} (LOW {}; MEDIUM {}; STRONG {}), "
         "hold {} s, min on {} s, heartbeat {} s, deadlines risk {} s state {} s",
         node_config.thresholds_file.empty() ? "built-in" : node_config.thresholds_file,
-        node_config.arbiter.thresholds.low.utilization,
-        node_config.arbiter.thresholds.low.exceedance_time_s,
-        node_config.arbiter.thresholds.low.required_decel_mps2,
-        node_config.arbiter.thresholds.medium.utilization,
-        node_config.arbiter.thresholds.medium.exceedance_time_s,
-        node_config.arbiter.thresholds.medium.required_decel_mps2,
-        node_config.arbiter.thresholds.strong.utilization,
-        node_config.arbiter.thresholds.strong.exceedance_time_s,
-        node_config.arbiter.thresholds.strong.required_decel_mps2,
+        level_text(node_config.arbiter.thresholds.low),
+        level_text(node_config.arbiter.thresholds.medium),
+        level_text(node_config.arbiter.thresholds.strong),
         node_config.arbiter.thresholds.hold_s, node_config.arbiter.thresholds.min_on_time_s,
         node_config.heartbeat_period_s, node_config.arbiter.supervision.risk_deadline_s,
         node_config.arbiter.supervision.state_deadline_s);

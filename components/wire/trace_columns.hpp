@@ -11,6 +11,10 @@
 //   preview_peak_util, safe_speed_mps, required_decel_mps2
 //                                                       empty when no usable horizon
 //                                                       (MISSING/STALE)
+//   hazard_*, envelope_*                                empty unless a hazard lies ahead
+//   recommended_speed_mps, warning_hazard_*             empty unless the warning recommends
+//                                                       (has_recommendation): never a number
+//                                                       the rider is not told
 
 #include <string>
 #include <vector>

@@ -130,6 +130,18 @@ void visit_fields(const msg::RiskAssessment& s, V&& v) {
   v(std::string("peak_distance_m"), s.peak_distance_m());
   v(std::string("safe_speed_mps"), s.safe_speed_mps());
   v(std::string("required_decel_mps2"), s.required_decel_mps2());
+  v(std::string("s_m"), s.s_m());
+  v(std::string("speed_mps"), s.speed_mps());
+  v(std::string("hazard_ahead"), s.hazard_ahead());
+  v(std::string("hazard_start_s_m"), s.hazard_start_s_m());
+  v(std::string("hazard_end_s_m"), s.hazard_end_s_m());
+  v(std::string("hazard_binding_s_m"), s.hazard_binding_s_m());
+  v(std::string("hazard_safe_speed_mps"), s.hazard_safe_speed_mps());
+  v(std::string("envelope_low_mps"), s.envelope_low_mps());
+  v(std::string("envelope_medium_mps"), s.envelope_medium_mps());
+  v(std::string("envelope_strong_mps"), s.envelope_strong_mps());
+  v(std::string("hazard_required_decel_mps2"), s.hazard_required_decel_mps2());
+  v(std::string("ax_mps2"), s.ax_mps2());
 }
 
 template <class V>
@@ -145,6 +157,11 @@ void visit_fields(const msg::RiderWarning& s, V&& v) {
   v(std::string("level_since_s"), s.level_since_s());
   v(std::string("level_changes"), s.level_changes());
   v(std::string("heartbeat"), s.heartbeat());
+  v(std::string("has_recommendation"), s.has_recommendation());
+  v(std::string("hazard_start_s_m"), s.hazard_start_s_m());
+  v(std::string("hazard_end_s_m"), s.hazard_end_s_m());
+  v(std::string("hazard_distance_m"), s.hazard_distance_m());
+  v(std::string("hazard_end_distance_m"), s.hazard_end_distance_m());
 }
 
 template <class V>

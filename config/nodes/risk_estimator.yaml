@@ -10,8 +10,13 @@ vehicle_file: ../vehicles/sport_tourer.yaml
 # MODEL.md section 8: the window ahead. road_map's horizon (300 m, renewed at half use) always
 # covers 150 m ahead of the vehicle, except before the road's end (HORIZON_SHORT).
 preview_length_m: 150.0
-# Safe speed: the largest speed at which the binding point's utilization stays <= this.
+# The current-acceleration preview's safe speed (safe_speed_mps): the largest speed at which the
+# binding point's utilization stays <= this. The hazard-anchored advice uses the warning levels'
+# hazard_utilization instead (risk_thresholds_file).
 utilization_target: 1.0
+# The warning levels (shared with warning_arbiter): the braking envelopes' reaction times,
+# decelerations and hazard utilizations, relative to this file's folder.
+risk_thresholds_file: ../risk.yaml
 # How M ax is shared between the tyres: paper (mu_long,f = mu_long,r = ax / g) or
 # brake_distribution (driving on the rear, braking front_brake_share on the front).
 longitudinal_split: paper
