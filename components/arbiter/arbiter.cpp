@@ -325,11 +325,11 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   }
   if (raw.level != Level::kUnavailable) {
     remember_hazard(track, a, raw.envelope_level);
-    // Floors: a remembered hazard keeps at least LOW (its advice stands until it is behind),
-    // and the level shown stays while the speed is still above that level's envelope.
-    Level floor = track.hazard.active ? Level::kLow : Level::kNone;
-    if (rank(shown) > rank(floor) && rank(raw.envelope_level) >= rank(shown)) floor = shown;
-    if (rank(raw.level) < rank(floor)) raw = {floor, Cause::kCurveAhead, raw.reason, raw.envelope_level};
+    // A remembered hazard keeps at least LOW: its advice stands until it is behind. (While the
+    // speed is above the shown level's envelope, the envelope itself asks for that level: the
+    // cap above never goes below the level shown.)
+    if (track.hazard.active && rank(raw.level) < rank(Level::kLow))
+      raw = {Level::kLow, Cause::kCurveAhead, raw.reason, raw.envelope_level};
   }
 
   const double sim_s = a.sim_time_s;

@@ -65,6 +65,22 @@ arbiter::Assessment scripted(std::uint32_t vehicle, std::uint64_t k) {
   a.peak_distance_m = 60.0 + 40.0 * std::sin(phase);
   a.safe_speed_mps = 15.0 + 5.0 * std::cos(phase);
   a.required_decel_mps2 = std::max(0.0, 3.0 * std::sin(1.7 * phase) + 1.0);
+  // Moving at 20 m/s; a hazard 50-80 m ahead comes and goes, its envelopes swinging around the
+  // speed, the rider braking or not.
+  a.s_m = 20.0 * t;
+  a.speed_mps = 20.0;
+  a.ax_mps2 = -2.0 * std::sin(phase);
+  if (std::cos(0.9 * phase) > 0.0) {
+    a.hazard_ahead = true;
+    a.hazard_start_s_m = a.s_m + 50.0;
+    a.hazard_binding_s_m = a.s_m + 60.0;
+    a.hazard_end_s_m = a.s_m + 80.0;
+    a.hazard_safe_speed_mps = 15.0;
+    a.envelope_low_mps = 20.0 - 3.0 * (1.0 + std::sin(1.3 * phase));
+    a.envelope_medium_mps = std::min(20.0, a.envelope_low_mps + 1.5);
+    a.envelope_strong_mps = std::min(20.0, a.envelope_low_mps + 3.0);
+    a.hazard_required_decel_mps2 = 2.0;
+  }
   if (k % 97 == 0) a.horizon_status = arbiter::HorizonStatus::kMissing;
   if (k % 211 == 0) a.status = arbiter::RiskStatus::kInvalidInput;
   return a;
@@ -91,7 +107,12 @@ bool same_warning(const arbiter::Warning& a, const arbiter::Warning& b) {
          same_bits(a.recommended_speed_mps, b.recommended_speed_mps) &&
          same_bits(a.binding_distance_m, b.binding_distance_m) &&
          same_bits(a.time_to_binding_s, b.time_to_binding_s) &&
-         same_bits(a.level_since_s, b.level_since_s) && a.level_changes == b.level_changes;
+         same_bits(a.level_since_s, b.level_since_s) && a.level_changes == b.level_changes &&
+         a.has_recommendation == b.has_recommendation &&
+         same_bits(a.hazard_start_s_m, b.hazard_start_s_m) &&
+         same_bits(a.hazard_end_s_m, b.hazard_end_s_m) &&
+         same_bits(a.hazard_distance_m, b.hazard_distance_m) &&
+         same_bits(a.hazard_end_distance_m, b.hazard_end_distance_m);
 }
 
 struct Received {

@@ -281,10 +281,43 @@ class Driver {
       ++bits_compared_;
     }
     if (a.exceedance_ahead() != (previewed && found)) fail(id + ": exceedance_ahead");
+    // The hazard-anchored advice: the library's answer, 0 everywhere without a hazard.
+    const risk::AdviceResult& advice = e.library.advice;
+    const bool hazard = previewed && advice.status == risk::RiskStatus::kOk && advice.hazard_ahead;
+    if (a.hazard_ahead() != hazard) fail(id + ": hazard_ahead");
+    const double expected_advice[] = {
+        hazard ? advice.hazard.start_s_m : 0.0,
+        hazard ? advice.hazard.end_s_m : 0.0,
+        hazard ? advice.hazard.binding_s_m : 0.0,
+        hazard ? advice.hazard.recommended_speed_mps : 0.0,
+        hazard ? advice.envelope_low_mps : 0.0,
+        hazard ? advice.envelope_medium_mps : 0.0,
+        hazard ? advice.envelope_strong_mps : 0.0,
+        hazard ? cap(advice.required_deceleration_mps2, 1.0e3) : 0.0,
+    };
+    const double got_advice[] = {a.hazard_start_s_m(),      a.hazard_end_s_m(),
+                                 a.hazard_binding_s_m(),    a.hazard_safe_speed_mps(),
+                                 a.envelope_low_mps(),      a.envelope_medium_mps(),
+                                 a.envelope_strong_mps(),   a.hazard_required_decel_mps2()};
+    const char* advice_names[] = {"hazard_start_s_m",      "hazard_end_s_m",
+                                  "hazard_binding_s_m",    "hazard_safe_speed_mps",
+                                  "envelope_low_mps",      "envelope_medium_mps",
+                                  "envelope_strong_mps",   "hazard_required_decel_mps2"};
+    for (std::size_t i = 0; i < std::size(got_advice); ++i) {
+      if (!same_bits(got_advice[i], expected_advice[i])) {
+        char text[160];
+        std::snprintf(text, sizeof text, ": %s %.17g expected %.17g", advice_names[i],
+                      got_advice[i], expected_advice[i]);
+        fail(id + text);
+      }
+      ++bits_compared_;
+    }
+    if (hazard) ++hazards_;
     if (previewed && found) ++exceedances_;
   }
 
   std::size_t exceedances() const { return exceedances_; }
+  std::size_t hazards() const { return hazards_; }
 
  private:
   const road::Road& road_;
@@ -293,6 +326,7 @@ class Driver {
   std::size_t assessments_ = 0;
   std::size_t bits_compared_ = 0;
   std::size_t exceedances_ = 0;
+  std::size_t hazards_ = 0;
   std::vector<double> latencies_us_;
   std::map<int, std::size_t> horizon_marks_;
 };
@@ -647,11 +681,11 @@ int run(int argc, char** argv) {
     }
     std::printf(
         "risk_estimator_driver: %u vehicles x %llu states%s -> %zu assessments "
-        "(%zu numbers identical to the risk library, %zu with an exceedance ahead), %zu "
-        "horizons; horizon OK/MISSING/STALE/SHORT %zu/%zu/%zu/%zu\n",
+        "(%zu numbers identical to the risk library, %zu with an exceedance ahead, %zu with a "
+        "hazard), %zu horizons; horizon OK/MISSING/STALE/SHORT %zu/%zu/%zu/%zu\n",
         vehicles, static_cast<unsigned long long>(samples),
         road_map_loop ? " via road_map" : " + marks + invalid", driver.assessments(),
-        driver.bits_compared(), driver.exceedances(), horizons_sent, marks[msg::HORIZON_OK],
+        driver.bits_compared(), driver.exceedances(), driver.hazards(), horizons_sent, marks[msg::HORIZON_OK],
         marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE], marks[msg::HORIZON_SHORT]);
     const auto& lat = driver.latencies_us();
     std::printf(

@@ -20,15 +20,21 @@ const std::string kGood =
     "low:\n"
     "  utilization: 0.6\n"
     "  exceedance_time_s: 5.0\n"
-    "  required_decel_mps2: 2.0\n"
+    "  reaction_time_s: 2.5\n"
+    "  deceleration_mps2: 2.5\n"
+    "  hazard_utilization: 0.7\n"
     "medium:\n"
     "  utilization: 0.75\n"
     "  exceedance_time_s: 3.0\n"
-    "  required_decel_mps2: 3.5\n"
+    "  reaction_time_s: 1.5\n"
+    "  deceleration_mps2: 3.5\n"
+    "  hazard_utilization: 0.85\n"
     "strong:\n"
     "  utilization: 0.9\n"
     "  exceedance_time_s: 1.5\n"
-    "  required_decel_mps2: 5.0\n";
+    "  reaction_time_s: 1.0\n"
+    "  deceleration_mps2: 5.0\n"
+    "  hazard_utilization: 1.0\n";
 
 Thresholds read(const std::string& text) {
   auto map = config::YamlMap::load_string(text, kName);
@@ -61,13 +67,24 @@ TEST(ArbiterConfig, ShippedThresholdsAreModelDefaults) {
   EXPECT_EQ(t.medium.exceedance_time_s, 3.0);
   EXPECT_EQ(t.strong.utilization, 0.90);
   EXPECT_EQ(t.strong.exceedance_time_s, 1.5);
-  EXPECT_EQ(t.strong.required_decel_mps2, 5.0);
+  // The envelopes' suggested defaults: t_r 2.5 / 1.5 / 1.0 s, a_c 2.5 / 3.5 / 5.0 m/s^2.
+  EXPECT_EQ(t.low.reaction_time_s, 2.5);
+  EXPECT_EQ(t.medium.reaction_time_s, 1.5);
+  EXPECT_EQ(t.strong.reaction_time_s, 1.0);
+  EXPECT_EQ(t.low.deceleration_mps2, 2.5);
+  EXPECT_EQ(t.medium.deceleration_mps2, 3.5);
+  EXPECT_EQ(t.strong.deceleration_mps2, 5.0);
+  // STRONG aims at the grip itself: loss of control is utilization 1.
+  EXPECT_EQ(t.strong.hazard_utilization, 1.0);
   EXPECT_EQ(t.hold_s, 1.0);
   EXPECT_EQ(t.min_on_time_s, 1.5);
   // The library's built-in defaults are the same numbers.
   const Thresholds d;
   EXPECT_EQ(d.low.utilization, t.low.utilization);
-  EXPECT_EQ(d.medium.required_decel_mps2, t.medium.required_decel_mps2);
+  EXPECT_EQ(d.medium.deceleration_mps2, t.medium.deceleration_mps2);
+  EXPECT_EQ(d.low.hazard_utilization, t.low.hazard_utilization);
+  EXPECT_EQ(d.medium.hazard_utilization, t.medium.hazard_utilization);
+  EXPECT_EQ(d.ellipse_share, t.ellipse_share);
   EXPECT_EQ(d.strong.exceedance_time_s, t.strong.exceedance_time_s);
 }
 
@@ -86,8 +103,12 @@ TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {
 
 TEST(ArbiterConfig, ReadsEveryKey) {
   const Thresholds t =
-      read(kGood + "min_on_time_s: 0.25\nhold_s: 0.5\nlongitudinal_lean_max_rad: 0.2\n");
-  EXPECT_EQ(t.medium.required_decel_mps2, 3.5);
+      read(kGood + "min_on_time_s: 0.25\nhold_s: 0.5\nlongitudinal_lean_max_rad: 0.2\n"
+                   "ellipse_share: 0.5\n");
+  EXPECT_EQ(t.medium.deceleration_mps2, 3.5);
+  EXPECT_EQ(t.medium.reaction_time_s, 1.5);
+  EXPECT_EQ(t.medium.hazard_utilization, 0.85);
+  EXPECT_EQ(t.ellipse_share, 0.5);
   EXPECT_EQ(t.min_on_time_s, 0.25);
   EXPECT_EQ(t.hold_s, 0.5);
   EXPECT_EQ(t.longitudinal_lean_max_rad, 0.2);
@@ -95,33 +116,43 @@ TEST(ArbiterConfig, ReadsEveryKey) {
 
 TEST(ArbiterConfig, UnknownKeyIsLocated) {
   auto e = error_of(kGood + "hold_time_s: 1.0\n");
-  EXPECT_EQ(e.line(), 13);
+  EXPECT_EQ(e.line(), 19);
   EXPECT_EQ(e.key(), "hold_time_s");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos) << e.what();
-  e = error_of(replace(kGood, "  required_decel_mps2: 3.5\n",
-                       "  required_decel_mps2: 3.5\n  colour: red\n"));
-  EXPECT_EQ(e.line(), 9);
+  e = error_of(replace(kGood, "  deceleration_mps2: 3.5\n",
+                       "  deceleration_mps2: 3.5\n  colour: red\n"));
+  EXPECT_EQ(e.line(), 12);
   EXPECT_EQ(e.key(), "medium.colour");
 }
 
 TEST(ArbiterConfig, NonMonotonicThresholdsAreLocated) {
   auto e = error_of(replace(kGood, "utilization: 0.75", "utilization: 0.55"));
   EXPECT_EQ(e.file(), kName);
-  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.line(), 8);
   EXPECT_EQ(e.key(), "medium.utilization");
   EXPECT_NE(e.reason().find("above low.utilization (0.6)"), std::string::npos) << e.what();
   e = error_of(replace(kGood, "exceedance_time_s: 1.5", "exceedance_time_s: 3.0"));
-  EXPECT_EQ(e.line(), 11);
+  EXPECT_EQ(e.line(), 15);
   EXPECT_EQ(e.key(), "strong.exceedance_time_s");
   EXPECT_NE(e.reason().find("below medium.exceedance_time_s (3)"), std::string::npos) << e.what();
-  e = error_of(replace(kGood, "required_decel_mps2: 5.0", "required_decel_mps2: 3.0"));
+  e = error_of(replace(kGood, "deceleration_mps2: 5.0", "deceleration_mps2: 3.0"));
+  EXPECT_EQ(e.line(), 17);
+  EXPECT_EQ(e.key(), "strong.deceleration_mps2");
+  EXPECT_NE(e.reason().find("at least medium.deceleration_mps2 (3.5)"), std::string::npos)
+      << e.what();
+  e = error_of(replace(kGood, "reaction_time_s: 1.0", "reaction_time_s: 2.0"));
+  EXPECT_EQ(e.line(), 16);
+  EXPECT_EQ(e.key(), "strong.reaction_time_s");
+  e = error_of(replace(kGood, "hazard_utilization: 0.85", "hazard_utilization: 0.6"));
   EXPECT_EQ(e.line(), 12);
-  EXPECT_EQ(e.key(), "strong.required_decel_mps2");
+  EXPECT_EQ(e.key(), "medium.hazard_utilization");
+  // Equal envelopes are allowed (concentric, not strictly).
+  EXPECT_NO_THROW(read(replace(kGood, "reaction_time_s: 1.0", "reaction_time_s: 1.5")));
 }
 
 TEST(ArbiterConfig, NegativeTimesAreLocated) {
   auto e = error_of(kGood + "hold_s: -0.5\n");
-  EXPECT_EQ(e.line(), 13);
+  EXPECT_EQ(e.line(), 19);
   EXPECT_EQ(e.key(), "hold_s");
   e = error_of(kGood + "min_on_time_s: -1\n");
   EXPECT_EQ(e.key(), "min_on_time_s");
@@ -198,7 +229,7 @@ TEST(ArbiterNodeConfig, BadThresholdsFileIsLocatedInThatFile) {
   }
   const auto e = node_error_of("risk_thresholds_file: " + bad + "\n");
   EXPECT_EQ(e.file(), bad);
-  EXPECT_EQ(e.line(), 10);
+  EXPECT_EQ(e.line(), 14);
   EXPECT_EQ(e.key(), "strong.utilization");
 }
 

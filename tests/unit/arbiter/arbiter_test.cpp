@@ -104,20 +104,54 @@ TEST(ArbiterClassify, ZonesOfExceedanceTime) {
   EXPECT_EQ(classify(a, t).level, Level::kNone);
 }
 
-TEST(ArbiterClassify, ZonesOfRequiredDeceleration) {
+// A hazard ahead with the given envelopes (LOW <= MEDIUM <= STRONG) at speed 20 m/s.
+Assessment with_envelopes(Assessment a, double low, double medium, double strong) {
+  a.hazard_ahead = true;
+  a.s_m = 0.0;
+  a.hazard_start_s_m = 100.0;
+  a.hazard_binding_s_m = 100.0;
+  a.hazard_end_s_m = 150.0;
+  a.hazard_safe_speed_mps = 15.0;
+  a.envelope_low_mps = low;
+  a.envelope_medium_mps = medium;
+  a.envelope_strong_mps = strong;
+  return a;
+}
+
+TEST(ArbiterClassify, ZonesOfTheBrakingEnvelopes) {
   const Thresholds t = defaults();
-  Assessment a = calm(1);
-  a.required_decel_mps2 = 1.9;
+  // Speed 20: above an envelope means that level's rider is no longer in time.
+  EXPECT_EQ(classify(with_envelopes(calm(1), 20.0, 20.0, 20.0), t).level, Level::kNone);
+  EXPECT_EQ(classify(with_envelopes(calm(1), 19.0, 20.0, 20.0), t).level, Level::kLow);
+  EXPECT_EQ(classify(with_envelopes(calm(1), 18.0, 19.9, 20.0), t).level, Level::kMedium);
+  EXPECT_EQ(classify(with_envelopes(calm(1), 17.0, 18.0, 19.0), t).level, Level::kStrong);
+  EXPECT_EQ(classify(with_envelopes(calm(1), 17.0, 18.0, 19.0), t).cause, Cause::kCurveAhead);
+  // The cap limits what the envelopes alone ask for; it is reported uncapped.
+  const RawDecision capped = classify(with_envelopes(calm(1), 17.0, 18.0, 19.0), t, Level::kLow);
+  EXPECT_EQ(capped.level, Level::kLow);
+  EXPECT_EQ(capped.envelope_level, Level::kStrong);
+  // Envelopes without a hazard are not read.
+  Assessment a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  a.hazard_ahead = false;
   EXPECT_EQ(classify(a, t).level, Level::kNone);
-  a.required_decel_mps2 = 2.0;
-  EXPECT_EQ(classify(a, t).level, Level::kLow);
-  a.required_decel_mps2 = 3.5;
-  EXPECT_EQ(classify(a, t).level, Level::kMedium);
-  a.required_decel_mps2 = 5.0;
-  EXPECT_EQ(classify(a, t).level, Level::kStrong);
-  a.required_decel_mps2 = kInf;  // at the binding point and too fast
-  EXPECT_EQ(classify(a, t).level, Level::kStrong);
-  EXPECT_EQ(classify(a, t).cause, Cause::kCurveAhead);
+}
+
+TEST(ArbiterClassify, BrakingSufficesIsTheConstantDecelerationTest) {
+  // 20 -> 15 m/s over 100 m needs (400 - 225) / 200 = 0.875 m/s^2.
+  Assessment a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  a.ax_mps2 = -0.87;
+  EXPECT_FALSE(braking_suffices(a));
+  a.ax_mps2 = -0.875;
+  EXPECT_TRUE(braking_suffices(a));
+  a.ax_mps2 = 1.0;
+  EXPECT_FALSE(braking_suffices(a));
+  a.speed_mps = 15.0;  // at the safe speed already
+  EXPECT_TRUE(braking_suffices(a));
+  a.speed_mps = 20.0;
+  a.s_m = 100.0;  // at the binding point and too fast: nothing suffices
+  a.ax_mps2 = -9.0;
+  EXPECT_FALSE(braking_suffices(a));
+  EXPECT_TRUE(braking_suffices(calm(1)));  // no hazard
 }
 
 TEST(ArbiterClassify, EachCause) {
@@ -301,24 +335,46 @@ TEST(Arbiter, CausesOnTheWarning) {
   EXPECT_EQ(w.cause, Cause::kLongitudinalDemand);
 }
 
-TEST(Arbiter, AdviceAndBindingPoint) {
+TEST(Arbiter, AdviceOnlyWithAHazard) {
   Arbiter arbiter(config());
-  // Exceedance ahead: the binding point is where the grip runs out.
+  // The present course runs out of grip, but no hazard at the steady safe speed: where and
+  // when, without a recommended speed (the current-ax preview is no basis for advice).
   Warning w = arbiter.decide(with_exceedance(calm(1), 2.5), 0.01);
-  EXPECT_EQ(w.recommended_speed_mps, 25.0);
+  EXPECT_EQ(w.level, Level::kMedium);
+  EXPECT_FALSE(w.has_recommendation);
+  EXPECT_EQ(w.recommended_speed_mps, 0.0);
   EXPECT_EQ(w.binding_distance_m, 50.0);
   EXPECT_EQ(w.time_to_binding_s, 2.5);
-  // No exceedance: the peak-utilization point, timed at the current speed.
+  // Nothing ahead: nothing to say, even with the old safe speed on the assessment.
   w = arbiter.decide(calm(2), 0.02);
-  EXPECT_EQ(w.binding_distance_m, 80.0);
-  EXPECT_EQ(w.time_to_binding_s, 4.0);
-  // Speed unknown: no time; safe speed infinite (a straight): no advice.
-  Assessment a = calm(3);
-  a.speed_mps = 0.0;
-  a.safe_speed_mps = kInf;
-  w = arbiter.decide(a, 0.03);
-  EXPECT_EQ(w.time_to_binding_s, 0.0);
+  EXPECT_FALSE(w.has_recommendation);
   EXPECT_EQ(w.recommended_speed_mps, 0.0);
+  EXPECT_EQ(w.binding_distance_m, 0.0);
+  // The present lean near the limit, no hazard: a warning, no recommended speed.
+  w = arbiter.decide(with_util(calm(3), 0.8), 0.03);
+  EXPECT_EQ(w.level, Level::kMedium);
+  EXPECT_FALSE(w.has_recommendation);
+  EXPECT_EQ(w.recommended_speed_mps, 0.0);
+  // A hazard whose LOW envelope the speed exceeds: named, with its distances.
+  Assessment h = with_envelopes(calm(4), 19.0, 20.0, 20.0);
+  h.s_m = 30.0;
+  w = arbiter.decide(h, 0.04);
+  EXPECT_TRUE(w.has_recommendation);
+  EXPECT_EQ(w.recommended_speed_mps, 15.0);
+  EXPECT_EQ(w.hazard_start_s_m, 100.0);
+  EXPECT_EQ(w.hazard_end_s_m, 150.0);
+  EXPECT_EQ(w.hazard_distance_m, 70.0);
+  EXPECT_EQ(w.hazard_end_distance_m, 120.0);
+  EXPECT_EQ(w.binding_distance_m, 70.0);
+  EXPECT_EQ(w.time_to_binding_s, 3.5);
+}
+
+TEST(Arbiter, AHazardNoLevelAsksForIsNotAdvice) {
+  Arbiter arbiter(config());
+  // Speed above v_safe far ahead, but within every envelope: no warning, no advice.
+  const Warning w = arbiter.decide(with_envelopes(calm(1), 20.0, 20.0, 20.0), 0.01);
+  EXPECT_EQ(w.level, Level::kNone);
+  EXPECT_FALSE(w.has_recommendation);
 }
 
 TEST(Arbiter, UnavailableWhenAssessmentsStopAndRecovery) {
@@ -412,8 +468,14 @@ TEST(Arbiter, InvalidInputAndMissingHorizonAndRecovery) {
 TEST(Arbiter, SameMessageComparesWhatTheRiderSees) {
   Warning a, b;
   EXPECT_TRUE(same_message(a, b));
-  b.recommended_speed_mps = 3.0;
+  b.binding_distance_m = 30.0;  // changes every sample; the rider acts on the rest
   EXPECT_TRUE(same_message(a, b));
+  b.recommended_speed_mps = 3.0;  // a new speed to hold
+  EXPECT_FALSE(same_message(a, b));
+  b = a;
+  b.has_recommendation = true;
+  EXPECT_FALSE(same_message(a, b));
+  b = a;
   b.cause = Cause::kCurveAhead;
   EXPECT_FALSE(same_message(a, b));
 }
@@ -447,6 +509,21 @@ TEST(ArbiterValidation, RejectsCorruptSamples) {
   a = calm(1);
   a.peak_util = 1000.0;
   EXPECT_STREQ(find_invalid_field(a, &reason), "peak_util");
+  a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  EXPECT_EQ(find_invalid_field(a), nullptr);
+  a.envelope_medium_mps = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_STREQ(find_invalid_field(a, &reason), "envelope_medium_mps");
+  EXPECT_EQ(reason, DropReason::kNonFinite);
+  a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  a.hazard_safe_speed_mps = -1.0;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "hazard_safe_speed_mps");
+  a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  a.ax_mps2 = kInf;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "ax_mps2");
+  a = with_envelopes(calm(1), 17.0, 18.0, 19.0);
+  a.hazard_binding_s_m = 200.0;  // beyond the stretch's end
+  EXPECT_STREQ(find_invalid_field(a, &reason), "hazard_binding_s_m");
+  EXPECT_EQ(reason, DropReason::kOutOfRange);
 }
 
 TEST(ArbiterValidation, RejectsInconsistentConfig) {
@@ -461,6 +538,18 @@ TEST(ArbiterValidation, RejectsInconsistentConfig) {
   c.thresholds.hold_s = -1.0;
   EXPECT_THROW(Arbiter{c}, std::invalid_argument);
   c = {};
+  c.thresholds.strong.reaction_time_s = 2.0;  // later than MEDIUM's
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.thresholds.medium.deceleration_mps2 = 2.0;  // softer than LOW's
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.thresholds.low.hazard_utilization = 0.9;  // above MEDIUM's
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
+  c.thresholds.ellipse_share = 0.0;
+  EXPECT_THROW(Arbiter{c}, std::invalid_argument);
+  c = {};
   c.supervision.risk_deadline_s = 0.0;
   EXPECT_THROW(Arbiter{c}, std::invalid_argument);
 }
@@ -473,7 +562,9 @@ bool same_bits(const Warning& a, const Warning& b) {
          bits(a.recommended_speed_mps) == bits(b.recommended_speed_mps) &&
          bits(a.binding_distance_m) == bits(b.binding_distance_m) &&
          bits(a.time_to_binding_s) == bits(b.time_to_binding_s) &&
-         bits(a.level_since_s) == bits(b.level_since_s) && a.level_changes == b.level_changes;
+         bits(a.level_since_s) == bits(b.level_since_s) && a.level_changes == b.level_changes &&
+         a.has_recommendation == b.has_recommendation &&
+         bits(a.hazard_end_distance_m) == bits(b.hazard_end_distance_m);
 }
 
 TEST(Arbiter, DeterministicForTheSameInputs) {
@@ -490,7 +581,12 @@ TEST(Arbiter, DeterministicForTheSameInputs) {
       Assessment a = calm(k, v);
       a.util_now_front = util(rng);
       if (e < 20) a = with_exceedance(a, ahead(rng));
-      a.required_decel_mps2 = ahead(rng) - 2.0 > 0.0 ? ahead(rng) - 2.0 : 0.0;
+      if (e >= 10 && e < 30) {
+        const double low = 20.0 - ahead(rng);
+        a = with_envelopes(a, low, low + 0.5 * ahead(rng), low + ahead(rng));
+        a.s_m = 10.0 * ahead(rng);
+        a.ax_mps2 = -ahead(rng);
+      }
       if (e == 1) a.status = RiskStatus::kInvalidInput;
       if (e == 2) a.horizon_status = HorizonStatus::kMissing;
       if (e == 3) a.seq = k > 1 ? k - 1 : k;

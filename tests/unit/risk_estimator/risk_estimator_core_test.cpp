@@ -97,16 +97,25 @@ void expect_identical(const Assessment& a, const Assessment& b) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.horizon_status, b.horizon_status);
   EXPECT_EQ(a.exceedance_ahead, b.exceedance_ahead);
+  EXPECT_EQ(a.hazard_ahead, b.hazard_ahead);
   const double fa[] = {
       a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
       a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
       a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2};
+      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
+      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
+      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps,
+      a.envelope_low_mps, a.envelope_medium_mps, a.envelope_strong_mps,
+      a.hazard_required_decel_mps2};
   const double fb[] = {
       b.mu_x_map,      b.mu_y_map,        b.phi_equ_rad,       b.phi_min_rad,
       b.phi_max_rad,   b.util_equ_front,  b.util_equ_rear,     b.util_now_front,
       b.util_now_rear, b.margin_rad,      b.exceed_distance_m, b.exceed_time_s,
-      b.peak_util,     b.peak_distance_m, b.safe_speed_mps,    b.required_decel_mps2};
+      b.peak_util,     b.peak_distance_m, b.safe_speed_mps,    b.required_decel_mps2,
+      b.s_m,           b.speed_mps,       b.ax_mps2,           b.hazard_start_s_m,
+      b.hazard_end_s_m, b.hazard_binding_s_m, b.hazard_safe_speed_mps,
+      b.envelope_low_mps, b.envelope_medium_mps, b.envelope_strong_mps,
+      b.hazard_required_decel_mps2};
   for (std::size_t i = 0; i < std::size(fa); ++i) EXPECT_TRUE(same_bits(fa[i], fb[i])) << i;
 }
 
@@ -115,7 +124,11 @@ bool all_finite(const Assessment& a) {
       a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
       a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
       a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2};
+      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
+      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
+      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps,
+      a.envelope_low_mps, a.envelope_medium_mps, a.envelope_strong_mps,
+      a.hazard_required_decel_mps2};
   for (double x : f) {
     if (!std::isfinite(x)) return false;
   }
@@ -125,7 +138,11 @@ bool all_finite(const Assessment& a) {
 bool preview_zero(const Assessment& a) {
   return !a.exceedance_ahead && a.exceed_distance_m == 0.0 && a.exceed_time_s == 0.0 &&
          a.peak_util == 0.0 && a.peak_distance_m == 0.0 && a.safe_speed_mps == 0.0 &&
-         a.required_decel_mps2 == 0.0;
+         a.required_decel_mps2 == 0.0 && !a.hazard_ahead && a.hazard_start_s_m == 0.0 &&
+         a.hazard_end_s_m == 0.0 && a.hazard_binding_s_m == 0.0 &&
+         a.hazard_safe_speed_mps == 0.0 && a.envelope_low_mps == 0.0 &&
+         a.envelope_medium_mps == 0.0 && a.envelope_strong_mps == 0.0 &&
+         a.hazard_required_decel_mps2 == 0.0;
 }
 
 TEST(RiskEstimatorCore, JoinsStateAndPositionInEitherOrder) {
@@ -191,7 +208,7 @@ TEST(RiskEstimatorCore, OutputEqualsTheRiskLibraryBitForBit) {
     op.mu_x_max = p.mu_x_map;
     op.mu_y_max = p.mu_y_map;
     op.measured_roll_rad = st.roll_rad;
-    const risk::RiskAssessment r = risk::assess(*c.vehicle, op, s, window, c.options);
+    const risk::RiskAssessment r = risk::assess(*c.vehicle, op, s, window, c.options, c.advice);
     const Assessment& a = out[0];
     ASSERT_EQ(r.now.status, risk::RiskStatus::kOk);
     EXPECT_EQ(a.status, Status::kOk);
@@ -212,7 +229,20 @@ TEST(RiskEstimatorCore, OutputEqualsTheRiskLibraryBitForBit) {
     EXPECT_TRUE(same_bits(a.peak_distance_m, r.ahead.peak_distance_m));
     EXPECT_TRUE(same_bits(a.safe_speed_mps, r.ahead.safe_speed_mps));
     EXPECT_TRUE(same_bits(a.required_decel_mps2, r.ahead.required_deceleration_mps2));
+    EXPECT_EQ(a.hazard_ahead, r.advice.hazard_ahead);
+    EXPECT_TRUE(same_bits(a.hazard_start_s_m, r.advice.hazard.start_s_m));
+    EXPECT_TRUE(same_bits(a.hazard_end_s_m, r.advice.hazard.end_s_m));
+    EXPECT_TRUE(same_bits(a.hazard_binding_s_m, r.advice.hazard.binding_s_m));
+    EXPECT_TRUE(same_bits(a.hazard_safe_speed_mps, r.advice.hazard.recommended_speed_mps));
+    EXPECT_TRUE(same_bits(a.envelope_low_mps, r.advice.envelope_low_mps));
+    EXPECT_TRUE(same_bits(a.envelope_medium_mps, r.advice.envelope_medium_mps));
+    EXPECT_TRUE(same_bits(a.envelope_strong_mps, r.advice.envelope_strong_mps));
+    EXPECT_TRUE(same_bits(a.s_m, s));
+    EXPECT_TRUE(same_bits(a.speed_mps, st.speed_mps));
+    EXPECT_TRUE(same_bits(a.ax_mps2, st.ax_mps2));
     if (k == 40) {
+      EXPECT_TRUE(a.hazard_ahead);
+      EXPECT_LT(a.hazard_safe_speed_mps, st.speed_mps);
       // The test reaches the circle: a real exceedance ahead, so the comparison means something.
       EXPECT_TRUE(a.exceedance_ahead);
       EXPECT_GT(a.peak_util, 1.0);
@@ -333,6 +363,16 @@ TEST(RiskEstimatorCore, StatusMappingAndCaps) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].safe_speed_mps, kUnboundedSafeSpeed_mps);
   EXPECT_EQ(out[0].required_decel_mps2, 0.0);
+  // The advice has no such cap: no hazard, and every hazard field and envelope 0.
+  EXPECT_FALSE(out[0].hazard_ahead);
+  EXPECT_EQ(out[0].hazard_safe_speed_mps, 0.0);
+  EXPECT_EQ(out[0].hazard_end_s_m, 0.0);
+  EXPECT_EQ(out[0].envelope_low_mps, 0.0);
+  EXPECT_EQ(out[0].envelope_medium_mps, 0.0);
+  EXPECT_EQ(out[0].envelope_strong_mps, 0.0);
+  EXPECT_EQ(out[0].hazard_required_decel_mps2, 0.0);
+  EXPECT_EQ(out[0].s_m, 10.0);
+  EXPECT_EQ(out[0].speed_mps, st.speed_mps);
   // A longitudinal demand beyond the ellipse: no admissible lean.
   st = state(1, 2);
   st.ax_mps2 = -9.0;  // about 0.92 g at mu_x 0.9

@@ -68,7 +68,10 @@ TEST(Pipeline, TraceHeaderIsExact) {
             "mu_x_map,mu_y_map,phi_equ_rad,phi_min_rad,phi_max_rad,util_equ_front,util_equ_rear,"
             "util_now_front,util_now_rear,margin_rad,risk_status,preview_exceed_distance_m,"
             "preview_exceed_time_s,preview_peak_util,safe_speed_mps,required_decel_mps2,"
-            "warning_level,warning_cause,recommended_speed_mps\n");
+            "hazard_start_s_m,hazard_end_s_m,hazard_binding_s_m,hazard_safe_speed_mps,"
+            "envelope_low_mps,envelope_medium_mps,envelope_strong_mps,hazard_required_decel_mps2,"
+            "warning_level,warning_cause,recommended_speed_mps,warning_hazard_start_s_m,"
+            "warning_hazard_end_s_m,warning_hazard_distance_m,warning_hazard_end_distance_m\n");
 }
 
 TEST(Pipeline, RowWithoutAssessmentHasEmptyCells) {
@@ -176,7 +179,7 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
   const arbiter::ArbiterNodeConfig node_config = arbiter::read_arbiter_node_config(map);
   map.finish();
   arbiter::Arbiter arb(node_config.arbiter);
-  int strong = 0;
+  int advised = 0;
   for (std::size_t i = 0; i < r.run.rows.size(); ++i) {
     ASSERT_TRUE(r.assessments[i].has_value()) << "row " << i;
     ASSERT_TRUE(r.warnings[i].has_value()) << "row " << i;
@@ -191,10 +194,12 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
     EXPECT_EQ(got.header().source_seq(), i + 1);
     const auto cells = wire::warning_cells(got);
     EXPECT_EQ(cells[0], std::string(wire::to_string(static_cast<msg::WarningLevel>(w.level))));
-    EXPECT_EQ(cells[2], wire::format_double(w.recommended_speed_mps));
-    if (w.level == arbiter::Level::kStrong) ++strong;
+    EXPECT_EQ(got.has_recommendation(), w.has_recommendation) << "row " << i;
+    EXPECT_EQ(cells[2], w.has_recommendation ? wire::format_double(w.recommended_speed_mps) : "");
+    if (w.level != arbiter::Level::kNone && w.has_recommendation) ++advised;
   }
-  EXPECT_GT(strong, 0) << "too fast into the bend must warn STRONG";
+  // Too fast into the bend: the comparison covers warnings that name the hazard.
+  EXPECT_GT(advised, 0) << "too fast into the bend must warn with a recommended speed";
 }
 
 // Warning k acts on the rider from sample k+1, as the plant node applies it in lockstep: a

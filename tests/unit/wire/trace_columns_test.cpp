@@ -57,6 +57,17 @@ TEST(TraceColumns, RiskCellsFollowTheEmptyCellRules) {
   EXPECT_EQ(cell(cells, "preview_exceed_distance_m"), "12");
   EXPECT_EQ(cell(cells, "safe_speed_mps"), "");  // nothing known ahead
   EXPECT_EQ(cell(cells, "required_decel_mps2"), "");
+
+  // The hazard's cells only with a hazard ahead.
+  a.envelope_medium_mps(17.25);
+  a.hazard_safe_speed_mps(15.0);
+  cells = leanguard::wire::risk_cells(a);
+  EXPECT_EQ(cell(cells, "envelope_medium_mps"), "");
+  EXPECT_EQ(cell(cells, "hazard_safe_speed_mps"), "");
+  a.hazard_ahead(true);
+  cells = leanguard::wire::risk_cells(a);
+  EXPECT_EQ(cell(cells, "envelope_medium_mps"), "17.25");
+  EXPECT_EQ(cell(cells, "hazard_safe_speed_mps"), "15");
 }
 
 TEST(TraceColumns, WarningCells) {
@@ -64,9 +75,17 @@ TEST(TraceColumns, WarningCells) {
   w.level(msg::WARNING_STRONG);
   w.cause(msg::CAUSE_CURVE_AHEAD);
   w.recommended_speed_mps(13.5);
-  const auto cells = leanguard::wire::warning_cells(w);
+  w.hazard_end_distance_m(40.0);
+  // No recommendation: no number, whatever the field holds.
+  auto cells = leanguard::wire::warning_cells(w);
   ASSERT_EQ(cells.size(), leanguard::wire::warning_column_names().size());
   EXPECT_EQ(cells[0], "WARNING_STRONG");
   EXPECT_EQ(cells[1], "CAUSE_CURVE_AHEAD");
+  EXPECT_EQ(cells[2], "");
+  EXPECT_EQ(cells[6], "");
+  w.has_recommendation(true);
+  cells = leanguard::wire::warning_cells(w);
   EXPECT_EQ(cells[2], "13.5");
+  EXPECT_EQ(leanguard::wire::warning_column_names()[6], "warning_hazard_end_distance_m");
+  EXPECT_EQ(cells[6], "40");
 }
