@@ -406,6 +406,8 @@ int run(int argc, char** argv) {
   int last_level = -2;
   int max_level = 0;
   std::optional<double> first_strong_s;
+  std::optional<double> first_at_level[4];  // first LOW, MEDIUM, STRONG (index = level)
+  std::size_t level_changes = 0;
   std::vector<std::string> events;
   std::vector<std::string> unknown_columns;
 
@@ -504,6 +506,8 @@ int run(int argc, char** argv) {
       const int level = level_number(warning->level());
       max_level = std::max(max_level, level);
       if (level == 3 && !first_strong_s) first_strong_s = t;
+      if (level >= 1 && !first_at_level[level]) first_at_level[level] = t;
+      if (level != last_level && last_level != -2) ++level_changes;
       if (level != last_level) {
         summary << "warning: vehicle " << key.first << " t = " << fixed(t, 3) << " s  "
                 << wire::to_string(warning->level()) << "  " << wire::to_string(warning->cause());
@@ -562,7 +566,14 @@ int run(int argc, char** argv) {
   if (off_map) head << "off the map: " << off_map << " positions\n";
   const char* level_names[] = {"WARNING_NONE", "WARNING_LOW", "WARNING_MEDIUM", "WARNING_STRONG"};
   head << "max warning level: " << level_names[std::clamp(max_level, 0, 3)] << '\n';
+  for (int level = 1; level <= 2; ++level) {
+    if (first_at_level[level]) {
+      head << "first " << (level == 1 ? "LOW" : "MEDIUM") << " warning at t = "
+           << fixed(*first_at_level[level], 3) << " s\n";
+    }
+  }
   if (first_strong_s) head << "first STRONG warning at t = " << fixed(*first_strong_s, 3) << " s\n";
+  head << "level changes: " << level_changes << '\n';
   std::string text = head.str() + summary.str();
   for (const auto& e : events) text += e + '\n';
   if (events.empty()) text += "loss of control: none\n";

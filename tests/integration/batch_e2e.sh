@@ -10,15 +10,15 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 run="$LG_REPO/launch_scripts/run_batch.sh"
 expected="t_s,x_m,y_m,yaw_rad,s_m,lateral_offset_m,speed_mps,lateral_speed_mps,yaw_rate_radps,ax_mps2,roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad,curvature_1pm,dcurvature_1pm2,bank_rad,mu_x_true,mu_y_true,util_front,util_rear,event"
-full="$expected,desired_roll_rad,target_speed_mps,front_force_n,rear_force_n,rider_torque_nm,mu_x_map,mu_y_map,phi_equ_rad,phi_min_rad,phi_max_rad,util_equ_front,util_equ_rear,util_now_front,util_now_rear,margin_rad,risk_status,preview_exceed_distance_m,preview_exceed_time_s,preview_peak_util,safe_speed_mps,required_decel_mps2,warning_level,warning_cause,recommended_speed_mps"
+full="$expected,desired_roll_rad,target_speed_mps,front_force_n,rear_force_n,rider_torque_nm,mu_x_map,mu_y_map,phi_equ_rad,phi_min_rad,phi_max_rad,util_equ_front,util_equ_rear,util_now_front,util_now_rear,margin_rad,risk_status,preview_exceed_distance_m,preview_exceed_time_s,preview_peak_util,safe_speed_mps,required_decel_mps2,hazard_start_s_m,hazard_end_s_m,hazard_binding_s_m,hazard_safe_speed_mps,envelope_low_mps,envelope_medium_mps,envelope_strong_mps,hazard_required_decel_mps2,warning_level,warning_cause,recommended_speed_mps,warning_hazard_start_s_m,warning_hazard_end_s_m,warning_hazard_distance_m,warning_hazard_end_distance_m"
 
 lg_check "default scenario runs" "$run" "$LG_REPO/config/scenarios/default.yaml" --out "$out/default"
 header="$(head -1 "$out/default/trace.csv")"
 lg_check "exact leading columns" test "${header:0:${#expected}}" = "$expected"
 lg_check "exact header (plant, risk, warning columns)" test "$header" = "$full"
-lg_check "every row has every cell" bash -c "awk -F, 'NF != 47 { exit 1 }' '$out/default/trace.csv'"
+lg_check "every row has every cell" bash -c "awk -F, 'NF != 59 { exit 1 }' '$out/default/trace.csv'"
 lg_check "every row assessed (risk_status set)" bash -c "! tail -n +2 '$out/default/trace.csv' | cut -d, -f39 | grep -qv '^RISK_'"
-lg_check "every row decided (warning_level set)" bash -c "! tail -n +2 '$out/default/trace.csv' | cut -d, -f45 | grep -qv '^WARNING_'"
+lg_check "every row decided (warning_level set)" bash -c "! tail -n +2 '$out/default/trace.csv' | cut -d, -f53 | grep -qv '^WARNING_'"
 rows=$(( $(wc -l < "$out/default/trace.csv") - 1 ))
 lg_check "one row per sample (12001, got $rows)" test "$rows" -eq 12001
 lg_check "no event on the default ride" test -z "$(tail -n +2 "$out/default/trace.csv" | cut -d, -f23 | sort -u | tr -d '\n')"
