@@ -236,8 +236,7 @@ RawDecision classify(const Assessment& a, const Thresholds& t, Level envelope_ca
     // the reason, so the rider's display can say the preview is off); otherwise UNAVAILABLE,
     // because NONE would claim the road ahead is fine.
     if (now_level == Level::kNone)
-      return {Level::kUnavailable, Cause::kNone, UnavailableReason::kHorizonMissing,
-              Level::kNone};
+      return {Level::kUnavailable, Cause::kNone, UnavailableReason::kHorizonMissing, Level::kNone};
     return {now_level, now_cause, UnavailableReason::kHorizonMissing, Level::kNone};
   }
 
@@ -373,12 +372,12 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
 void Arbiter::remember_hazard(Track& track, const Assessment& a, Level envelope_level) {
   if (!a.hazard_ahead) return;
   HazardMemory& h = track.hazard;
-  const bool overlaps = h.active && a.hazard_start_s_m <= h.end_s_m && a.hazard_end_s_m >= h.start_s_m;
+  const bool overlaps =
+      h.active && a.hazard_start_s_m <= h.end_s_m && a.hazard_end_s_m >= h.start_s_m;
   if (!h.active) {
     // A hazard becomes the warning's once a level's envelope asks for action on it.
     if (rank(envelope_level) < rank(Level::kLow)) return;
-    h = {true, a.hazard_start_s_m, a.hazard_end_s_m, a.hazard_binding_s_m,
-         a.hazard_safe_speed_mps};
+    h = {true, a.hazard_start_s_m, a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps};
     return;
   }
   // The same hazard seen again (its stretch shrinks as the rider slows), or another one that

@@ -122,9 +122,9 @@ struct Warning {
   // preview is unavailable and the level comes from the current state alone.
   UnavailableReason reason = UnavailableReason::kNone;
   double recommended_speed_mps = 0.0;  // the hazard's safe speed; 0 without a recommendation
-  double binding_distance_m = 0.0;     // to the hazard's binding point (else the exceedance); 0: none
-  double time_to_binding_s = 0.0;      // at the current speed; 0: none
-  double level_since_s = 0.0;          // simulation time at which the level began
+  double binding_distance_m = 0.0;  // to the hazard's binding point (else the exceedance); 0: none
+  double time_to_binding_s = 0.0;   // at the current speed; 0: none
+  double level_since_s = 0.0;       // simulation time at which the level began
   std::uint32_t level_changes = 0;
   // The hazard the warning names, held until the vehicle is past its end.
   bool has_recommendation = false;

@@ -77,8 +77,8 @@ Thresholds read_thresholds(config::YamlMap& map) {
     check_order(*m, "utilization", weaker->utilization, l->utilization, Order::kRise, weaker_name);
     check_order(*m, "exceedance_time_s", weaker->exceedance_time_s, l->exceedance_time_s,
                 Order::kFall, weaker_name);
-    check_order(*m, "reaction_time_s", weaker->reaction_time_s, l->reaction_time_s,
-                Order::kNotRise, weaker_name);
+    check_order(*m, "reaction_time_s", weaker->reaction_time_s, l->reaction_time_s, Order::kNotRise,
+                weaker_name);
     check_order(*m, "deceleration_mps2", weaker->deceleration_mps2, l->deceleration_mps2,
                 Order::kNotFall, weaker_name);
     check_order(*m, "hazard_utilization", weaker->hazard_utilization, l->hazard_utilization,

@@ -10,7 +10,8 @@
 namespace leanguard::risk {
 
 inline HorizonPoint to_horizon_point(const road::HorizonSample& s) {
-  return {s.s_m, s.curvature_1pm, s.dcurvature_ds_1pm2, s.bank_rad, s.mu_x, s.mu_y, s.speed_limit_mps};
+  return {s.s_m,  s.curvature_1pm, s.dcurvature_ds_1pm2, s.bank_rad,
+          s.mu_x, s.mu_y,          s.speed_limit_mps};
 }
 
 inline std::vector<HorizonPoint> to_horizon_points(const road::Horizon& horizon) {

@@ -322,8 +322,7 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
   out.status = RiskStatus::kOk;
   const double u = point.speed_mps;
   // Lateral utilization of the present state (point mass: kappa u^2 against g mu_y).
-  const double lateral_now =
-      std::abs(point.curvature_1pm) * u * u / (detail::kG * point.mu_y_max);
+  const double lateral_now = std::abs(point.curvature_1pm) * u * u / (detail::kG * point.mu_y_max);
   const EnvelopeLevel* levels[3] = {&advice.low, &advice.medium, &advice.strong};
   double envelope[3] = {kInfinity, kInfinity, kInfinity};
   bool in_stretch = false;

@@ -43,14 +43,33 @@ Assessment invalid_assessment(const StateSample& state, HorizonStatus horizon_st
 }
 
 bool all_finite(const Assessment& a) {
-  const double fields[] = {
-      a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
-      a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
-      a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
-      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
-      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps, a.envelope_low_mps,
-      a.envelope_medium_mps, a.envelope_strong_mps, a.hazard_required_decel_mps2};
+  const double fields[] = {a.mu_x_map,
+                           a.mu_y_map,
+                           a.phi_equ_rad,
+                           a.phi_min_rad,
+                           a.phi_max_rad,
+                           a.util_equ_front,
+                           a.util_equ_rear,
+                           a.util_now_front,
+                           a.util_now_rear,
+                           a.margin_rad,
+                           a.exceed_distance_m,
+                           a.exceed_time_s,
+                           a.peak_util,
+                           a.peak_distance_m,
+                           a.safe_speed_mps,
+                           a.required_decel_mps2,
+                           a.s_m,
+                           a.speed_mps,
+                           a.ax_mps2,
+                           a.hazard_start_s_m,
+                           a.hazard_end_s_m,
+                           a.hazard_binding_s_m,
+                           a.hazard_safe_speed_mps,
+                           a.envelope_low_mps,
+                           a.envelope_medium_mps,
+                           a.envelope_strong_mps,
+                           a.hazard_required_decel_mps2};
   return std::all_of(std::begin(fields), std::end(fields),
                      [](double x) { return std::isfinite(x); });
 }
@@ -150,9 +169,8 @@ PreviewWindow preview_window(const HorizonInput* horizon, double s_m, double pre
     if (s < s_m) continue;
     if (s > end_m) break;
     const HorizonSampleValue& h = horizon->samples[i];
-    w.points.push_back(
-        {s, h.curvature_1pm, h.dcurvature_ds_1pm2, h.bank_rad, h.mu_x_map, h.mu_y_map,
-         h.speed_limit_mps});
+    w.points.push_back({s, h.curvature_1pm, h.dcurvature_ds_1pm2, h.bank_rad, h.mu_x_map,
+                        h.mu_y_map, h.speed_limit_mps});
   }
   return w;
 }
@@ -174,9 +192,9 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
 }
 
 Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::AssessmentOptions& options,
-                         const risk::AdviceOptions& advice, double preview_length_m, const StateSample& state,
-                         const PositionSample& position, const HorizonInput* horizon,
-                         CoreEvents* events) {
+                         const risk::AdviceOptions& advice, double preview_length_m,
+                         const StateSample& state, const PositionSample& position,
+                         const HorizonInput* horizon, CoreEvents* events) {
   // Off the map the position carries no road (zeros): nothing ahead is known either.
   const bool on_map = position.status == MatchStatus::kOnMap;
   const PreviewWindow window =
@@ -342,8 +360,7 @@ void RiskEstimatorCore::release_ready(std::uint32_t vehicle_id, Track& t,
       }
     }
     out.push_back(assess_joined(vehicle, config_.options, config_.advice, config_.preview_length_m,
-                                j.state,
-                                j.position, horizon, &events_));
+                                j.state, j.position, horizon, &events_));
     t.waiting.pop_front();
   }
 }

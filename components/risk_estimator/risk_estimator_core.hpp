@@ -220,9 +220,9 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
 // Section 7 now and section 8 over the window, mapped to the wire's content with the caps.
 // What RiskEstimatorCore publishes for a joined pair whose horizon is `horizon` (nullptr: none).
 Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::AssessmentOptions& options,
-                         const risk::AdviceOptions& advice, double preview_length_m, const StateSample& state,
-                         const PositionSample& position, const HorizonInput* horizon,
-                         CoreEvents* events = nullptr);
+                         const risk::AdviceOptions& advice, double preview_length_m,
+                         const StateSample& state, const PositionSample& position,
+                         const HorizonInput* horizon, CoreEvents* events = nullptr);
 
 // Returns the first offending field's name, or nullptr when the sample is plausible.
 const char* find_invalid_field(const StateSample& s, const ValidationLimits& limits);

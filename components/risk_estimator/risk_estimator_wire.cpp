@@ -89,8 +89,8 @@ void to_input(const msg::RoadHorizon& h, HorizonInput& out) {
   out.samples.resize(h.samples().size());
   for (std::size_t i = 0; i < out.samples.size(); ++i) {
     const msg::HorizonSample& in = h.samples()[i];
-    out.samples[i] = {in.curvature_1pm(), in.dcurvature_1pm2(), in.bank_rad(), in.mu_x_map(),
-                      in.mu_y_map(), in.speed_limit_mps()};
+    out.samples[i] = {in.curvature_1pm(), in.dcurvature_1pm2(), in.bank_rad(),
+                      in.mu_x_map(),      in.mu_y_map(),        in.speed_limit_mps()};
   }
 }
 

@@ -518,8 +518,8 @@ int run(int argc, char** argv) {
           // The lead: time to the hazard's start at the present speed.
           const double lead = speed > 0.0 ? warning->hazard_distance_m() / speed : 0.0;
           summary << "  lead " << fixed(lead, 2) << " s before the hazard ("
-                  << fixed(warning->hazard_distance_m(), 1) << " m ahead, s = "
-                  << fixed(warning->hazard_start_s_m(), 1) << " .. "
+                  << fixed(warning->hazard_distance_m(), 1)
+                  << " m ahead, s = " << fixed(warning->hazard_start_s_m(), 1) << " .. "
                   << fixed(warning->hazard_end_s_m(), 1) << " m), recommended "
                   << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h at "
                   << fixed(speed * 3.6, 1) << " km/h";
@@ -568,8 +568,8 @@ int run(int argc, char** argv) {
   head << "max warning level: " << level_names[std::clamp(max_level, 0, 3)] << '\n';
   for (int level = 1; level <= 2; ++level) {
     if (first_at_level[level]) {
-      head << "first " << (level == 1 ? "LOW" : "MEDIUM") << " warning at t = "
-           << fixed(*first_at_level[level], 3) << " s\n";
+      head << "first " << (level == 1 ? "LOW" : "MEDIUM")
+           << " warning at t = " << fixed(*first_at_level[level], 3) << " s\n";
     }
   }
   if (first_strong_s) head << "first STRONG warning at t = " << fixed(*first_strong_s, 3) << " s\n";

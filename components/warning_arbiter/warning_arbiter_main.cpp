@@ -197,9 +197,9 @@ int run(int argc, char** argv) {
         node_config.thresholds_file.empty() ? "built-in" : node_config.thresholds_file,
         level_text(node_config.arbiter.thresholds.low),
         level_text(node_config.arbiter.thresholds.medium),
-        level_text(node_config.arbiter.thresholds.strong),
-        node_config.arbiter.thresholds.hold_s, node_config.arbiter.thresholds.min_on_time_s,
-        node_config.heartbeat_period_s, node_config.arbiter.supervision.risk_deadline_s,
+        level_text(node_config.arbiter.thresholds.strong), node_config.arbiter.thresholds.hold_s,
+        node_config.arbiter.thresholds.min_on_time_s, node_config.heartbeat_period_s,
+        node_config.arbiter.supervision.risk_deadline_s,
         node_config.arbiter.supervision.state_deadline_s);
     // Wake often enough that a deadline or a heartbeat is late by at most a quarter of it.
     const double tick_s =

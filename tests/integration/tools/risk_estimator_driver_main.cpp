@@ -295,14 +295,14 @@ class Driver {
         hazard ? advice.envelope_strong_mps : 0.0,
         hazard ? cap(advice.required_deceleration_mps2, 1.0e3) : 0.0,
     };
-    const double got_advice[] = {a.hazard_start_s_m(),      a.hazard_end_s_m(),
-                                 a.hazard_binding_s_m(),    a.hazard_safe_speed_mps(),
-                                 a.envelope_low_mps(),      a.envelope_medium_mps(),
-                                 a.envelope_strong_mps(),   a.hazard_required_decel_mps2()};
-    const char* advice_names[] = {"hazard_start_s_m",      "hazard_end_s_m",
-                                  "hazard_binding_s_m",    "hazard_safe_speed_mps",
-                                  "envelope_low_mps",      "envelope_medium_mps",
-                                  "envelope_strong_mps",   "hazard_required_decel_mps2"};
+    const double got_advice[] = {a.hazard_start_s_m(),    a.hazard_end_s_m(),
+                                 a.hazard_binding_s_m(),  a.hazard_safe_speed_mps(),
+                                 a.envelope_low_mps(),    a.envelope_medium_mps(),
+                                 a.envelope_strong_mps(), a.hazard_required_decel_mps2()};
+    const char* advice_names[] = {"hazard_start_s_m",    "hazard_end_s_m",
+                                  "hazard_binding_s_m",  "hazard_safe_speed_mps",
+                                  "envelope_low_mps",    "envelope_medium_mps",
+                                  "envelope_strong_mps", "hazard_required_decel_mps2"};
     for (std::size_t i = 0; i < std::size(got_advice); ++i) {
       if (!same_bits(got_advice[i], expected_advice[i])) {
         char text[160];
@@ -685,8 +685,9 @@ int run(int argc, char** argv) {
         "hazard), %zu horizons; horizon OK/MISSING/STALE/SHORT %zu/%zu/%zu/%zu\n",
         vehicles, static_cast<unsigned long long>(samples),
         road_map_loop ? " via road_map" : " + marks + invalid", driver.assessments(),
-        driver.bits_compared(), driver.exceedances(), driver.hazards(), horizons_sent, marks[msg::HORIZON_OK],
-        marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE], marks[msg::HORIZON_SHORT]);
+        driver.bits_compared(), driver.exceedances(), driver.hazards(), horizons_sent,
+        marks[msg::HORIZON_OK], marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE],
+        marks[msg::HORIZON_SHORT]);
     const auto& lat = driver.latencies_us();
     std::printf(
         "risk_estimator_driver: state publish -> assessment received p50 %.0f us, p99 %.0f us, "

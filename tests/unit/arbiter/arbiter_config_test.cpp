@@ -102,9 +102,9 @@ TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {
 }
 
 TEST(ArbiterConfig, ReadsEveryKey) {
-  const Thresholds t =
-      read(kGood + "min_on_time_s: 0.25\nhold_s: 0.5\nlongitudinal_lean_max_rad: 0.2\n"
-                   "ellipse_share: 0.5\n");
+  const Thresholds t = read(kGood +
+                            "min_on_time_s: 0.25\nhold_s: 0.5\nlongitudinal_lean_max_rad: 0.2\n"
+                            "ellipse_share: 0.5\n");
   EXPECT_EQ(t.medium.deceleration_mps2, 3.5);
   EXPECT_EQ(t.medium.reaction_time_s, 1.5);
   EXPECT_EQ(t.medium.hazard_utilization, 0.85);
@@ -119,8 +119,8 @@ TEST(ArbiterConfig, UnknownKeyIsLocated) {
   EXPECT_EQ(e.line(), 19);
   EXPECT_EQ(e.key(), "hold_time_s");
   EXPECT_NE(e.reason().find("unknown key"), std::string::npos) << e.what();
-  e = error_of(replace(kGood, "  deceleration_mps2: 3.5\n",
-                       "  deceleration_mps2: 3.5\n  colour: red\n"));
+  e = error_of(
+      replace(kGood, "  deceleration_mps2: 3.5\n", "  deceleration_mps2: 3.5\n  colour: red\n"));
   EXPECT_EQ(e.line(), 12);
   EXPECT_EQ(e.key(), "medium.colour");
 }

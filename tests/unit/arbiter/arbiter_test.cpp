@@ -268,13 +268,11 @@ TEST(Arbiter, MinimumOnTime) {
   EXPECT_EQ(w.level, Level::kNone);
 }
 
-// config/scenarios/too_fast_bend.yaml (issue 6, docs/arbiter.md section 3): LOW for a curve
-// ahead from t = 0, the rider brakes from t = 1.0 (so the preview, which holds ax, sees no
-// exceedance and the inputs ask for NONE), LOW drops to NONE once the hold (1 s) and the
-// minimum on-time (1.5 s) have passed, at t = 2.0; the rider releases the brake and accelerates,
-// the preview finds the exceedance again 2.1 s ahead and MEDIUM follows on the next sample.
-// Section 9's rules as written: the drop needs its hold, the rise needs nothing (there is no
-// minimum off-time), so the 5 ms NONE between LOW and MEDIUM is intended, not a glitch.
+// The hysteresis rules on the current-ax exceedance alone (no hazard at the steady safe speed,
+// so no held advice): LOW from t = 0, the inputs ask for NONE from t = 1.0, LOW drops to NONE
+// once the hold (1 s) and the minimum on-time (1.5 s) have passed, at t = 2.0; an exceedance
+// 2.1 s ahead on the next sample gives MEDIUM at once (the rise needs no hold, and there is no
+// minimum off-time). With a hazard the held advice keeps LOW instead (ArbiterRide).
 TEST(Arbiter, DeEscalationAfterTheHoldThenImmediateEscalation) {
   constexpr double dt = 0.005;  // 200 Hz, the scenario's rate
   auto at = [&](std::uint64_t k, Assessment a) {

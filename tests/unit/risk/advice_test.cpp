@@ -165,18 +165,19 @@ TEST(RiskAdvice, FastPathEqualsBruteForceOverEveryPoint) {
       above_target.push_back(ra.utilization_equ.max() > advice.low.hazard_utilization);
       for (int i = 0; i < 3; ++i) {
         // Solved from a crawl upward: the first crossing, whatever the present speed.
-        const double vs = lr::safe_speed_mps(v, p, now.chest_lean_rad,
-                                             levels[i]->hazard_utilization, 1.0);
+        const double vs =
+            lr::safe_speed_mps(v, p, now.chest_lean_rad, levels[i]->hazard_utilization, 1.0);
         if (i == 0 && vs < u) lowest = std::min(lowest, vs);
-        const double a = std::min(levels[i]->deceleration_mps2, advice.ellipse_share * kG * 1.0 *
-                                                                    std::min(1.0, p.mu_x));
-        brute[i] = std::min(brute[i], std::isfinite(vs) ? envelope_by_bisection(
-                                                              vs, p.s_m - 100.0,
-                                                              levels[i]->reaction_time_s, a)
-                                                        : brute[i]);
+        const double a = std::min(levels[i]->deceleration_mps2,
+                                  advice.ellipse_share * kG * 1.0 * std::min(1.0, p.mu_x));
+        brute[i] = std::min(
+            brute[i], std::isfinite(vs)
+                          ? envelope_by_bisection(vs, p.s_m - 100.0, levels[i]->reaction_time_s, a)
+                          : brute[i]);
       }
     }
-    const bool any = std::any_of(above_target.begin(), above_target.end(), [](bool b) { return b; });
+    const bool any =
+        std::any_of(above_target.begin(), above_target.end(), [](bool b) { return b; });
     ASSERT_EQ(r.hazard_ahead, any) << "u " << u;
     if (!any) continue;
     EXPECT_NEAR(r.envelope_low_mps, brute[0], 1e-5) << "u " << u;

@@ -98,37 +98,91 @@ void expect_identical(const Assessment& a, const Assessment& b) {
   EXPECT_EQ(a.horizon_status, b.horizon_status);
   EXPECT_EQ(a.exceedance_ahead, b.exceedance_ahead);
   EXPECT_EQ(a.hazard_ahead, b.hazard_ahead);
-  const double fa[] = {
-      a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
-      a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
-      a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
-      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
-      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps,
-      a.envelope_low_mps, a.envelope_medium_mps, a.envelope_strong_mps,
-      a.hazard_required_decel_mps2};
-  const double fb[] = {
-      b.mu_x_map,      b.mu_y_map,        b.phi_equ_rad,       b.phi_min_rad,
-      b.phi_max_rad,   b.util_equ_front,  b.util_equ_rear,     b.util_now_front,
-      b.util_now_rear, b.margin_rad,      b.exceed_distance_m, b.exceed_time_s,
-      b.peak_util,     b.peak_distance_m, b.safe_speed_mps,    b.required_decel_mps2,
-      b.s_m,           b.speed_mps,       b.ax_mps2,           b.hazard_start_s_m,
-      b.hazard_end_s_m, b.hazard_binding_s_m, b.hazard_safe_speed_mps,
-      b.envelope_low_mps, b.envelope_medium_mps, b.envelope_strong_mps,
-      b.hazard_required_decel_mps2};
+  const double fa[] = {a.mu_x_map,
+                       a.mu_y_map,
+                       a.phi_equ_rad,
+                       a.phi_min_rad,
+                       a.phi_max_rad,
+                       a.util_equ_front,
+                       a.util_equ_rear,
+                       a.util_now_front,
+                       a.util_now_rear,
+                       a.margin_rad,
+                       a.exceed_distance_m,
+                       a.exceed_time_s,
+                       a.peak_util,
+                       a.peak_distance_m,
+                       a.safe_speed_mps,
+                       a.required_decel_mps2,
+                       a.s_m,
+                       a.speed_mps,
+                       a.ax_mps2,
+                       a.hazard_start_s_m,
+                       a.hazard_end_s_m,
+                       a.hazard_binding_s_m,
+                       a.hazard_safe_speed_mps,
+                       a.envelope_low_mps,
+                       a.envelope_medium_mps,
+                       a.envelope_strong_mps,
+                       a.hazard_required_decel_mps2};
+  const double fb[] = {b.mu_x_map,
+                       b.mu_y_map,
+                       b.phi_equ_rad,
+                       b.phi_min_rad,
+                       b.phi_max_rad,
+                       b.util_equ_front,
+                       b.util_equ_rear,
+                       b.util_now_front,
+                       b.util_now_rear,
+                       b.margin_rad,
+                       b.exceed_distance_m,
+                       b.exceed_time_s,
+                       b.peak_util,
+                       b.peak_distance_m,
+                       b.safe_speed_mps,
+                       b.required_decel_mps2,
+                       b.s_m,
+                       b.speed_mps,
+                       b.ax_mps2,
+                       b.hazard_start_s_m,
+                       b.hazard_end_s_m,
+                       b.hazard_binding_s_m,
+                       b.hazard_safe_speed_mps,
+                       b.envelope_low_mps,
+                       b.envelope_medium_mps,
+                       b.envelope_strong_mps,
+                       b.hazard_required_decel_mps2};
   for (std::size_t i = 0; i < std::size(fa); ++i) EXPECT_TRUE(same_bits(fa[i], fb[i])) << i;
 }
 
 bool all_finite(const Assessment& a) {
-  const double f[] = {
-      a.mu_x_map,      a.mu_y_map,        a.phi_equ_rad,       a.phi_min_rad,
-      a.phi_max_rad,   a.util_equ_front,  a.util_equ_rear,     a.util_now_front,
-      a.util_now_rear, a.margin_rad,      a.exceed_distance_m, a.exceed_time_s,
-      a.peak_util,     a.peak_distance_m, a.safe_speed_mps,    a.required_decel_mps2,
-      a.s_m,           a.speed_mps,       a.ax_mps2,           a.hazard_start_s_m,
-      a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps,
-      a.envelope_low_mps, a.envelope_medium_mps, a.envelope_strong_mps,
-      a.hazard_required_decel_mps2};
+  const double f[] = {a.mu_x_map,
+                      a.mu_y_map,
+                      a.phi_equ_rad,
+                      a.phi_min_rad,
+                      a.phi_max_rad,
+                      a.util_equ_front,
+                      a.util_equ_rear,
+                      a.util_now_front,
+                      a.util_now_rear,
+                      a.margin_rad,
+                      a.exceed_distance_m,
+                      a.exceed_time_s,
+                      a.peak_util,
+                      a.peak_distance_m,
+                      a.safe_speed_mps,
+                      a.required_decel_mps2,
+                      a.s_m,
+                      a.speed_mps,
+                      a.ax_mps2,
+                      a.hazard_start_s_m,
+                      a.hazard_end_s_m,
+                      a.hazard_binding_s_m,
+                      a.hazard_safe_speed_mps,
+                      a.envelope_low_mps,
+                      a.envelope_medium_mps,
+                      a.envelope_strong_mps,
+                      a.hazard_required_decel_mps2};
   for (double x : f) {
     if (!std::isfinite(x)) return false;
   }
@@ -139,10 +193,9 @@ bool preview_zero(const Assessment& a) {
   return !a.exceedance_ahead && a.exceed_distance_m == 0.0 && a.exceed_time_s == 0.0 &&
          a.peak_util == 0.0 && a.peak_distance_m == 0.0 && a.safe_speed_mps == 0.0 &&
          a.required_decel_mps2 == 0.0 && !a.hazard_ahead && a.hazard_start_s_m == 0.0 &&
-         a.hazard_end_s_m == 0.0 && a.hazard_binding_s_m == 0.0 &&
-         a.hazard_safe_speed_mps == 0.0 && a.envelope_low_mps == 0.0 &&
-         a.envelope_medium_mps == 0.0 && a.envelope_strong_mps == 0.0 &&
-         a.hazard_required_decel_mps2 == 0.0;
+         a.hazard_end_s_m == 0.0 && a.hazard_binding_s_m == 0.0 && a.hazard_safe_speed_mps == 0.0 &&
+         a.envelope_low_mps == 0.0 && a.envelope_medium_mps == 0.0 &&
+         a.envelope_strong_mps == 0.0 && a.hazard_required_decel_mps2 == 0.0;
 }
 
 TEST(RiskEstimatorCore, JoinsStateAndPositionInEitherOrder) {
