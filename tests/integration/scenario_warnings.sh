@@ -4,8 +4,11 @@
 #     too_fast_bend_no_reaction.yaml: config/scenarios/too_fast_bend.yaml with warning_reaction
 #     disabled, so the ride reaches its loss of grip with the warnings in the loop): the plant
 #     reports a loss-of-control event, and a STRONG warning came at least 2 s before it.
-#  2. config/scenarios/too_fast_bend.yaml as shipped (the rider reacts to warnings): a STRONG
-#     warning is given; whether the reaction avoids the loss of control is reported.
+#  2. config/scenarios/too_fast_bend.yaml as shipped (the rider reacts to warnings): a warning
+#     names the bend before the vehicle reaches it (the bend starts at s = 100 m, 4 s at 90 km/h)
+#     with a recommended speed below the speed, and the ride has at most two level changes (one
+#     hazard: NONE -> LOW -> NONE; a rider who reacts is not escalated, docs/arbiter.md section
+#     3); whether the reaction avoids the loss of control is reported.
 #  3. the default ride (well within grip): nothing above LOW, no loss of control.
 # After each run no process it started is left running.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -23,8 +26,16 @@ lg_check "no_reaction: STRONG warning (t = ${strong_t:-none} s) at least 2 s bef
 
 # 2. As shipped: the rider reacts.
 run_scenario too_fast_bend "$LG_REPO/config/scenarios/too_fast_bend.yaml" lockstep --no-plots
-strong_t=$(summary_value '^first STRONG warning at t = \([0-9.]*\) s')
-lg_check "too_fast_bend: a STRONG warning is given (t = ${strong_t:-none} s)" test -n "$strong_t"
+grep -E '^(warning|loss of control|first|level changes)' "$RUN_OUT/summary.txt" | sed 's/^/    /'
+advice=$(grep -m 1 -E '^warning: .*WARNING_(LOW|MEDIUM|STRONG).*recommended' "$RUN_OUT/summary.txt")
+advice_t=$(sed -n 's/^warning: vehicle 1 t = \([0-9.]*\) s.*/\1/p' <<< "$advice")
+rec=$(sed -n 's/.*recommended \([0-9.]*\) km\/h at \([0-9.]*\) km\/h.*/\1 \2/p' <<< "$advice")
+lg_check "too_fast_bend: a warning names the bend before it (t = ${advice_t:-none} s < 4 s)" \
+  awk -v t="${advice_t:-1e9}" 'BEGIN { exit !(t < 4.0) }'
+lg_check "too_fast_bend: its recommended speed is below the speed (${rec:-none} km/h)" \
+  awk -v r="${rec:-0 0}" 'BEGIN { split(r, x, " "); exit !(x[1] > 0 && x[1] < x[2]) }'
+changes=$(summary_value '^level changes: \([0-9]*\)')
+lg_check "too_fast_bend: at most two level changes (${changes:-none})" test "${changes:-99}" -le 2
 echo "    too_fast_bend (rider reacts): $(grep '^loss of control' "$RUN_OUT/summary.txt")"
 
 # 3. The default ride.
