@@ -308,8 +308,23 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   w.source_seq = a.seq;
   w.source_sim_time_s = a.sim_time_s;
 
-  // The hazard remembered from earlier assessments is behind once the vehicle is past its end.
-  if (track.hazard.active && a.s_m > track.hazard.end_s_m) track.hazard = HazardMemory{};
+  // The hazard remembered from earlier assessments is behind once the vehicle is past its end,
+  // unless the vehicle is still in a curve that asks nearly the advice's utilization: a bend
+  // longer than the preview ends, for the stretch, at the farthest sample seen while the speed
+  // was above its v_safe, and at the advised speed the rest of it shows no hazard. Within
+  // kAdviceHoldShare of the utilization (about 5 % of the speed, utilization ~ u^2) the
+  // advice still binds where the vehicle is, and is extended by the distance of one hold time
+  // (the end the rider is told stays ahead of him while the curve lasts).
+  if (track.hazard.active && a.s_m > track.hazard.end_s_m) {
+    constexpr double kAdviceHoldShare = 0.9;
+    const double steady = std::max(a.util_equ_front, a.util_equ_rear);
+    if (preview_usable(a.horizon_status) && a.status == RiskStatus::kOk &&
+        steady >= kAdviceHoldShare * config_.thresholds.low.hazard_utilization) {
+      track.hazard.end_s_m = a.s_m + a.speed_mps * config_.thresholds.hold_s;
+    } else {
+      track.hazard = HazardMemory{};
+    }
+  }
 
   // A rider already braking hard enough for the hazard is not escalated by the envelopes: the
   // envelopes assume a reaction still to come, and the warning shown has had its effect.

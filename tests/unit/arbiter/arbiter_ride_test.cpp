@@ -48,7 +48,7 @@ struct World {
       a.hazard_ahead = true;
       a.hazard_start_s_m = std::max(start_s_m, std::ceil(s));
       a.hazard_binding_s_m = a.hazard_start_s_m;
-      a.hazard_end_s_m = end_s_m;
+      a.hazard_end_s_m = std::min(end_s_m, std::floor(s + window_m));  // the preview's end
       a.hazard_safe_speed_mps = v_low;
       const double d = a.hazard_start_s_m - s;
       const auto level = [&](const LevelThresholds& l, double v) {
@@ -147,7 +147,12 @@ TEST(ArbiterRide, AReactingRiderGetsOneWarningHeldUntilTheHazardIsBehind) {
   for (std::size_t i = first; i < log.levels.size() && log.s[i] <= world.end_s_m; ++i) {
     ASSERT_TRUE(log.warnings[i].has_recommendation) << "s " << log.s[i];
     EXPECT_EQ(log.warnings[i].recommended_speed_mps, world.v_low);
-    EXPECT_EQ(log.warnings[i].hazard_end_s_m, world.end_s_m);
+    // The end grows with the preview while the speed is above v_safe; the arc is seen whole
+    // before the vehicle enters it.
+    EXPECT_LE(log.warnings[i].hazard_end_s_m, world.end_s_m);
+    if (log.s[i] >= world.start_s_m) {
+      EXPECT_EQ(log.warnings[i].hazard_end_s_m, world.end_s_m);
+    }
     EXPECT_NE(log.levels[i], Level::kNone) << "s " << log.s[i];
   }
   // Once past the end: no advice, and NONE after the hold (1 s) and minimum on-time (1.5 s).
@@ -158,6 +163,29 @@ TEST(ArbiterRide, AReactingRiderGetsOneWarningHeldUntilTheHazardIsBehind) {
     if (log.levels[i] == Level::kNone) cleared = true;
   }
   EXPECT_TRUE(cleared);
+}
+
+TEST(ArbiterRide, ABendLongerThanThePreviewHoldsTheAdviceToItsEnd) {
+  World world;
+  world.end_s_m = 600.0;  // a 400 m arc: at the advised speed its far part is never a hazard
+  const RideLog log = ride(world, Rider{}, 30.0);
+  EXPECT_EQ(log.max_level, Level::kLow);
+  EXPECT_EQ(log.braking_phases, 1);
+  std::size_t first = 0;
+  while (first < log.levels.size() && log.levels[first] == Level::kNone) ++first;
+  ASSERT_LT(first, log.levels.size());
+  // Held to the arc's end, then (the extension runs one hold time, 1 s at 20 m/s, ahead of the
+  // vehicle) released within 20 m plus a sample after it.
+  bool past = false;
+  for (std::size_t i = first; i < log.levels.size(); ++i) {
+    if (log.s[i] <= world.end_s_m) {
+      ASSERT_TRUE(log.warnings[i].has_recommendation) << "s " << log.s[i];
+    } else if (log.s[i] > world.end_s_m + 20.0 + 0.3) {
+      past = true;
+      EXPECT_FALSE(log.warnings[i].has_recommendation) << "s " << log.s[i];
+    }
+  }
+  EXPECT_TRUE(past);
 }
 
 TEST(ArbiterRide, ARiderWhoDoesNotReactIsEscalatedToStrongInTime) {
