@@ -43,35 +43,8 @@ Assessment invalid_assessment(const StateSample& state, HorizonStatus horizon_st
 }
 
 bool all_finite(const Assessment& a) {
-  const double fields[] = {a.mu_x_map,
-                           a.mu_y_map,
-                           a.phi_equ_rad,
-                           a.phi_min_rad,
-                           a.phi_max_rad,
-                           a.util_equ_front,
-                           a.util_equ_rear,
-                           a.util_now_front,
-                           a.util_now_rear,
-                           a.margin_rad,
-                           a.exceed_distance_m,
-                           a.exceed_time_s,
-                           a.peak_util,
-                           a.peak_distance_m,
-                           a.safe_speed_mps,
-                           a.required_decel_mps2,
-                           a.s_m,
-                           a.speed_mps,
-                           a.ax_mps2,
-                           a.hazard_start_s_m,
-                           a.hazard_end_s_m,
-                           a.hazard_binding_s_m,
-                           a.hazard_safe_speed_mps,
-                           a.envelope_low_mps,
-                           a.envelope_medium_mps,
-                           a.envelope_strong_mps,
-                           a.hazard_required_decel_mps2};
-  return std::all_of(std::begin(fields), std::end(fields),
-                     [](double x) { return std::isfinite(x); });
+  const auto fields = numbers(a);
+  return std::all_of(fields.begin(), fields.end(), [](double x) { return std::isfinite(x); });
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 // A joined pair whose horizon has not arrived yet waits for it (road_map writes the horizon
 // before the position, but DDS does not order samples across topics).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -132,6 +133,38 @@ struct Assessment {
   double envelope_strong_mps = 0.0;
   double hazard_required_decel_mps2 = 0.0;
 };
+
+// Every number of an assessment, in declaration order (the one list of them: the final
+// finiteness check and the tests' comparisons use it).
+inline std::array<double, 27> numbers(const Assessment& a) {
+  return {a.mu_x_map,
+          a.mu_y_map,
+          a.phi_equ_rad,
+          a.phi_min_rad,
+          a.phi_max_rad,
+          a.util_equ_front,
+          a.util_equ_rear,
+          a.util_now_front,
+          a.util_now_rear,
+          a.margin_rad,
+          a.exceed_distance_m,
+          a.exceed_time_s,
+          a.peak_util,
+          a.peak_distance_m,
+          a.safe_speed_mps,
+          a.required_decel_mps2,
+          a.s_m,
+          a.speed_mps,
+          a.ax_mps2,
+          a.hazard_start_s_m,
+          a.hazard_end_s_m,
+          a.hazard_binding_s_m,
+          a.hazard_safe_speed_mps,
+          a.envelope_low_mps,
+          a.envelope_medium_mps,
+          a.envelope_strong_mps,
+          a.hazard_required_decel_mps2};
+}
 
 // Caps for the library's infinities (the wire carries no infinity, consumers compare numbers):
 // no speed up to the library's search bound reaches the target (a straight) -> that bound;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/config_error.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
 
@@ -45,6 +46,13 @@ TEST(RiskEstimatorConfig, ShippedConfigLoadsItsVehicle) {
   EXPECT_EQ(config.core.options.utilization_target, 1.0);
   EXPECT_EQ(config.core.options.split, risk::LongitudinalSplit::kPaper);
   EXPECT_EQ(config.core.join_buffer_size, 8u);
+  // The envelopes come from the arbiter's file, the one home of the warning levels.
+  EXPECT_EQ(config.thresholds_file, kSource + "/config/risk.yaml");
+  const arbiter::Thresholds levels = arbiter::load_thresholds_file(kSource + "/config/risk.yaml");
+  EXPECT_EQ(config.core.advice.low.reaction_time_s, levels.low.reaction_time_s);
+  EXPECT_EQ(config.core.advice.medium.deceleration_mps2, levels.medium.deceleration_mps2);
+  EXPECT_EQ(config.core.advice.strong.hazard_utilization, levels.strong.hazard_utilization);
+  EXPECT_EQ(config.core.advice.ellipse_share, levels.ellipse_share);
   EXPECT_NO_THROW(RiskEstimatorCore{config.core});
 }
 
@@ -104,6 +112,7 @@ TEST(RiskEstimatorConfig, MistakesAreLocatedAtTheirKey) {
        ""},
       {"join_buffer_size: 0\n", 1, "join_buffer_size", ""},
       {"vehicle_file: no_such.yaml\n", 1, "vehicle_file", "no such file"},
+      {"risk_thresholds_file: no_such.yaml\n", 1, "risk_thresholds_file", "no such file"},
       {"vehicle_overrides:\n  - vehicle_id: 3\n", 2, "vehicle_overrides[0].vehicle_file",
        "missing"},
       {"vehicle_overrides:\n  - vehicle_id: -1\n    vehicle_file: ../vehicles/paper.yaml\n", 2,
