@@ -65,16 +65,18 @@ arbiter::Assessment scripted(std::uint32_t vehicle, std::uint64_t k) {
   a.peak_distance_m = 60.0 + 40.0 * std::sin(phase);
   a.safe_speed_mps = 15.0 + 5.0 * std::cos(phase);
   a.required_decel_mps2 = std::max(0.0, 3.0 * std::sin(1.7 * phase) + 1.0);
-  // Moving at 20 m/s; a hazard 50-80 m ahead comes and goes, its envelopes swinging around the
-  // speed, the rider braking or not.
+  // Moving at 20 m/s past a 30 m hazard every 200 m of road (seen when its envelopes ask, so
+  // it comes and goes), the envelopes swinging around the speed, the rider braking or not.
   a.s_m = 20.0 * t;
   a.speed_mps = 20.0;
   a.ax_mps2 = -2.0 * std::sin(phase);
+  double start = 200.0 * std::floor(a.s_m / 200.0) + 100.0;
+  if (a.s_m > start + 30.0) start += 200.0;
   if (std::cos(0.9 * phase) > 0.0) {
     a.hazard_ahead = true;
-    a.hazard_start_s_m = a.s_m + 50.0;
-    a.hazard_binding_s_m = a.s_m + 60.0;
-    a.hazard_end_s_m = a.s_m + 80.0;
+    a.hazard_start_s_m = std::max(start, a.s_m);
+    a.hazard_binding_s_m = std::max(start + 10.0, a.s_m);
+    a.hazard_end_s_m = start + 30.0;
     a.hazard_safe_speed_mps = 15.0;
     a.envelope_low_mps = 20.0 - 3.0 * (1.0 + std::sin(1.3 * phase));
     a.envelope_medium_mps = std::min(20.0, a.envelope_low_mps + 1.5);
