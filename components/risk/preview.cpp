@@ -287,6 +287,24 @@ bool same_road(const HorizonPoint& a, const HorizonPoint& b) {
          a.bank_rad == b.bank_rad && a.mu_x == b.mu_x && a.mu_y == b.mu_y;
 }
 
+// A cheap first pre-check: the point-mass steady demand at speed u, with the bank taken at its
+// worst (adding g |sin b| to the lateral demand and lowering the normal load by a_y |sin b|),
+// is below kPointMassShare of the target. The full model's steady utilization differs from the
+// point mass's by the leaned masses' r^2 terms, the tyre width, wheel spin and the chest (a few
+// per cent, docs/model.md section 7): a sample this far inside cannot bind and is not solved.
+constexpr double kPointMassShare = 0.7;
+
+bool far_within_target(const HorizonPoint& h, double u, double target) {
+  const double lateral = std::abs(h.curvature_1pm) * u * u;
+  double demand = lateral, normal = detail::kG;
+  if (h.bank_rad != 0.0) {
+    const double sb = std::abs(std::sin(h.bank_rad));
+    demand += detail::kG * sb;
+    normal = detail::kG * std::cos(h.bank_rad) - lateral * sb;
+  }
+  return normal > 0.0 && demand < kPointMassShare * target * h.mu_y * normal;
+}
+
 // v_safe of one sample at each level's hazard utilization; binds[i]: below the speed.
 struct PointSafeSpeeds {
   double v[3] = {0.0, 0.0, 0.0};
@@ -330,6 +348,8 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
   bool have_reported = false;
   const HorizonPoint* previous = nullptr;
   PointSafeSpeeds speeds;
+  bool warm = false;
+  double warm_phi = 0.0, warm_rate = 0.0;
   const auto close_stretch = [&] {
     if (!in_stretch) return;
     in_stretch = false;
@@ -345,13 +365,28 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
     ++out.points_assessed;
     if (previous == nullptr || !same_road(*previous, h)) {
       speeds = PointSafeSpeeds{};
+      if (far_within_target(h, u, advice.low.hazard_utilization)) {
+        previous = &h;
+        close_stretch();
+        continue;
+      }
       // Pre-check: within a level's utilization at the present speed, that level's v_safe is
       // at least u and the point cannot bind it; only the others need the root find (seeded
       // at u, it finds the crossing below u). Utilization targets rise from LOW to STRONG.
       SteadyProbe probe(vehicle, h, point.chest_lean_rad, options);
-      probe.phi = detail::initial_roll(vehicle.constants(), h.curvature_1pm * u * u, h.bank_rad,
-                                       point.chest_lean_rad);
+      // Warm start from the previous probed sample (the road changes little from one to the
+      // next), else from the point-mass roll.
+      if (warm) {
+        probe.phi = warm_phi;
+        probe.rate = warm_rate;
+      } else {
+        probe.phi = detail::initial_roll(vehicle.constants(), h.curvature_1pm * u * u, h.bank_rad,
+                                         point.chest_lean_rad);
+      }
       const double zeta = u > 0.0 ? probe.utilization_at(u) : 0.0;
+      warm = u > 0.0;
+      warm_phi = probe.phi;
+      warm_rate = probe.rate;
       for (int i = 0; i < 3; ++i) {
         const double target = levels[i]->hazard_utilization;
         if (!(zeta > target)) break;
