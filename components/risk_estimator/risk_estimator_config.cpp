@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "components/arbiter/arbiter_config.hpp"
-#include "sim/model/vehicle_parameters_yaml.hpp"
+#include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
 namespace {
