@@ -41,7 +41,7 @@ sim/rider                    sim/model components/road components/vehicle compon
 sim/scenario                 sim/model sim/integrator sim/rider components/road components/vehicle components/wire components/common/config
 components/plant             sim/model sim/integrator sim/rider sim/scenario components/vehicle components/road components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/road_map          components/road components/common/config components/common/health components/common/dds leanguard_idl
-components/risk_estimator    components/risk components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
+components/risk_estimator    components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
 components/warning_arbiter   components/arbiter components/common/config components/common/health components/common/dds leanguard_idl
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
