@@ -11,6 +11,7 @@
 // A joined pair whose horizon has not arrived yet waits for it (road_map writes the horizon
 // before the position, but DDS does not order samples across topics).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -73,6 +74,7 @@ struct HorizonSampleValue {
   double bank_rad = 0.0;
   double mu_x_map = 0.0;
   double mu_y_map = 0.0;
+  double speed_limit_mps = 0.0;  // 0: none mapped
 };
 
 struct HorizonInput {
@@ -116,7 +118,53 @@ struct Assessment {
   double peak_distance_m = 0.0;
   double safe_speed_mps = 0.0;
   double required_decel_mps2 = 0.0;
+  // Hazard-anchored advice (risk::advise). With hazard_ahead false every hazard field and
+  // envelope is 0: no advice, never a sentinel.
+  double s_m = 0.0;
+  double speed_mps = 0.0;
+  double ax_mps2 = 0.0;
+  bool hazard_ahead = false;
+  double hazard_start_s_m = 0.0;
+  double hazard_end_s_m = 0.0;
+  double hazard_binding_s_m = 0.0;
+  double hazard_safe_speed_mps = 0.0;  // the recommended speed (v_safe capped at the limit)
+  double envelope_low_mps = 0.0;
+  double envelope_medium_mps = 0.0;
+  double envelope_strong_mps = 0.0;
+  double hazard_required_decel_mps2 = 0.0;
 };
+
+// Every number of an assessment, in declaration order (the one list of them: the final
+// finiteness check and the tests' comparisons use it).
+inline std::array<double, 27> numbers(const Assessment& a) {
+  return {a.mu_x_map,
+          a.mu_y_map,
+          a.phi_equ_rad,
+          a.phi_min_rad,
+          a.phi_max_rad,
+          a.util_equ_front,
+          a.util_equ_rear,
+          a.util_now_front,
+          a.util_now_rear,
+          a.margin_rad,
+          a.exceed_distance_m,
+          a.exceed_time_s,
+          a.peak_util,
+          a.peak_distance_m,
+          a.safe_speed_mps,
+          a.required_decel_mps2,
+          a.s_m,
+          a.speed_mps,
+          a.ax_mps2,
+          a.hazard_start_s_m,
+          a.hazard_end_s_m,
+          a.hazard_binding_s_m,
+          a.hazard_safe_speed_mps,
+          a.envelope_low_mps,
+          a.envelope_medium_mps,
+          a.envelope_strong_mps,
+          a.hazard_required_decel_mps2};
+}
 
 // Caps for the library's infinities (the wire carries no infinity, consumers compare numbers):
 // no speed up to the library's search bound reaches the target (a straight) -> that bound;
@@ -153,6 +201,8 @@ struct CoreConfig {
   std::shared_ptr<const risk::RiskVehicle> vehicle;
   std::map<std::uint32_t, std::shared_ptr<const risk::RiskVehicle>> vehicle_overrides;
   risk::AssessmentOptions options;
+  // The warning levels' braking envelopes (from the warning thresholds file, config/risk.yaml).
+  risk::AdviceOptions advice;
   double preview_length_m = 150.0;
   // Unmatched states and positions kept per vehicle and topic; also bounds the joined pairs
   // waiting for their horizon.
@@ -203,9 +253,9 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
 // Section 7 now and section 8 over the window, mapped to the wire's content with the caps.
 // What RiskEstimatorCore publishes for a joined pair whose horizon is `horizon` (nullptr: none).
 Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::AssessmentOptions& options,
-                         double preview_length_m, const StateSample& state,
-                         const PositionSample& position, const HorizonInput* horizon,
-                         CoreEvents* events = nullptr);
+                         const risk::AdviceOptions& advice, double preview_length_m,
+                         const StateSample& state, const PositionSample& position,
+                         const HorizonInput* horizon, CoreEvents* events = nullptr);
 
 // Returns the first offending field's name, or nullptr when the sample is plausible.
 const char* find_invalid_field(const StateSample& s, const ValidationLimits& limits);

@@ -218,6 +218,18 @@ msg::RiskAssessment read_risk(const Row& r) {
   a.peak_distance_m(r.d("peak_distance_m"));
   a.safe_speed_mps(r.d("safe_speed_mps"));
   a.required_decel_mps2(r.d("required_decel_mps2"));
+  a.s_m(r.d("s_m"));
+  a.speed_mps(r.d("speed_mps"));
+  a.hazard_ahead(r.b("hazard_ahead"));
+  a.hazard_start_s_m(r.d("hazard_start_s_m"));
+  a.hazard_end_s_m(r.d("hazard_end_s_m"));
+  a.hazard_binding_s_m(r.d("hazard_binding_s_m"));
+  a.hazard_safe_speed_mps(r.d("hazard_safe_speed_mps"));
+  a.envelope_low_mps(r.d("envelope_low_mps"));
+  a.envelope_medium_mps(r.d("envelope_medium_mps"));
+  a.envelope_strong_mps(r.d("envelope_strong_mps"));
+  a.hazard_required_decel_mps2(r.d("hazard_required_decel_mps2"));
+  a.ax_mps2(r.d("ax_mps2"));
   check_round_trip(a, r);
   return a;
 }
@@ -235,6 +247,11 @@ msg::RiderWarning read_warning(const Row& r) {
   w.level_since_s(r.d("level_since_s"));
   w.level_changes(r.u32("level_changes"));
   w.heartbeat(r.b("heartbeat"));
+  w.has_recommendation(r.b("has_recommendation"));
+  w.hazard_start_s_m(r.d("hazard_start_s_m"));
+  w.hazard_end_s_m(r.d("hazard_end_s_m"));
+  w.hazard_distance_m(r.d("hazard_distance_m"));
+  w.hazard_end_distance_m(r.d("hazard_end_distance_m"));
   check_round_trip(w, r);
   return w;
 }
@@ -388,6 +405,8 @@ int run(int argc, char** argv) {
   int last_level = -2;
   int max_level = 0;
   std::optional<double> first_strong_s;
+  std::optional<double> first_at_level[4];  // first LOW, MEDIUM, STRONG (index = level)
+  std::size_t level_changes = 0;
   std::vector<std::string> events;
   std::vector<std::string> unknown_columns;
 
@@ -486,24 +505,26 @@ int run(int argc, char** argv) {
       const int level = level_number(warning->level());
       max_level = std::max(max_level, level);
       if (level == 3 && !first_strong_s) first_strong_s = t;
+      if (level >= 1 && !first_at_level[level]) first_at_level[level] = t;
+      if (level != last_level && last_level != -2) ++level_changes;
       if (level != last_level) {
-        double lead = warning->time_to_binding_s();
-        if (lead <= 0.0 && speed > 0.0) lead = warning->binding_distance_m() / speed;
         summary << "warning: vehicle " << key.first << " t = " << fixed(t, 3) << " s  "
                 << wire::to_string(warning->level()) << "  " << wire::to_string(warning->cause());
         if (warning->level() == msg::WARNING_UNAVAILABLE) {
           summary << "  " << wire::to_string(warning->unavailable_reason());
         }
-        // A lead time belongs to a warning: NONE's binding point is only the horizon's least
-        // comfortable point, and a lead and a recommended speed there would read as advice.
-        if (warning->level() != msg::WARNING_NONE) {
-          if (warning->binding_distance_m() > 0.0) {
-            summary << "  lead " << fixed(lead, 2) << " s before the binding point ("
-                    << fixed(warning->binding_distance_m(), 1) << " m ahead, recommended "
-                    << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h)";
-          } else {
-            summary << "  no binding point ahead";
-          }
+        if (warning->has_recommendation()) {
+          // The lead: time to the hazard's start at the present speed.
+          const double lead = speed > 0.0 ? warning->hazard_distance_m() / speed : 0.0;
+          summary << "  lead " << fixed(lead, 2) << " s before the hazard ("
+                  << fixed(warning->hazard_distance_m(), 1)
+                  << " m ahead, s = " << fixed(warning->hazard_start_s_m(), 1) << " .. "
+                  << fixed(warning->hazard_end_s_m(), 1) << " m), recommended "
+                  << fixed(warning->recommended_speed_mps() * 3.6, 1) << " km/h at "
+                  << fixed(speed * 3.6, 1) << " km/h";
+        } else if (warning->level() != msg::WARNING_NONE &&
+                   warning->level() != msg::WARNING_UNAVAILABLE) {
+          summary << "  no hazard ahead (the present state itself)";
         }
         summary << '\n';
         last_level = level;
@@ -522,7 +543,7 @@ int run(int argc, char** argv) {
            << (a ? num(std::max(a->util_now_front(), a->util_now_rear())) : nan) << ' '
            << (a ? num(std::max(a->util_equ_front(), a->util_equ_rear())) : nan) << ' '
            << num(speed * 3.6) << ' '
-           << (warning && warning->recommended_speed_mps() > 0.0
+           << (warning && warning->has_recommendation()
                    ? num(warning->recommended_speed_mps() * 3.6)
                    : nan)
            << ' ' << (warning ? std::to_string(level_number(warning->level())) : nan) << '\n';
@@ -544,7 +565,14 @@ int run(int argc, char** argv) {
   if (off_map) head << "off the map: " << off_map << " positions\n";
   const char* level_names[] = {"WARNING_NONE", "WARNING_LOW", "WARNING_MEDIUM", "WARNING_STRONG"};
   head << "max warning level: " << level_names[std::clamp(max_level, 0, 3)] << '\n';
+  for (int level = 1; level <= 2; ++level) {
+    if (first_at_level[level]) {
+      head << "first " << (level == 1 ? "LOW" : "MEDIUM")
+           << " warning at t = " << fixed(*first_at_level[level], 3) << " s\n";
+    }
+  }
   if (first_strong_s) head << "first STRONG warning at t = " << fixed(*first_strong_s, 3) << " s\n";
+  head << "level changes: " << level_changes << '\n';
   std::string text = head.str() + summary.str();
   for (const auto& e : events) text += e + '\n';
   if (events.empty()) text += "loss of control: none\n";
