@@ -145,7 +145,7 @@ if [ "$plots" = 1 ]; then
       echo "set datafile separator ','"
       echo "set datafile missing ''"
       echo "set encoding utf8"
-      echo "set multiplot layout $layout title \"$ftitle   (left turn: roll < 0, MODEL.md sec. 1)\" noenhanced font ',13'"
+      echo "set multiplot layout $layout title \"$ftitle   (left turn: roll < 0, docs/model.md section 1)\" noenhanced font ',13'"
       echo "set grid; set key outside right top box samplen 2 font ',9'"
       echo "set xlabel 'time t (s)'; set ylabel 'roll angle (deg)'"
       echo "set yrange [$yr]"

@@ -1,5 +1,5 @@
 #pragma once
-// The warning arbiter's logic without DDS (MODEL.md section 9, docs/arbiter.md): one state
+// The warning arbiter's logic without DDS (docs/model.md section 9, docs/arbiter.md): one state
 // machine per vehicle turns each risk assessment into a rider warning level NONE, LOW, MEDIUM,
 // STRONG, or UNAVAILABLE when its inputs are missing, stale or invalid.
 //

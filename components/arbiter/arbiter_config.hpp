@@ -48,7 +48,7 @@ Thresholds load_thresholds_file(const std::string& path);
 std::string resolve_thresholds_file(config::YamlMap& map, const char* key);
 
 struct ArbiterNodeConfig {
-  std::string thresholds_file;  // resolved path; empty: built-in defaults (MODEL.md)
+  std::string thresholds_file;  // resolved path; empty: built-in defaults (docs/model.md)
   ArbiterConfig arbiter;
   double heartbeat_period_s = 0.1;
 };

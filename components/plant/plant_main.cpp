@@ -1,8 +1,8 @@
-// plant: the simulated vehicle and rider (SYSTEM.md). Runs one scenario per vehicle with
+// plant: the simulated vehicle and rider (docs/system.md). Runs one scenario per vehicle with
 // scenario::ScenarioStepper, the batch runner's own stepping code, and publishes VehicleState
 // (seq 1, 2, ..., stamped with simulation time) and PlantTruth for every output sample;
 // RiderWarning feeds the virtual rider's warning reaction, RiderCommand overrides its channels
-// while fresh. Timing modes (SYSTEM.md):
+// while fresh. Timing modes (docs/system.md):
 //   realtime  paced on absolute deadlines (clock_nanosleep TIMER_ABSTIME, CLOCK_MONOTONIC),
 //             wake-up lateness in loop_jitter_us, late periods in loop_overruns; optional
 //             SCHED_FIFO and mlockall, reported when not permitted.

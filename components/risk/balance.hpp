@@ -1,7 +1,7 @@
 #pragma once
-// The quasi-static balance of MODEL.md section 7 at one candidate roll, shared by the point
+// The quasi-static balance of docs/model.md section 7 at one candidate roll, shared by the point
 // assessment and the preview (internal header). docs/risk.md derives every term from the
-// plant's equations (docs/model.md sections 3-4) with v = 0, r = kappa u, phi_ddot =
+// plant's equations (docs/model.md sections 2-3) with v = 0, r = kappa u, phi_ddot =
 // phi_r_ddot = 0: for a fixed roll the lateral, yaw and roll equations are linear in
 // (a_y, Fyf, Fyr) and are solved in closed form.
 
@@ -14,7 +14,8 @@
 namespace leanguard::risk::detail {
 
 inline constexpr double kG = model::kGravity_mps2;
-// Search domain of every roll: beyond 80 deg the vehicle has capsized (MODEL.md section 5: 70).
+// Search domain of every roll: beyond 80 deg the vehicle has capsized (docs/model.md section 5:
+// 70).
 inline constexpr double kRollLimit_rad = 1.3962634015954636;
 // Largest reported E (zeta 10), as the plant's kMaxUtilization: a wheel without load.
 inline constexpr double kMaxEllipse = 100.0;
@@ -148,7 +149,7 @@ Balance<T> balance(const PointConstants& k, const T& phi, const P& p, const P& r
   // them (S p^2, Mc lc sin(theta) q2), the bank pulls O down the slope.
   T c_lat = S * (r * r + p * p) + v.mc_lc * st * q2 + v.mass * kG * k.sin_bank;
   if (k.literal_spin) c_lat = c_lat + r * (v.spin_mass * u + v.gyro * r * s);
-  // Yaw: S ax is the leaned CoG decelerating beside the contact line (MODEL.md section 7).
+  // Yaw: S ax is the leaned CoG decelerating beside the contact line (docs/model.md section 7).
   const T c_yaw = (S + v.gyro * s) * k.ax + J * k.yaw_acc + v.gyro * c * u * p +
                   r * (j_roll * p + j_chest * pr) + x_yaw_roll_d * p * p + v.icxz * st * q2;
   Balance<T> out;

@@ -1,4 +1,4 @@
-// MODEL.md section 8: section 7 along the horizon at the speed predicted with ax held.
+// docs/model.md section 8: section 7 along the horizon at the speed predicted with ax held.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -165,7 +165,8 @@ PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
     const double u_sq = u0 * u0 + 2.0 * ax * distance;
     if (u_sq < 0.0) break;  // standstill before this sample with ax held: not reached
     const double u = std::sqrt(u_sq);
-    // Once stopped the acceleration no longer acts; while moving it is held (MODEL.md section 8).
+    // Once stopped the acceleration no longer acts; while moving it is held (docs/model.md section
+    // 8).
     const double ax_here = u > 0.0 ? ax : 0.0;
     bank.update(h.bank_rad);
     const detail::PointConstants k =

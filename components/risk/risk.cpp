@@ -52,8 +52,8 @@ RiskVehicle::RiskVehicle(const model::VehicleParameters& parameters) : parameter
   k.lf = p.front_contact_ahead_m;
   k.lr = p.rear_contact_behind_m;
   k.wheelbase = k.lf + k.lr;
-  // The plant's yaw moment is lf Fyf - lr Fyr + Mzf + Mzr with Mz = -tp Fy (MODEL.md section 3):
-  // each lateral force acts a pneumatic trail behind its contact.
+  // The plant's yaw moment is lf Fyf - lr Fyr + Mzf + Mzr with Mz = -tp Fy (docs/model.md section
+  // 3): each lateral force acts a pneumatic trail behind its contact.
   k.lf_arm = k.lf - p.front_tyre.pneumatic_trail_m;
   k.lr_arm = k.lr + p.rear_tyre.pneumatic_trail_m;
   k.arm_sum = k.lf_arm + k.lr_arm;
@@ -468,7 +468,7 @@ double lateral_force_zero(const PointConstants& k, double guess, double rate, do
 }  // namespace
 
 // Newton start: the point-mass roll on a banked road, less the chest lean's first-order share
-// (MODEL.md section 3: phi + phi_r Mc lc / A = -a_y / g).
+// (docs/model.md section 3: phi + phi_r Mc lc / A = -a_y / g).
 double initial_roll(const VehicleConstants& v, double lateral_acceleration, double bank,
                     double chest_lean) {
   const double a = v.mr * v.h + v.mc * (v.hc + v.lc);

@@ -1,7 +1,7 @@
 #pragma once
-// The risk function of MODEL.md sections 7 and 8 (DIP paper sections III-IV) as a pure library:
-// value types in, value types out, no state, no DDS, no exceptions for any input. docs/risk.md
-// has the derivation as implemented.
+// The risk function of docs/model.md sections 7 and 8 (DIP paper sections III-IV) as a pure
+// library: value types in, value types out, no state, no DDS, no exceptions for any input.
+// docs/risk.md has the derivation as implemented.
 //
 //   assess_roll:  admissible roll interval [phi_min, phi_max], equilibrium roll phi_equ and
 //                 friction-ellipse utilization at one operating point (section 7).
@@ -31,7 +31,7 @@ enum class RiskStatus {
 
 const char* to_string(RiskStatus status);
 
-// How the longitudinal demand M ax is shared between the tyres (MODEL.md section 7 step 3).
+// How the longitudinal demand M ax is shared between the tyres (docs/model.md section 7 step 3).
 enum class LongitudinalSplit {
   // The paper's: mu_long,f = mu_long,r = ax / g, i.e. each tyre carries its load's share.
   kPaper,
@@ -49,7 +49,7 @@ struct AssessmentOptions {
   double utilization_target = 1.0;
 };
 
-// Everything section 7 takes about one instant. Signs as MODEL.md section 1 (phi > 0 leans
+// Everything section 7 takes about one instant. Signs as docs/model.md section 1 (phi > 0 leans
 // right, kappa > 0 turns left, bank < 0 lowers the left side).
 struct OperatingPoint {
   double speed_mps = 0.0;                       // u >= 0

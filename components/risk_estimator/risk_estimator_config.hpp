@@ -10,7 +10,7 @@
 //       vehicle_file: ../vehicles/scooter.yaml
 //   preview_length_m: 150.0         # section 8 window ahead of the vehicle, (0, 1000]
 //   utilization_target: 1.0         # safe speed: largest speed with utilization <= this, (0, 10]
-//   longitudinal_split: paper       # or brake_distribution (MODEL.md section 7 step 3)
+//   longitudinal_split: paper       # or brake_distribution (docs/model.md section 7 step 3)
 //   front_brake_share: 0.7          # brake_distribution only, [0, 1]
 //   join_buffer_size: 8             # unmatched states / positions kept per vehicle, [1, 1024]
 //   risk_thresholds_file: ../risk.yaml  # the warning levels (the arbiter's file): their braking

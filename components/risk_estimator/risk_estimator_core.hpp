@@ -1,5 +1,5 @@
 #pragma once
-// The risk_estimator node's logic without DDS (MODEL.md sections 7-8 per vehicle and state
+// The risk_estimator node's logic without DDS (docs/model.md sections 7-8 per vehicle and state
 // sample): validates VehicleState, RoadPosition and RoadHorizon values, joins state and position
 // by sequence number (either may come first), picks the horizon the position names and calls
 // the risk library. Plain value types in and out, so that the node main, the unit tests and the

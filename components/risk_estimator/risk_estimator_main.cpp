@@ -1,4 +1,4 @@
-// risk_estimator: MODEL.md sections 7-8 per vehicle and state sample (SYSTEM.md). Joins
+// risk_estimator: docs/model.md sections 7-8 per vehicle and state sample (docs/system.md). Joins
 // VehicleState and RoadPosition (same source_seq) with the RoadHorizon the position names and
 // publishes one RiskAssessment per joined state. All logic is in RiskEstimatorCore
 // (risk_estimator_core.hpp); this file converts wire types and wires the endpoints.

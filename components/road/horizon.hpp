@@ -29,7 +29,7 @@ struct HorizonSample {
   double heading_rad = 0.0;
   double curvature_1pm = 0.0;  // of the driving-lane centre, > 0 left
   double dcurvature_ds_1pm2 = 0.0;
-  double bank_rad = 0.0;   // MODEL.md phi_d sign
+  double bank_rad = 0.0;   // docs/model.md phi_d sign
   double grade_rad = 0.0;  // > 0 uphill
   double mu_x = 0.0;
   double mu_y = 0.0;

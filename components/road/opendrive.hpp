@@ -1,7 +1,7 @@
 #pragma once
 // ASAM OpenDRIVE 1.4-1.8 import: one road (or a chain of linked roads) and one driving lane.
 // Read: planView (line, arc, spiral, poly3, paramPoly3), elevationProfile (grade),
-// lateralProfile superelevation (bank; OpenDRIVE's roll about s has MODEL.md's sign, so
+// lateralProfile superelevation (bank; OpenDRIVE's roll about s has docs/model.md's sign, so
 // bank_rad = superelevation), laneOffset and lane widths (the lane centre's offset and the
 // lane's width), lane material friction (mu_x = mu_y = friction), road type / lane speed.
 // Everything else (objects, signals, junction geometry, road marks) is ignored.

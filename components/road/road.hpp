@@ -16,7 +16,8 @@
 namespace leanguard::road {
 
 struct RoadProfiles {
-  CubicProfile bank_rad{0.0};       // superelevation phi_d, MODEL.md sign: > 0 right side low
+  CubicProfile bank_rad{
+      0.0};  // superelevation phi_d, docs/model.md section 1 sign: > 0 right side low
   CubicProfile elevation_m{0.0};    // grade is atan(d elevation / ds)
   CubicProfile lane_offset_m{0.0};  // driving-lane centre, > 0 left of the reference line
   CubicProfile width_m{3.5};        // width of the driving lane

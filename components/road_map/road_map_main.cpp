@@ -1,4 +1,4 @@
-// road_map: the map ECU (SYSTEM.md). Subscribes VehicleState (every vehicle); answers every
+// road_map: the map ECU (docs/system.md). Subscribes VehicleState (every vehicle); answers every
 // valid state with a RoadPosition (same source_seq) and publishes a RoadHorizon per vehicle at
 // the first match and whenever the vehicle has used up half of its last one. All logic is in
 // RoadMapCore (road_map_core.hpp); this file converts wire types and wires the endpoints.

@@ -130,7 +130,7 @@ std::vector<ParameterProblem> find_parameter_problems(const VehicleParameters& p
   check_range(problems, "resistance.rolling_resistance_coeff",
               p.resistance.rolling_resistance_coeff, kClosed(0.0, 0.05));
   if (problems.empty()) {
-    // The tyre-width lean (MODEL.md section 7) and the overturning moment assume the crown
+    // The tyre-width lean (docs/model.md section 7) and the overturning moment assume the crown
     // centre lies well below the combined CoG.
     const double cog_m = p.upright_cog_height_m();
     for (const auto& [key, tyre] :

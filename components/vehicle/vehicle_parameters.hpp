@@ -1,6 +1,6 @@
 #pragma once
-// The vehicle-rider parameters of the DIP model (MODEL.md sections 2, 4 and 10) as a plain value
-// type. Field names carry their units; every field is required in YAML except the optional
+// The vehicle-rider parameters of the DIP model (docs/model.md sections 2, 4 and 10) as a plain
+// value type. Field names carry their units; every field is required in YAML except the optional
 // products of inertia. The rules a parameter set must obey live in one place
 // (find_parameter_problems) so that YAML loading and programmatic construction agree.
 

@@ -13,7 +13,8 @@ enum class WheelSpinCoupling {
   // Spin angular momentum kept out of the linear momentum: gyroscopic roll moment, its yaw
   // counterpart and the spin inertia in the x equation, nothing else. Physically right, default.
   kAngularMomentumOnly,
-  // MODEL.md's T taken literally with the spin rate u / R_w substituted before differentiating:
+  // docs/model.md's T taken literally with the spin rate u / R_w substituted before
+  // differentiating:
   // also puts r * dT_spin/du into the lateral and -v * dT_spin/du into the yaw equation.
   kLiteralLagrangian,
 };

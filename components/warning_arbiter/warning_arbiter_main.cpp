@@ -1,4 +1,4 @@
-// warning_arbiter: MODEL.md section 9 plus hysteresis and input supervision (SYSTEM.md,
+// warning_arbiter: docs/model.md section 9 plus hysteresis and input supervision (docs/system.md,
 // docs/arbiter.md). Subscribes RiskAssessment (every vehicle); publishes RiderWarning per
 // vehicle: in lockstep mode one decision per assessment (the plant waits for the warning of
 // its step), in realtime mode on change; in both a heartbeat per vehicle every

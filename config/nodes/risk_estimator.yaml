@@ -1,13 +1,13 @@
 # risk_estimator node parameters (components/risk_estimator/risk_estimator_config.hpp,
 # docs/risk_estimator.md).
 health_period_s: 0.5
-# Vehicle parameters (MODEL.md section 10), relative to this file's folder.
+# Vehicle parameters (docs/model.md section 10), relative to this file's folder.
 vehicle_file: ../vehicles/sport_tourer.yaml
 # Other vehicles by vehicle_id, e.g.
 # vehicle_overrides:
 #   - vehicle_id: 2
 #     vehicle_file: ../vehicles/scooter.yaml
-# MODEL.md section 8: the window ahead. road_map's horizon (300 m, renewed at half use) always
+# docs/model.md section 8: the window ahead. road_map's horizon (300 m, renewed at half use) always
 # covers 150 m ahead of the vehicle, except before the road's end (HORIZON_SHORT).
 preview_length_m: 150.0
 # The current-acceleration preview's safe speed (safe_speed_mps): the largest speed at which the

@@ -24,15 +24,15 @@ roll_control:
     roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
 path_control:
-  preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
+  preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0
   natural_frequency_radps: 0.8   # offset loop five times slower than the roll loop
   damping_ratio: 0.9
   integral_rate_1ps: 0.2         # removes the steady offset on a circle (Routh: < 2 zeta w)
   max_integral_offset_m: 1.0
   max_roll_deg: 55.0
-  tyre_width_correction: true    # MODEL.md section 7
-  chest_lean_correction: true    # MODEL.md section 3
+  tyre_width_correction: true    # docs/model.md section 7
+  chest_lean_correction: true    # docs/model.md section 3
 speed_control:
   proportional_gain_1ps: 0.8
   integral_gain_1ps2: 0.1

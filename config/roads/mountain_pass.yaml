@@ -1,7 +1,7 @@
 # A longer, realistic mountain road (about 2.4 km): linked clothoid-arc-clothoid bends of
 # radii 120, 80, 60, 50, 40 and a 20 m hairpin, left and right, an S-bend without a straight
 # between its halves, climbing and descending grades, and favourable bank in the tighter
-# bends (bank < 0 helps a left bend, > 0 a right bend: MODEL.md sign rule). Clothoid lengths
+# bends (bank < 0 helps a left bend, > 0 a right bend: docs/model.md section 1 sign rule). Clothoid lengths
 # follow the usual design rule R / 3 <= A = sqrt(R L) <= R, i.e. L ~ 25-50 m.
 # Speed limits: 80 km/h on the open road, 50 km/h in the tight section, 30 km/h at the
 # hairpin. Laid out so that no two parts more than 150 m apart in s come closer than 50 m

@@ -1,4 +1,4 @@
-# Paper study road (MODEL.md section 11, fig. 4, 5, 7, 8; fig. 6 "straight-circle"):
+# Paper study road (docs/model.md section 11, fig. 4, 5, 7, 8; fig. 6 "straight-circle"):
 # a straight run-up, then a constant-radius left bend entered without transition, then a
 # straight exit. R = 60 m gives a steady lateral acceleration of 1.16 / 2.06 / 3.22 m/s^2 at
 # 30 / 40 / 50 km/h (roll about 6.7 / 11.9 / 18.1 deg for a point mass): inside the mu = 0.4

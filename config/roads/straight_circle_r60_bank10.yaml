@@ -1,5 +1,5 @@
 # Paper study road (fig. 9, road bank profiles): straight_circle_r60 with the bend banked
-# favourably by 10 deg. MODEL.md sign rule: bank phi_d < 0 means the left side is low, which
+# favourably by 10 deg. docs/model.md section 1 sign rule: bank phi_d < 0 means the left side is low, which
 # helps a left turn, hence bank_deg: -10. The bank is ramped linearly over the last 20 m of
 # the approach and the first 20 m of the exit (a step would jolt the plant's roll).
 name: straight_circle_r60_bank10

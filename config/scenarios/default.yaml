@@ -23,5 +23,5 @@ speed_profile:
 duration_s: 60.0
 output_rate_hz: 200.0
 # rtol 3e-5: the roll trajectory stays within 0.017 deg of a tight (1e-9) reference, a third of
-# the 0.05 deg accuracy budget, at ~700x real time (bench/batch, docs/model.md integrator notes).
+# the 0.05 deg accuracy budget, at ~700x real time (bench/batch, docs/model.md appendix B, integration).
 tolerances: {relative: 3.0e-5, absolute_scale: 1.0}

@@ -1,5 +1,5 @@
 # Steady turn (tests/unit/scenario): sport tourer on a 60 m left circle at 50 km/h, rigid rider.
-# The closed loop settles to the model's steady-turn roll (MODEL.md section 7).
+# The closed loop settles to the model's steady-turn roll (docs/model.md section 7).
 name: steady_circle_r60
 vehicle: ../vehicles/sport_tourer.yaml
 road: roads/circle_r60.yaml

@@ -3,7 +3,7 @@
 // model, driven one output interval at a time. The inputs are held constant over each interval
 // (zero-order hold) and CVODE never steps past the interval's end (stop time), so the sampled
 // trajectory is that of the sampled-data system, whatever the internal step sizes are; only the
-// tolerances set its accuracy. Loss-of-control events (MODEL.md section 5) are located by
+// tolerances set its accuracy. Loss-of-control events (docs/model.md section 5) are located by
 // CVODE's root finding.
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Loss-of-control events of MODEL.md section 5 (plant ground truth, for scoring warnings) and
+// Loss-of-control events of docs/model.md section 5 (plant ground truth, for scoring warnings) and
 // their continuous root functions. Each "margin" is positive while safe and crosses zero
 // downward at the event, so a root finder can place the event in time.
 

@@ -7,7 +7,7 @@
 
 namespace leanguard::model {
 
-// True adhesion of the road at a contact (plant ground truth, MODEL.md section 4).
+// True adhesion of the road at a contact (plant ground truth, docs/model.md section 4).
 struct TyreAdhesion {
   double mu_x = 1.0;  // longitudinal friction coefficient
   double mu_y = 1.0;  // lateral friction coefficient

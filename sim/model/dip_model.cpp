@@ -22,7 +22,7 @@ double applied_longitudinal_force(double force_n, double speed_mps) {
 }
 
 // Lateral offsets a_i (toward -y, i.e. to the right for positive roll) and heights b_i of the two
-// CoGs above O, their first moments and the trigonometry they share (MODEL.md section 2:
+// CoGs above O, their first moments and the trigonometry they share (docs/model.md section 2:
 // p_i = (0, -a_i, b_i)).
 }  // namespace
 

@@ -1,7 +1,7 @@
 #pragma once
-// The 5-DOF double-inverted-pendulum vehicle-rider model of MODEL.md sections 2-4, full
+// The 5-DOF double-inverted-pendulum vehicle-rider model of docs/model.md sections 2-4, full
 // nonlinear. Generalized velocities w = (u, v, r, phi_dot, phi_r_dot); the equations of motion
-// (modified Lagrange, MODEL.md section 3) are
+// (modified Lagrange, docs/model.md section 3) are
 //     M(q) w_dot = f(q, w, inputs) = Q(q, w, inputs, ax) - h(q, w)
 // with h the velocity (Coriolis, gyroscopic, frame-rotation) and gravity terms. Q depends on the
 // longitudinal acceleration ax through the load transfer in the overturning moments; evaluate()
@@ -83,7 +83,7 @@ class DipModel {
   DipEvaluation evaluate(const DipState& state, const DipInputs& inputs) const;
   StateVector derivative(const StateVector& x, const DipInputs& inputs) const;
 
-  // Fz front and rear (MODEL.md section 4, paper eq. 11), unclamped.
+  // Fz front and rear (docs/model.md section 4, paper eq. 11), unclamped.
   Eigen::Vector2d normal_loads(const DipState& state, double bank_rad,
                                double longitudinal_acceleration_mps2) const;
   double combined_cog_height_m(const DipState& state) const;

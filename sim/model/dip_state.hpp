@@ -1,5 +1,5 @@
 #pragma once
-// The plant's continuous state (MODEL.md sections 2 and 4): map-frame pose of O, the two roll
+// The plant's continuous state (docs/model.md sections 2 and 4): map-frame pose of O, the two roll
 // coordinates, the five quasi-velocities/rates of the DIP and the two relaxed tyre forces.
 
 #include <Eigen/Core>

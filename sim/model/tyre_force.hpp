@@ -1,5 +1,5 @@
 #pragma once
-// The tyre of MODEL.md section 4 as pure functions: slip, linear force with camber thrust,
+// The tyre of docs/model.md section 4 as pure functions: slip, linear force with camber thrust,
 // friction-ellipse capacity and its smooth saturation, utilization. Finite for every finite
 // input (zero load, zero adhesion and lifted wheels included).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the virtual rider (MODEL.md section 6), loaded from config/riders/*.yaml.
+// Parameters of the virtual rider (docs/model.md section 6), loaded from config/riders/*.yaml.
 // docs/rider.md explains each loop and how the defaults were chosen.
 
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace leanguard::rider {
 
-// Warning levels as RiderWarning carries them (MODEL.md section 9).
+// Warning levels as RiderWarning carries them (docs/model.md section 9).
 enum class WarningLevel : int { kNone = 0, kLow = 1, kMedium = 2, kStrong = 3 };
 
 // Countersteering roll loop. The gains are scheduled on speed from the wanted roll dynamics:
@@ -40,8 +40,8 @@ struct PathControlParameters {
   double integral_rate_1ps = 0.2;      // integral action on the offset (0: none)
   double max_integral_offset_m = 1.0;  // anti-windup bound of integral_rate * integral(e_y)
   double max_roll_rad = 0.96;          // |phi_des| bound (55 deg)
-  bool tyre_width_correction = true;   // MODEL.md section 7 tyre width and wheel spin terms
-  bool chest_lean_correction = true;   // MODEL.md section 3 first-order chest lean effect
+  bool tyre_width_correction = true;   // docs/model.md section 7 tyre width and wheel spin terms
+  bool chest_lean_correction = true;   // docs/model.md section 3 first-order chest lean effect
 };
 
 // PI speed control on the longitudinal acceleration, with a resistance and grade feedforward.

@@ -108,7 +108,7 @@ double VirtualRider::steady_roll(double lateral_acceleration_mps2, double chest_
   const double ay = lateral_acceleration_mps2;
   double lean = 0.0;
   if (parameters_.path.tyre_width_correction) {
-    // MODEL.md section 7: wheel spin scales the lean of the resultant, tyre width adds the
+    // docs/model.md section 7: wheel spin scales the lean of the resultant, tyre width adds the
     // contact point's walk toward the lean.
     const double theta = std::atan(ay / kG * (1.0 + spin_ratio_));
     const double t = crown_radius_m_;

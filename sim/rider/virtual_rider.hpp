@@ -1,5 +1,5 @@
 #pragma once
-// The virtual rider of MODEL.md section 6, riding the TRUE road (road library):
+// The virtual rider of docs/model.md section 6, riding the TRUE road (road library):
 //   steer   delta = L kappa_p - K_phi(u) (phi - phi_des) - K_phidot(u) phi_dot   (countersteer)
 //   phi_des = -lean(kappa_cmd u^2) - phi_d - chest correction,
 //             kappa_cmd = kappa_p - (w^2 e_y + w_i w^2 int(e_y) + 2 zeta w u e_chi) / u^2
@@ -95,7 +95,7 @@ class VirtualRider {
                     double desired_roll_rad, double feedforward_steer_rad) const;
   // Steer that holds a steady turn at lateral acceleration a_y (= u^2 kappa) and roll roll_rad
   // (from the road normal) on a road banked bank_rad: kinematic L kappa plus the slip angles
-  // the linear tyres need beside their camber force (MODEL.md section 4).
+  // the linear tyres need beside their camber force (docs/model.md section 4).
   double steady_steer(double speed_mps, double lateral_acceleration_mps2, double roll_rad,
                       double bank_rad) const;
   // Inverse of steady_roll on a flat road: the lateral acceleration a roll holds.
@@ -106,7 +106,7 @@ class VirtualRider {
   double roll_gain(double speed_mps) const;       // K_phi(u), rad of steer per rad of roll
   double roll_rate_gain(double speed_mps) const;  // K_phidot(u), rad per rad/s
   // Roll (from the road normal, bank excluded) that holds lateral acceleration a_y with chest
-  // lean chest_lean_rad, per the rider's corrections (MODEL.md sections 3 and 7).
+  // lean chest_lean_rad, per the rider's corrections (docs/model.md sections 3 and 7).
   double steady_roll(double lateral_acceleration_mps2, double chest_lean_rad) const;
   // Plant inputs: the road's (bank, grade, true adhesion at the contacts) plus the command.
   model::DipInputs plant_inputs(const RiderCommand& command, const LanePosition& lane) const;
@@ -160,7 +160,7 @@ class VirtualRider {
   Profile speed_profile_;
   Profile chest_profile_;
   TrueAdhesion true_adhesion_;
-  // Vehicle constants the laws use (MODEL.md section 3 notation).
+  // Vehicle constants the laws use (docs/model.md section 3 notation).
   double first_moment_kgm_ = 0.0;   // A = Mr h + Mc (hc + lc)
   double roll_inertia_kgm2_ = 0.0;  // B11
   double effective_mass_kg_ = 0.0;  // M plus the wheels' spin inertia / R_w^2

@@ -12,7 +12,7 @@
 #     ax = the demanded acceleration while fresh (the force includes exactly the model's drag
 #     and rolling resistance), the speed falls by accel x time; the virtual rider's own ax
 #     within valid_for_s + 2 samples after the last command and its profile speed by the end;
-#     the chest lean at MODEL.md section 3's steady balance with the rider's chest PD, the
+#     the chest lean at docs/model.md section 3's steady balance with the rider's chest PD, the
 #     vehicle leaning against it; upright again after; the plant's overridden-sample count.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The flags every LeanGuard process shares (SYSTEM.md "Operations"), parsed with CLI11:
+// The flags every LeanGuard process shares (docs/system.md "Operations"), parsed with CLI11:
 //   --help  --config FILE  --domain N  --dds-profiles FILE  --dds-profile NAME
 //   --mode realtime|lockstep  --log-level LEVEL
 // Nodes add their own options to app() before parse(). Bad flags print one clear message

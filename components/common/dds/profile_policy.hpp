@@ -17,7 +17,7 @@ enum class NetworkScope {
 };
 
 // The scope a profile must honour: "localhost" and "localhost_udp" are loopback-only by contract
-// (SYSTEM.md).
+// (docs/system.md).
 NetworkScope required_scope(const std::string& profile_name);
 
 // Every way `qos` breaks the policy, one human-readable line each; empty when it complies.

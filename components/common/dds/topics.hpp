@@ -1,5 +1,5 @@
 #pragma once
-// The topic table of SYSTEM.md, in one place: for each wire type its topic name, its
+// The topic table of docs/system.md, in one place: for each wire type its topic name, its
 // generated PubSubType and the name of its QoS profile in config/dds/leanguard_profiles.xml.
 // Per-sample topics have one profile per timing mode ("vehicle_state.realtime",
 // "vehicle_state.lockstep"); the others have one profile.

@@ -1,8 +1,8 @@
-# Paper study (MODEL.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
+# Paper study (docs/model.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
 # Paper vehicle (t = 0, i_w = 0), paper rider (speed-scheduled roll controller, chest held upright
 # relative to the vehicle: Mrider = 0 in the steady turn, no warning reaction). Starts 40 m before
-# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, MODEL.md section 1).
-# fig. 8 (rider's chest): chest leaned 0 deg into the (left) turn, lean_deg = -0 (MODEL.md
+# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, docs/model.md section 1).
+# fig. 8 (rider's chest): chest leaned 0 deg into the (left) turn, lean_deg = -0 (docs/model.md
 # sign rule), ramped in between s = 65 and 90 m, before the bend; 35 km/h, mu 0.3.
 name: paper_fig8_chest0deg
 description: "fig. 8: chest 0 deg into the turn, 35 km/h, clothoid into R 60 m, mu 0.3"

@@ -1,7 +1,7 @@
-# Paper study (MODEL.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
+# Paper study (docs/model.md section 11, docs/paper_studies.md), run by launch_scripts/paper_figures.sh.
 # Paper vehicle (t = 0, i_w = 0), paper rider (speed-scheduled roll controller, chest held upright
 # relative to the vehicle: Mrider = 0 in the steady turn, no warning reaction). Starts 40 m before
-# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, MODEL.md section 1).
+# a left bend entered at s = 100 m (figs. 4, 5, 7-9: through a 40 m clothoid to R 60 m) (left turn: roll < 0, docs/model.md section 1).
 # fig. 9 (road bank): bend banked bank_deg = -5 (< 0 helps the left turn), 35 km/h, mu 0.4.
 name: paper_fig9_bankm5
 description: "fig. 9: bend banked -5 deg, 35 km/h, clothoid into R 60 m, mu 0.4"

@@ -1,4 +1,4 @@
-# Default virtual rider (MODEL.md section 6), the same for every shipped vehicle: the roll gains
+# Default virtual rider (docs/model.md section 6), the same for every shipped vehicle: the roll gains
 # are computed from the vehicle's A and B11 and scheduled as 1/u^2 (docs/rider.md), so one set
 # of wanted dynamics serves the sport tourer, the scooter and the paper vehicle.
 name: default
@@ -16,15 +16,15 @@ roll_control:
     roll_gain_scale: [1.0, 1.0, 1.5, 2.0]
     roll_rate_gain_scale: [1.0, 3.0, 5.0, 8.0]
 path_control:
-  preview_time_s: 0.5            # MODEL.md: 0.5-1.2 s; the short end matches the roll lag
+  preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0
   natural_frequency_radps: 0.8   # offset loop five times slower than the roll loop
   damping_ratio: 0.9
   integral_rate_1ps: 0.2         # removes the steady offset on a circle (Routh: < 2 zeta w)
   max_integral_offset_m: 1.0
   max_roll_deg: 55.0
-  tyre_width_correction: true    # MODEL.md section 7
-  chest_lean_correction: true    # MODEL.md section 3
+  tyre_width_correction: true    # docs/model.md section 7
+  chest_lean_correction: true    # docs/model.md section 3
 speed_control:
   integral_gain_1ps2: 0.1
   max_acceleration_mps2: 3.0
@@ -37,6 +37,6 @@ chest_control:
 warning_reaction:
   enabled: true
   min_level: low
-  reaction_time_s: 1.0           # MODEL.md default
+  reaction_time_s: 1.0           # the average rider (docs/model.md section 6)
   deceleration_mps2: 4.0
   min_speed_mps: 2.0

@@ -15,7 +15,7 @@
 //      now below its profile speed, accelerates back: within 3 / P of the release it is within
 //      15 % of the gap, and settles (its speed integrator kept integrating during the override,
 //      so it overshoots a little: < 15 % of the gap, halved by the end).
-//   4. Chest override (lean C): MODEL.md section 3's steady equations (paper vehicle: no crown
+//   4. Chest override (lean C): docs/model.md section 3's steady equations (paper vehicle: no crown
 //      radius, no wheel spin) with the rider's chest PD torque -k (phi_r - C):
 //        roll   A ay + g (A phi + Mc lc phi_r) = 0
 //        chest  Mc lc ay + Mc g lc (phi + phi_r) = k (phi_r - C)
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
             lowest >= -1e-3 && err_end < overshoot,
         text);
 
-  // 4. Chest lean: MODEL.md section 3's steady balance with the rider's PD.
+  // 4. Chest lean: docs/model.md section 3's steady balance with the rider's PD.
   const auto& p = sc.vehicle;
   const double mc = p.chest.mass_kg, lc = p.chest.cog_above_joint_m;
   const double a =

@@ -155,7 +155,7 @@ class Driver {
   }
 
   // The risk library's answer for a state at a position with a horizon (nullptr: none
-  // named), written from MODEL.md / the IDL independently of the node's code.
+  // named), written from docs/model.md / the IDL independently of the node's code.
   Expected expect(const risk::RiskVehicle& vehicle, const msg::VehicleState& st,
                   const msg::RoadPosition& p, const road::Horizon* h) const {
     Expected e;

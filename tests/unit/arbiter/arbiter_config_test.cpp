@@ -1,4 +1,4 @@
-// The thresholds file and the node config: the shipped files load with MODEL.md's defaults,
+// The thresholds file and the node config: the shipped files load with docs/model.md's defaults,
 // and every mistake (unknown key, non-monotonic zones, negative times, heartbeat at or above
 // the QoS deadline, missing file) is rejected located at its key.
 #include <gtest/gtest.h>
@@ -200,7 +200,7 @@ TEST(ArbiterNodeConfig, KeysAndBounds) {
   EXPECT_EQ(c.heartbeat_period_s, 0.2);
   EXPECT_EQ(c.arbiter.supervision.risk_deadline_s, 0.3);
   EXPECT_EQ(c.arbiter.supervision.state_deadline_s, 0.4);
-  // Without a thresholds file: MODEL.md's defaults.
+  // Without a thresholds file: docs/model.md's defaults.
   EXPECT_EQ(read_node("heartbeat_period_s: 0.05\n").arbiter.thresholds.low.utilization, 0.6);
 
   auto e = node_error_of("heartbeat_period_s: 0.5\n");  // at the QoS deadline

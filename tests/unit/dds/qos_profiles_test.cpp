@@ -1,4 +1,4 @@
-// The shipped endpoint profiles against SYSTEM.md's topic table (the independent truth here):
+// The shipped endpoint profiles against docs/system.md's topic table (the independent truth here):
 // per topic and timing mode the reliability, durability, history and deadline it prescribes,
 // writer and reader sides compatible, and room for the 1000 vehicles of a deployment.
 #include <gtest/gtest.h>

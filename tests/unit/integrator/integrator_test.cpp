@@ -32,7 +32,7 @@ li::CvodeSettings tight_settings() {
   return s;
 }
 
-// A roll-stabilizing steer law (MODEL.md section 6 form, fixed gains) for the test maneuvers.
+// A roll-stabilizing steer law (docs/model.md section 6 form, fixed gains) for the test maneuvers.
 lm::DipInputs roll_controller(double t_s, const lm::DipState& s) {
   const double reference_rad = t_s > 0.3 ? -6.0 * kDeg : 0.0;
   lm::DipInputs in;

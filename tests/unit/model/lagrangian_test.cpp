@@ -105,7 +105,8 @@ TEST_P(LagrangianAgreement, AccelerationsMassMatrixAndEnergiesAgree) {
       ASSERT_NEAR(model.kinetic_energy(s.state), truth.kinetic, 1e-10 * std::abs(truth.kinetic));
       ASSERT_NEAR(model.potential_energy(s.state, s.inputs.bank_rad), truth.potential,
                   1e-10 * (1.0 + std::abs(truth.potential)));
-      // The derivative's kinematic rows (MODEL.md 2: O moves with (u, v) in the yaw frame).
+      // The derivative's kinematic rows (docs/model.md section 2: O moves with (u, v) in the yaw
+      // frame).
       const double c_yaw = std::cos(s.state.yaw_rad), s_yaw = std::sin(s.state.yaw_rad);
       ASSERT_NEAR(e.derivative[lm::kX],
                   s.state.speed_mps * c_yaw - s.state.lateral_speed_mps * s_yaw, 1e-12);

@@ -1,7 +1,7 @@
-// MODEL.md section 3's small-angle linearization (at constant u) against the full model: the
+// docs/model.md section 3's small-angle linearization (at constant u) against the full model: the
 // finite-difference Jacobian of the full residual M(q) w_dot - f near upright equals the
-// coefficients of the linear equations, written here from MODEL.md. For a vehicle with wheel
-// spin, the gyroscopic terms MODEL.md section 4 describes are added to the linear equations.
+// coefficients of the linear equations, written here from docs/model.md. For a vehicle with wheel
+// spin, the gyroscopic terms docs/model.md section 4 describes are added to the linear equations.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -40,7 +40,7 @@ Residual full_residual(const lm::DipModel& model, const Y& y) {
   return model.mass_matrix(s) * a - model.right_hand_side(s, lm::DipInputs{}, ax);
 }
 
-// MODEL.md section 3 (Ixz = 0), plus (gyro != 0) the wheel-spin terms: roll moment + G u r and
+// docs/model.md section 3 (Ixz = 0), plus (gyro != 0) the wheel-spin terms: roll moment + G u r and
 // yaw term G (u_dot phi + u phi_dot), G = sum i_w / R_w, and the spin inertia in the x equation.
 Residual linear_residual(const lm::VehicleParameters& p, const Y& y) {
   const double mr = p.main_body.mass_kg, mc = p.chest.mass_kg;
@@ -124,7 +124,7 @@ TEST(SmallAngleLinearization, Scooter) {
   check_vehicle("scooter");
 }
 
-// MODEL.md section 3's steady-state check, read off the linear equations at a_y = u r:
+// docs/model.md section 3's steady-state check, read off the linear equations at a_y = u r:
 // phi + phi_r Mc lc / A = -u r / g (no tyre width, no wheel spin).
 TEST(SmallAngleLinearization, SteadyStateRollRelation) {
   const lm::VehicleParameters p = vehicle("paper");

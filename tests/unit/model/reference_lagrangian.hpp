@@ -1,6 +1,6 @@
 #pragma once
-// An independent numerical Lagrangian of MODEL.md sections 2-4, for testing the model: T and V
-// are written directly from the body positions and angular velocities of MODEL.md section 2
+// An independent numerical Lagrangian of docs/model.md sections 2-4, for testing the model: T and V
+// are written directly from the body positions and angular velocities of docs/model.md section 2
 // (vectors, cross products, inertia tensors; no mass matrix), differentiated with hyper-dual
 // numbers, and the modified Lagrange equations of section 3 are assembled numerically. The
 // generalized forces Q are coded again from sections 3-4, and their dependence on the
@@ -46,7 +46,7 @@ V3<S> point_velocity(const S& u, const S& v, const S& r, const V3<S>& p, const V
   return {u - r * p.y + p_dot.x, v + r * p.x + p_dot.y, p_dot.z};
 }
 
-// Wheel spin part of T (MODEL.md section 4): 1/2 i_w (u/R_w)^2 + (i_w u/R_w) (body angular
+// Wheel spin part of T (docs/model.md section 4): 1/2 i_w (u/R_w)^2 + (i_w u/R_w) (body angular
 // velocity along the axle, r sin(phi)).
 template <class S>
 S spin_energy(const VehicleParameters& p, const Z<S>& z) {
@@ -71,7 +71,7 @@ S kinetic_energy(const VehicleParameters& p, const Z<S>& z) {
   const double h = p.main_body.cog_height_m;
   const double hc = p.chest.joint_height_m;
   const double lc = p.chest.cog_above_joint_m;
-  // MODEL.md 2: p1 = (0, -h sin(phi), h cos(phi)),
+  // docs/model.md section 2: p1 = (0, -h sin(phi), h cos(phi)),
   //             p2 = (0, -(hc sin(phi) + lc sin(theta)), hc cos(phi) + lc cos(theta)).
   const V3<S> p1{0.0, -h * sin(phi), h * cos(phi)};
   const V3<S> p1_dot{0.0, -h * cos(phi) * phi_dot, -h * sin(phi) * phi_dot};
@@ -131,7 +131,7 @@ Derivatives differentiate(const F& function, const Z<double>& z) {
   return d;
 }
 
-// MODEL.md sections 3-4: Q for a given longitudinal acceleration ax = u_dot - r v.
+// docs/model.md sections 3-4: Q for a given longitudinal acceleration ax = u_dot - r v.
 inline Eigen::Matrix<double, 5, 1> reference_q(const VehicleParameters& p, const DipState& s,
                                                const DipInputs& in, double ax, bool tyres,
                                                bool resistance) {
@@ -181,7 +181,7 @@ struct ReferenceResult {
   double potential = 0.0;
 };
 
-// Accelerations from the modified Lagrange equations (MODEL.md section 3):
+// Accelerations from the modified Lagrange equations (docs/model.md section 3):
 //   d/dt dT/du - r dT/dv = Qx,  d/dt dT/dv + r dT/du = Qy,  d/dt dT/dr - v dT/du + u dT/dv = Qpsi,
 //   d/dt dT/dq_dot - dT/dq + dV/dq = Qq.
 // literal_spin: the frame terms use all of dT/du; otherwise the spin part of dT/du (angular

@@ -1,5 +1,5 @@
 #pragma once
-// Steady turning as an equilibrium of the full model (MODEL.md sections 2-4), solved directly:
+// Steady turning as an equilibrium of the full model (docs/model.md sections 2-4), solved directly:
 // on a circle of radius R (the path of O, left turn) at forward speed u, Newton's method finds
 // roll phi, steer delta, lateral speed v, tyre forces Fyf and Fyr, the rear drive force and the
 // chest unknown (its lean with Mrider = 0, or Mrider with the lean held) at which every

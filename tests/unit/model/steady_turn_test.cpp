@@ -1,11 +1,11 @@
-// Steady turning (MODEL.md section 7 closed forms) as equilibria of the full model: on a circle
-// of radius R at speed u (left turn), Newton's method (steady_turn_equilibrium.hpp) finds roll,
-// steer, lateral speed, tyre forces, rear drive force and chest torque (or chest lean) at which
-// every derivative of the model vanishes; the roll is compared with
+// Steady turning (docs/model.md section 7 closed forms) as equilibria of the full model: on a
+// circle of radius R at speed u (left turn), Newton's method (steady_turn_equilibrium.hpp) finds
+// roll, steer, lateral speed, tyre forces, rear drive force and chest torque (or chest lean) at
+// which every derivative of the model vanishes; the roll is compared with
 //   paper.yaml (t = 0, i_w = 0):  |phi| = atan(u^2 / (g R))
 //   sport_tourer:  theta = atan(a_y/g (1 + sum(i_w/R_w) / (M hG))), |phi| = theta +
 //                  asin(t sin(theta) / (hG - t)), t the load-weighted crown radius.
-// MODEL.md: the formulas neglect the r^2 S terms (the leaned masses run on a smaller radius),
+// docs/model.md: the formulas neglect the r^2 S terms (the leaned masses run on a smaller radius),
 // so in a turn they hold to about 0.02-0.2 deg, more with tyre width; tolerance 0.3 deg.
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ struct Turn {
   double speed_kmh;
 };
 
-// kappa u <= 0.33 rad/s: where MODEL.md's closed forms are meant to hold to ~0.3 deg.
+// kappa u <= 0.33 rad/s: where docs/model.md's closed forms are meant to hold to ~0.3 deg.
 const Turn kTurns[] = {{30, 30}, {60, 30}, {60, 50}, {60, 70}, {120, 50}, {120, 70}, {120, 90}};
 // Includes R = 30 m at 50 km/h (kappa u = 0.46 rad/s), where the r^2 terms the closed forms
 // neglect are worth 0.4 deg.
@@ -87,13 +87,13 @@ double tyre_width_and_spin_roll(const lm::VehicleParameters& p, double u, double
 TEST(SteadyTurn, SportTourerWithTyreWidthAndWheelSpin) {
   const lm::VehicleParameters p = vehicle("sport_tourer");
   const lm::DipModel model(p);
-  // MODEL.md section 7's quoted example: R = 60 m at 60 km/h, about 29.0 against 25.3 deg.
+  // docs/model.md section 7's quoted example: R = 60 m at 60 km/h, about 29.0 against 25.3 deg.
   EXPECT_NEAR(tyre_width_and_spin_roll(p, 60.0 / 3.6, 60.0) / kDeg, 29.0, 0.05);
   EXPECT_NEAR(std::atan(std::pow(60.0 / 3.6, 2) / (kG * 60.0)) / kDeg, 25.3, 0.05);
   const Equilibrium example = steady_turn(model, 60.0 / 3.6, 60.0, false);
   EXPECT_NEAR(-example.state.roll_rad / kDeg, 29.0, 0.3);
   std::cout << "[ sport_tourer R 60 m, 60 km/h: roll " << -example.state.roll_rad / kDeg
-            << " deg (MODEL.md: about 29.0) ]\n";
+            << " deg (docs/model.md: about 29.0) ]\n";
   for (const Turn& turn : kTurns) {
     const double u = turn.speed_kmh / 3.6;
     const Equilibrium e = steady_turn(model, u, turn.radius_m, false);  // rigid rider
@@ -134,7 +134,7 @@ TEST(SteadyTurn, PaperVehicleExactRollBalanceWithYawRateSquaredTerms) {
   EXPECT_GT(point_mass + tight.state.roll_rad, 0.3 * kDeg);  // the formula's error is real
 }
 
-// MODEL.md section 3: phi + phi_r Mc lc / A = -u r / g to first order, so a chest leaned into
+// docs/model.md section 3: phi + phi_r Mc lc / A = -u r / g to first order, so a chest leaned into
 // the turn lets the vehicle lean less (paper fig. 8).
 TEST(SteadyTurn, ChestLeanIntoTheTurnReducesRoll) {
   const lm::VehicleParameters p = vehicle("paper");
@@ -171,7 +171,7 @@ TEST(SteadyTurn, FormulaErrorVanishesForGentleTurns) {
 
 // The closed forms over the closed-loop tests' whole grid (R 30 / 60 / 120 m, 30-90 km/h every
 // 10 km/h with u^2 / R <= 0.6 mu g, mu 1.2): within 0.3 deg where kappa u <= 0.3 rad/s; beyond,
-// the error (docs/model.md section 5) is the r^2 terms, which the exact balance test covers.
+// the error (docs/model.md section 7.2) is the r^2 terms, which the exact balance test covers.
 TEST(SteadyTurn, ClosedFormsOverTheSteadyTurnGrid) {
   const lm::VehicleParameters paper = vehicle("paper");
   const lm::VehicleParameters tourer = vehicle("sport_tourer");

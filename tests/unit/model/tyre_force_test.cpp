@@ -1,5 +1,5 @@
-// The tyre of MODEL.md section 4: saturation properties (within 1 % of linear below 60 % of the
-// capacity, never above it, C1), the friction ellipse, and finiteness in degenerate cases.
+// The tyre of docs/model.md section 4: saturation properties (within 1 % of linear below 60 % of
+// the capacity, never above it, C1), the friction ellipse, and finiteness in degenerate cases.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // straight from a straight (a curvature step, no clothoid) whose steady turn asks half the
 // road's grip (0.5 g on mu 1.0), for every shipped vehicle at 10-25 m/s (30-40 m/s measured). A rider whose roll
 // loop is so aggressive that the countersteer transient of such an ordinary bend reaches the
-// slide detector's band (a tyre at >= 99.5 % of its cap, MODEL.md section 5) is not a road
+// slide detector's band (a tyre at >= 99.5 % of its cap, docs/model.md section 5) is not a road
 // rider; the schedule's multipliers are the smallest that meet the roll-step and eigenvalue
 // requirements, which keeps this transient lowest.
 #include <gtest/gtest.h>

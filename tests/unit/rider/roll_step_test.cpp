@@ -1,4 +1,4 @@
-// A 2 deg roll-step reference through the roll loop (MODEL.md section 6: "roll step settling
+// A 2 deg roll-step reference through the roll loop (docs/model.md section 6: "roll step settling
 // < 1.5 s") on the full nonlinear model, sampled at 200 Hz with the inputs held, as the batch
 // runner rides it. The roll loop is the inner loop; the step is in its reference phi_des, with
 // the path loop open (phi_des is the path loop's output, not free inside it) and the rider's
@@ -62,7 +62,7 @@ TEST_P(RollStep, TwoDegreeStepSettlesWithinOneAndAHalfSeconds) {
   const lm::DipModel model(lr::test::vehicle(GetParam()));
   const lr::VirtualRider rider(model.parameters(), lr::test::default_rider(),
                                lr::test::straight_road(), lr::Profile(10.0));
-  // 3-10 m/s every 1 m/s, then every 2.5 m/s to 60 m/s: the whole of MODEL.md's speed range.
+  // 3-10 m/s every 1 m/s, then every 2.5 m/s to 60 m/s: the whole of docs/model.md's speed range.
   double worst_s = 0.0, worst_speed = 0.0;
   for (double u = 3.0; u <= 60.0 + 1e-9; u += (u < 10.0 - 1e-9 ? 1.0 : 2.5)) {
     const double t = settling_time_s(model, rider, u);

@@ -1,4 +1,4 @@
-// Closed-loop stability of the virtual rider on every shipped vehicle (MODEL.md section 6):
+// Closed-loop stability of the virtual rider on every shipped vehicle (docs/model.md section 6):
 // the rider-vehicle loop linearized about straight running at 3-60 m/s (central-difference
 // Jacobian of the continuous closed loop, eigenvalues by Eigen::EigenSolver) has every
 // eigenvalue in the open left half-plane, except the x position's own zero (x feeds nothing

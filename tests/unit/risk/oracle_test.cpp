@@ -1,4 +1,4 @@
-// MODEL.md section 7 oracles on a straight: point masses give |phi_max| = atan(mu); with ax
+// docs/model.md section 7 oracles on a straight: point masses give |phi_max| = atan(mu); with ax
 // (paper's split) atan(mu_y sqrt(1 - (ax / (g mu_x))^2)) for each tyre separately; tyre width
 // theta + asin(t sin(theta) / (hG - t)); a longitudinal demand beyond the ellipse has no
 // admissible lean; another brake distribution separates the front and rear limits.
@@ -49,7 +49,7 @@ TEST(RiskOracle, AtanMuOnAStraight) {
   const lr::RiskVehicle v(risk_test::point_mass_vehicle());
   ASSERT_TRUE(v.valid()) << v.problem();
   const double mus[] = {0.8, 0.6, 0.4, 0.2};
-  const double expected_deg[] = {38.66, 30.96, 21.80, 11.31};  // MODEL.md section 7
+  const double expected_deg[] = {38.66, 30.96, 21.80, 11.31};  // docs/model.md section 7
   for (int i = 0; i < 4; ++i) {
     for (double speed : {5.0, 15.0, 30.0}) {
       const lr::RollAssessment a = lr::assess_roll(v, straight(speed, 0.0, mus[i], mus[i]));
@@ -74,8 +74,8 @@ TEST(RiskOracle, CombinedSlipOnAStraightEqualForBothTyres) {
         ASSERT_EQ(a.status, lr::RiskStatus::kOk) << ax;
         EXPECT_NEAR(a.phi_max_rad / kDeg, oracle / kDeg, 0.01) << "ax " << ax;
         EXPECT_NEAR(-a.phi_min_rad / kDeg, oracle / kDeg, 0.01) << "ax " << ax;
-        // Each tyre on its own reaches its ellipse at the same roll (MODEL.md: the S ax term of
-        // the yaw equation shifts lateral force in exactly the proportion of the loads).
+        // Each tyre on its own reaches its ellipse at the same roll (docs/model.md: the S ax term
+        // of the yaw equation shifts lateral force in exactly the proportion of the loads).
         EXPECT_NEAR(tyre_limit(v, p, true) / kDeg, oracle / kDeg, 0.01) << "front, ax " << ax;
         EXPECT_NEAR(tyre_limit(v, p, false) / kDeg, oracle / kDeg, 0.01) << "rear, ax " << ax;
       }

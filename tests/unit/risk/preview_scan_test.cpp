@@ -1,7 +1,7 @@
-// The preview (MODEL.md section 8) against a brute-force evaluation of the same horizon written
-// here: at every sample the predicted speed comes from the test's own kinematics, the roll rate
-// of paper eq. 3 from finite differences of the test's own roots (a fixed point, since the rate
-// enters the balance), phi_equ from a scan of a_y - kappa u^2 from phi = 0 outward on a 0.05
+// The preview (docs/model.md section 8) against a brute-force evaluation of the same horizon
+// written here: at every sample the predicted speed comes from the test's own kinematics, the roll
+// rate of paper eq. 3 from finite differences of the test's own roots (a fixed point, since the
+// rate enters the balance), phi_equ from a scan of a_y - kappa u^2 from phi = 0 outward on a 0.05
 // deg grid with bisection (the first root on the demanded side), and the admissible interval
 // from a scan of max(E_f, E_r) - 1. Only the balance at one roll (evaluate_roll, checked
 // against the plant's equations by risk_plant_consistency_tests and risk_brute_force_tests)
@@ -307,7 +307,7 @@ TEST(RiskPreviewScan, RandomHorizonsAgreeWithABruteForceScan) {
     ASSERT_EQ(r.status, lr::RiskStatus::kOk) << index;
     ++horizons;
 
-    // The test's own kinematics: u^2 = u0^2 + 2 ax d while it stays >= 0 (MODEL.md section 8),
+    // The test's own kinematics: u^2 = u0^2 + 2 ax d while it stays >= 0 (docs/model.md section 8),
     // time from d = u0 t + ax t^2 / 2 in the form that needs no division by ax.
     std::vector<Truth> truth;
     std::vector<const lr::HorizonPoint*> where;

@@ -1,4 +1,4 @@
-// MODEL.md section 8 on a straight leading into a circle that needs more grip than the road
+// docs/model.md section 8 on a straight leading into a circle that needs more grip than the road
 // has: the predicted exceedance distance shrinks by u dt per sample as the vehicle approaches,
 // and the safe speed is the steady-state one for that circle.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ std::vector<lr::HorizonPoint> straight_then_circle(double circle_start_m, double
 }
 
 // The steady turn of a rigid rider (chest straight), zero-width tyres, no wheel spin, no trail,
-// derived here from the Lagrangian of MODEL.md section 2 (docs/model.md section 5.5):
+// derived here from the Lagrangian of docs/model.md section 2 (docs/model.md section 7.2):
 //   roll:    g A sin(phi) + a A cos(phi) + r^2 K sin(phi) cos(phi) = 0,  a = u^2 / R, r = u / R
 //   lateral: Fyf + Fyr = M a + A sin(phi) r^2, split in proportion to the loads (no yaw demand)
 // with A = Mr h + Mc (hc + lc), K = Mr h^2 + Mc (hc + lc)^2 + (Iry - Irz) + (Icy - Icz). The
@@ -98,7 +98,7 @@ TEST(RiskPreview, ExceedanceDistanceShrinksByUDtAndSafeSpeedIsSteadyState) {
   }
   EXPECT_EQ(samples, 200);
   // The rigid-body steady state differs from the point-mass sqrt(mu g R) by the r^2 terms
-  // (MODEL.md section 7): here by well under 1 km/h.
+  // (docs/model.md section 7): here by well under 1 km/h.
   EXPECT_NEAR(steady, std::sqrt(mu * kG * radius), 1.0 / kKmh);
   std::printf(
       "safe speed on R %.0f m at mu %.1f: %.4f km/h (rigid steady state %.4f, point mass "

@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers of the risk tests: vehicles from config/vehicles and the point-mass variant
-// of MODEL.md section 7's oracles.
+// of docs/model.md section 7's oracles.
 
 #include <string>
 
@@ -18,8 +18,8 @@ inline leanguard::model::VehicleParameters vehicle(const std::string& name) {
                                                    "/config/vehicles/" + name + ".yaml");
 }
 
-// MODEL.md section 7's oracle vehicle: the paper variant (t = 0, i_w = 0) and, because the
-// plant's yaw equation carries the aligning moments -tp Fy (MODEL.md section 3), tp = 0 too:
+// docs/model.md section 7's oracle vehicle: the paper variant (t = 0, i_w = 0) and, because the
+// plant's yaw equation carries the aligning moments -tp Fy (docs/model.md section 3), tp = 0 too:
 // with a trail the resultant lateral force acts behind the contacts and the front/rear split
 // no longer follows the loads. On a straight (r = 0, no roll rate) inertias do not enter, so
 // these are the point masses of the oracle.

@@ -1,6 +1,6 @@
 // Grip (issue 4): a ride that asks more lateral adhesion than the road gives ends in a slide
 // at the moment an independent prediction says; the same ride with enough grip has no event.
-// The predictions are closed forms written here from MODEL.md sections 4-5 (quasi-static
+// The predictions are closed forms written here from docs/model.md sections 4-5 (quasi-static
 // Newton's laws on the whole vehicle, friction ellipse, the slide detector's definition), not
 // the code's numbers:
 //   1. a wet patch (mu_y steps down) inside a steady bend: the slide comes the detector's
@@ -8,9 +8,9 @@
 //      s-rate error;
 //   2. a slow speed ramp on a circle: the slide comes where the quasi-static utilization of the
 //      limiting tyre (front or rear, as the closed form says) reaches its cap.
-// Slide detector (MODEL.md 5): a tyre at >= 99.5 % of its cap for more than 0.2 s. The smooth
-// saturation y = x / (1 + x^8)^(1/8) (x = Fy_lin / cap, MODEL.md 4) gives >= 0.995 only for
-// x >= 1.50: a tyre whose linear force asks 1.5 times its cap stays in the band.
+// Slide detector (docs/model.md section 5): a tyre at >= 99.5 % of its cap for more than 0.2 s. The
+// smooth saturation y = x / (1 + x^8)^(1/8) (x = Fy_lin / cap, docs/model.md section 4) gives >=
+// 0.995 only for x >= 1.50: a tyre whose linear force asks 1.5 times its cap stays in the band.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,15 +74,15 @@ ls::Scenario ride(const std::string& vehicle, std::shared_ptr<const leanguard::r
   return s;
 }
 
-// Height of the combined CoG above O when upright (MODEL.md 2, chest aligned with the body):
-// at roll phi it sits H cos(phi) up and H |sin(phi)| toward the lean.
+// Height of the combined CoG above O when upright (docs/model.md section 2, chest aligned with the
+// body): at roll phi it sits H cos(phi) up and H |sin(phi)| toward the lean.
 double upright_cog_height_m(const lm::VehicleParameters& p) {
   return (p.main_body.mass_kg * p.main_body.cog_height_m +
           p.chest.mass_kg * (p.chest.joint_height_m + p.chest.cog_above_joint_m)) /
          p.total_mass_kg();
 }
 
-// Inverse of the saturation y = x / (1 + x^8)^(1/8) (MODEL.md 4), for 0 <= y < 1.
+// Inverse of the saturation y = x / (1 + x^8)^(1/8) (docs/model.md section 4), for 0 <= y < 1.
 double unsaturated(double y) {
   return y / std::pow(1.0 - std::pow(y, 8.0), 1.0 / 8.0);
 }

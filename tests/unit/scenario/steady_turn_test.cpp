@@ -4,13 +4,13 @@
 // Newton's method on the state derivatives (tests/unit/model/steady_turn_equilibrium.hpp),
 // which shares nothing with the rider. The grid is every 10 km/h where the road's grip allows:
 // a steady demand u^2 / R within 60 % of the mu 1.2 road's adhesion, the range where the tyre
-// saturation is within 1 % of linear (MODEL.md section 4) and the circle's entry (a curvature
+// saturation is within 1 % of linear (docs/model.md section 4) and the circle's entry (a curvature
 // step) has room for its transient. Beyond it R = 60 m at 80 km/h (0.84 g) slides the front
 // tyre in the step entry.
-// MODEL.md's closed forms are checked as well where they hold (kappa u <= 0.3 rad/s,
-// docs/model.md section 5):  paper.yaml: atan(u^2 / (g R));  sport_tourer: section 7 tyre
-// width + wheel spin. Beyond that their error is printed (docs/model.md has the table).
-// Chest lean: with a commanded chest lean into the turn the roll follows MODEL.md section 3's
+// docs/model.md's closed forms are checked as well where they hold (kappa u <= 0.3 rad/s,
+// docs/model.md section 7.2):  paper.yaml: atan(u^2 / (g R));  sport_tourer: section 7 tyre
+// width + wheel spin. Beyond that their error is printed (docs/model.md section 7.2 has the table).
+// Chest lean: with a commanded chest lean into the turn the roll follows docs/model.md section 3's
 // first-order law phi = -u r / g - phi_r Mc lc / A (measured phi_r) and the exact equilibrium.
 #include <gtest/gtest.h>
 

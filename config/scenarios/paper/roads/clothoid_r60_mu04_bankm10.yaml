@@ -1,5 +1,5 @@
 # Paper study fig. 9 (docs/paper_studies.md): clothoid_r60_mu04 (40 m clothoids, R 60 m, mu 0.4)
-# with the bend banked -10 deg, favourable (left side low); MODEL.md sign rule: bank < 0 helps a left turn.
+# with the bend banked -10 deg, favourable (left side low); docs/model.md section 1 sign rule: bank < 0 helps a left turn.
 # As in road design, the bank is run up along the entry clothoid (s 100-140 m) and back down
 # along the exit clothoid, linearly.
 name: clothoid_r60_mu04_bankm10
