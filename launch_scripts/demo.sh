@@ -64,7 +64,9 @@ awk -F, '
   NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
   {
     t = $col["t_s"]; level = $col["warning_level"]; sub(/^WARNING_/, "", level)
-    if (!(level in first) && level != "NONE") { first[level] = t; advice[level] = $col["recommended_speed_mps"] }
+    if (!(level in first) && level != "NONE") {
+      first[level] = t; advice[level] = $col["recommended_speed_mps"]; where[level] = $col["warning_hazard_distance_m"]
+    }
     if (event == "" && $col["event"] != "" && $col["event"] != "NONE") { event = $col["event"]; event_t = t }
   }
   END {
@@ -74,7 +76,8 @@ awk -F, '
     for (i = 1; i <= n; i++) {
       l = levels[i]
       if (l in first && first[l] <= event_t)
-        printf "  %-6s would have come at t = %.2f s: %.2f s before it (recommended %.1f km/h)\n", l, first[l], event_t - first[l], advice[l] * 3.6
+        printf "  %-6s would have come at t = %.2f s: %.2f s before it%s\n", l, first[l], event_t - first[l],
+               advice[l] == "" ? " (no recommended speed)" : sprintf(" (recommended %.1f km/h, hazard %.0f m ahead)", advice[l] * 3.6, where[l])
       else
         printf "  %-6s not before it\n", l
     }
