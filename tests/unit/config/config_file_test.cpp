@@ -12,24 +12,16 @@
 
 #include "components/common/config/config_file.hpp"
 #include "components/common/config/yaml_reader.hpp"
+#include "tests/unit/config/error_of.hpp"
 
 namespace fs = std::filesystem;
 using leanguard::config::ConfigError;
 using leanguard::config::kMaxConfigFileBytes;
 using leanguard::config::read_config_file;
 using leanguard::config::YamlMap;
+using leanguard::config::testing::error_of;
 
 namespace {
-
-ConfigError error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return ConfigError("", 0, 0, "", "");
-}
 
 class ConfigFile : public ::testing::Test {
  protected:

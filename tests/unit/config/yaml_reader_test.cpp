@@ -6,24 +6,14 @@
 #include <functional>
 
 #include "components/common/config/yaml_reader.hpp"
+#include "tests/unit/config/error_of.hpp"
 
 using leanguard::config::Bounds;
 using leanguard::config::ConfigError;
 using leanguard::config::YamlMap;
+using leanguard::config::testing::error_of;
 
-namespace {
-
-ConfigError error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return ConfigError("", 0, 0, "", "");
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(YamlReader, ReadsTypedValues) {
   auto doc = YamlMap::load_string(
