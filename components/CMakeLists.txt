@@ -3,7 +3,7 @@
 # effectiveness score (score) above batch. Every folder is listed: a missing one is a configure
 # error, not a silently smaller build.
 add_subdirectory(common)
-foreach(component vehicle wire road risk arbiter plant road_map risk_estimator warning_arbiter
+foreach(component fields vehicle wire road risk arbiter plant road_map risk_estimator warning_arbiter
                   recorder tools batch score)
   add_subdirectory(${component})
 endforeach()

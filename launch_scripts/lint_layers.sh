@@ -30,19 +30,20 @@ read -r -d '' table <<'EOF' || true
 components/common/config
 components/common/health
 components/common/dds        components/common/config components/common/health leanguard_idl
+components/fields
 components/vehicle           components/common/config
-components/wire              leanguard_idl
+components/wire              components/fields leanguard_idl
 components/road              components/common/config
 components/risk              components/vehicle components/road
-components/arbiter           components/common/config
+components/arbiter           components/fields components/common/config
 sim/model                    components/vehicle
 sim/integrator               sim/model components/vehicle
 sim/rider                    sim/model components/road components/vehicle components/common/config
 sim/scenario                 sim/model sim/integrator sim/rider components/road components/vehicle components/wire components/common/config
-components/plant             sim/model sim/integrator sim/rider sim/scenario components/vehicle components/road components/wire components/common/config components/common/health components/common/dds leanguard_idl
-components/road_map          components/road components/common/config components/common/health components/common/dds leanguard_idl
-components/risk_estimator    components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
-components/warning_arbiter   components/arbiter components/common/config components/common/health components/common/dds leanguard_idl
+components/plant             components/fields sim/model sim/integrator sim/rider sim/scenario components/vehicle components/road components/wire components/common/config components/common/health components/common/dds leanguard_idl
+components/road_map          components/fields components/wire components/road components/common/config components/common/health components/common/dds leanguard_idl
+components/risk_estimator    components/fields components/wire components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
+components/warning_arbiter   components/wire components/arbiter components/common/config components/common/health components/common/dds leanguard_idl
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/batch             sim/model sim/integrator sim/rider sim/scenario components/plant components/road_map components/risk_estimator components/warning_arbiter components/arbiter components/risk components/road components/vehicle components/wire components/common/config leanguard_idl

@@ -152,50 +152,13 @@ bool same_message(const Warning& a, const Warning& b) {
 }
 
 const char* find_invalid_field(const Assessment& a, DropReason* reason) {
-  struct Field {
-    const char* name;
-    double value;
-    bool inf_ok;  // +inf documented by the risk library
-    double max;
-  };
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  // Utilization is capped at 10 by the risk library (a wheel without load); 100 leaves room.
-  const Field fields[] = {
-      {"sim_time_s", a.sim_time_s, false, kInf},
-      {"phi_equ_rad", std::fabs(a.phi_equ_rad), false, 3.141592653589793},
-      {"util_equ_front", a.util_equ_front, false, 100.0},
-      {"util_equ_rear", a.util_equ_rear, false, 100.0},
-      {"util_now_front", a.util_now_front, false, 100.0},
-      {"util_now_rear", a.util_now_rear, false, 100.0},
-      {"exceed_distance_m", a.exceed_distance_m, false, 1.0e7},
-      {"exceed_time_s", a.exceed_time_s, true, kInf},
-      {"peak_util", a.peak_util, false, 100.0},
-      {"peak_distance_m", a.peak_distance_m, false, 1.0e7},
-      {"safe_speed_mps", a.safe_speed_mps, true, kInf},
-      {"required_decel_mps2", a.required_decel_mps2, true, kInf},
-      {"s_m", std::fabs(a.s_m), false, 1.0e8},
-      {"speed_mps", a.speed_mps, false, 150.0},
-      {"ax_mps2", std::fabs(a.ax_mps2), false, 100.0},
-      {"hazard_start_s_m", std::fabs(a.hazard_start_s_m), false, 1.0e8},
-      {"hazard_end_s_m", std::fabs(a.hazard_end_s_m), false, 1.0e8},
-      {"hazard_binding_s_m", std::fabs(a.hazard_binding_s_m), false, 1.0e8},
-      {"hazard_safe_speed_mps", a.hazard_safe_speed_mps, false, 150.0},
-      {"envelope_low_mps", a.envelope_low_mps, false, 150.0},
-      {"envelope_medium_mps", a.envelope_medium_mps, false, 150.0},
-      {"envelope_strong_mps", a.envelope_strong_mps, false, 150.0},
-      {"hazard_required_decel_mps2", a.hazard_required_decel_mps2, false, 1.0e4},
-  };
-  for (const Field& f : fields) {
-    const bool finite = std::isfinite(f.value);
-    if (!finite && !(f.inf_ok && f.value == kInf)) {
-      if (reason) *reason = DropReason::kNonFinite;
-      return f.name;
+  const fields::Invalid invalid = fields::find_invalid(fields::kRiskAssessmentFields, a);
+  if (invalid) {
+    if (reason) {
+      *reason = invalid.problem == fields::Problem::kNonFinite ? DropReason::kNonFinite
+                                                               : DropReason::kOutOfRange;
     }
-    // Every field here is a magnitude, a distance ahead or a time ahead: never negative.
-    if (f.value < 0.0 || (finite && f.value > f.max)) {
-      if (reason) *reason = DropReason::kOutOfRange;
-      return f.name;
-    }
+    return invalid.field;
   }
   // A hazard's stretch runs forward and contains its binding point.
   if (a.hazard_ahead &&
@@ -296,7 +259,7 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   Warning& w = track.warning;
   if (inserted) {
     w.vehicle_id = a.vehicle_id;
-    w.level_since_s = a.sim_time_s;
+    w.level_since_s = a.source_stamp.sim_time_s;
     track.level_began_now_s = now_s;
   }
   if (inserted || a.seq > track.last_seq) {
@@ -304,9 +267,9 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
     track.last_advance_now_s = now_s;
   }
   track.last_input_now_s = now_s;
-  track.last_input_sim_s = a.sim_time_s;
-  w.source_seq = a.seq;
-  w.source_sim_time_s = a.sim_time_s;
+  track.last_input_sim_s = a.source_stamp.sim_time_s;
+  w.seq = a.seq;
+  w.source_stamp = a.source_stamp;
 
   // The hazard remembered from earlier assessments is behind once the vehicle is past its end,
   // unless the vehicle is still in a curve that asks nearly the advice's utilization: a bend
@@ -346,7 +309,7 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
       raw = {Level::kLow, Cause::kCurveAhead, raw.reason, raw.envelope_level};
   }
 
-  const double sim_s = a.sim_time_s;
+  const double sim_s = a.source_stamp.sim_time_s;
   if (raw.level == Level::kUnavailable) {
     set_level(track, Level::kUnavailable, Cause::kNone, now_s, sim_s);
   } else if (!on_scale(w.level) || rank(raw.level) >= rank(w.level)) {

@@ -14,55 +14,24 @@
 #include <map>
 #include <vector>
 
+#include "components/fields/rider_warning.hpp"
+#include "components/fields/risk_assessment.hpp"
+
 namespace leanguard::arbiter {
 
-// Same order as msg::WarningLevel: NONE < LOW < MEDIUM < STRONG; UNAVAILABLE is outside the
-// scale.
-enum class Level { kNone, kLow, kMedium, kStrong, kUnavailable };
-enum class Cause { kNone, kCurrentLean, kCurveAhead, kLongitudinalDemand };
-enum class UnavailableReason { kNone, kRiskMissing, kStateMissing, kHorizonMissing, kInvalidInput };
-// Mirrors msg::RiskStatus and msg::HorizonStatus.
-enum class RiskStatus { kOk, kNoAdmissibleLean, kInvalidInput };
-enum class HorizonStatus { kOk, kMissing, kStale, kShort };
+// The wire types' contents (components/fields): the assessment decided on and the warning, with
+// their field tables. NONE < LOW < MEDIUM < STRONG; UNAVAILABLE is outside the scale.
+using Level = fields::WarningLevel;
+using Cause = fields::WarningCause;
+using UnavailableReason = fields::UnavailableReason;
+using RiskStatus = fields::RiskStatus;
+using HorizonStatus = fields::HorizonStatus;
+using Assessment = fields::RiskAssessment;  // decided on at its source_stamp.sim_time_s
+using Warning = fields::RiderWarning;       // its provenance: the assessment decided on
 
 const char* to_string(Level level);
 const char* to_string(Cause cause);
 const char* to_string(UnavailableReason reason);
-
-// The fields of a RiskAssessment the arbiter uses.
-struct Assessment {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;    // source_seq: the VehicleState assessed
-  double sim_time_s = 0.0;  // that state's simulation time
-  RiskStatus status = RiskStatus::kOk;
-  HorizonStatus horizon_status = HorizonStatus::kOk;
-  double phi_equ_rad = 0.0;
-  double util_equ_front = 0.0;
-  double util_equ_rear = 0.0;
-  double util_now_front = 0.0;
-  double util_now_rear = 0.0;
-  bool exceedance_ahead = false;
-  double exceed_distance_m = 0.0;
-  double exceed_time_s = 0.0;  // +inf allowed: the vehicle does not move
-  double peak_util = 0.0;
-  double peak_distance_m = 0.0;
-  double safe_speed_mps = 0.0;       // +inf allowed: no speed reaches the target (straight)
-  double required_decel_mps2 = 0.0;  // +inf allowed: at the binding point and too fast
-  // The assessed state: its s on the horizon's axis, speed and longitudinal acceleration.
-  double s_m = 0.0;
-  double speed_mps = 0.0;
-  double ax_mps2 = 0.0;
-  // The hazard-anchored advice (all 0 with hazard_ahead false).
-  bool hazard_ahead = false;
-  double hazard_start_s_m = 0.0;
-  double hazard_end_s_m = 0.0;
-  double hazard_binding_s_m = 0.0;
-  double hazard_safe_speed_mps = 0.0;
-  double envelope_low_mps = 0.0;
-  double envelope_medium_mps = 0.0;
-  double envelope_strong_mps = 0.0;
-  double hazard_required_decel_mps2 = 0.0;
-};
 
 // One zone of docs/model.md section 9: a level applies when any of its conditions holds.
 struct LevelThresholds {
@@ -111,37 +80,15 @@ struct ArbiterConfig {
 // negative times, non-finite numbers).
 void validate(const ArbiterConfig& config);
 
-// What the rider is told for one vehicle (the RiderWarning message's content).
-struct Warning {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t source_seq = 0;  // the assessment decided on (0: none)
-  double source_sim_time_s = 0.0;
-  Level level = Level::kNone;
-  Cause cause = Cause::kNone;
-  // Non-NONE with level UNAVAILABLE: why. Non-NONE (HORIZON_MISSING) with another level: the
-  // preview is unavailable and the level comes from the current state alone.
-  UnavailableReason reason = UnavailableReason::kNone;
-  double recommended_speed_mps = 0.0;  // the hazard's safe speed; 0 without a recommendation
-  double binding_distance_m = 0.0;  // to the hazard's binding point (else the exceedance); 0: none
-  double time_to_binding_s = 0.0;   // at the current speed; 0: none
-  double level_since_s = 0.0;       // simulation time at which the level began
-  std::uint32_t level_changes = 0;
-  // The hazard the warning names, held until the vehicle is past its end.
-  bool has_recommendation = false;
-  double hazard_start_s_m = 0.0;
-  double hazard_end_s_m = 0.0;
-  double hazard_distance_m = 0.0;      // to its start, 0 inside it
-  double hazard_end_distance_m = 0.0;  // to its end
-};
-
 // Whether a is what b tells the rider (level, cause, reason): the node publishes on change.
 bool same_message(const Warning& a, const Warning& b);
 
 enum class DropReason { kNone, kNonFinite, kOutOfRange };
 const char* to_string(DropReason reason);
 
-// Checks one assessment; returns the first offending field's name, or nullptr when it is
-// valid. Infinities are accepted where the risk library documents them (exceed_time_s,
+// Checks one assessment against its field table (components/fields/risk_assessment.hpp) and the
+// hazard's stretch; returns the first offending field's name, or nullptr when it is valid.
+// Infinities are accepted where the risk library documents them (exceed_time_s,
 // safe_speed_mps, required_decel_mps2), NaN nowhere.
 const char* find_invalid_field(const Assessment& assessment, DropReason* reason = nullptr);
 

@@ -54,8 +54,8 @@ class LockstepArbiter {
     if (!converted) return published;
     if (arbiter::find_invalid_field(*converted) != nullptr) return published;
     sources_[in.vehicle_id()] = in.header();
-    published.push_back(message(core_.decide(*converted, converted->sim_time_s)));
-    newest_sim_s_ = std::max(newest_sim_s_, converted->sim_time_s);
+    published.push_back(message(core_.decide(*converted, converted->source_stamp.sim_time_s)));
+    newest_sim_s_ = std::max(newest_sim_s_, converted->source_stamp.sim_time_s);
     for (const arbiter::Warning& w : core_.supervise(newest_sim_s_)) {
       published.push_back(message(w));
     }
@@ -67,7 +67,7 @@ class LockstepArbiter {
     msg::RiderWarning out;
     arbiter_wire::to_rider_warning(w, false, out);
     out.header(sources_[w.vehicle_id]);
-    out.header().publish_stamp().sim_time_s(w.source_sim_time_s);
+    out.header().publish_stamp().sim_time_s(w.source_stamp.sim_time_s);
     return out;
   }
 

@@ -4,7 +4,8 @@
 # simulation itself is leanguard_scenario's ScenarioStepper, shared with the batch runner.
 leanguard_library(leanguard_plant
   SOURCES plant_core.cpp plant_config.cpp plant_wire.cpp
-  PUBLIC_DEPS leanguard_scenario leanguard_config leanguard_idl CLI11::CLI11)
+  PUBLIC_DEPS leanguard_scenario leanguard_fields leanguard_wire leanguard_config leanguard_idl
+    CLI11::CLI11)
 
 leanguard_executable(plant_node OUTPUT_NAME plant SOURCES plant_main.cpp
   DEPS leanguard_plant leanguard_dds)

@@ -8,48 +8,19 @@ namespace {
 
 constexpr double kGravity_mps2 = 9.80665;
 
-// "" when finite and within [lo, hi], else the reason.
-std::string check(const char* field, double value, double lo, double hi) {
-  if (!std::isfinite(value)) return std::string(field) + ": not finite";
-  if (value < lo || value > hi) {
-    return std::string(field) + ": " + std::to_string(value) + " outside [" + std::to_string(lo) +
-           ", " + std::to_string(hi) + "]";
-  }
-  return {};
-}
-
 }  // namespace
 
 std::string invalid_field(const WarningSample& w) {
-  if (w.level < 0 || w.level > 4) return "level: " + std::to_string(w.level) + " is no level";
-  for (const std::string& problem :
-       {check("recommended_speed_mps", w.recommended_speed_mps, 0.0, kMaxRecommendedSpeed_mps),
-        check("binding_distance_m", w.binding_distance_m, 0.0, 1e6),
-        check("time_to_binding_s", w.time_to_binding_s, 0.0, 1e6),
-        check("level_since_s", w.level_since_s, 0.0, 1e7),
-        check("hazard_end_distance_m", w.hazard_end_distance_m, 0.0, 1e6)}) {
-    if (!problem.empty()) return problem;
-  }
-  return {};
+  return fields::describe(fields::find_invalid(fields::kRiderWarningFields, w));
 }
 
 std::string invalid_field(const CommandSample& c) {
-  for (const std::string& problem :
-       {check("steer_rad", c.steer_rad, -kMaxSteerCommand_rad, kMaxSteerCommand_rad),
-        check("longitudinal_accel_mps2", c.longitudinal_accel_mps2, -kMaxAccelCommand_mps2,
-              kMaxAccelCommand_mps2),
-        check("chest_lean_cmd_rad", c.chest_lean_cmd_rad, -kMaxChestCommand_rad,
-              kMaxChestCommand_rad),
-        check("valid_for_s", c.valid_for_s, 0.0, kMaxCommandValidity_s)}) {
-    if (!problem.empty()) return problem;
-  }
-  if (!(c.valid_for_s > 0.0)) return "valid_for_s: must be positive";
-  return {};
+  return fields::describe(fields::find_invalid(fields::kRiderCommandFields, c));
 }
 
 rider::WarningAdvice rider_warning(const WarningSample& sample) {
   rider::WarningAdvice advice;
-  advice.level = rider_level(sample.level);
+  advice.level = rider_level(static_cast<int>(sample.level));
   advice.has_recommendation = sample.has_recommendation;
   if (sample.has_recommendation) {
     advice.recommended_speed_mps = sample.recommended_speed_mps;

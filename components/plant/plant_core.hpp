@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "components/fields/rider_command.hpp"
+#include "components/fields/rider_warning.hpp"
 #include "components/vehicle/vehicle_parameters.hpp"
 #include "sim/model/dip_inputs.hpp"
 #include "sim/model/dip_state.hpp"
@@ -18,43 +20,16 @@
 
 namespace leanguard::plant {
 
-// RiderWarning's fields the plant uses, as plain values. level: the IDL enum's ordinal
-// (0 NONE, 1 LOW, 2 MEDIUM, 3 STRONG, 4 UNAVAILABLE).
-struct WarningSample {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;
-  int level = 0;
-  double recommended_speed_mps = 0.0;
-  double binding_distance_m = 0.0;
-  double time_to_binding_s = 0.0;
-  double level_since_s = 0.0;
-  bool has_recommendation = false;  // false: no advice; the speed and hazard fields say nothing
-  double hazard_end_distance_m = 0.0;
-};
+// What the plant takes from the bus, as the field tables' structs (components/fields): the
+// warning it hands the virtual rider, the external rider's command.
+using WarningSample = fields::RiderWarning;
+using CommandSample = fields::RiderCommand;
 
-// RiderCommand as plain values.
-struct CommandSample {
-  std::uint32_t vehicle_id = 0;
-  bool override_steer = false;
-  bool override_longitudinal = false;
-  bool override_chest = false;
-  double steer_rad = 0.0;
-  double longitudinal_accel_mps2 = 0.0;
-  double chest_lean_cmd_rad = 0.0;
-  double valid_for_s = 0.0;
-};
-
-// Limits beyond which a bus sample is not physical (or not safe to ride): dropped, counted.
-inline constexpr double kMaxSteerCommand_rad = 1.0;
-inline constexpr double kMaxAccelCommand_mps2 = 15.0;   // beyond any tyre's grip
-inline constexpr double kMaxChestCommand_rad = 0.7854;  // 45 deg, the scenario profiles' bound
-inline constexpr double kMaxCommandValidity_s = 10.0;
 inline constexpr double kMaxSpeed_mps = 85.0;  // the scenario loader's speed bound
-// A recommended speed may exceed what a scenario can ride: the risk estimator reports "no limit
-// found" as its 120 m/s search bound. Anything up to the bus's plausible speed is advice.
-inline constexpr double kMaxRecommendedSpeed_mps = 150.0;
 
-// Empty when the sample is valid, else the first offending field with the reason.
+// Empty when the sample is valid by its field table (bounds in fields::ValidationLimits: a value
+// beyond them is not physical or not safe to ride), else the first offending field with the
+// reason.
 std::string invalid_field(const WarningSample& sample);
 std::string invalid_field(const CommandSample& sample);
 

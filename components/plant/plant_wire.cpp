@@ -1,5 +1,7 @@
 #include "components/plant/plant_wire.hpp"
 
+#include "components/wire/wire_fields.hpp"
+
 namespace leanguard::plant {
 namespace {
 
@@ -74,30 +76,11 @@ void to_truth_message(const scenario::ScenarioStepper& s, std::uint32_t vehicle_
 }
 
 WarningSample to_sample(const msg::RiderWarning& w) {
-  WarningSample s;
-  s.vehicle_id = w.vehicle_id();
-  s.seq = w.header().source_seq();
-  s.level = static_cast<int>(w.level());
-  s.recommended_speed_mps = w.recommended_speed_mps();
-  s.binding_distance_m = w.binding_distance_m();
-  s.time_to_binding_s = w.time_to_binding_s();
-  s.level_since_s = w.level_since_s();
-  s.has_recommendation = w.has_recommendation();
-  s.hazard_end_distance_m = w.hazard_end_distance_m();
-  return s;
+  return wire::from_message<WarningSample>(w);
 }
 
 CommandSample to_sample(const msg::RiderCommand& c) {
-  CommandSample s;
-  s.vehicle_id = c.vehicle_id();
-  s.override_steer = c.override_steer();
-  s.override_longitudinal = c.override_longitudinal();
-  s.override_chest = c.override_chest();
-  s.steer_rad = c.steer_rad();
-  s.longitudinal_accel_mps2 = c.longitudinal_accel_mps2();
-  s.chest_lean_cmd_rad = c.chest_lean_cmd_rad();
-  s.valid_for_s = c.valid_for_s();
-  return s;
+  return wire::from_message<CommandSample>(c);
 }
 
 }  // namespace leanguard::plant

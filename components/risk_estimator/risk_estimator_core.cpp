@@ -11,9 +11,6 @@ namespace {
 bool bounded(double x, double bound) {
   return std::isfinite(x) && std::abs(x) <= bound;
 }
-bool valid_mu(double mu, double max_mu) {
-  return std::isfinite(mu) && mu >= 0.0 && mu <= max_mu;
-}
 
 Status to_status(risk::RiskStatus s) {
   switch (s) {
@@ -40,11 +37,6 @@ Assessment invalid_assessment(const StateSample& state, HorizonStatus horizon_st
   a.status = Status::kInvalidInput;
   a.horizon_status = horizon_status;
   return a;
-}
-
-bool all_finite(const Assessment& a) {
-  const auto fields = numbers(a);
-  return std::all_of(fields.begin(), fields.end(), [](double x) { return std::isfinite(x); });
 }
 
 }  // namespace
@@ -75,50 +67,22 @@ const char* to_string(HorizonStatus status) {
   return "?";
 }
 
-const char* find_invalid_field(const StateSample& s, const ValidationLimits& l) {
-  if (!bounded(s.speed_mps, l.max_abs_speed_mps)) return "speed_mps";
-  if (!bounded(s.lateral_speed_mps, l.max_abs_lateral_speed_mps)) return "lateral_speed_mps";
-  if (!bounded(s.yaw_rate_radps, l.max_abs_yaw_rate_radps)) return "yaw_rate_radps";
-  if (!bounded(s.ax_mps2, l.max_abs_accel_mps2)) return "ax_mps2";
-  if (!bounded(s.ay_mps2, l.max_abs_accel_mps2)) return "ay_mps2";
-  if (!bounded(s.roll_rad, l.max_abs_roll_rad)) return "roll_rad";
-  if (!bounded(s.roll_rate_radps, l.max_abs_roll_rate_radps)) return "roll_rate_radps";
-  if (!bounded(s.chest_lean_rad, l.max_abs_chest_lean_rad)) return "chest_lean_rad";
-  if (!bounded(s.chest_lean_rate_radps, l.max_abs_chest_lean_rate_radps))
-    return "chest_lean_rate_radps";
-  if (!std::isfinite(s.source_stamp.sim_time_s)) return "header.source_stamp.sim_time_s";
-  return nullptr;
+const char* find_invalid_field(const StateSample& s) {
+  return fields::find_invalid(fields::kVehicleStateFields, s).field;
 }
 
-const char* find_invalid_field(const PositionSample& p, const ValidationLimits& l) {
-  if (!bounded(p.s_m, l.max_abs_s_m)) return "s_m";
-  if (!bounded(p.curvature_1pm, l.max_abs_curvature_1pm)) return "curvature_1pm";
-  if (!bounded(p.dcurvature_ds_1pm2, l.max_abs_dcurvature_1pm2)) return "dcurvature_1pm2";
-  if (!bounded(p.bank_rad, l.max_abs_bank_rad)) return "bank_rad";
-  if (!valid_mu(p.mu_x_map, l.max_mu)) return "mu_x_map";
-  if (!valid_mu(p.mu_y_map, l.max_mu)) return "mu_y_map";
-  return nullptr;
+const char* find_invalid_field(const PositionSample& p) {
+  return fields::find_invalid(fields::kRoadPositionFields, p).field;
 }
 
-const char* find_invalid_field(const HorizonInput& h, const ValidationLimits& l) {
-  if (h.horizon_seq == 0) return "horizon_seq";
-  if (!std::isfinite(h.ds_m) || h.ds_m <= 0.0 || h.ds_m > l.max_ds_m) return "ds_m";
-  if (!std::isfinite(h.road_length_m) || h.road_length_m < 0.0) return "road_length_m";
-  if (h.samples.size() > l.max_horizon_samples) return "samples";
+const char* find_invalid_field(const HorizonInput& h) {
+  if (const char* field = fields::find_invalid(fields::kRoadHorizonFields, h).field) return field;
   // Both ends of the grid on a plausible road (this also keeps the index product exact).
+  const double max_abs_s_m = fields::kLimits.max_abs_s_m;
   const double begin_m = static_cast<double>(h.first_index) * h.ds_m;
   const double end_m =
       static_cast<double>(h.first_index + static_cast<std::int64_t>(h.samples.size())) * h.ds_m;
-  if (!bounded(begin_m, l.max_abs_s_m) || !bounded(end_m, l.max_abs_s_m)) return "first_index";
-  for (const HorizonSampleValue& s : h.samples) {
-    if (!bounded(s.curvature_1pm, l.max_abs_curvature_1pm)) return "samples.curvature_1pm";
-    if (!bounded(s.dcurvature_ds_1pm2, l.max_abs_dcurvature_1pm2)) return "samples.dcurvature_1pm2";
-    if (!bounded(s.bank_rad, l.max_abs_bank_rad)) return "samples.bank_rad";
-    if (!valid_mu(s.mu_x_map, l.max_mu)) return "samples.mu_x_map";
-    if (!valid_mu(s.mu_y_map, l.max_mu)) return "samples.mu_y_map";
-    if (!(s.speed_limit_mps >= 0.0 && s.speed_limit_mps <= l.max_abs_speed_mps))
-      return "samples.speed_limit_mps";
-  }
+  if (!bounded(begin_m, max_abs_s_m) || !bounded(end_m, max_abs_s_m)) return "first_index";
   return nullptr;
 }
 
@@ -142,8 +106,8 @@ PreviewWindow preview_window(const HorizonInput* horizon, double s_m, double pre
     if (s < s_m) continue;
     if (s > end_m) break;
     const HorizonSampleValue& h = horizon->samples[i];
-    w.points.push_back({s, h.curvature_1pm, h.dcurvature_ds_1pm2, h.bank_rad, h.mu_x_map,
-                        h.mu_y_map, h.speed_limit_mps});
+    w.points.push_back({s, h.curvature_1pm, h.dcurvature_1pm2, h.bank_rad, h.mu_x_map, h.mu_y_map,
+                        h.speed_limit_mps});
   }
   return w;
 }
@@ -154,7 +118,7 @@ risk::OperatingPoint operating_point(const StateSample& state, const PositionSam
   p.longitudinal_acceleration_mps2 = state.ax_mps2;
   // The path is the map's at the matched s: the model's kappa is the road's, not yaw rate / u.
   p.curvature_1pm = position.curvature_1pm;
-  p.dcurvature_ds_1pm2 = position.dcurvature_ds_1pm2;
+  p.dcurvature_ds_1pm2 = position.dcurvature_1pm2;
   p.chest_lean_rad = state.chest_lean_rad;
   p.chest_lean_rate_radps = state.chest_lean_rate_radps;
   p.bank_rad = position.bank_rad;
@@ -235,7 +199,8 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
   }
   // The library promises finite numbers on valid input; this keeps the wire free of NaN even if
   // that promise were ever broken.
-  if (!all_finite(a)) return invalid_assessment(state, a.horizon_status);
+  if (!fields::all_finite(fields::kRiskAssessmentFields, a))
+    return invalid_assessment(state, a.horizon_status);
   return a;
 }
 
@@ -340,7 +305,7 @@ void RiskEstimatorCore::release_ready(std::uint32_t vehicle_id, Track& t,
 
 std::vector<Assessment> RiskEstimatorCore::on_state(const StateSample& state) {
   std::vector<Assessment> out;
-  if (const char* field = find_invalid_field(state, config_.limits)) {
+  if (const char* field = find_invalid_field(state)) {
     ++drops_.invalid_state;
     last_invalid_field_ = field;
     return out;
@@ -367,7 +332,7 @@ std::vector<Assessment> RiskEstimatorCore::on_state(const StateSample& state) {
 
 std::vector<Assessment> RiskEstimatorCore::on_position(const PositionSample& position) {
   std::vector<Assessment> out;
-  if (const char* field = find_invalid_field(position, config_.limits)) {
+  if (const char* field = find_invalid_field(position)) {
     ++drops_.invalid_position;
     last_invalid_field_ = field;
     return out;
@@ -394,7 +359,7 @@ std::vector<Assessment> RiskEstimatorCore::on_position(const PositionSample& pos
 
 std::vector<Assessment> RiskEstimatorCore::on_horizon(const HorizonInput& horizon) {
   std::vector<Assessment> out;
-  const char* field = find_invalid_field(horizon, config_.limits);
+  const char* field = find_invalid_field(horizon);
   Track* t = track(horizon.vehicle_id);
   if (t == nullptr) return out;
   if (field != nullptr) {

@@ -11,7 +11,6 @@
 // A joined pair whose horizon has not arrived yet waits for it (road_map writes the horizon
 // before the position, but DDS does not order samples across topics).
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -20,151 +19,37 @@
 #include <unordered_map>
 #include <vector>
 
+#include "components/fields/risk_assessment.hpp"
+#include "components/fields/road_horizon.hpp"
+#include "components/fields/road_position.hpp"
+#include "components/fields/vehicle_state.hpp"
 #include "components/risk/risk.hpp"
 
 namespace leanguard::risk_estimator {
 
-// A Common.idl Stamp as values.
-struct Stamp {
-  double sim_time_s = 0.0;
-  std::int64_t monotonic_ns = 0;
-  std::int64_t realtime_ns = 0;
-};
+// The wire types' contents (components/fields), with their field tables: the state and
+// position joined, the horizon previewed. StateSample's source stamp is the state's publication
+// stamp with the state's own simulation time (risk_estimator_wire.cpp): the assessment's source
+// stamp, copied unchanged.
+using Stamp = fields::Stamp;
+using StateSample = fields::VehicleState;
+using MatchStatus = fields::MatchStatus;
+using PositionSample = fields::RoadPosition;
+using HorizonSampleValue = fields::HorizonSample;  // its s is (first_index + i) * ds_m
+using HorizonInput = fields::RoadHorizon;
 
-// The VehicleState fields the risk model reads, and the state's provenance.
-struct StateSample {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;
-  // Copied unchanged into the assessment's header.source_stamp: the state's publish stamp
-  // with the state's own simulation time.
-  Stamp source_stamp;
-  double speed_mps = 0.0;
-  double ax_mps2 = 0.0;
-  double roll_rad = 0.0;
-  double chest_lean_rad = 0.0;
-  double chest_lean_rate_radps = 0.0;
-  // Read only for plausibility (a corrupt sample is dropped as a whole).
-  double lateral_speed_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-  double ay_mps2 = 0.0;
-  double roll_rate_radps = 0.0;
-};
-
-enum class MatchStatus { kOnMap, kOffMap, kNotInitialized };
-
-// The RoadPosition fields the risk model reads (the map's quantities at the matched s).
-struct PositionSample {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // the VehicleState matched
-  MatchStatus status = MatchStatus::kOnMap;
-  double s_m = 0.0;
-  double curvature_1pm = 0.0;
-  double dcurvature_ds_1pm2 = 0.0;
-  double bank_rad = 0.0;
-  double mu_x_map = 0.0;
-  double mu_y_map = 0.0;
-  std::uint64_t horizon_seq = 0;  // the horizon valid at this position (0: none)
-};
-
-// One RoadHorizon sample (the fields the risk model reads); its s is
-// (first_index + i) * ds_m, computed exactly as road::build_horizon does.
-struct HorizonSampleValue {
-  double curvature_1pm = 0.0;
-  double dcurvature_ds_1pm2 = 0.0;
-  double bank_rad = 0.0;
-  double mu_x_map = 0.0;
-  double mu_y_map = 0.0;
-  double speed_limit_mps = 0.0;  // 0: none mapped
-};
-
-struct HorizonInput {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t horizon_seq = 0;
-  std::int64_t first_index = 0;
-  double ds_m = 1.0;
-  double road_length_m = 0.0;
-  std::vector<HorizonSampleValue> samples;
-};
-
-enum class Status { kOk, kNoAdmissibleLean, kInvalidInput };
-enum class HorizonStatus { kOk, kMissing, kStale, kShort };
+using Status = fields::RiskStatus;
+using HorizonStatus = fields::HorizonStatus;
 
 const char* to_string(Status status);
 const char* to_string(HorizonStatus status);
 
-// The RiskAssessment message's content. Every number is finite: the risk library's unbounded
-// answers are reported as the caps below (docs/risk_estimator.md).
-struct Assessment {
-  std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;
-  Stamp source_stamp;
-  Status status = Status::kInvalidInput;
-  HorizonStatus horizon_status = HorizonStatus::kMissing;
+// The RiskAssessment message's content (the field table's struct), and the horizon used. Every
+// number is finite: the risk library's unbounded answers are reported as the caps below
+// (docs/risk_estimator.md).
+struct Assessment : fields::RiskAssessment {
   std::uint64_t horizon_seq = 0;  // the horizon used (0: none); not on the wire
-  double mu_x_map = 0.0;
-  double mu_y_map = 0.0;
-  double phi_equ_rad = 0.0;
-  double phi_min_rad = 0.0;
-  double phi_max_rad = 0.0;
-  double util_equ_front = 0.0;
-  double util_equ_rear = 0.0;
-  double util_now_front = 0.0;
-  double util_now_rear = 0.0;
-  double margin_rad = 0.0;
-  bool exceedance_ahead = false;
-  double exceed_distance_m = 0.0;
-  double exceed_time_s = 0.0;
-  double peak_util = 0.0;
-  double peak_distance_m = 0.0;
-  double safe_speed_mps = 0.0;
-  double required_decel_mps2 = 0.0;
-  // Hazard-anchored advice (risk::advise). With hazard_ahead false every hazard field and
-  // envelope is 0: no advice, never a sentinel.
-  double s_m = 0.0;
-  double speed_mps = 0.0;
-  double ax_mps2 = 0.0;
-  bool hazard_ahead = false;
-  double hazard_start_s_m = 0.0;
-  double hazard_end_s_m = 0.0;
-  double hazard_binding_s_m = 0.0;
-  double hazard_safe_speed_mps = 0.0;  // the recommended speed (v_safe capped at the limit)
-  double envelope_low_mps = 0.0;
-  double envelope_medium_mps = 0.0;
-  double envelope_strong_mps = 0.0;
-  double hazard_required_decel_mps2 = 0.0;
 };
-
-// Every number of an assessment, in declaration order (the one list of them: the final
-// finiteness check and the tests' comparisons use it).
-inline std::array<double, 27> numbers(const Assessment& a) {
-  return {a.mu_x_map,
-          a.mu_y_map,
-          a.phi_equ_rad,
-          a.phi_min_rad,
-          a.phi_max_rad,
-          a.util_equ_front,
-          a.util_equ_rear,
-          a.util_now_front,
-          a.util_now_rear,
-          a.margin_rad,
-          a.exceed_distance_m,
-          a.exceed_time_s,
-          a.peak_util,
-          a.peak_distance_m,
-          a.safe_speed_mps,
-          a.required_decel_mps2,
-          a.s_m,
-          a.speed_mps,
-          a.ax_mps2,
-          a.hazard_start_s_m,
-          a.hazard_end_s_m,
-          a.hazard_binding_s_m,
-          a.hazard_safe_speed_mps,
-          a.envelope_low_mps,
-          a.envelope_medium_mps,
-          a.envelope_strong_mps,
-          a.hazard_required_decel_mps2};
-}
 
 // Caps for the library's infinities (the wire carries no infinity, consumers compare numbers):
 // no speed up to the library's search bound reaches the target (a straight) -> that bound;
@@ -173,28 +58,6 @@ inline std::array<double, 27> numbers(const Assessment& a) {
 inline constexpr double kUnboundedSafeSpeed_mps = risk::kMaxSafeSpeed_mps;
 inline constexpr double kUnreachedTime_s = 1.0e6;
 inline constexpr double kUnreachableDeceleration_mps2 = 1.0e3;
-
-// Magnitudes no powered two-wheeler or map produces: a sample beyond them is corrupt and is
-// dropped whole. The same bounds as the road_map node's for the state fields, so that a state
-// road_map accepts is accepted here. Values within them but outside the risk model's domain
-// are assessed and reported as Status::kInvalidInput.
-struct ValidationLimits {
-  double max_abs_speed_mps = 150.0;
-  double max_abs_lateral_speed_mps = 50.0;
-  double max_abs_yaw_rate_radps = 20.0;
-  double max_abs_accel_mps2 = 100.0;
-  double max_abs_roll_rad = 3.141592653589793;
-  double max_abs_roll_rate_radps = 50.0;
-  double max_abs_chest_lean_rad = 3.141592653589793;
-  double max_abs_chest_lean_rate_radps = 50.0;
-  double max_abs_s_m = 1.0e8;            // 100 000 km of road
-  double max_abs_curvature_1pm = 100.0;  // 1 cm radius
-  double max_abs_dcurvature_1pm2 = 1.0e4;
-  double max_abs_bank_rad = 1.5707963267948966;
-  double max_mu = 10.0;  // >= 0; 0 is what an off-map answer carries
-  double max_ds_m = 100.0;
-  std::size_t max_horizon_samples = 1024;  // the IDL bound
-};
 
 struct CoreConfig {
   // The vehicle of every vehicle id not in `vehicle_overrides`.
@@ -210,7 +73,6 @@ struct CoreConfig {
   // Horizons kept per vehicle, so that a late position still finds the one it names.
   std::size_t horizon_history = 4;
   std::size_t max_vehicles = 1024;
-  ValidationLimits limits;
 };
 
 // Why an input did not (or not yet) lead to an assessment. Each input sample counts once.
@@ -257,10 +119,13 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
                          const StateSample& state, const PositionSample& position,
                          const HorizonInput* horizon, CoreEvents* events = nullptr);
 
-// Returns the first offending field's name, or nullptr when the sample is plausible.
-const char* find_invalid_field(const StateSample& s, const ValidationLimits& limits);
-const char* find_invalid_field(const PositionSample& p, const ValidationLimits& limits);
-const char* find_invalid_field(const HorizonInput& h, const ValidationLimits& limits);
+// Returns the first offending field's name, or nullptr when the sample is plausible: the field
+// tables' checks (components/fields, the bounds of fields::ValidationLimits, the same a state
+// meets at road_map), and the horizon grid's ends on a plausible road. Values within them but
+// outside the risk model's domain are assessed and reported as Status::kInvalidInput.
+const char* find_invalid_field(const StateSample& s);
+const char* find_invalid_field(const PositionSample& p);
+const char* find_invalid_field(const HorizonInput& h);
 
 class RiskEstimatorCore {
  public:

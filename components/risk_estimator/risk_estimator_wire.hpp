@@ -1,9 +1,9 @@
 #pragma once
 // The risk_estimator node's conversions between RiskEstimatorCore's value types and the wire
-// types, shared with the batch runner: the batch assesses the very VehicleState, RoadPosition
-// and RoadHorizon the nodes publish and builds the very RiskAssessment the node publishes, so
-// that the trace's risk columns are the same bits in-process as through DDS (issue 6 item 6).
-// Generated types only, no DDS runtime.
+// types (through the types' field tables, components/fields), shared with the batch runner: the
+// batch assesses the very VehicleState, RoadPosition and RoadHorizon the nodes publish and
+// builds the very RiskAssessment the node publishes, so that the trace's risk columns are the
+// same bits in-process as through DDS. Generated types only, no DDS runtime.
 
 #include "components/risk_estimator/risk_estimator_core.hpp"
 #include "leanguard_idl/RiskAssessment.h"

@@ -22,7 +22,15 @@ inline HorizonInput to_horizon_input(std::uint32_t vehicle_id, std::uint64_t hor
   out.road_length_m = road_length_m;
   out.samples.reserve(horizon.samples.size());
   for (const road::HorizonSample& s : horizon.samples) {
-    out.samples.push_back({s.curvature_1pm, s.dcurvature_ds_1pm2, s.bank_rad, s.mu_x, s.mu_y});
+    HorizonSampleValue& v = out.samples.emplace_back();
+    v.curvature_1pm = s.curvature_1pm;
+    v.dcurvature_1pm2 = s.dcurvature_ds_1pm2;
+    v.bank_rad = s.bank_rad;
+    v.grade_rad = s.grade_rad;
+    v.mu_x_map = s.mu_x;
+    v.mu_y_map = s.mu_y;
+    v.speed_limit_mps = s.speed_limit_mps;
+    v.road_width_m = s.width_m;
   }
   return out;
 }

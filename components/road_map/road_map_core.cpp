@@ -20,45 +20,14 @@ const char* to_string(DropReason reason) {
   return "?";
 }
 
-const char* find_invalid_field(const StateSample& state, const ValidationLimits& limits,
-                               DropReason* reason) {
-  struct Check {
-    const char* name;
-    double value;
-    double max_abs;
-  };
-  const Check checks[] = {
-      {"sim_time_s", state.sim_time_s, HUGE_VAL},
-      {"x_m", state.x_m, limits.max_abs_position_m},
-      {"y_m", state.y_m, limits.max_abs_position_m},
-      {"yaw_rad", state.yaw_rad, limits.max_abs_yaw_rad},
-      {"speed_mps", state.speed_mps, limits.max_abs_speed_mps},
-      {"lateral_speed_mps", state.lateral_speed_mps, limits.max_abs_lateral_speed_mps},
-      {"yaw_rate_radps", state.yaw_rate_radps, limits.max_abs_yaw_rate_radps},
-      {"ax_mps2", state.ax_mps2, limits.max_abs_accel_mps2},
-      {"ay_mps2", state.ay_mps2, limits.max_abs_accel_mps2},
-      {"roll_rad", state.roll_rad, limits.max_abs_roll_rad},
-      {"roll_rate_radps", state.roll_rate_radps, limits.max_abs_roll_rate_radps},
-      {"chest_lean_rad", state.chest_lean_rad, limits.max_abs_chest_lean_rad},
-      {"chest_lean_rate_radps", state.chest_lean_rate_radps, limits.max_abs_chest_lean_rate_radps},
-      {"steer_rad", state.steer_rad, limits.max_abs_steer_rad},
-  };
-  // Every field is checked for finiteness first: a NaN anywhere makes the whole sample suspect,
-  // even in a field the map itself does not use.
-  for (const Check& c : checks) {
-    if (!std::isfinite(c.value)) {
-      if (reason) *reason = DropReason::kNonFinite;
-      return c.name;
-    }
+const char* find_invalid_field(const StateSample& state, DropReason* reason) {
+  const fields::Invalid invalid = fields::find_invalid(fields::kVehicleStateFields, state);
+  if (reason) {
+    *reason = !invalid                                         ? DropReason::kNone
+              : invalid.problem == fields::Problem::kNonFinite ? DropReason::kNonFinite
+                                                               : DropReason::kOutOfRange;
   }
-  for (const Check& c : checks) {
-    if (std::fabs(c.value) > c.max_abs) {
-      if (reason) *reason = DropReason::kOutOfRange;
-      return c.name;
-    }
-  }
-  if (reason) *reason = DropReason::kNone;
-  return nullptr;
+  return invalid.field;
 }
 
 RoadMapCore::RoadMapCore(std::shared_ptr<const road::Road> road, CoreConfig config)
@@ -82,7 +51,7 @@ bool RoadMapCore::horizon_due(const VehicleTrack& track, double s_m) const {
 
 StepResult RoadMapCore::process(const StateSample& state) {
   StepResult result;
-  result.invalid_field = find_invalid_field(state, config_.limits, &result.dropped);
+  result.invalid_field = find_invalid_field(state, &result.dropped);
   if (!result.accepted()) return result;
 
   auto it = vehicles_.find(state.vehicle_id);
@@ -100,11 +69,11 @@ StepResult RoadMapCore::process(const StateSample& state) {
   PositionResult& position = result.position;
   position.vehicle_id = state.vehicle_id;
   position.seq = state.seq;
-  position.sim_time_s = state.sim_time_s;
+  position.source_stamp = state.source_stamp;
 
   const road::MatchResult match = track.matcher.update({state.x_m, state.y_m, state.yaw_rad});
   if (match.status != road::MatchStatus::kOnMap) {
-    position.on_map = false;
+    position.status = fields::MatchStatus::kOffMap;
     position.off_map_reason = match.reason;
     position.horizon_seq = track.horizon_seq;
     return result;
@@ -114,7 +83,7 @@ StepResult RoadMapCore::process(const StateSample& state) {
     HorizonResult horizon;
     horizon.vehicle_id = state.vehicle_id;
     horizon.seq = state.seq;
-    horizon.sim_time_s = state.sim_time_s;
+    horizon.sim_time_s = state.source_stamp.sim_time_s;
     horizon.horizon_seq = ++track.horizon_seq;
     horizon.road_length_m = road_->length_m();
     horizon.horizon = road::build_horizon(*road_, match.s_m, config_.horizon);
@@ -127,18 +96,18 @@ StepResult RoadMapCore::process(const StateSample& state) {
   // The same evaluation the horizon uses, so a position and a horizon sample at the same s
   // carry the same bits.
   const road::HorizonSample at = road::horizon_sample(*road_, match.s_m);
-  position.on_map = true;
+  position.status = fields::MatchStatus::kOnMap;
   position.s_m = match.s_m;
   position.lateral_offset_m = match.lateral_offset_m;
   position.heading_error_rad = match.heading_error_rad;
   position.curvature_1pm = at.curvature_1pm;
-  position.dcurvature_ds_1pm2 = at.dcurvature_ds_1pm2;
+  position.dcurvature_1pm2 = at.dcurvature_ds_1pm2;
   position.bank_rad = at.bank_rad;
   position.grade_rad = at.grade_rad;
-  position.mu_x = at.mu_x;
-  position.mu_y = at.mu_y;
+  position.mu_x_map = at.mu_x;
+  position.mu_y_map = at.mu_y;
   position.speed_limit_mps = at.speed_limit_mps;
-  position.width_m = at.width_m;
+  position.road_width_m = at.width_m;
   position.horizon_seq = track.horizon_seq;
   return result;
 }

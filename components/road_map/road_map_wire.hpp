@@ -1,8 +1,9 @@
 #pragma once
-// The road_map node's conversions between RoadMapCore's value types and the wire types,
-// shared with the batch runner: the batch answers each VehicleState with the very RoadPosition
-// and RoadHorizon the node publishes, so that the risk estimator sees the same bits in-process
-// as through DDS (issue 6 item 6). Generated types only, no DDS runtime.
+// The road_map node's conversions between RoadMapCore's value types and the wire types (the
+// state and the position through their field tables, components/fields), shared with the batch
+// runner: the batch answers each VehicleState with the very RoadPosition and RoadHorizon the
+// node publishes, so that the risk estimator sees the same bits in-process as through DDS.
+// Generated types only, no DDS runtime.
 
 #include "components/road_map/road_map_core.hpp"
 #include "leanguard_idl/RoadHorizon.h"

@@ -1,9 +1,10 @@
 // trace_merge: a distributed run's trace.csv from the recorder's CSVs (docs/operations.md).
 // Joins vehicle_state, road_position, plant_truth, risk and warning by (vehicle_id, source_seq)
 // and writes the batch runner's columns (wire::kTraceColumns, kExtraTraceColumns, then
-// wire::risk_column_names() and wire::warning_column_names()). The risk and warning cells are
-// parsed back into msg::RiskAssessment / msg::RiderWarning (every field re-formatted and checked
-// against the recorded text, so the round trip is exact) and formatted by
+// wire::risk_column_names() and wire::warning_column_names()); the plant's columns come from the
+// recorded files wire::kTraceColumnTable names. The risk and warning cells are parsed back into
+// msg::RiskAssessment / msg::RiderWarning through their field tables (every field re-formatted
+// and checked against the recorded text, so the round trip is exact) and formatted by
 // components/wire/trace_columns.hpp, the same code the batch runner uses.
 //   trace_merge --recorded DIR --out trace.csv [--mode lockstep|realtime] [--summary FILE]
 //               [--plot-data FILE]
@@ -12,11 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -24,12 +23,10 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <string_view>
-#include <type_traits>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "components/wire/csv_reader.hpp"
 #include "components/wire/plant_trace.hpp"
 #include "components/wire/trace_columns.hpp"
 #include "components/wire/wire_fields.hpp"
@@ -37,235 +34,19 @@
 namespace leanguard {
 namespace {
 
-// One recorded CSV: header and rows of cells (the recorder writes no quoted cells on the topics
-// read here).
-struct Table {
-  std::string path;
-  std::vector<std::string> names;
-  std::unordered_map<std::string, std::size_t> index;
-  std::vector<std::vector<std::string>> rows;
-
-  std::size_t column(const std::string& name) const {
-    const auto it = index.find(name);
-    if (it == index.end()) throw std::runtime_error(path + ": no column '" + name + "'");
-    return it->second;
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream stream(line);
-  while (std::getline(stream, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-Table read_table(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  Table t;
-  t.path = path;
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty (no header)");
-  t.names = split(line);
-  for (std::size_t i = 0; i < t.names.size(); ++i) t.index[t.names[i]] = i;
-  std::size_t number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    auto cells = split(line);
-    // A recorder killed mid-write may leave a short last line: reported, not guessed.
-    if (cells.size() != t.names.size()) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": " +
-                               std::to_string(cells.size()) + " cells, header has " +
-                               std::to_string(t.names.size()));
-    }
-    t.rows.push_back(std::move(cells));
-  }
-  return t;
-}
-
-double parse_double(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-    throw std::runtime_error(what + ": '" + text + "' is not a number");
-  }
-  return value;
-}
-
-std::int64_t parse_int(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-    throw std::runtime_error(what + ": '" + text + "' is not an integer");
-  }
-  return static_cast<std::int64_t>(value);
-}
-
-std::uint64_t parse_uint(const std::string& text, const std::string& what) {
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE) {
-    throw std::runtime_error(what + ": '" + text + "' is not an unsigned integer");
-  }
-  return static_cast<std::uint64_t>(value);
-}
-
-template <class E>
-E parse_enum(const std::string& text, int count, const std::string& what) {
-  for (int i = 0; i < count; ++i) {
-    const auto value = static_cast<E>(i);
-    if (wire::to_string(value) == text) return value;
-  }
-  throw std::runtime_error(what + ": '" + text + "' is not a known enum name");
-}
-
-// One row of a table, read by column name, with the place named in every error.
-class Row {
- public:
-  Row(const Table& table, std::size_t row) : table_(table), row_(row) {}
-  const std::string& cell(const std::string& name) const {
-    return table_.rows[row_][table_.column(name)];
-  }
-  std::string where(const std::string& name) const {
-    return table_.path + ":" + std::to_string(row_ + 2) + ": " + name;
-  }
-  double d(const std::string& name) const { return parse_double(cell(name), where(name)); }
-  std::int64_t i(const std::string& name) const { return parse_int(cell(name), where(name)); }
-  std::uint64_t u(const std::string& name) const { return parse_uint(cell(name), where(name)); }
-  std::uint32_t u32(const std::string& name) const {
-    const std::uint64_t value = u(name);
-    if (value > UINT32_MAX) throw std::runtime_error(where(name) + ": out of range");
-    return static_cast<std::uint32_t>(value);
-  }
-  bool b(const std::string& name) const {
-    const std::string& text = cell(name);
-    if (text != "0" && text != "1") throw std::runtime_error(where(name) + ": not 0/1");
-    return text == "1";
-  }
-  template <class E>
-  E e(const std::string& name, int count) const {
-    return parse_enum<E>(cell(name), count, where(name));
-  }
-
- private:
-  const Table& table_;
-  std::size_t row_;
-};
-
-void read_stamp(const Row& r, const std::string& prefix, msg::Stamp& stamp) {
-  stamp.sim_time_s(r.d(prefix + "_sim_time_s"));
-  stamp.monotonic_ns(r.i(prefix + "_monotonic_ns"));
-  stamp.realtime_ns(r.i(prefix + "_realtime_ns"));
-}
-
-void read_header(const Row& r, msg::SampleHeader& h) {
-  h.source_seq(r.u("source_seq"));
-  read_stamp(r, "source", h.source_stamp());
-  read_stamp(r, "publish", h.publish_stamp());
-}
-
-// The recorder's formatting of one value (csv_writer.cpp), for the round-trip check.
-template <class T>
-std::string recorded_text(const T& value) {
-  if constexpr (std::is_same_v<T, bool>) {
-    return value ? "1" : "0";
-  } else if constexpr (std::is_floating_point_v<T>) {
-    return wire::format_double(static_cast<double>(value));
-  } else if constexpr (std::is_integral_v<T>) {
-    return std::to_string(value);
-  } else {
-    return std::string(value);
-  }
-}
-
-// Every field of the parsed sample, formatted as the recorder does, equals the recorded cell.
-template <class Msg>
-void check_round_trip(const Msg& sample, const Row& r) {
-  wire::visit_fields(sample, [&](const std::string& name, const auto& value) {
-    if (recorded_text(value) != r.cell(name)) {
-      throw std::runtime_error(r.where(name) + ": parsed back as '" + recorded_text(value) +
-                               "', recorded '" + r.cell(name) + "'");
-    }
-  });
-}
-
-msg::RiskAssessment read_risk(const Row& r) {
-  msg::RiskAssessment a;
-  a.vehicle_id(r.u32("vehicle_id"));
-  read_header(r, a.header());
-  a.status(r.e<msg::RiskStatus>("status", 3));
-  a.horizon_status(r.e<msg::HorizonStatus>("horizon_status", 4));
-  a.mu_x_map(r.d("mu_x_map"));
-  a.mu_y_map(r.d("mu_y_map"));
-  a.phi_equ_rad(r.d("phi_equ_rad"));
-  a.phi_min_rad(r.d("phi_min_rad"));
-  a.phi_max_rad(r.d("phi_max_rad"));
-  a.util_equ_front(r.d("util_equ_front"));
-  a.util_equ_rear(r.d("util_equ_rear"));
-  a.util_now_front(r.d("util_now_front"));
-  a.util_now_rear(r.d("util_now_rear"));
-  a.margin_rad(r.d("margin_rad"));
-  a.exceedance_ahead(r.b("exceedance_ahead"));
-  a.exceed_distance_m(r.d("exceed_distance_m"));
-  a.exceed_time_s(r.d("exceed_time_s"));
-  a.peak_util(r.d("peak_util"));
-  a.peak_distance_m(r.d("peak_distance_m"));
-  a.safe_speed_mps(r.d("safe_speed_mps"));
-  a.required_decel_mps2(r.d("required_decel_mps2"));
-  a.s_m(r.d("s_m"));
-  a.speed_mps(r.d("speed_mps"));
-  a.hazard_ahead(r.b("hazard_ahead"));
-  a.hazard_start_s_m(r.d("hazard_start_s_m"));
-  a.hazard_end_s_m(r.d("hazard_end_s_m"));
-  a.hazard_binding_s_m(r.d("hazard_binding_s_m"));
-  a.hazard_safe_speed_mps(r.d("hazard_safe_speed_mps"));
-  a.envelope_low_mps(r.d("envelope_low_mps"));
-  a.envelope_medium_mps(r.d("envelope_medium_mps"));
-  a.envelope_strong_mps(r.d("envelope_strong_mps"));
-  a.hazard_required_decel_mps2(r.d("hazard_required_decel_mps2"));
-  a.ax_mps2(r.d("ax_mps2"));
-  check_round_trip(a, r);
-  return a;
-}
-
-msg::RiderWarning read_warning(const Row& r) {
-  msg::RiderWarning w;
-  w.vehicle_id(r.u32("vehicle_id"));
-  read_header(r, w.header());
-  w.level(r.e<msg::WarningLevel>("level", 5));
-  w.cause(r.e<msg::WarningCause>("cause", 4));
-  w.unavailable_reason(r.e<msg::UnavailableReason>("unavailable_reason", 5));
-  w.recommended_speed_mps(r.d("recommended_speed_mps"));
-  w.binding_distance_m(r.d("binding_distance_m"));
-  w.time_to_binding_s(r.d("time_to_binding_s"));
-  w.level_since_s(r.d("level_since_s"));
-  w.level_changes(r.u32("level_changes"));
-  w.heartbeat(r.b("heartbeat"));
-  w.has_recommendation(r.b("has_recommendation"));
-  w.hazard_start_s_m(r.d("hazard_start_s_m"));
-  w.hazard_end_s_m(r.d("hazard_end_s_m"));
-  w.hazard_distance_m(r.d("hazard_distance_m"));
-  w.hazard_end_distance_m(r.d("hazard_end_distance_m"));
-  check_round_trip(w, r);
-  return w;
-}
+using wire::CsvRow;
+using wire::CsvTable;
 
 using Key = std::pair<std::uint32_t, std::uint64_t>;  // (vehicle_id, source_seq)
 
-Key key_of(const Row& r) {
-  return {r.u32("vehicle_id"), r.u("source_seq")};
+Key key_of(const CsvRow& r) {
+  return {r.as<std::uint32_t>("vehicle_id"), r.u("source_seq")};
 }
 
 // Row index of each (vehicle, seq); a repeated key keeps the last row (the newest sample).
-std::map<Key, std::size_t> index_rows(const Table& t) {
+std::map<Key, std::size_t> index_rows(const CsvTable& t) {
   std::map<Key, std::size_t> index;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) index[key_of(Row(t, i))] = i;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) index[key_of(CsvRow(t, i))] = i;
   return index;
 }
 
@@ -330,25 +111,25 @@ int run(int argc, char** argv) {
   }
   const bool realtime = mode == "realtime";
 
-  const Table states = read_table(recorded + "/vehicle_state.csv");
-  const Table positions = read_table(recorded + "/road_position.csv");
-  const Table truths = read_table(recorded + "/plant_truth.csv");
-  const Table risks = read_table(recorded + "/risk.csv");
-  const Table warnings_table = read_table(recorded + "/warning.csv");
+  const CsvTable states = wire::read_csv(recorded + "/vehicle_state.csv");
+  const CsvTable positions = wire::read_csv(recorded + "/road_position.csv");
+  const CsvTable truths = wire::read_csv(recorded + "/plant_truth.csv");
+  const CsvTable risks = wire::read_csv(recorded + "/risk.csv");
+  const CsvTable warnings_table = wire::read_csv(recorded + "/warning.csv");
 
   const auto position_of = index_rows(positions);
   const auto truth_of = index_rows(truths);
   std::map<Key, msg::RiskAssessment> risk_of;
   for (std::size_t i = 0; i < risks.rows.size(); ++i) {
-    const Row r(risks, i);
-    risk_of[key_of(r)] = read_risk(r);
+    const CsvRow r(risks, i);
+    risk_of[key_of(r)] = wire::read_sample<msg::RiskAssessment>(r);
   }
   // Decisions (heartbeats are liveliness, not part of the trace).
   std::map<Key, msg::RiderWarning> warning_of;
   std::size_t heartbeats = 0;
   for (std::size_t i = 0; i < warnings_table.rows.size(); ++i) {
-    const Row r(warnings_table, i);
-    msg::RiderWarning w = read_warning(r);
+    const CsvRow r(warnings_table, i);
+    msg::RiderWarning w = wire::read_sample<msg::RiderWarning>(r);
     if (w.heartbeat()) {
       ++heartbeats;
       continue;
@@ -369,20 +150,6 @@ int run(int argc, char** argv) {
 
   // State rows by (vehicle, seq).
   std::map<Key, std::size_t> state_rows = index_rows(states);
-  const std::vector<std::string> state_columns = {"x_m",
-                                                  "y_m",
-                                                  "yaw_rad",
-                                                  "speed_mps",
-                                                  "lateral_speed_mps",
-                                                  "yaw_rate_radps",
-                                                  "ax_mps2",
-                                                  "roll_rad",
-                                                  "roll_rate_radps",
-                                                  "chest_lean_rad",
-                                                  "chest_lean_rate_radps",
-                                                  "steer_rad"};
-  const std::vector<std::string> position_columns = {"s_m", "lateral_offset_m", "curvature_1pm",
-                                                     "dcurvature_1pm2", "bank_rad"};
 
   std::ofstream trace(out);
   if (!trace) throw std::runtime_error(out + ": cannot write");
@@ -411,7 +178,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> unknown_columns;
 
   for (const auto& [key, state_index] : state_rows) {
-    const Row s(states, state_index);
+    const CsvRow s(states, state_index);
     if (key.first != vehicle) {
       vehicle = key.first;
       in_force.reset();
@@ -423,7 +190,7 @@ int run(int argc, char** argv) {
     const auto truth_it = truth_of.find(key);
     const auto risk_it = risk_of.find(key);
     const auto warn_it = warning_of.find(key);
-    std::optional<Row> pos, truth;
+    std::optional<CsvRow> pos, truth;
     if (pos_it != position_of.end()) pos.emplace(positions, pos_it->second);
     if (truth_it != truth_of.end()) truth.emplace(truths, truth_it->second);
     if (!pos) ++miss_position;
@@ -470,19 +237,24 @@ int run(int argc, char** argv) {
     if (warning != nullptr) warning_cells = wire::warning_cells(*warning);
 
     std::map<std::string, std::string> cells;
-    cells["t_s"] = s.cell("source_sim_time_s");
-    for (const auto& c : state_columns) cells[c] = s.cell(c);
-    for (const auto& c : position_columns) cells[c] = pos ? pos->cell(c) : "";
-    if (truth) {
-      cells["mu_x_true"] = truth->cell("front_mu_x_true");
-      cells["mu_y_true"] = truth->cell("front_mu_y_true");
-      cells["util_front"] = truth->cell("front_utilization");
-      cells["util_rear"] = truth->cell("rear_utilization");
-      cells["front_force_n"] = truth->cell("front_longitudinal_force_n");
-      cells["rear_force_n"] = truth->cell("rear_longitudinal_force_n");
+    for (const wire::TraceColumn& c : wire::kTraceColumnTable) {
+      const std::string name(c.name), from(c.recorded);
+      switch (c.from) {
+        case wire::Recorded::kVehicleState:
+          cells[name] = s.cell(from);
+          break;
+        case wire::Recorded::kRoadPosition:
+          cells[name] = pos ? pos->cell(from) : "";
+          break;
+        case wire::Recorded::kPlantTruth:
+          if (truth) cells[name] = truth->cell(from);
+          break;
+        case wire::Recorded::kNothing:
+          cells[name] = "";
+          break;
+      }
     }
     cells["event"] = event;
-    for (const char* c : {"desired_roll_rad", "target_speed_mps", "rider_torque_nm"}) cells[c] = "";
     for (std::size_t i = 0; i < wire::risk_column_names().size(); ++i) {
       cells[wire::risk_column_names()[i]] = risk_cells.empty() ? "" : risk_cells[i];
     }

@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
       VehicleOut& o = out[w.vehicle_id];
       arbiter_wire::to_rider_warning(w, heartbeat, wire);
       wire.header(o.source);
-      wire.header().publish_stamp().sim_time_s(w.source_sim_time_s);
+      wire.header().publish_stamp().sim_time_s(w.source_stamp.sim_time_s);
       if (!warnings.write(wire)) ++write_failures;
       o.sent = w;
       o.ever_sent = true;
@@ -140,7 +140,8 @@ int run(int argc, char** argv) {
 
         // Lockstep decides on simulation time (bit-identical to the batch runner); realtime
         // on the monotonic clock (hold times and deadlines in the rider's seconds).
-        const double now_s = lockstep ? converted->sim_time_s : seconds_of(dds::monotonic_ns());
+        const double now_s =
+            lockstep ? converted->source_stamp.sim_time_s : seconds_of(dds::monotonic_ns());
         out[in.vehicle_id()].source = in.header();
         const arbiter::Warning w = core.decide(*converted, now_s);
         const VehicleOut& o = out[in.vehicle_id()];
@@ -161,7 +162,7 @@ int run(int argc, char** argv) {
                               decided_ns - in.header().publish_stamp().monotonic_ns());
         }
         if (lockstep) {
-          newest_sim_s = std::max(newest_sim_s, converted->sim_time_s);
+          newest_sim_s = std::max(newest_sim_s, converted->source_stamp.sim_time_s);
           publish_changes(newest_sim_s);
         }
       });

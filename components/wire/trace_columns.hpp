@@ -1,9 +1,10 @@
 #pragma once
-// The risk and warning columns of trace.csv (the risk and arbiter issues), formatted from the
-// wire samples. The batch runner builds the very same wire samples in-process (through the
-// nodes' own cores and conversions) and a distributed run's merged trace reads them back from
-// the recorder's CSVs; both format them here, so a lockstep run and a batch run can be compared
-// byte for byte.
+// The risk and warning columns of trace.csv, formatted from the wire samples: the rows of the
+// field tables that have a trace cell (components/fields/risk_assessment.hpp and
+// rider_warning.hpp name each column, its position and when it is empty). The batch runner builds
+// the very same wire samples in-process (through the nodes' own cores and conversions) and a
+// distributed run's merged trace reads them back from the recorder's CSVs; both format them here,
+// so a lockstep run and a batch run can be compared byte for byte.
 //
 // Cells: doubles as %.17g; enums as their IDL names (RISK_OK, WARNING_STRONG, CAUSE_CURVE_AHEAD);
 // an empty cell where there is nothing to say:

@@ -3,7 +3,7 @@
 # runner; realtime pacing, lockstep timeout, bad input, SIGTERM. Included by
 # tests/integration/CMakeLists.txt.
 leanguard_executable(plant_driver SOURCES ${CMAKE_CURRENT_LIST_DIR}/tools/plant_driver_main.cpp
-  DEPS leanguard_dds)
+  DEPS leanguard_dds leanguard_wire)
 leanguard_script_test(plant_node ${CMAKE_CURRENT_SOURCE_DIR}/plant_node.sh TIMEOUT 300)
 # Its realtime check counts best-effort samples at 200 Hz: alone, so that a neighbour test's load
 # on the 2 cores does not decide how many arrive.

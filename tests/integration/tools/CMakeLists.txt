@@ -1,4 +1,9 @@
 # Test-only executables, driven by the integration scripts.
-leanguard_executable(state_sender SOURCES state_sender_main.cpp DEPS leanguard_dds)
-leanguard_executable(state_receiver SOURCES state_receiver_main.cpp DEPS leanguard_dds)
-leanguard_executable(recorded_states_check SOURCES recorded_states_check_main.cpp DEPS leanguard_idl)
+leanguard_executable(state_sender SOURCES state_sender_main.cpp DEPS leanguard_dds leanguard_fields)
+leanguard_executable(state_receiver SOURCES state_receiver_main.cpp DEPS leanguard_dds leanguard_fields)
+leanguard_executable(recorded_states_check SOURCES recorded_states_check_main.cpp
+  DEPS leanguard_wire)
+# What the node drivers share (health after a run, waits, percentiles, the road's horizon on
+# the wire).
+leanguard_library(leanguard_driver_support SOURCES driver_support.cpp
+  PUBLIC_DEPS leanguard_dds leanguard_road leanguard_wire)

@@ -15,14 +15,12 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "components/arbiter/arbiter.hpp"
@@ -31,6 +29,7 @@
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
+#include "tests/integration/tools/driver_support.hpp"
 
 namespace leanguard {
 namespace {
@@ -51,7 +50,7 @@ arbiter::Assessment scripted(std::uint32_t vehicle, std::uint64_t k) {
   arbiter::Assessment a;
   a.vehicle_id = vehicle;
   a.seq = k;
-  a.sim_time_s = t;
+  a.source_stamp.sim_time_s = t;
   a.phi_equ_rad = 0.35 * std::sin(0.5 * phase);
   a.util_now_front = 0.5 + 0.48 * std::sin(phase);
   a.util_now_rear = 0.9 * a.util_now_front;
@@ -88,10 +87,6 @@ arbiter::Assessment scripted(std::uint32_t vehicle, std::uint64_t k) {
   return a;
 }
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
 std::string describe(const arbiter::Warning& w) {
   char text[256];
   std::snprintf(text, sizeof text,
@@ -102,19 +97,9 @@ std::string describe(const arbiter::Warning& w) {
   return text;
 }
 
+// Every field of the warning, provenance included, to the bit (the field table's comparison).
 bool same_warning(const arbiter::Warning& a, const arbiter::Warning& b) {
-  return a.vehicle_id == b.vehicle_id && a.source_seq == b.source_seq &&
-         same_bits(a.source_sim_time_s, b.source_sim_time_s) && a.level == b.level &&
-         a.cause == b.cause && a.reason == b.reason &&
-         same_bits(a.recommended_speed_mps, b.recommended_speed_mps) &&
-         same_bits(a.binding_distance_m, b.binding_distance_m) &&
-         same_bits(a.time_to_binding_s, b.time_to_binding_s) &&
-         same_bits(a.level_since_s, b.level_since_s) && a.level_changes == b.level_changes &&
-         a.has_recommendation == b.has_recommendation &&
-         same_bits(a.hazard_start_s_m, b.hazard_start_s_m) &&
-         same_bits(a.hazard_end_s_m, b.hazard_end_s_m) &&
-         same_bits(a.hazard_distance_m, b.hazard_distance_m) &&
-         same_bits(a.hazard_end_distance_m, b.hazard_end_distance_m);
+  return fields::first_difference(fields::kRiderWarningFields, a, b) == nullptr;
 }
 
 struct Received {
@@ -164,20 +149,9 @@ class Pump {
 
 std::uint64_t node_samples_dropped(dds::Reader<msg::ComponentHealth>& health,
                                    std::int64_t after_ns) {
-  std::uint64_t dropped = 0;
-  bool fresh = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (!fresh && std::chrono::steady_clock::now() < deadline) {
-    health.take_each([&](const msg::ComponentHealth& h, const auto&) {
-      if (std::string(h.component_name().c_str()) != "warning_arbiter") return;
-      if (h.header().publish_stamp().monotonic_ns() <= after_ns) return;
-      fresh = true;
-      dropped = h.samples_dropped();
-    });
-    if (!fresh) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  const auto fresh = testing::health_after(health, "warning_arbiter", after_ns);
   if (!fresh) fail("no health sample of warning_arbiter after the run");
-  return dropped;
+  return fresh ? fresh->samples_dropped() : 0;
 }
 
 int lockstep_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config,
@@ -201,7 +175,7 @@ int lockstep_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config,
     assessments.write(wire);
     bad.seq = 2;
     bad.util_now_front = 0.5;
-    bad.sim_time_s = std::numeric_limits<double>::infinity();
+    bad.source_stamp.sim_time_s = std::numeric_limits<double>::infinity();
     arbiter_wire::to_risk_assessment(bad, wire);
     assessments.write(wire);
   }
@@ -217,8 +191,8 @@ int lockstep_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config,
       arbiter_wire::to_risk_assessment(a, wire);
       if (!assessments.write(wire)) fail("write refused");
       // The node's lockstep recipe: decide on simulation time, then supervise on it.
-      expected[v] = reference.decide(a, a.sim_time_s);
-      newest_sim_s = std::max(newest_sim_s, a.sim_time_s);
+      expected[v] = reference.decide(a, a.source_stamp.sim_time_s);
+      newest_sim_s = std::max(newest_sim_s, a.source_stamp.sim_time_s);
       for (const arbiter::Warning& w : reference.supervise(newest_sim_s))
         expected[w.vehicle_id] = w;
       const arbiter::RawDecision raw = arbiter::classify(a, config.thresholds);

@@ -2,8 +2,8 @@
 //   - answers every VehicleState with a RiderWarning of the same vehicle and seq (what the
 //     warning_arbiter will do), unless --no-answer;
 //   - records the states of one vehicle to CSV with %.17g (every double round-trips), with the
-//     batch trace's column names, so a lockstep run can be compared byte for byte with
-//     trace.csv;
+//     batch trace's column names (wire::kTraceColumnTable), so a lockstep run can be compared
+//     byte for byte with trace.csv;
 //   - checks: seq 1, 2, 3, ... (lockstep: no gap; realtime: increasing, gaps counted), sim time
 //     increasing, every state's PlantTruth (same seq, finite), and the plant's last health
 //     (samples_dropped as expected, jitter);
@@ -18,6 +18,7 @@
 // check passed, 1 otherwise.
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +30,9 @@
 
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/wire/plant_trace.hpp"
+#include "components/wire/trace_columns.hpp"
+#include "components/wire/wire_fields.hpp"
 
 namespace leanguard {
 namespace {
@@ -42,6 +46,33 @@ struct PerVehicle {
   std::map<std::uint64_t, double> truth_times;
   std::uint64_t truths = 0;
   msg::PlantTruth last_truth;
+};
+
+// The columns VehicleState shares with trace.csv, in trace.csv's order (wire::kTraceColumnTable),
+// each as the index of its recorded column among VehicleState's fields.
+struct StateColumns {
+  std::string header;
+  std::vector<std::size_t> fields;
+
+  StateColumns() {
+    const std::vector<std::string>& recorded = wire::column_names(fields::kVehicleStateFields);
+    for (const wire::TraceColumn& c : wire::kTraceColumnTable) {
+      if (c.from != wire::Recorded::kVehicleState) continue;
+      header += (header.empty() ? "" : ",") + std::string(c.name);
+      fields.push_back(static_cast<std::size_t>(
+          std::find(recorded.begin(), recorded.end(), c.recorded) - recorded.begin()));
+    }
+  }
+
+  // One state's cells (%.17g, every double round-trips), comma-separated.
+  std::string row(const msg::VehicleState& s) const {
+    std::vector<double> values;
+    wire::visit_fields(
+        s, [&](const std::string&, const auto& v) { values.push_back(static_cast<double>(v)); });
+    std::string line;
+    for (std::size_t i : fields) line += (line.empty() ? "" : ",") + wire::format_double(values[i]);
+    return line;
+  }
 };
 
 // One --command plan: the channels it overrides and when it is sent.
@@ -117,6 +148,7 @@ int run(int argc, char** argv) {
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     using namespace std::chrono;
     const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;
+    const StateColumns state_columns;
     int failures = 0;
     const auto fail = [&](const std::string& what) {
       if (++failures <= 20) std::fprintf(stderr, "plant_driver: FAIL: %s\n", what.c_str());
@@ -128,9 +160,7 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "plant_driver: cannot write %s\n", csv_file.c_str());
         return 1;
       }
-      std::fprintf(csv,
-                   "t_s,x_m,y_m,yaw_rad,speed_mps,lateral_speed_mps,yaw_rate_radps,ax_mps2,"
-                   "roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad\n");
+      std::fprintf(csv, "%s\n", state_columns.header.c_str());
     }
 
     std::vector<CommandPlan> plans;
@@ -148,10 +178,7 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "plant_driver: --record %s: need ID=FILE, writable\n", t.c_str());
         return 2;
       }
-      std::fprintf(f,
-                   "t_s,x_m,y_m,yaw_rad,speed_mps,lateral_speed_mps,yaw_rate_radps,ax_mps2,"
-                   "roll_rad,roll_rate_radps,chest_lean_rad,chest_lean_rate_radps,steer_rad,"
-                   "ay_mps2\n");
+      std::fprintf(f, "%s,ay_mps2\n", state_columns.header.c_str());
       records[static_cast<std::uint32_t>(std::stoul(t.substr(0, eq)))] = f;
     }
     double last_command_t_s = -1.0;
@@ -196,7 +223,6 @@ int run(int argc, char** argv) {
     std::int64_t first_ns = 0, last_ns = 0;
     msg::RiderWarning answer;
     answer.level(static_cast<msg::WarningLevel>(answer_level));
-    char line[512];
 
     while (!stopping && !node.loop.stop_requested()) {
       if (steady_clock::now() > give_up) {
@@ -225,22 +251,11 @@ int run(int argc, char** argv) {
         v.last_t_s = t;
         ++v.states;
         v.state_times.emplace(seq, t);
-        if (csv && s.vehicle_id() == record_vehicle) {
-          std::snprintf(line, sizeof line,
-                        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                        "%.17g\n",
-                        t, s.x_m(), s.y_m(), s.yaw_rad(), s.speed_mps(), s.lateral_speed_mps(),
-                        s.yaw_rate_radps(), s.ax_mps2(), s.roll_rad(), s.roll_rate_radps(),
-                        s.chest_lean_rad(), s.chest_lean_rate_radps(), s.steer_rad());
-          std::fputs(line, csv);
-        }
+        if (csv && s.vehicle_id() == record_vehicle)
+          std::fprintf(csv, "%s\n", state_columns.row(s).c_str());
         if (const auto rec = records.find(s.vehicle_id()); rec != records.end()) {
-          std::fprintf(rec->second,
-                       "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                       "%.17g,%.17g\n",
-                       t, s.x_m(), s.y_m(), s.yaw_rad(), s.speed_mps(), s.lateral_speed_mps(),
-                       s.yaw_rate_radps(), s.ax_mps2(), s.roll_rad(), s.roll_rate_radps(),
-                       s.chest_lean_rad(), s.chest_lean_rate_radps(), s.steer_rad(), s.ay_mps2());
+          std::fprintf(rec->second, "%s,%s\n", state_columns.row(s).c_str(),
+                       wire::format_double(s.ay_mps2()).c_str());
         }
         // The external rider: once per sample, before the answer that lets the plant step on.
         if (t > last_command_t_s) {

@@ -16,7 +16,6 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,15 +31,19 @@
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/fields/field_table.hpp"
 #include "components/risk/horizon_adapter.hpp"
 #include "components/risk/risk.hpp"
 #include "components/road/horizon.hpp"
 #include "components/road/road_file.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
+#include "components/wire/csv_reader.hpp"
+#include "components/wire/wire_fields.hpp"
 #include "leanguard_idl/RiskAssessment.h"
 #include "leanguard_idl/RoadHorizon.h"
 #include "leanguard_idl/RoadPosition.h"
 #include "leanguard_idl/VehicleState.h"
+#include "tests/integration/tools/driver_support.hpp"
 
 namespace leanguard {
 namespace {
@@ -53,10 +56,6 @@ constexpr std::uint32_t kWarmUpVehicle = 77;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
 // What the node must publish for one state: computed here from the same values.
 struct Expected {
   msg::Stamp source_stamp;
@@ -65,7 +64,8 @@ struct Expected {
   msg::RiskStatus status = msg::RISK_INVALID_INPUT;
   msg::HorizonStatus horizon_status = msg::HORIZON_MISSING;
   double mu_x = 0.0, mu_y = 0.0;
-  risk::RiskAssessment library;  // the library's own answer
+  double s_m = 0.0, speed_mps = 0.0, ax_mps2 = 0.0;  // the assessed state's, on the horizon's axis
+  risk::RiskAssessment library;                      // the library's own answer
 };
 
 struct VehicleRun {
@@ -133,25 +133,7 @@ class Driver {
 
   static msg::RoadHorizon to_wire(std::uint32_t vehicle, std::uint64_t horizon_seq,
                                   const road::Horizon& h, double road_length_m) {
-    msg::RoadHorizon out;
-    out.vehicle_id(vehicle);
-    out.horizon_seq(horizon_seq);
-    out.first_index(h.first_index);
-    out.ds_m(h.ds_m);
-    out.road_length_m(road_length_m);
-    for (const road::HorizonSample& in : h.samples) {
-      msg::HorizonSample o;
-      o.curvature_1pm(in.curvature_1pm);
-      o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
-      o.bank_rad(in.bank_rad);
-      o.grade_rad(in.grade_rad);
-      o.mu_x_map(in.mu_x);
-      o.mu_y_map(in.mu_y);
-      o.speed_limit_mps(in.speed_limit_mps);
-      o.road_width_m(in.width_m);
-      out.samples().push_back(o);
-    }
-    return out;
+    return testing::to_wire(vehicle, horizon_seq, h, road_length_m);
   }
 
   // The risk library's answer for a state at a position with a horizon (nullptr: none
@@ -205,6 +187,9 @@ class Driver {
     if (!preview) e.library.ahead = risk::PreviewResult{};
     e.mu_x = op.mu_x_max;
     e.mu_y = op.mu_y_max;
+    e.s_m = s;
+    e.speed_mps = st.speed_mps();
+    e.ax_mps2 = st.ax_mps2();
     return e;
   }
 
@@ -223,95 +208,79 @@ class Driver {
     e.answered = true;
     ++assessments_;
     ++horizon_marks_[static_cast<int>(a.horizon_status())];
-    const auto& src = a.header().source_stamp();
-    if (src.monotonic_ns() != e.source_stamp.monotonic_ns() ||
-        src.realtime_ns() != e.source_stamp.realtime_ns() ||
-        src.sim_time_s() != e.source_stamp.sim_time_s()) {
-      fail(id + ": source_stamp is not the state's publish stamp");
-    }
-    if (a.status() != e.status) fail(id + ": status " + std::to_string(a.status()));
-    if (a.horizon_status() != e.horizon_status) {
-      fail(id + ": horizon_status " + std::to_string(a.horizon_status()) + " expected " +
-           std::to_string(e.horizon_status));
-    }
     const risk::RollAssessment& now = e.library.now;
     const risk::PreviewResult& ahead = e.library.ahead;
+    const risk::AdviceResult& advice = e.library.advice;
     const bool valid = e.status != msg::RISK_INVALID_INPUT;
     const bool found = valid && ahead.exceedance_found;
     // The wire carries no infinity: the node's documented caps (docs/risk_estimator.md).
     const auto cap = [](double x, double c) { return std::isfinite(x) ? x : c; };
     const bool previewed =
         valid && (e.horizon_status == msg::HORIZON_OK || e.horizon_status == msg::HORIZON_SHORT);
-    const double expected[] = {
-        valid ? e.mu_x : 0.0,
-        valid ? e.mu_y : 0.0,
-        valid ? now.phi_equ_rad : 0.0,
-        valid ? now.phi_min_rad : 0.0,
-        valid ? now.phi_max_rad : 0.0,
-        valid ? now.utilization_equ.front : 0.0,
-        valid ? now.utilization_equ.rear : 0.0,
-        valid ? now.utilization_measured.front : 0.0,
-        valid ? now.utilization_measured.rear : 0.0,
-        valid ? now.roll_margin_rad : 0.0,
-        found ? ahead.exceedance_distance_m : 0.0,
-        found ? cap(ahead.exceedance_time_s, 1.0e6) : 0.0,
-        previewed ? ahead.peak_utilization : 0.0,
-        previewed ? ahead.peak_distance_m : 0.0,
-        previewed ? cap(ahead.safe_speed_mps, risk::kMaxSafeSpeed_mps) : 0.0,
-        previewed ? cap(ahead.required_deceleration_mps2, 1.0e3) : 0.0,
-    };
-    const double got[] = {
-        a.mu_x_map(),      a.mu_y_map(),        a.phi_equ_rad(),       a.phi_min_rad(),
-        a.phi_max_rad(),   a.util_equ_front(),  a.util_equ_rear(),     a.util_now_front(),
-        a.util_now_rear(), a.margin_rad(),      a.exceed_distance_m(), a.exceed_time_s(),
-        a.peak_util(),     a.peak_distance_m(), a.safe_speed_mps(),    a.required_decel_mps2()};
-    const char* names[] = {
-        "mu_x_map",      "mu_y_map",        "phi_equ_rad",       "phi_min_rad",
-        "phi_max_rad",   "util_equ_front",  "util_equ_rear",     "util_now_front",
-        "util_now_rear", "margin_rad",      "exceed_distance_m", "exceed_time_s",
-        "peak_util",     "peak_distance_m", "safe_speed_mps",    "required_decel_mps2"};
-    for (std::size_t i = 0; i < std::size(got); ++i) {
-      if (!std::isfinite(got[i])) fail(id + ": " + names[i] + " is not finite");
-      if (!same_bits(got[i], expected[i])) {
-        char text[160];
-        std::snprintf(text, sizeof text, ": %s %.17g expected %.17g", names[i], got[i],
-                      expected[i]);
-        fail(id + text);
-      }
-      ++bits_compared_;
-    }
-    if (a.exceedance_ahead() != (previewed && found)) fail(id + ": exceedance_ahead");
     // The hazard-anchored advice: the library's answer, 0 everywhere without a hazard.
-    const risk::AdviceResult& advice = e.library.advice;
     const bool hazard = previewed && advice.status == risk::RiskStatus::kOk && advice.hazard_ahead;
-    if (a.hazard_ahead() != hazard) fail(id + ": hazard_ahead");
-    const double expected_advice[] = {
-        hazard ? advice.hazard.start_s_m : 0.0,
-        hazard ? advice.hazard.end_s_m : 0.0,
-        hazard ? advice.hazard.binding_s_m : 0.0,
-        hazard ? advice.hazard.recommended_speed_mps : 0.0,
-        hazard ? advice.envelope_low_mps : 0.0,
-        hazard ? advice.envelope_medium_mps : 0.0,
-        hazard ? advice.envelope_strong_mps : 0.0,
-        hazard ? cap(advice.required_deceleration_mps2, 1.0e3) : 0.0,
-    };
-    const double got_advice[] = {a.hazard_start_s_m(),    a.hazard_end_s_m(),
-                                 a.hazard_binding_s_m(),  a.hazard_safe_speed_mps(),
-                                 a.envelope_low_mps(),    a.envelope_medium_mps(),
-                                 a.envelope_strong_mps(), a.hazard_required_decel_mps2()};
-    const char* advice_names[] = {"hazard_start_s_m",    "hazard_end_s_m",
-                                  "hazard_binding_s_m",  "hazard_safe_speed_mps",
-                                  "envelope_low_mps",    "envelope_medium_mps",
-                                  "envelope_strong_mps", "hazard_required_decel_mps2"};
-    for (std::size_t i = 0; i < std::size(got_advice); ++i) {
-      if (!same_bits(got_advice[i], expected_advice[i])) {
-        char text[160];
-        std::snprintf(text, sizeof text, ": %s %.17g expected %.17g", advice_names[i],
-                      got_advice[i], expected_advice[i]);
-        fail(id + text);
-      }
-      ++bits_compared_;
+    // What the node must send, field by field, from the library's answer: every number zero
+    // for an invalid input, the preview's zero without a usable horizon.
+    fields::RiskAssessment want;
+    want.vehicle_id = a.vehicle_id();
+    want.seq = a.header().source_seq();
+    want.source_stamp = {e.source_stamp.sim_time_s(), e.source_stamp.monotonic_ns(),
+                         e.source_stamp.realtime_ns()};
+    want.status = static_cast<fields::RiskStatus>(e.status);
+    want.horizon_status = static_cast<fields::HorizonStatus>(e.horizon_status);
+    if (valid) {
+      want.mu_x_map = e.mu_x;
+      want.mu_y_map = e.mu_y;
+      want.phi_equ_rad = now.phi_equ_rad;
+      want.phi_min_rad = now.phi_min_rad;
+      want.phi_max_rad = now.phi_max_rad;
+      want.util_equ_front = now.utilization_equ.front;
+      want.util_equ_rear = now.utilization_equ.rear;
+      want.util_now_front = now.utilization_measured.front;
+      want.util_now_rear = now.utilization_measured.rear;
+      want.margin_rad = now.roll_margin_rad;
+      want.s_m = e.s_m;
+      want.speed_mps = e.speed_mps;
+      want.ax_mps2 = e.ax_mps2;
     }
+    want.exceedance_ahead = previewed && found;
+    if (want.exceedance_ahead) {
+      want.exceed_distance_m = ahead.exceedance_distance_m;
+      want.exceed_time_s = cap(ahead.exceedance_time_s, 1.0e6);
+    }
+    if (previewed) {
+      want.peak_util = ahead.peak_utilization;
+      want.peak_distance_m = ahead.peak_distance_m;
+      want.safe_speed_mps = cap(ahead.safe_speed_mps, risk::kMaxSafeSpeed_mps);
+      want.required_decel_mps2 = cap(ahead.required_deceleration_mps2, 1.0e3);
+    }
+    want.hazard_ahead = hazard;
+    if (hazard) {
+      want.hazard_start_s_m = advice.hazard.start_s_m;
+      want.hazard_end_s_m = advice.hazard.end_s_m;
+      want.hazard_binding_s_m = advice.hazard.binding_s_m;
+      want.hazard_safe_speed_mps = advice.hazard.recommended_speed_mps;
+      want.envelope_low_mps = advice.envelope_low_mps;
+      want.envelope_medium_mps = advice.envelope_medium_mps;
+      want.envelope_strong_mps = advice.envelope_strong_mps;
+      want.hazard_required_decel_mps2 = cap(advice.required_deceleration_mps2, 1.0e3);
+    }
+    const auto got = wire::from_message<fields::RiskAssessment>(a);
+    if (!fields::all_finite(fields::kRiskAssessmentFields, got))
+      fail(id + ": a number is not finite");
+    if (const char* field = fields::first_difference(fields::kRiskAssessmentFields, got, want)) {
+      std::string text = id + ": " + field + " differs from the library's answer:";
+      wire::visit_fields(a, [&](const std::string& name, const auto& value) {
+        if (name == field) text += " got " + wire::recorded_text(value);
+      });
+      msg::RiskAssessment expected;
+      wire::to_message(want, expected);
+      wire::visit_fields(expected, [&](const std::string& name, const auto& value) {
+        if (name == field) text += ", expected " + wire::recorded_text(value);
+      });
+      fail(text);
+    }
+    bits_compared_ += wire::column_names(fields::kRiskAssessmentFields).size();
     if (hazard) ++hazards_;
     if (previewed && found) ++exceedances_;
   }
@@ -330,13 +299,6 @@ class Driver {
   std::vector<double> latencies_us_;
   std::map<int, std::size_t> horizon_marks_;
 };
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
 
 int run(int argc, char** argv) {
   std::string road_file;
@@ -470,15 +432,7 @@ int run(int argc, char** argv) {
           [&](const msg::RiskAssessment& a, const auto&) { driver.check(a, runs); });
     };
     const auto wait_until = [&](auto done) {
-      const auto deadline = steady_clock::now() + duration<double>(timeout_s);
-      take_all();
-      while (!done()) {
-        if (steady_clock::now() > deadline || node.loop.stop_requested()) return false;
-        eprosima::fastdds::dds::ConditionSeq active;
-        waitset.wait(active, eprosima::fastrtps::Duration_t(0, 50'000'000));
-        take_all();
-      }
-      return true;
+      return testing::wait_until(waitset, node.loop, timeout_s, take_all, done);
     };
     const auto answered = [&](std::uint32_t vehicle, std::uint64_t seq) {
       return runs.at(vehicle).states.at(seq).answered;
@@ -630,24 +584,11 @@ int run(int argc, char** argv) {
 
     // The node's own account: the invalid samples and their orphans were counted, every
     // vehicle is tracked.
-    std::uint64_t dropped = 0;
-    std::uint32_t tracked = 0;
-    msg::ComponentHealth last_health;
-    const std::int64_t run_end_ns = dds::monotonic_ns();
-    bool fresh = false;
-    const auto deadline = steady_clock::now() + seconds(5);
-    while (steady_clock::now() < deadline && !fresh) {
-      health.take_each([&](const msg::ComponentHealth& h, const auto&) {
-        if (std::string(h.component_name().c_str()) != "risk_estimator") return;
-        if (h.header().publish_stamp().monotonic_ns() <= run_end_ns) return;
-        fresh = true;
-        dropped = h.samples_dropped();
-        tracked = h.vehicles();
-        last_health = h;
-      });
-      std::this_thread::sleep_for(milliseconds(50));
-    }
-    if (!fresh) driver.fail("no health sample from risk_estimator after the run");
+    const std::optional<msg::ComponentHealth> last_health =
+        testing::health_after(health, "risk_estimator", dds::monotonic_ns());
+    if (!last_health) driver.fail("no health sample from risk_estimator after the run");
+    const std::uint64_t dropped = last_health ? last_health->samples_dropped() : 0;
+    const std::uint32_t tracked = last_health ? last_health->vehicles() : 0;
     // In the loop only the warm-up's first states may have lost their positions.
     const std::uint64_t expected_dropped = road_map_loop ? 0 : 7;
     const std::uint32_t expected_vehicles = road_map_loop ? vehicles + 1 : vehicles + 2;
@@ -688,14 +629,8 @@ int run(int argc, char** argv) {
         driver.bits_compared(), driver.exceedances(), driver.hazards(), horizons_sent,
         marks[msg::HORIZON_OK], marks[msg::HORIZON_MISSING], marks[msg::HORIZON_STALE],
         marks[msg::HORIZON_SHORT]);
-    const auto& lat = driver.latencies_us();
-    std::printf(
-        "risk_estimator_driver: state publish -> assessment received p50 %.0f us, p99 %.0f us, "
-        "max %.0f us (%zu); node-side latency p50/p99/max %.0f/%.0f/%.0f us; node dropped %llu, "
-        "vehicles %u\n",
-        percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0), lat.size(),
-        last_health.latency_p50_us(), last_health.latency_p99_us(), last_health.latency_max_us(),
-        static_cast<unsigned long long>(dropped), tracked);
+    testing::print_latency("risk_estimator_driver", "assessment", driver.latencies_us(),
+                           last_health);
     std::printf("risk_estimator_driver: %d failures\n", driver.failures());
     return driver.failures() == 0 ? 0 : 1;
   });

@@ -14,16 +14,15 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "components/common/dds/clock.hpp"
@@ -31,6 +30,8 @@
 #include "components/common/dds/node.hpp"
 #include "components/road/horizon.hpp"
 #include "components/road/road_file.hpp"
+#include "components/wire/wire_fields.hpp"
+#include "tests/integration/tools/driver_support.hpp"
 
 namespace leanguard {
 namespace {
@@ -54,30 +55,11 @@ struct VehicleRun {
   std::vector<msg::RoadHorizon> horizons;    // in arrival order
 };
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using testing::to_wire;
 
+// Every field of the two samples has the same bits (the field table's comparison).
 bool same_sample(const msg::HorizonSample& a, const msg::HorizonSample& b) {
-  return same_bits(a.curvature_1pm(), b.curvature_1pm()) &&
-         same_bits(a.dcurvature_1pm2(), b.dcurvature_1pm2()) &&
-         same_bits(a.bank_rad(), b.bank_rad()) && same_bits(a.grade_rad(), b.grade_rad()) &&
-         same_bits(a.mu_x_map(), b.mu_x_map()) && same_bits(a.mu_y_map(), b.mu_y_map()) &&
-         same_bits(a.speed_limit_mps(), b.speed_limit_mps()) &&
-         same_bits(a.road_width_m(), b.road_width_m());
-}
-
-msg::HorizonSample to_wire(const road::HorizonSample& in) {
-  msg::HorizonSample o;
-  o.curvature_1pm(in.curvature_1pm);
-  o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
-  o.bank_rad(in.bank_rad);
-  o.grade_rad(in.grade_rad);
-  o.mu_x_map(in.mu_x);
-  o.mu_y_map(in.mu_y);
-  o.speed_limit_mps(in.speed_limit_mps);
-  o.road_width_m(in.width_m);
-  return o;
+  return wire::first_difference(a, b) == nullptr;
 }
 
 class Driver {
@@ -262,13 +244,6 @@ class Driver {
   std::vector<double> latencies_us_;
 };
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
-
 int run(int argc, char** argv) {
   std::string road_file;
   std::uint32_t vehicles = 2;
@@ -326,15 +301,7 @@ int run(int argc, char** argv) {
     };
     // Waits until done() holds, taking and checking whatever arrives.
     const auto wait_until = [&](auto done) {
-      const auto deadline = steady_clock::now() + duration<double>(timeout_s);
-      take_all();
-      while (!done()) {
-        if (steady_clock::now() > deadline || node.loop.stop_requested()) return false;
-        eprosima::fastdds::dds::ConditionSeq active;
-        waitset.wait(active, eprosima::fastrtps::Duration_t(0, 50'000'000));
-        take_all();
-      }
-      return true;
+      return testing::wait_until(waitset, node.loop, timeout_s, take_all, done);
     };
 
     // Invalid states first (never answered), and one vehicle far beside the road.
@@ -381,25 +348,13 @@ int run(int argc, char** argv) {
       }
     }
 
-    // The node's own account: the invalid states were counted, every vehicle is tracked.
-    std::uint64_t dropped = 0;
-    std::uint32_t tracked = 0;
-    msg::ComponentHealth last_health;
-    // Only a health sample published after the last answer counts: it holds the whole run.
-    const std::int64_t run_end_ns = dds::monotonic_ns();
-    bool fresh = false;
-    const auto deadline = steady_clock::now() + seconds(5);
-    while (steady_clock::now() < deadline && !fresh) {
-      health.take_each([&](const msg::ComponentHealth& h, const auto&) {
-        if (std::string(h.component_name().c_str()) != "road_map") return;
-        if (h.header().publish_stamp().monotonic_ns() <= run_end_ns) return;
-        fresh = true;
-        dropped = h.samples_dropped();
-        tracked = h.vehicles();
-        last_health = h;
-      });
-      std::this_thread::sleep_for(milliseconds(50));
-    }
+    // The node's own account: the invalid states were counted, every vehicle is tracked. Only
+    // a health sample published after the last answer counts: it holds the whole run.
+    const std::optional<msg::ComponentHealth> last_health =
+        testing::health_after(health, "road_map", dds::monotonic_ns());
+    if (!last_health) driver.fail("no health sample from road_map after the run");
+    const std::uint64_t dropped = last_health ? last_health->samples_dropped() : 0;
+    const std::uint32_t tracked = last_health ? last_health->vehicles() : 0;
     if (dropped != 3)
       driver.fail("road_map reports " + std::to_string(dropped) + " dropped, expected 3");
     if (tracked != vehicles + 1) {
@@ -426,13 +381,7 @@ int run(int argc, char** argv) {
         vehicles, static_cast<unsigned long long>(samples), driver.positions(),
         driver.max_s_error_m(), horizon_count, per_vehicle.c_str(),
         static_cast<long long>(driver.overlap_samples()));
-    const auto& lat = driver.latencies_us();
-    std::printf(
-        "road_map_driver: state publish -> position received p50 %.0f us, p99 %.0f us, max %.0f us "
-        "(%zu); node-side latency p50/p99/max %.0f/%.0f/%.0f us; node dropped %llu, vehicles %u\n",
-        percentile(lat, 0.5), percentile(lat, 0.99), percentile(lat, 1.0), lat.size(),
-        last_health.latency_p50_us(), last_health.latency_p99_us(), last_health.latency_max_us(),
-        static_cast<unsigned long long>(dropped), tracked);
+    testing::print_latency("road_map_driver", "position", driver.latencies_us(), last_health);
     std::printf("road_map_driver: %d failures\n", driver.failures());
     return driver.failures() == 0 ? 0 : 1;
   });

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 
+#include "components/fields/vehicle_state.hpp"
 #include "leanguard_idl/VehicleState.h"
 
 namespace leanguard::testing {
@@ -74,33 +76,11 @@ inline msg::VehicleState make_test_state(std::uint64_t seed, std::uint32_t vehic
 // The first field whose bits differ (publish_stamp's clocks are the writer's and excluded);
 // empty when the samples are identical.
 inline std::string first_difference(const msg::VehicleState& a, const msg::VehicleState& b) {
-  const auto same = [](double x, double y) {
-    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
-  };
-  if (a.vehicle_id() != b.vehicle_id()) return "vehicle_id";
-  if (a.header().source_seq() != b.header().source_seq()) return "header.source_seq";
-  if (!same(a.header().source_stamp().sim_time_s(), b.header().source_stamp().sim_time_s()))
-    return "header.source_stamp.sim_time_s";
-  if (a.header().source_stamp().monotonic_ns() != b.header().source_stamp().monotonic_ns())
-    return "header.source_stamp.monotonic_ns";
-  if (a.header().source_stamp().realtime_ns() != b.header().source_stamp().realtime_ns())
-    return "header.source_stamp.realtime_ns";
-  if (!same(a.header().publish_stamp().sim_time_s(), b.header().publish_stamp().sim_time_s()))
-    return "header.publish_stamp.sim_time_s";
-  if (!same(a.x_m(), b.x_m())) return "x_m";
-  if (!same(a.y_m(), b.y_m())) return "y_m";
-  if (!same(a.yaw_rad(), b.yaw_rad())) return "yaw_rad";
-  if (!same(a.speed_mps(), b.speed_mps())) return "speed_mps";
-  if (!same(a.lateral_speed_mps(), b.lateral_speed_mps())) return "lateral_speed_mps";
-  if (!same(a.yaw_rate_radps(), b.yaw_rate_radps())) return "yaw_rate_radps";
-  if (!same(a.ax_mps2(), b.ax_mps2())) return "ax_mps2";
-  if (!same(a.ay_mps2(), b.ay_mps2())) return "ay_mps2";
-  if (!same(a.roll_rad(), b.roll_rad())) return "roll_rad";
-  if (!same(a.roll_rate_radps(), b.roll_rate_radps())) return "roll_rate_radps";
-  if (!same(a.chest_lean_rad(), b.chest_lean_rad())) return "chest_lean_rad";
-  if (!same(a.chest_lean_rate_radps(), b.chest_lean_rate_radps())) return "chest_lean_rate_radps";
-  if (!same(a.steer_rad(), b.steer_rad())) return "steer_rad";
-  return {};
+  const char* field =
+      fields::first_wire_difference(fields::kVehicleStateFields, a, b, [](std::string_view name) {
+        return name == "publish_monotonic_ns" || name == "publish_realtime_ns";
+      });
+  return field ? field : "";
 }
 
 }  // namespace leanguard::testing

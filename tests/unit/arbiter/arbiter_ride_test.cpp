@@ -34,7 +34,7 @@ struct World {
     Assessment a;
     a.vehicle_id = 1;
     a.seq = seq;
-    a.sim_time_s = kDt * static_cast<double>(seq);
+    a.source_stamp.sim_time_s = kDt * static_cast<double>(seq);
     a.s_m = s;
     a.speed_mps = u;
     a.ax_mps2 = ax;
@@ -98,7 +98,7 @@ RideLog ride(const World& world, const Rider& rider, double seconds = 20.0) {
   for (std::uint64_t k = 1; k <= steps; ++k) {
     const Assessment a = world.assess(k, s, u, ax);
     if (a.hazard_ahead && u > a.envelope_medium_mps) log.above_medium_envelope = true;
-    const Warning w = arbiter.decide(a, a.sim_time_s);
+    const Warning w = arbiter.decide(a, a.source_stamp.sim_time_s);
     log.warnings.push_back(w);
     log.levels.push_back(w.level);
     log.s.push_back(s);
@@ -108,7 +108,7 @@ RideLog ride(const World& world, const Rider& rider, double seconds = 20.0) {
     log.max_level = std::max(log.max_level, w.level);
     if (w.level == Level::kStrong && log.first_strong_s_m < 0.0) log.first_strong_s_m = s;
 
-    const double t = a.sim_time_s;
+    const double t = a.source_stamp.sim_time_s;
     if (rider.reacts && w.has_recommendation && warned_at < 0.0) warned_at = t;
     if (rider.reacts && warned_at >= 0.0 && t - warned_at >= rider.reaction_s &&
         w.has_recommendation) {

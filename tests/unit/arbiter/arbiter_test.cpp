@@ -22,7 +22,7 @@ Assessment calm(std::uint64_t seq, std::uint32_t vehicle = 1) {
   Assessment a;
   a.vehicle_id = vehicle;
   a.seq = seq;
-  a.sim_time_s = kDt * static_cast<double>(seq);
+  a.source_stamp.sim_time_s = kDt * static_cast<double>(seq);
   a.phi_equ_rad = 0.3;
   a.util_equ_front = a.util_equ_rear = 0.3;
   a.util_now_front = a.util_now_rear = 0.3;
@@ -68,7 +68,7 @@ Warning feed(Arbiter& arbiter, std::uint64_t from, std::uint64_t to, Make make) 
   Warning w;
   for (std::uint64_t k = from; k <= to; ++k) {
     const Assessment a = make(k);
-    w = arbiter.decide(a, a.sim_time_s);
+    w = arbiter.decide(a, a.source_stamp.sim_time_s);
   }
   return w;
 }
@@ -199,16 +199,16 @@ TEST(ArbiterClassify, InvalidInputAndMissingHorizon) {
 TEST(Arbiter, EscalatesAtOnce) {
   Arbiter arbiter(config());
   EXPECT_EQ(feed(arbiter, 1, 50, quiet).level, Level::kNone);
-  Warning w = arbiter.decide(with_util(calm(51), 0.65), calm(51).sim_time_s);
+  Warning w = arbiter.decide(with_util(calm(51), 0.65), calm(51).source_stamp.sim_time_s);
   EXPECT_EQ(w.level, Level::kLow);
-  EXPECT_EQ(w.level_since_s, calm(51).sim_time_s);
+  EXPECT_EQ(w.level_since_s, calm(51).source_stamp.sim_time_s);
   EXPECT_EQ(w.level_changes, 1u);
   // Straight past MEDIUM to STRONG within the LOW's minimum on-time.
-  w = arbiter.decide(with_util(calm(52), 0.95), calm(52).sim_time_s);
+  w = arbiter.decide(with_util(calm(52), 0.95), calm(52).source_stamp.sim_time_s);
   EXPECT_EQ(w.level, Level::kStrong);
   EXPECT_EQ(w.cause, Cause::kCurrentLean);
   EXPECT_EQ(w.level_changes, 2u);
-  EXPECT_EQ(w.source_seq, 52u);
+  EXPECT_EQ(w.seq, 52u);
 }
 
 TEST(Arbiter, HoldsBeforeDeEscalating) {
@@ -223,7 +223,7 @@ TEST(Arbiter, HoldsBeforeDeEscalating) {
   w = feed(arbiter, 201, 202, quiet);
   EXPECT_EQ(w.level, Level::kNone);
   EXPECT_EQ(w.cause, Cause::kNone);
-  EXPECT_GE(w.level_since_s, calm(201).sim_time_s);
+  EXPECT_GE(w.level_since_s, calm(201).source_stamp.sim_time_s);
   EXPECT_EQ(w.level_changes, 2u);
 }
 
@@ -260,7 +260,8 @@ TEST(Arbiter, MinimumOnTime) {
   // Hold 0.2 s, on-time 1.0 s: a short STRONG still shows for 1 s.
   Arbiter arbiter(config(0.2, 1.0));
   feed(arbiter, 1, 10, quiet);
-  Warning w = arbiter.decide(with_util(calm(11), 0.95), calm(11).sim_time_s);  // t = 0.11
+  Warning w =
+      arbiter.decide(with_util(calm(11), 0.95), calm(11).source_stamp.sim_time_s);  // t = 0.11
   EXPECT_EQ(w.level, Level::kStrong);
   w = feed(arbiter, 12, 110, quiet);  // t = 1.10: on for 0.99 s, hold long passed
   EXPECT_EQ(w.level, Level::kStrong);
@@ -277,27 +278,27 @@ TEST(Arbiter, DeEscalationAfterTheHoldThenImmediateEscalation) {
   constexpr double dt = 0.005;  // 200 Hz, the scenario's rate
   auto at = [&](std::uint64_t k, Assessment a) {
     a.seq = k;
-    a.sim_time_s = dt * static_cast<double>(k);
+    a.source_stamp.sim_time_s = dt * static_cast<double>(k);
     return a;
   };
   Arbiter arbiter(config(/*hold_s=*/1.0, /*min_on_s=*/1.5));
   Warning w;
   for (std::uint64_t k = 0; k < 200; ++k) {  // t < 1.0: exceedance 4 s ahead -> LOW
     const Assessment a = at(k, with_exceedance(calm(k), 4.0 - dt * static_cast<double>(k)));
-    w = arbiter.decide(a, a.sim_time_s);
+    w = arbiter.decide(a, a.source_stamp.sim_time_s);
     ASSERT_EQ(w.level, Level::kLow) << k;
   }
   EXPECT_EQ(w.cause, Cause::kCurveAhead);
   for (std::uint64_t k = 200; k < 399; ++k) {  // braking: nothing ahead; held for 1 s
     const Assessment a = at(k, calm(k));
-    w = arbiter.decide(a, a.sim_time_s);
+    w = arbiter.decide(a, a.source_stamp.sim_time_s);
     ASSERT_EQ(w.level, Level::kLow) << k;
   }
   // t = 2.0 (the hold's boundary, exact in the 0.005 s steps' rounding or not) or 2.005.
   std::uint64_t k = 399;
   for (; k < 402 && w.level == Level::kLow; ++k) {
     const Assessment a = at(k, calm(k));
-    w = arbiter.decide(a, a.sim_time_s);
+    w = arbiter.decide(a, a.source_stamp.sim_time_s);
   }
   ASSERT_EQ(w.level, Level::kNone);
   EXPECT_EQ(w.level_changes, 2u);
@@ -305,11 +306,11 @@ TEST(Arbiter, DeEscalationAfterTheHoldThenImmediateEscalation) {
   EXPECT_NEAR(none_since, 2.0, dt + 1e-12);
   // Next sample: exceedance 2.14 s ahead (MEDIUM's 3 s) -> MEDIUM at once.
   const Assessment a = at(k, with_exceedance(calm(k), 2.14));
-  w = arbiter.decide(a, a.sim_time_s);
+  w = arbiter.decide(a, a.source_stamp.sim_time_s);
   EXPECT_EQ(w.level, Level::kMedium);
   EXPECT_EQ(w.cause, Cause::kCurveAhead);
   EXPECT_EQ(w.level_changes, 3u);
-  EXPECT_DOUBLE_EQ(w.level_since_s, a.sim_time_s);
+  EXPECT_DOUBLE_EQ(w.level_since_s, a.source_stamp.sim_time_s);
   EXPECT_NEAR(w.level_since_s - none_since, dt, 1e-12);
 }
 
@@ -385,7 +386,7 @@ TEST(Arbiter, UnavailableWhenAssessmentsStopAndRecovery) {
   ASSERT_EQ(changed.size(), 1u);
   EXPECT_EQ(changed[0].level, Level::kUnavailable);
   EXPECT_EQ(changed[0].reason, UnavailableReason::kRiskMissing);
-  EXPECT_EQ(changed[0].source_seq, 100u);  // the last assessment decided on
+  EXPECT_EQ(changed[0].seq, 100u);  // the last assessment decided on
   EXPECT_EQ(changed[0].recommended_speed_mps, 0.0);
   EXPECT_NEAR(changed[0].level_since_s, 1.1001, 1e-12);
   EXPECT_TRUE(arbiter.supervise(1.5).empty());  // reported once, not again
@@ -495,8 +496,8 @@ TEST(ArbiterValidation, RejectsCorruptSamples) {
   a.safe_speed_mps = std::numeric_limits<double>::quiet_NaN();
   EXPECT_STREQ(find_invalid_field(a, &reason), "safe_speed_mps");
   a = calm(1);
-  a.sim_time_s = kInf;
-  EXPECT_STREQ(find_invalid_field(a, &reason), "sim_time_s");
+  a.source_stamp.sim_time_s = kInf;
+  EXPECT_STREQ(find_invalid_field(a, &reason), "source_sim_time_s");
   a = calm(1);
   a.required_decel_mps2 = -kInf;
   EXPECT_STREQ(find_invalid_field(a, &reason), "required_decel_mps2");
@@ -553,16 +554,7 @@ TEST(ArbiterValidation, RejectsInconsistentConfig) {
 }
 
 bool same_bits(const Warning& a, const Warning& b) {
-  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  return a.vehicle_id == b.vehicle_id && a.source_seq == b.source_seq &&
-         bits(a.source_sim_time_s) == bits(b.source_sim_time_s) && a.level == b.level &&
-         a.cause == b.cause && a.reason == b.reason &&
-         bits(a.recommended_speed_mps) == bits(b.recommended_speed_mps) &&
-         bits(a.binding_distance_m) == bits(b.binding_distance_m) &&
-         bits(a.time_to_binding_s) == bits(b.time_to_binding_s) &&
-         bits(a.level_since_s) == bits(b.level_since_s) && a.level_changes == b.level_changes &&
-         a.has_recommendation == b.has_recommendation &&
-         bits(a.hazard_end_distance_m) == bits(b.hazard_end_distance_m);
+  return fields::first_difference(fields::kRiderWarningFields, a, b) == nullptr;
 }
 
 TEST(Arbiter, DeterministicForTheSameInputs) {
@@ -595,8 +587,8 @@ TEST(Arbiter, DeterministicForTheSameInputs) {
     Arbiter arbiter(config(0.5, 0.8));
     std::vector<Warning> out;
     for (const Assessment& a : inputs) {
-      out.push_back(arbiter.decide(a, a.sim_time_s));
-      for (const Warning& w : arbiter.supervise(a.sim_time_s)) out.push_back(w);
+      out.push_back(arbiter.decide(a, a.source_stamp.sim_time_s));
+      for (const Warning& w : arbiter.supervise(a.source_stamp.sim_time_s)) out.push_back(w);
     }
     return out;
   };

@@ -20,12 +20,12 @@ const std::string kConfig = std::string(LEANGUARD_TEST_SOURCE_DIR) + "/config/";
 TEST(WarningValidation, AcceptsEveryLevelAndRejectsNonFiniteOrImpossible) {
   WarningSample w;
   for (int level = 0; level <= 4; ++level) {
-    w.level = level;
+    w.level = static_cast<fields::WarningLevel>(level);
     EXPECT_EQ(invalid_field(w), "") << level;
   }
-  w.level = 5;
+  w.level = static_cast<fields::WarningLevel>(5);
   EXPECT_NE(invalid_field(w).find("level"), std::string::npos);
-  w.level = -1;
+  w.level = static_cast<fields::WarningLevel>(-1);
   EXPECT_NE(invalid_field(w).find("level"), std::string::npos);
   w = {};
   w.recommended_speed_mps = kNaN;

@@ -57,7 +57,7 @@ PositionSample position(std::uint32_t id, std::uint64_t seq, double s_m,
   p.seq = seq;
   p.s_m = s_m;
   p.curvature_1pm = 1.0 / 200.0;
-  p.dcurvature_ds_1pm2 = 1e-5;
+  p.dcurvature_1pm2 = 1e-5;
   p.bank_rad = 0.02;
   p.mu_x_map = 0.9;
   p.mu_y_map = 0.8;
@@ -86,29 +86,16 @@ HorizonInput horizon(std::uint32_t id, std::uint64_t horizon_seq, std::int64_t f
   return h;
 }
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using fields::same_bits;
 
-// The whole message content, field by field, to the bit.
+// The whole message content, field by field, to the bit (the field table's comparison).
 void expect_identical(const Assessment& a, const Assessment& b) {
-  EXPECT_EQ(a.vehicle_id, b.vehicle_id);
-  EXPECT_EQ(a.seq, b.seq);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.horizon_status, b.horizon_status);
-  EXPECT_EQ(a.exceedance_ahead, b.exceedance_ahead);
-  EXPECT_EQ(a.hazard_ahead, b.hazard_ahead);
-  const auto fa = numbers(a);
-  const auto fb = numbers(b);
-  for (std::size_t i = 0; i < std::size(fa); ++i) EXPECT_TRUE(same_bits(fa[i], fb[i])) << i;
+  const char* differs = fields::first_difference(fields::kRiskAssessmentFields, a, b);
+  EXPECT_EQ(differs, nullptr) << differs;
 }
 
 bool all_finite(const Assessment& a) {
-  const auto f = numbers(a);
-  for (double x : f) {
-    if (!std::isfinite(x)) return false;
-  }
-  return true;
+  return fields::all_finite(fields::kRiskAssessmentFields, a);
 }
 
 bool preview_zero(const Assessment& a) {
@@ -170,13 +157,13 @@ TEST(RiskEstimatorCore, OutputEqualsTheRiskLibraryBitForBit) {
       if (si < s || si > s + c.preview_length_m) continue;
       const HorizonSampleValue& v = h.samples[i];
       window.push_back(
-          {si, v.curvature_1pm, v.dcurvature_ds_1pm2, v.bank_rad, v.mu_x_map, v.mu_y_map});
+          {si, v.curvature_1pm, v.dcurvature_1pm2, v.bank_rad, v.mu_x_map, v.mu_y_map});
     }
     risk::OperatingPoint op;
     op.speed_mps = st.speed_mps;
     op.longitudinal_acceleration_mps2 = st.ax_mps2;
     op.curvature_1pm = p.curvature_1pm;
-    op.dcurvature_ds_1pm2 = p.dcurvature_ds_1pm2;
+    op.dcurvature_ds_1pm2 = p.dcurvature_1pm2;
     op.chest_lean_rad = st.chest_lean_rad;
     op.chest_lean_rate_radps = st.chest_lean_rate_radps;
     op.bank_rad = p.bank_rad;
@@ -281,7 +268,7 @@ TEST(RiskEstimatorCore, MarksMissingStaleAndShortHorizons) {
 
   PositionSample off = position(1, 2, 0.0, 0);
   off.status = MatchStatus::kOffMap;
-  off.curvature_1pm = off.dcurvature_ds_1pm2 = off.bank_rad = off.mu_x_map = off.mu_y_map = 0.0;
+  off.curvature_1pm = off.dcurvature_1pm2 = off.bank_rad = off.mu_x_map = off.mu_y_map = 0.0;
   core.on_state(state(1, 2));
   out = core.on_position(off);
   ASSERT_EQ(out.size(), 1u);
@@ -543,7 +530,7 @@ TEST(RiskEstimatorCore, NeverANonFiniteNumberOut) {
     s.yaw_rate_radps = value(-1.0, 1.0);
     PositionSample p = position(id, k, value(0.0, 700.0), k - (k - 1) % 40);
     p.curvature_1pm = value(-0.1, 0.1);
-    p.dcurvature_ds_1pm2 = value(-0.01, 0.01);
+    p.dcurvature_1pm2 = value(-0.01, 0.01);
     p.bank_rad = value(-0.3, 0.3);
     p.mu_x_map = value(0.0, 1.5);
     p.mu_y_map = value(0.0, 1.5);

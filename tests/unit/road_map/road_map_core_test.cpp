@@ -33,7 +33,7 @@ StateSample state_at(const road::Road& road, std::uint32_t vehicle, std::uint64_
   StateSample s;
   s.vehicle_id = vehicle;
   s.seq = seq;
-  s.sim_time_s = 0.01 * static_cast<double>(seq);
+  s.source_stamp.sim_time_s = 0.01 * static_cast<double>(seq);
   s.x_m = lane.x_m - offset_m * std::sin(lane.heading_rad);
   s.y_m = lane.y_m + offset_m * std::cos(lane.heading_rad);
   s.yaw_rad = lane.heading_rad + heading_error_rad;
@@ -42,9 +42,7 @@ StateSample state_at(const road::Road& road, std::uint32_t vehicle, std::uint64_
   return s;
 }
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using fields::same_bits;
 
 void expect_same_sample(const road::HorizonSample& a, const road::HorizonSample& b) {
   EXPECT_TRUE(same_bits(a.s_m, b.s_m));
@@ -66,7 +64,7 @@ TEST(RoadMapCore, EveryStateAnsweredWithItsSeqAndTheRoadAtS) {
     const double offset = 0.8 * std::sin(s / 30.0);
     const StepResult r = core.process(state_at(road, 7, ++seq, s, offset, 0.05));
     ASSERT_TRUE(r.accepted());
-    ASSERT_TRUE(r.position.on_map) << "s " << s;
+    ASSERT_TRUE(r.position.on_map()) << "s " << s;
     EXPECT_EQ(r.position.vehicle_id, 7u);
     EXPECT_EQ(r.position.seq, seq);
     EXPECT_NEAR(r.position.s_m, s, 1e-3);
@@ -76,9 +74,9 @@ TEST(RoadMapCore, EveryStateAnsweredWithItsSeqAndTheRoadAtS) {
     const road::HorizonSample at = road::horizon_sample(road, r.position.s_m);
     EXPECT_TRUE(same_bits(r.position.curvature_1pm, at.curvature_1pm));
     EXPECT_TRUE(same_bits(r.position.bank_rad, at.bank_rad));
-    EXPECT_TRUE(same_bits(r.position.mu_y, at.mu_y));
+    EXPECT_TRUE(same_bits(r.position.mu_y_map, at.mu_y));
     EXPECT_TRUE(same_bits(r.position.speed_limit_mps, at.speed_limit_mps));
-    EXPECT_GT(r.position.width_m, 0.0);
+    EXPECT_GT(r.position.road_width_m, 0.0);
     EXPECT_GE(r.position.horizon_seq, 1u);
   }
   EXPECT_EQ(core.vehicle_count(), 1u);
@@ -109,7 +107,7 @@ TEST(RoadMapCore, HorizonAtFirstMatchAndAtHalfUse) {
   int horizons = 0;
   for (double s = 12.44; s < 1500.0; s += 0.1) {
     const StepResult r = core.process(state_at(road, 1, ++seq, s));
-    ASSERT_TRUE(r.position.on_map);
+    ASSERT_TRUE(r.position.on_map());
     const double half = begin + 0.5 * (end - begin);
     if (r.position.s_m >= half) {
       ASSERT_TRUE(r.horizon.has_value()) << "no horizon at s " << r.position.s_m;
@@ -182,7 +180,7 @@ TEST(RoadMapCore, HorizonSizeIsBoundedAndStopsAtTheRoadEnd) {
   int horizons_after_end = 0;
   for (double s = 0.0; s <= mountain()->length_m(); s += 0.5) {
     const StepResult r = core.process(state_at(*mountain(), 3, ++seq, s));
-    ASSERT_TRUE(r.position.on_map);
+    ASSERT_TRUE(r.position.on_map());
     if (!r.horizon) continue;
     ++horizons;
     if (reached_end) ++horizons_after_end;
@@ -199,31 +197,31 @@ TEST(RoadMapCore, HorizonSizeIsBoundedAndStopsAtTheRoadEnd) {
 TEST(RoadMapCore, OffMapAnswersCarryZerosAndKeepTheHorizonSeq) {
   RoadMapCore core(mountain());
   const road::Road& road = *mountain();
-  ASSERT_TRUE(core.process(state_at(road, 5, 1, 50.0)).position.on_map);
+  ASSERT_TRUE(core.process(state_at(road, 5, 1, 50.0)).position.on_map());
   // 30 m beside the lane: off the map, every road field zero, no horizon.
   const StepResult off = core.process(state_at(road, 5, 2, 50.5, 30.0));
   ASSERT_TRUE(off.accepted());
-  EXPECT_FALSE(off.position.on_map);
+  EXPECT_FALSE(off.position.on_map());
   EXPECT_EQ(off.position.off_map_reason, road::OffMapReason::kTooFarLateral);
   EXPECT_EQ(off.position.seq, 2u);
   EXPECT_FALSE(off.horizon.has_value());
   EXPECT_EQ(off.position.horizon_seq, 1u);
   for (double v : {off.position.s_m, off.position.lateral_offset_m, off.position.heading_error_rad,
-                   off.position.curvature_1pm, off.position.dcurvature_ds_1pm2,
-                   off.position.bank_rad, off.position.grade_rad, off.position.mu_x,
-                   off.position.mu_y, off.position.speed_limit_mps, off.position.width_m}) {
+                   off.position.curvature_1pm, off.position.dcurvature_1pm2, off.position.bank_rad,
+                   off.position.grade_rad, off.position.mu_x_map, off.position.mu_y_map,
+                   off.position.speed_limit_mps, off.position.road_width_m}) {
     EXPECT_EQ(v, 0.0);
   }
   // Far from any road: a new vehicle is off the map from its first sample, with no horizon.
   StateSample nowhere = state_at(road, 6, 1, 10.0);
   nowhere.x_m += 5000.0;
   const StepResult lost = core.process(nowhere);
-  EXPECT_FALSE(lost.position.on_map);
+  EXPECT_FALSE(lost.position.on_map());
   EXPECT_EQ(lost.position.horizon_seq, 0u);
   EXPECT_FALSE(lost.horizon.has_value());
   // Back on the lane, the track resumes; the first vehicle's horizon still covers it.
   const StepResult back = core.process(state_at(road, 5, 3, 51.0));
-  EXPECT_TRUE(back.position.on_map);
+  EXPECT_TRUE(back.position.on_map());
   EXPECT_NEAR(back.position.s_m, 51.0, 1e-3);
   EXPECT_FALSE(back.horizon.has_value());
 }
@@ -242,8 +240,8 @@ TEST(RoadMapCore, InvalidSamplesAreDroppedAndLeaveNoTrace) {
       {"x_m", DropReason::kNonFinite, [](StateSample& s, double n, double) { s.x_m = n; }},
       {"y_m", DropReason::kNonFinite, [](StateSample& s, double, double i) { s.y_m = -i; }},
       {"yaw_rad", DropReason::kNonFinite, [](StateSample& s, double n, double) { s.yaw_rad = n; }},
-      {"sim_time_s", DropReason::kNonFinite,
-       [](StateSample& s, double n, double) { s.sim_time_s = n; }},
+      {"source_sim_time_s", DropReason::kNonFinite,
+       [](StateSample& s, double n, double) { s.source_stamp.sim_time_s = n; }},
       {"steer_rad", DropReason::kNonFinite,
        [](StateSample& s, double, double i) { s.steer_rad = i; }},
       {"speed_mps", DropReason::kOutOfRange,
@@ -312,8 +310,8 @@ TEST(RoadMapCore, VehiclesAreIndependent) {
     const StepResult rb = together.process(b);
     const StepResult rc = together.process(c);
     const StepResult solo = alone.process(a);
-    ASSERT_TRUE(ra.position.on_map && rb.position.on_map);
-    EXPECT_FALSE(rc.position.on_map);
+    ASSERT_TRUE(ra.position.on_map() && rb.position.on_map());
+    EXPECT_FALSE(rc.position.on_map());
     EXPECT_NEAR(rb.position.s_m, 900.0 + 2.0 * static_cast<double>(k), 1e-3);
     EXPECT_TRUE(same_bits(ra.position.s_m, solo.position.s_m));
     EXPECT_EQ(ra.position.horizon_seq, solo.position.horizon_seq);

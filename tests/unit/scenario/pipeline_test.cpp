@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -36,9 +35,7 @@ PipelineConfig shipped() {
 }
 
 // Bit for bit: EXPECT_EQ on doubles would pass for -0 == +0.
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
+using fields::same_bits;
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
@@ -186,8 +183,8 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
     ASSERT_TRUE(r.warnings[i].has_value()) << "row " << i;
     const auto a = arbiter_wire::to_assessment(*r.assessments[i]);
     ASSERT_TRUE(a.has_value());
-    const arbiter::Warning w = arb.decide(*a, a->sim_time_s);
-    (void)arb.supervise(a->sim_time_s);
+    const arbiter::Warning w = arb.decide(*a, a->source_stamp.sim_time_s);
+    (void)arb.supervise(a->source_stamp.sim_time_s);
     const msg::RiderWarning& got = *r.warnings[i];
     EXPECT_EQ(static_cast<int>(got.level()), static_cast<int>(w.level)) << "row " << i;
     EXPECT_EQ(static_cast<int>(got.cause()), static_cast<int>(w.cause)) << "row " << i;
