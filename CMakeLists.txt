@@ -1,12 +1,13 @@
 # LeanGuard: rider-assistance middleware for powered two-wheelers.
-# Layout (fixed by the product design): idl/ (the wire contract), components/ (pure libraries plus
-# one thin node main per process), sim/ (the simulated world), config/, launch_scripts/, tests/,
-# bench/, docs/. Libraries stack: idl and common at the bottom; vehicle, wire, road, risk and
-# arbiter on them; sim/ (the simulated world) on vehicle, road and wire; the node libraries on
-# the component libraries (plant, the simulated world's node, also on sim/); batch (the
-# in-process deployment) and the tools on top. Nothing below a node includes it. The build
-# enforces it (cmake/LeanGuardTargets.cmake: a target sees only the headers of what it links)
-# and launch_scripts/lint_layers.sh holds the table of allowed edges.
+# Layout (fixed by the product design): idl/ (the wire contract), components/ (the product: pure
+# libraries plus one thin node main per process), sim/ (the simulated world), harness/ (what runs
+# the simulated world: the plant node, the in-process batch, the score), config/, launch_scripts/,
+# tests/, bench/, docs/. Libraries stack: idl and common at the bottom; vehicle, wire, road, risk
+# and arbiter on them; the node libraries and the tools on the component libraries; sim/ on
+# vehicle, road and wire; harness/ on top of both sim/ and the node libraries. components/ never
+# includes sim/ or harness/, sim/ never includes a node folder or harness/. The build enforces it
+# (cmake/LeanGuardTargets.cmake: a target sees only the headers of what it links) and
+# launch_scripts/lint_layers.sh holds the table of allowed edges.
 cmake_minimum_required(VERSION 3.22)
 project(leanguard VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -43,6 +44,7 @@ set(LEANGUARD_CONFIG_DIR ${CMAKE_SOURCE_DIR}/config)
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(sim)
+add_subdirectory(harness)
 
 if(LEANGUARD_BUILD_TESTS)
   enable_testing()

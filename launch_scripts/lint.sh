@@ -7,12 +7,12 @@ set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
 cd "$repo"
-mapfile -t sources < <(git ls-files 'components/*.cpp' 'components/*.hpp' 'sim/*.cpp' 'sim/*.hpp' \
-                                     'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'bench/*.hpp')
+mapfile -t sources < <(git ls-files 'components/*.cpp' 'components/*.hpp' 'sim/*.cpp' 'sim/*.hpp' 'harness/*.cpp' \
+                                     'harness/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'bench/*.hpp')
 case "${1:-}" in
   --fix) clang-format -i "${sources[@]}"; exit 0 ;;
   --tidy-all) tidy=("${sources[@]}") ;;
-  *) mapfile -t tidy < <(git diff --name-only HEAD -- '*.cpp' | grep -E '^(components|sim)/' || true) ;;
+  *) mapfile -t tidy < <(git diff --name-only HEAD -- '*.cpp' | grep -E '^(components|sim|harness)/' || true) ;;
 esac
 status=0
 clang-format --dry-run --Werror "${sources[@]}" || status=1

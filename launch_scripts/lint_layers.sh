@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
 # lint_layers.sh [--root DIR]: fails (exit 1), naming file:line, on a project include that runs
-# against the layers below. Checks every .cpp/.hpp/.h under components/, sim/ and bench/ of DIR
-# (default: this repository); tests/ may include anything. Fast: one grep, one awk.
+# against the layers below. Checks every .cpp/.hpp/.h under components/, sim/, harness/ and
+# bench/ of DIR (default: this repository); tests/ may include anything. Fast: one grep, one awk.
 #
-# Why these layers: the product (road, risk, arbiter, vehicle, wire, common and the node
-# libraries built on them) must not depend on the simulated world, so that it runs unchanged
-# against a real vehicle; the simulated world (sim/) must not depend on a node, so that a node
-# can be replaced without touching the physics. Two places necessarily use sim/: the plant (the
-# simulated world's DDS node) and batch (the in-process deployment, which runs the simulated
-# world and every node core in one process). Nothing but batch includes another node's folder.
+# Why these layers: the product (components/: road, risk, arbiter, vehicle, wire, common and the
+# node folders built on them) never includes sim/ or harness/, so that it runs unchanged against
+# a real vehicle; the simulated world (sim/) never includes a node folder or harness/, so that a
+# node can be replaced without touching the physics; harness/ (the plant, the simulated world's
+# DDS node; batch, the simulated world and every node core in one process; score, rides through
+# batch) sits above both and may include anything. No node folder includes another one.
 # The build enforces the same graph through per-target include roots
 # (cmake/LeanGuardTargets.cmake); this table states it in one place and names the offending line.
 #
-# Table: a folder, then the folders its files may include (its own folder always). A folder of
-# components/, sim/ or bench/ missing from the table is an error too, so a new folder gets
-# declared. leanguard_idl is the generated wire types.
+# Table: a folder, then the folders its files may include (its own folder always; `*`: any
+# folder). A folder of components/, sim/, harness/ or bench/ missing from the table is an error
+# too, so a new folder gets declared. leanguard_idl is the generated wire types.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ "${1:-}" = "--root" ]; then
@@ -35,26 +35,26 @@ components/wire              leanguard_idl
 components/road              components/common/config
 components/risk              components/vehicle components/road
 components/arbiter           components/common/config
-sim/model                    components/vehicle
-sim/integrator               sim/model components/vehicle
-sim/rider                    sim/model components/road components/vehicle components/common/config
-sim/scenario                 sim/model sim/integrator sim/rider components/road components/vehicle components/wire components/common/config
-components/plant             sim/model sim/integrator sim/rider sim/scenario components/vehicle components/road components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/road_map          components/road components/common/config components/common/health components/common/dds leanguard_idl
 components/risk_estimator    components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
 components/warning_arbiter   components/arbiter components/common/config components/common/health components/common/dds leanguard_idl
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
-components/batch             sim/model sim/integrator sim/rider sim/scenario components/plant components/road_map components/risk_estimator components/warning_arbiter components/arbiter components/risk components/road components/vehicle components/wire components/common/config leanguard_idl
-components/score             components/batch sim/scenario sim/integrator components/risk components/road components/vehicle components/common/config
+sim/model                    components/vehicle
+sim/integrator               sim/model components/vehicle
+sim/rider                    sim/model components/road components/vehicle components/common/config
+sim/scenario                 sim/model sim/integrator sim/rider components/road components/vehicle components/wire components/common/config
+harness/plant                *
+harness/batch                *
+harness/score                *
 bench/risk                   components/risk components/vehicle components/common/config
-bench/batch                  components/batch sim/scenario sim/integrator components/wire components/common/config
+bench/batch                  harness/batch sim/scenario sim/integrator components/wire components/common/config
 bench/latency                components/common/config components/common/health components/common/dds leanguard_idl
 EOF
 
 cd "$root"
 files=()
-for top in components sim bench; do
+for top in components sim harness bench; do
   [ -d "$top" ] || continue
   while IFS= read -r f; do files+=("$f"); done < <(find "$top" -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) | sort)
 done
@@ -67,7 +67,8 @@ done
     n = split(path, p, "/")
     if (p[1] == "leanguard_idl") return "leanguard_idl"
     if (p[1] == "components" && p[2] == "common" && n >= 4) return p[1] "/" p[2] "/" p[3]
-    if ((p[1] == "components" || p[1] == "sim" || p[1] == "bench" || p[1] == "tests") && n >= 3)
+    if ((p[1] == "components" || p[1] == "sim" || p[1] == "harness" || p[1] == "bench" ||
+         p[1] == "tests") && n >= 3)
       return p[1] "/" p[2]
     return ""
   }
@@ -98,7 +99,7 @@ done
     }
     to = folder_of(target)
     if (to == "" || to == from) next
-    if (!((from, to) in allowed)) {
+    if (!((from, to) in allowed) && !((from, "*") in allowed)) {
       printf "%s:%s: %s must not include %s (\"%s\")\n", file, line, from, to, target
       bad = 1
     }

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "components/batch/batch_run.hpp"
 #include "components/common/config/config_error.hpp"
+#include "harness/batch/batch_run.hpp"
 
 namespace ls = leanguard::scenario;
 

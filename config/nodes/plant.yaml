@@ -1,4 +1,4 @@
-# plant node parameters (components/plant/plant_config.hpp, docs/plant.md).
+# plant node parameters (harness/plant/plant_config.hpp, docs/plant.md).
 health_period_s: 0.5
 # The ride to simulate, relative to this file's folder (--scenario overrides it).
 scenario_file: ../scenarios/default.yaml

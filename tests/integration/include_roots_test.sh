@@ -41,7 +41,8 @@ expect components/risk/risk.cpp components/vehicle/vehicle_physics.hpp compiles
 expect components/risk/risk.cpp sim/model/dip_model.hpp fails
 expect components/vehicle/vehicle_parameters.cpp components/risk/risk.hpp fails
 expect sim/model/dip_model.cpp components/vehicle/vehicle_parameters.hpp compiles
-expect sim/model/dip_model.cpp components/plant/plant_core.hpp fails
-expect sim/scenario/scenario_stepper.cpp components/batch/batch_run.hpp fails
-expect components/batch/pipeline.cpp components/plant/plant_core.hpp compiles
+expect sim/model/dip_model.cpp harness/plant/plant_core.hpp fails
+expect sim/scenario/scenario_stepper.cpp harness/batch/batch_run.hpp fails
+expect harness/batch/pipeline.cpp harness/plant/plant_core.hpp compiles
+expect components/road_map/road_map_core.cpp harness/plant/plant_core.hpp fails
 echo "PASS"

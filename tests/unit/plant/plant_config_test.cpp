@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "components/common/config/config_error.hpp"
-#include "components/plant/plant_config.hpp"
+#include "harness/plant/plant_config.hpp"
 
 namespace leanguard::plant {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "components/plant/plant_core.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
+#include "harness/plant/plant_core.hpp"
 #include "sim/rider/rider_parameters.hpp"
 
 namespace leanguard::plant {

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "components/plant/plant_core.hpp"
+#include "harness/plant/plant_core.hpp"
 #include "sim/integrator/cvode_simulator.hpp"
 #include "sim/integrator/loss_of_control.hpp"
 #include "sim/model/dip_model.hpp"
@@ -128,9 +128,8 @@ TEST(StepperEquivalence, PlantCallPatternEqualsSteppingContract) {
 // A brake is friction: it brings the speed to zero and holds it there, never reversing it, and
 // a vehicle held at rest is no loss of control.
 TEST(Standstill, BrakingAtRestHoldsTheVehicleWithoutAnEvent) {
-  scenario::Scenario sc =
-      scenario::load_scenario(std::string(LEANGUARD_TEST_SOURCE_DIR) +
-                              "/tests/data/plant_override/ride.yaml");
+  scenario::Scenario sc = scenario::load_scenario(std::string(LEANGUARD_TEST_SOURCE_DIR) +
+                                                  "/tests/data/plant_override/ride.yaml");
   sc.initial_speed_mps = 3.0;
   sc.speed_profile_mps = rider::Profile(3.0);
   sc.duration_s = 6.0;
@@ -156,7 +155,8 @@ TEST(Standstill, BrakingAtRestHoldsTheVehicleWithoutAnEvent) {
   EXPECT_LT(stepper.state().speed_mps, 1e-6);
   EXPECT_LT(std::abs(stepper.state().x_m - x_at_5s), 1e-6);  // not creeping either way
   EXPECT_FALSE(stepper.first_event().has_value())
-      << integrator::kind_name(stepper.first_event()->kind) << " at " << stepper.first_event()->time_s;
+      << integrator::kind_name(stepper.first_event()->kind) << " at "
+      << stepper.first_event()->time_s;
   EXPECT_NEAR(stepper.time_s(), 6.0, 1e-9);
 }
 

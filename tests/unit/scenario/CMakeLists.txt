@@ -4,7 +4,7 @@ leanguard_gtest(scenario_tests
   DEPS leanguard_batch
   LABELS scenario TIMEOUT 600)
 
-# The batch runner's whole pipeline in-process (components/batch/pipeline.hpp).
+# The batch runner's whole pipeline in-process (harness/batch/pipeline.hpp).
 leanguard_gtest(scenario_pipeline_tests
   SOURCES pipeline_test.cpp
   DEPS leanguard_batch

@@ -18,9 +18,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "components/batch/batch_run.hpp"
 #include "components/road/road_yaml.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
+#include "harness/batch/batch_run.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 namespace ls = leanguard::scenario;

@@ -1,8 +1,8 @@
-// The batch runner's in-process pipeline (components/batch/pipeline.hpp): its risk cells are the
+// The batch runner's in-process pipeline (harness/batch/pipeline.hpp): its risk cells are the
 // risk library on the operating point the wire samples carry, with the map's adhesion; its
 // warning cells are the arbiter library on the assessment sequence; warning k reaches the
 // rider from sample k+1; the trace header is exact.
-#include "components/batch/pipeline.hpp"
+#include "harness/batch/pipeline.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +16,12 @@
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/config_error.hpp"
 #include "components/common/config/yaml_reader.hpp"
-#include "components/plant/plant_core.hpp"
-#include "components/plant/plant_wire.hpp"
 #include "components/risk/risk.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
 #include "components/wire/trace_columns.hpp"
 #include "components/wire/wire_fields.hpp"
+#include "harness/plant/plant_core.hpp"
+#include "harness/plant/plant_wire.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 namespace leanguard::scenario {

@@ -4,8 +4,8 @@
 // t_k, and the speed's forward difference over [t_k, t_k+1] is the mean of u_dot there. Over
 // one 5 ms period u_dot is monotone, so that mean lies between u_dot_k and the value at t_k+1:
 // within |u_dot_k+1 - u_dot_k| of u_dot_k (an input jump at t_k+1 only loosens the bound),
-// plus CVODE's error on the speed over one step, rtol |u| + atol, divided by the period. A reported ax of
-// -4.97 m/s^2 beside a speed held exactly (the figure once read off too_fast_bend's trace,
+// plus CVODE's error on the speed over one step, rtol |u| + atol, divided by the period. A reported
+// ax of -4.97 m/s^2 beside a speed held exactly (the figure once read off too_fast_bend's trace,
 // really -4.97e-17: round-off of a drive force that cancels drag exactly) would fail by 4.97.
 #include <gtest/gtest.h>
 
@@ -13,13 +13,15 @@
 #include <iostream>
 #include <string>
 
-#include "components/batch/batch_run.hpp"
+#include "harness/batch/batch_run.hpp"
 
 namespace ls = leanguard::scenario;
 
 namespace {
 
-std::string src(const std::string& p) { return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + p; }
+std::string src(const std::string& p) {
+  return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + p;
+}
 
 double speed_rate(const leanguard::wire::TraceRow& r) {
   return r.ax_mps2 + r.yaw_rate_radps * r.lateral_speed_mps;

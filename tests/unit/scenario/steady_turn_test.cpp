@@ -19,10 +19,10 @@
 #include <numbers>
 #include <vector>
 
-#include "components/batch/batch_run.hpp"
 #include "components/road/road_file.hpp"
 #include "components/road/road_yaml.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
+#include "harness/batch/batch_run.hpp"
 #include "sim/model/dip_model.hpp"
 #include "sim/rider/rider_parameters.hpp"
 #include "tests/unit/model/steady_turn_equilibrium.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "components/score/metrics.hpp"
+#include "harness/score/metrics.hpp"
 
 namespace sc = leanguard::score;
 

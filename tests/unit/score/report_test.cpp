@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "components/score/report.hpp"
+#include "harness/score/report.hpp"
 
 namespace sc = leanguard::score;
 

@@ -11,8 +11,8 @@
 
 #include "components/common/config/config_error.hpp"
 #include "components/road/road_yaml.hpp"
-#include "components/score/rides.hpp"
-#include "components/score/suite.hpp"
+#include "harness/score/rides.hpp"
+#include "harness/score/suite.hpp"
 
 namespace sc = leanguard::score;
 

@@ -1,4 +1,4 @@
-#include "components/batch/pipeline.hpp"
+#include "harness/batch/pipeline.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,8 +11,6 @@
 #include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/yaml_reader.hpp"
-#include "components/plant/plant_core.hpp"
-#include "components/plant/plant_wire.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
 #include "components/risk_estimator/risk_estimator_core.hpp"
 #include "components/risk_estimator/risk_estimator_wire.hpp"
@@ -21,6 +19,8 @@
 #include "components/road_map/road_map_wire.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
 #include "components/wire/trace_columns.hpp"
+#include "harness/plant/plant_core.hpp"
+#include "harness/plant/plant_wire.hpp"
 #include "leanguard_idl/RoadHorizon.h"
 #include "leanguard_idl/RoadPosition.h"
 #include "leanguard_idl/VehicleState.h"

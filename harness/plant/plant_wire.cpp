@@ -1,4 +1,4 @@
-#include "components/plant/plant_wire.hpp"
+#include "harness/plant/plant_wire.hpp"
 
 namespace leanguard::plant {
 namespace {

@@ -1,4 +1,4 @@
-#include "components/plant/plant_core.hpp"
+#include "harness/plant/plant_core.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,9 +10,9 @@
 #include <exception>
 #include <iostream>
 
-#include "components/batch/batch_run.hpp"
-#include "components/batch/pipeline.hpp"
 #include "components/common/config/config_error.hpp"
+#include "harness/batch/batch_run.hpp"
+#include "harness/batch/pipeline.hpp"
 #include "sim/integrator/loss_of_control.hpp"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-#include "components/score/metrics.hpp"
+#include "harness/score/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "components/plant/plant_config.hpp"
+#include "harness/plant/plant_config.hpp"
 
 #include <filesystem>
 #include <set>

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "components/score/metrics.hpp"
-#include "components/score/rides.hpp"
-#include "components/score/suite.hpp"
+#include "harness/score/metrics.hpp"
+#include "harness/score/rides.hpp"
+#include "harness/score/suite.hpp"
 
 namespace leanguard::score {
 

@@ -1,4 +1,4 @@
-#include "components/score/suite.hpp"
+#include "harness/score/suite.hpp"
 
 #include <filesystem>
 #include <map>

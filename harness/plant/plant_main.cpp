@@ -29,9 +29,9 @@
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
-#include "components/plant/plant_config.hpp"
-#include "components/plant/plant_core.hpp"
-#include "components/plant/plant_wire.hpp"
+#include "harness/plant/plant_config.hpp"
+#include "harness/plant/plant_core.hpp"
+#include "harness/plant/plant_wire.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.

@@ -1,4 +1,4 @@
-#include "components/score/report.hpp"
+#include "harness/score/report.hpp"
 
 #include <algorithm>
 #include <array>

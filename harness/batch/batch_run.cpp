@@ -1,4 +1,4 @@
-#include "components/batch/batch_run.hpp"
+#include "harness/batch/batch_run.hpp"
 
 #include "sim/scenario/scenario_stepper.hpp"
 

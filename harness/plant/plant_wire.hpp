@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "components/plant/plant_core.hpp"
+#include "harness/plant/plant_core.hpp"
 #include "leanguard_idl/Common.h"
 #include "leanguard_idl/PlantTruth.h"
 #include "leanguard_idl/RiderCommand.h"

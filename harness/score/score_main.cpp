@@ -23,12 +23,12 @@
 #include <sstream>
 #include <thread>
 
-#include "components/batch/pipeline.hpp"
 #include "components/common/config/config_error.hpp"
-#include "components/score/metrics.hpp"
-#include "components/score/report.hpp"
-#include "components/score/rides.hpp"
-#include "components/score/suite.hpp"
+#include "harness/batch/pipeline.hpp"
+#include "harness/score/metrics.hpp"
+#include "harness/score/report.hpp"
+#include "harness/score/rides.hpp"
+#include "harness/score/suite.hpp"
 #include "sim/integrator/loss_of_control.hpp"
 #include "sim/scenario/scenario.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "components/score/suite.hpp"
+#include "harness/score/suite.hpp"
 
 namespace leanguard::score {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "components/batch/batch_run.hpp"
+#include "harness/batch/batch_run.hpp"
 #include "leanguard_idl/RiderWarning.h"
 #include "leanguard_idl/RiskAssessment.h"
 #include "leanguard_idl/RoadPosition.h"
