@@ -1,6 +1,7 @@
 # leanguard_config: schema-checked YAML reading and located errors (no DDS).
 leanguard_library(leanguard_config
   SOURCES config/config_error.cpp config/config_file.cpp config/yaml_reader.cpp
+          config/node_config.cpp
   PUBLIC_DEPS yaml-cpp)
 
 # leanguard_health: what a process counts about itself (no DDS).

@@ -3,17 +3,15 @@
 // vehicle: in lockstep mode one decision per assessment (the plant waits for the warning of
 // its step), in realtime mode on change; in both a heartbeat per vehicle every
 // heartbeat_period_s, and UNAVAILABLE as soon as a vehicle's inputs stop. All logic is in
-// arbiter::Arbiter (components/arbiter); this file converts wire types, picks the clock and
-// wires the endpoints.
+// WarningArbiterCore (warning_arbiter_core.hpp); this file is the recipe: participant from the
+// profile, the two topics, the loop, a clean stop.
 //   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep]
 //                   [--latency-log FILE [--latency-log-capacity N]] ...
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,24 +21,12 @@
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
-#include "components/warning_arbiter/arbiter_wire.hpp"
 #include "components/warning_arbiter/latency_log.hpp"
+#include "components/warning_arbiter/warning_arbiter_core.hpp"
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
 namespace {
-
-double seconds_of(std::int64_t ns) {
-  return static_cast<double>(ns) * 1e-9;
-}
-
-// What was last published for one vehicle, and the provenance of the assessment decided on.
-struct VehicleOut {
-  msg::SampleHeader source;  // header of the newest assessment decided on
-  arbiter::Warning sent;
-  bool ever_sent = false;
-  std::int64_t sent_monotonic_ns = 0;
-};
 
 int run(int argc, char** argv) {
   arbiter::ArbiterNodeConfig node_config;
@@ -80,37 +66,25 @@ int run(int argc, char** argv) {
   };
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
-    arbiter::Arbiter core(node_config.arbiter);
     const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;
-    const auto heartbeat_ns = static_cast<std::int64_t>(node_config.heartbeat_period_s * 1e9);
+    warning_arbiter::WarningArbiterCore core(warning_arbiter::core_config(node_config, lockstep));
 
     dds::Reader<msg::RiskAssessment> assessments(node.participant, &node.counters);
     dds::Writer<msg::RiderWarning> warnings(node.participant, &node.counters);
-    msg::RiderWarning wire;
-    std::map<std::uint32_t, VehicleOut> out;
     std::uint64_t write_failures = 0;
     std::unique_ptr<warning_arbiter::LatencyLog> latency_log;
     if (!latency_log_file.empty())
       latency_log =
           std::make_unique<warning_arbiter::LatencyLog>(latency_log_file, latency_log_capacity);
-    double newest_sim_s = 0.0;  // lockstep: the simulation clock, from the assessments
 
-    const auto publish = [&](const arbiter::Warning& w, bool heartbeat) {
-      VehicleOut& o = out[w.vehicle_id];
-      arbiter_wire::to_rider_warning(w, heartbeat, wire);
-      wire.header(o.source);
-      wire.header().publish_stamp().sim_time_s(w.source_sim_time_s);
-      if (!warnings.write(wire)) ++write_failures;
-      o.sent = w;
-      o.ever_sent = true;
-      o.sent_monotonic_ns = dds::monotonic_ns();
-    };
-    const auto publish_changes = [&](double now_s) {
-      for (const arbiter::Warning& w : core.supervise(now_s)) {
-        spdlog::warn("vehicle {}: {} ({}) at sim time {:.3f} s", w.vehicle_id,
-                     arbiter::to_string(w.level), arbiter::to_string(w.reason), w.level_since_s);
-        publish(w, false);
+    // Writes what the core returns, in its order; supervision's changes are logged.
+    const auto write = [&](warning_arbiter::Publication& p) {
+      if (p.kind == warning_arbiter::PublicationKind::kChange) {
+        spdlog::warn("vehicle {}: {} ({}) at sim time {:.3f} s", p.warning.vehicle_id,
+                     arbiter::to_string(p.warning.level), arbiter::to_string(p.warning.reason),
+                     p.warning.level_since_s);
       }
+      if (!warnings.write(p.message)) ++write_failures;
     };
 
     // Invalid samples: dropped, counted, reported (rate-limited), DEGRADED for 2 s after.
@@ -130,53 +104,33 @@ int run(int argc, char** argv) {
       }
     };
 
+    warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {
       assessments.take_each([&](const msg::RiskAssessment& in, const auto&) {
-        const auto converted = arbiter_wire::to_assessment(in);
-        if (!converted) return drop(in, "status", "enum out of range");
-        arbiter::DropReason reason = arbiter::DropReason::kNone;
-        if (const char* field = arbiter::find_invalid_field(*converted, &reason))
-          return drop(in, field, arbiter::to_string(reason));
-
-        // Lockstep decides on simulation time (bit-identical to the batch runner); realtime
-        // on the monotonic clock (hold times and deadlines in the rider's seconds).
-        const double now_s = lockstep ? converted->sim_time_s : seconds_of(dds::monotonic_ns());
-        out[in.vehicle_id()].source = in.header();
-        const arbiter::Warning w = core.decide(*converted, now_s);
-        const VehicleOut& o = out[in.vehicle_id()];
+        core.on_assessment(in, dds::monotonic_ns(), outcome);
+        if (outcome.dropped()) return drop(in, outcome.invalid_field, outcome.invalid_reason);
+        for (warning_arbiter::Publication& p : outcome.publications) write(p);
         // Latency ends at the decision's publish stamp (the Writer stamps it just before
         // write(), as bare_chain's arbiter stage does), or, for a decision realtime does not
         // publish, at the same point: after deciding, where the write would start.
-        std::int64_t decided_ns = 0;
-        if (lockstep || !o.ever_sent || !arbiter::same_message(w, o.sent)) {
-          publish(w, false);
-          decided_ns = wire.header().publish_stamp().monotonic_ns();
-        } else {
-          decided_ns = dds::monotonic_ns();
-        }
+        const std::int64_t decided_ns =
+            outcome.decision_published()
+                ? outcome.publications.front().message.header().publish_stamp().monotonic_ns()
+                : dds::monotonic_ns();
         const std::int64_t latency_ns = decided_ns - in.header().source_stamp().monotonic_ns();
         node.counters.latency_us.record(static_cast<double>(latency_ns) * 1e-3);
         if (latency_log) {
           latency_log->record(in.vehicle_id(), in.header().source_seq(), latency_ns,
                               decided_ns - in.header().publish_stamp().monotonic_ns());
         }
-        if (lockstep) {
-          newest_sim_s = std::max(newest_sim_s, converted->sim_time_s);
-          publish_changes(newest_sim_s);
-        }
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
     });
 
+    std::vector<warning_arbiter::Publication> periodic;
     node.loop.on_wake([&] {
-      const std::int64_t now_ns = dds::monotonic_ns();
-      // Lockstep supervision runs on simulation time only (see above): a stalled simulation
-      // is the plant's bounded wait to report, not a warning.
-      if (!lockstep) publish_changes(seconds_of(now_ns));
-      core.for_each_warning([&](const arbiter::Warning& w) {
-        const VehicleOut& o = out[w.vehicle_id];
-        if (now_ns - o.sent_monotonic_ns >= heartbeat_ns) publish(w, true);
-      });
+      core.on_tick(dds::monotonic_ns(), periodic);
+      for (warning_arbiter::Publication& p : periodic) write(p);
       if (degraded && std::chrono::steady_clock::now() - last_drop > std::chrono::seconds(2)) {
         degraded = false;
         node.counters.set_state(health::ProcessState::kRunning, "deciding");
@@ -201,11 +155,7 @@ int run(int argc, char** argv) {
         node_config.arbiter.thresholds.min_on_time_s, node_config.heartbeat_period_s,
         node_config.arbiter.supervision.risk_deadline_s,
         node_config.arbiter.supervision.state_deadline_s);
-    // Wake often enough that a deadline or a heartbeat is late by at most a quarter of it.
-    const double tick_s =
-        std::min(node_config.heartbeat_period_s, node_config.arbiter.supervision.risk_deadline_s) /
-        4.0;
-    node.loop.run(std::chrono::nanoseconds(static_cast<std::int64_t>(tick_s * 1e9)));
+    node.loop.run(core.tick_period());
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     if (latency_log && !latency_log->write()) return 1;
     return 0;

@@ -1,11 +1,11 @@
 # The in-process deployment, above both the simulated world and the node libraries: the plant-only
-# batch run (run_scenario), and the whole pipeline in one process (plant, road_map,
-# risk_estimator and arbiter cores through the nodes' own wire conversions; no DDS runtime) that
-# batch_runner writes as trace.csv.
+# batch run (run_scenario), and the whole pipeline in one process (the plant, road_map,
+# risk_estimator and warning_arbiter cores through the nodes' own wire conversions; no DDS
+# runtime) that batch_runner writes as trace.csv.
 leanguard_library(leanguard_batch
   SOURCES batch_run.cpp pipeline.cpp
   PUBLIC_DEPS leanguard_scenario leanguard_plant leanguard_road_map leanguard_risk_estimator
-    leanguard_arbiter leanguard_warning_arbiter_wire leanguard_wire leanguard_idl)
+    leanguard_arbiter leanguard_warning_arbiter leanguard_wire leanguard_idl)
 target_compile_definitions(leanguard_batch PRIVATE
   LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")
 leanguard_executable(batch_runner

@@ -1,6 +1,5 @@
 #include "harness/batch/pipeline.hpp"
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/node_config.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
 #include "components/risk_estimator/risk_estimator_core.hpp"
@@ -17,7 +16,7 @@
 #include "components/road_map/road_map_config.hpp"
 #include "components/road_map/road_map_core.hpp"
 #include "components/road_map/road_map_wire.hpp"
-#include "components/warning_arbiter/arbiter_wire.hpp"
+#include "components/warning_arbiter/warning_arbiter_core.hpp"
 #include "components/wire/trace_columns.hpp"
 #include "harness/plant/plant_core.hpp"
 #include "harness/plant/plant_wire.hpp"
@@ -34,47 +33,11 @@ namespace {
 template <class Read>
 auto read_node_file(const std::string& file, Read&& read) {
   config::YamlMap map = config::YamlMap::load_file(file);
-  (void)map.optional_double("health_period_s", 0.5, config::Bounds::closed(0.05, 60.0));
+  (void)config::read_common_node_keys(map);
   auto result = read(map);
   map.finish();
   return result;
 }
-
-// The warning_arbiter node's lockstep handling of one assessment (warning_arbiter_main.cpp):
-// invalid ones are dropped; a valid one is decided on at its simulation time and published
-// with its header, then supervision runs at the newest simulation time and publishes every
-// change with the vehicle's newest decided-on header. Returns what was published, in order.
-class LockstepArbiter {
- public:
-  explicit LockstepArbiter(const arbiter::ArbiterConfig& config) : core_(config) {}
-
-  std::vector<msg::RiderWarning> on_assessment(const msg::RiskAssessment& in) {
-    std::vector<msg::RiderWarning> published;
-    const auto converted = arbiter_wire::to_assessment(in);
-    if (!converted) return published;
-    if (arbiter::find_invalid_field(*converted) != nullptr) return published;
-    sources_[in.vehicle_id()] = in.header();
-    published.push_back(message(core_.decide(*converted, converted->sim_time_s)));
-    newest_sim_s_ = std::max(newest_sim_s_, converted->sim_time_s);
-    for (const arbiter::Warning& w : core_.supervise(newest_sim_s_)) {
-      published.push_back(message(w));
-    }
-    return published;
-  }
-
- private:
-  msg::RiderWarning message(const arbiter::Warning& w) {
-    msg::RiderWarning out;
-    arbiter_wire::to_rider_warning(w, false, out);
-    out.header(sources_[w.vehicle_id]);
-    out.header().publish_stamp().sim_time_s(w.source_sim_time_s);
-    return out;
-  }
-
-  arbiter::Arbiter core_;
-  std::map<std::uint32_t, msg::SampleHeader> sources_;
-  double newest_sim_s_ = 0.0;
-};
 
 }  // namespace
 
@@ -110,7 +73,9 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
   road_core_config.horizon = road_config.horizon;
   road_map::RoadMapCore road_map(road_map::load_configured_road(road_config), road_core_config);
   risk_estimator::RiskEstimatorCore risk(risk_config.core);
-  LockstepArbiter arbiter(arbiter_config.arbiter);
+  // The warning_arbiter node as it runs in lockstep; the wall clock reaches no trace cell.
+  warning_arbiter::WarningArbiterCore arbiter(warning_arbiter::core_config(arbiter_config, true));
+  warning_arbiter::AssessmentOutcome outcome;
 
   ScenarioStepper stepper(sc, options);
   PipelineResult result;
@@ -130,12 +95,14 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
     for (const risk_estimator::Assessment& a : out) {
       risk_estimator::to_message(a, assessment);
       assessed[a.seq] = assessment;
-      const std::vector<msg::RiderWarning> published = arbiter.on_assessment(assessment);
+      arbiter.on_assessment(assessment, 0, outcome);
       // One decision per assessment: the first published answers it (the trace's cells).
-      if (!published.empty()) decided.emplace(a.seq, published.front());
-      for (const msg::RiderWarning& w : published) {
+      if (outcome.decision_published()) {
+        decided.emplace(a.seq, outcome.publications.front().message);
+      }
+      for (const warning_arbiter::Publication& p : outcome.publications) {
         // As the plant node's lockstep take_inputs(): valid, answers the pending state.
-        const plant::WarningSample s = plant::to_sample(w);
+        const plant::WarningSample s = plant::to_sample(p.message);
         if (!plant::invalid_field(s).empty()) continue;
         if (s.vehicle_id != config.vehicle_id) continue;
         if (!gate.settle(s)) continue;

@@ -2,11 +2,11 @@
 // The whole LeanGuard pipeline in one process, in the order of a lockstep run through the four
 // processes (docs/scenarios.md): per output sample k the plant's VehicleState (the plant node's
 // conversion) goes through RoadMapCore (the road_map node's conversions), RiskEstimatorCore
-// (the risk_estimator node's) and the arbiter (as the warning_arbiter node decides in lockstep:
+// (the risk_estimator node's) and WarningArbiterCore (the warning_arbiter node's, in lockstep:
 // decide on the assessment's simulation time, then supervise at the newest one), and warning k
 // reaches the rider as the plant node applies it in lockstep (from sample k+1 on). Every
-// conversion is the nodes' own code, so that the trace's risk and warning cells are the bits
-// a lockstep run through DDS produces (issue 6 item 6).
+// conversion and decision is the nodes' own code, so that the trace's risk and warning cells
+// are the bits a lockstep run through DDS produces.
 
 #include <cstdint>
 #include <optional>

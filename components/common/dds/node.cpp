@@ -4,23 +4,17 @@
 
 #include <iostream>
 
+#include "components/common/config/node_config.hpp"
 #include "components/common/dds/health_publisher.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 
 namespace leanguard::dds {
 namespace {
 
-// Keys every node's config file may carry.
-struct CommonNodeConfig {
-  double health_period_s = 0.5;
-};
-
-CommonNodeConfig read_node_config(const std::string& file, const NodeSpec& spec) {
-  CommonNodeConfig common;
-  if (file.empty()) return common;
+config::CommonNodeConfig read_node_config(const std::string& file, const NodeSpec& spec) {
+  if (file.empty()) return {};
   auto map = config::YamlMap::load_file(file);
-  common.health_period_s = map.optional_double("health_period_s", common.health_period_s,
-                                               config::Bounds::closed(0.05, 60.0));
+  const config::CommonNodeConfig common = config::read_common_node_keys(map);
   spec.read_config(map);
   map.finish();
   return common;
@@ -38,7 +32,7 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
 
   int exit_code = 0;
   try {
-    const CommonNodeConfig common = read_node_config(options.config_file, spec);
+    const config::CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
     Participant participant(options.participant_config());
     EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline

@@ -9,6 +9,7 @@
 
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/node_config.hpp"
 
 namespace leanguard::arbiter {
 namespace {
@@ -90,7 +91,7 @@ TEST(ArbiterConfig, ShippedThresholdsAreModelDefaults) {
 
 TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {
   auto map = config::YamlMap::load_file(kSource + "/config/nodes/warning_arbiter.yaml");
-  map.optional_double("health_period_s", 0.5);  // a common key, read by run_node
+  (void)config::read_common_node_keys(map);  // the common keys, read by run_node
   const ArbiterNodeConfig c = read_arbiter_node_config(map);
   map.finish();
   EXPECT_EQ(c.thresholds_file, kSource + "/config/risk.yaml");

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/node_config.hpp"
 #include "harness/plant/plant_config.hpp"
 
 namespace leanguard::plant {
@@ -33,7 +34,7 @@ TEST(PlantConfig, ShippedFileLoadsItsScenario) {
   PlantFlags flags;
   flags.add_to(app);
   auto map = config::YamlMap::load_file(kConfig + "nodes/plant.yaml");
-  map.optional_double("health_period_s", 0.5);
+  (void)config::read_common_node_keys(map);
   const PlantNodeConfig c = read_plant_config(map, flags);
   map.finish();
   EXPECT_EQ(c.scenario_file,

@@ -6,6 +6,7 @@
 
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/node_config.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
 
 namespace leanguard::risk_estimator {
@@ -35,7 +36,7 @@ config::ConfigError error_of(const std::string& text) {
 
 TEST(RiskEstimatorConfig, ShippedConfigLoadsItsVehicle) {
   auto map = config::YamlMap::load_file(kSource + "/config/nodes/risk_estimator.yaml");
-  map.optional_double("health_period_s", 0.5);  // a common key, read by run_node
+  (void)config::read_common_node_keys(map);  // the common keys, read by run_node
   const auto config = read_risk_estimator_config(map, kDefaultVehicle);
   map.finish();
   EXPECT_EQ(config.vehicle_file, kDefaultVehicle);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/node_config.hpp"
 #include "components/road_map/road_map_config.hpp"
 
 namespace leanguard::road_map {
@@ -33,7 +34,7 @@ config::ConfigError error_of(const std::string& text, const std::string& road_ov
 
 TEST(RoadMapConfig, ShippedConfigLoadsItsRoad) {
   auto map = config::YamlMap::load_file(kSource + "/config/nodes/road_map.yaml");
-  map.optional_double("health_period_s", 0.5);  // a common key, read by run_node
+  (void)config::read_common_node_keys(map);  // the common keys, read by run_node
   const auto config = read_road_map_config(map, "", 1024);
   map.finish();
   EXPECT_EQ(config.road_file, kSource + "/config/roads/mountain_pass.yaml");

@@ -15,6 +15,7 @@
 #include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/node_config.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/risk/risk.hpp"
 #include "components/warning_arbiter/arbiter_wire.hpp"
@@ -176,7 +177,7 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
   const Scenario sc = load_scenario(source("config/scenarios/too_fast_bend.yaml"));
   const PipelineResult r = run_pipeline(sc, shipped());
   config::YamlMap map = config::YamlMap::load_file(shipped().arbiter_config);
-  (void)map.optional_double("health_period_s", 0.5);
+  (void)config::read_common_node_keys(map);
   const arbiter::ArbiterNodeConfig node_config = arbiter::read_arbiter_node_config(map);
   map.finish();
   arbiter::Arbiter arb(node_config.arbiter);

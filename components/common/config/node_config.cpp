@@ -1,0 +1,12 @@
+#include "components/common/config/node_config.hpp"
+
+namespace leanguard::config {
+
+CommonNodeConfig read_common_node_keys(YamlMap& map) {
+  CommonNodeConfig common;
+  common.health_period_s =
+      map.optional_double("health_period_s", common.health_period_s, Bounds::closed(0.05, 60.0));
+  return common;
+}
+
+}  // namespace leanguard::config

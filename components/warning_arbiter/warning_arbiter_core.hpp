@@ -1,0 +1,116 @@
+#pragma once
+// The warning_arbiter node's logic without DDS (docs/arbiter.md): what the node publishes for
+// each RiskAssessment it takes and at each wake-up. On top of arbiter::Arbiter (the decision,
+// hysteresis and input supervision) it validates the samples, picks the arbiter's clock for the
+// timing mode, publishes on change (realtime) or every decision (lockstep), repeats each
+// vehicle's warning as a heartbeat when nothing was published for heartbeat_period_s, and
+// gives every warning the header of the newest assessment decided on for its vehicle.
+//
+// Nothing here reads a clock or touches the bus: the caller passes CLOCK_MONOTONIC and writes
+// what comes back, in order. The node main and the in-process batch (harness/batch) drive this
+// same code, so a lockstep run and the batch decide and publish alike.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "components/arbiter/arbiter.hpp"
+#include "components/arbiter/arbiter_config.hpp"
+#include "leanguard_idl/RiderWarning.h"
+#include "leanguard_idl/RiskAssessment.h"
+
+namespace leanguard::warning_arbiter {
+
+struct CoreConfig {
+  arbiter::ArbiterConfig arbiter;
+  // A vehicle's warning is published again (heartbeat true) once nothing was published for it
+  // for this long [s]; > 0.
+  double heartbeat_period_s = 0.1;
+  // Lockstep: decide on the assessment's simulation time and publish every decision, then
+  // supervise at the newest simulation time (bit-identical to the batch); on_tick publishes
+  // heartbeats only, since a stalled simulation is the plant's bounded wait to report, not a
+  // warning. Realtime: decide and supervise on CLOCK_MONOTONIC (hold times and deadlines in the
+  // rider's seconds) and publish a decision only when it tells the rider something new
+  // (arbiter::same_message).
+  bool lockstep = false;
+};
+
+// The node's parameters from its config file.
+CoreConfig core_config(const arbiter::ArbiterNodeConfig& node_config, bool lockstep);
+
+enum class PublicationKind {
+  kDecision,   // the decision on the assessment just taken
+  kChange,     // supervision changed a vehicle's warning (UNAVAILABLE, or back)
+  kHeartbeat,  // unchanged, repeated
+};
+
+struct Publication {
+  PublicationKind kind = PublicationKind::kDecision;
+  arbiter::Warning warning;
+  // What to write: the warning, heartbeat flag set for kHeartbeat, with the header of the
+  // newest assessment decided on for its vehicle and publish_stamp.sim_time_s the warning's
+  // source time (the writer stamps the wall clocks).
+  msg::RiderWarning message;
+};
+
+struct AssessmentOutcome {
+  // Non-null: the sample was dropped (nothing decided, nothing to publish): the offending
+  // field and why.
+  const char* invalid_field = nullptr;
+  const char* invalid_reason = nullptr;
+  arbiter::Warning decision;  // the decision, published or not
+  // To write, in this order: the decision first when it is published, then supervision's
+  // changes (lockstep).
+  std::vector<Publication> publications;
+
+  bool dropped() const { return invalid_field != nullptr; }
+  bool decision_published() const {
+    return !publications.empty() && publications.front().kind == PublicationKind::kDecision;
+  }
+};
+
+class WarningArbiterCore {
+ public:
+  // Throws std::invalid_argument for an invalid arbiter config or a heartbeat period that is
+  // not positive and finite.
+  explicit WarningArbiterCore(CoreConfig config);
+
+  // One assessment taken from the bus at now_ns (CLOCK_MONOTONIC). Fills `out` (its storage is
+  // reused between calls).
+  void on_assessment(const msg::RiskAssessment& in, std::int64_t now_ns, AssessmentOutcome& out);
+
+  // The node's periodic work at now_ns: realtime supervision's changes, then the heartbeats
+  // due. Fills `out` (cleared first).
+  void on_tick(std::int64_t now_ns, std::vector<Publication>& out);
+
+  // How often on_tick must run so that a supervision deadline or a heartbeat is late by at most
+  // a quarter of it.
+  std::chrono::nanoseconds tick_period() const;
+
+  std::size_t vehicle_count() const { return arbiter_.vehicle_count(); }
+  const CoreConfig& config() const { return config_; }
+
+ private:
+  // What was last published for one vehicle, and the provenance of the assessment decided on.
+  struct VehicleOut {
+    msg::SampleHeader source;  // header of the newest assessment decided on
+    arbiter::Warning sent;
+    bool ever_sent = false;
+    std::int64_t sent_ns = 0;
+  };
+
+  // Appends the publication of `w` and records it as sent at now_ns.
+  void publish(PublicationKind kind, const arbiter::Warning& w, std::int64_t now_ns,
+               std::vector<Publication>& out);
+  void publish_changes(double arbiter_now_s, std::int64_t now_ns, std::vector<Publication>& out);
+
+  CoreConfig config_;
+  arbiter::Arbiter arbiter_;
+  std::int64_t heartbeat_ns_ = 0;
+  std::map<std::uint32_t, VehicleOut> out_;
+  double newest_sim_s_ = 0.0;  // lockstep: the simulation clock, from the assessments
+};
+
+}  // namespace leanguard::warning_arbiter

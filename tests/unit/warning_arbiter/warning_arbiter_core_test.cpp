@@ -1,0 +1,288 @@
+// The warning_arbiter node's core (components/warning_arbiter/warning_arbiter_core.hpp): what it
+// publishes, when, and with which header. The decisions themselves are the arbiter library's
+// (tests/unit/arbiter); here a second, independent arbiter::Arbiter fed the same inputs says
+// what each decision is, and the node's rules are checked against their definitions: realtime
+// publishes exactly when what the rider is told (level, cause, reason, advice) differs from what
+// was last published; lockstep publishes every decision, then supervision's changes at the
+// newest simulation time; a heartbeat comes once nothing was published for a period, and no
+// later than one wake-up after; a vehicle whose assessments stop turns UNAVAILABLE after the
+// risk deadline.
+#include "components/warning_arbiter/warning_arbiter_core.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include "components/warning_arbiter/arbiter_wire.hpp"
+
+namespace leanguard::warning_arbiter {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kPeriodNs = 10 * kMs;  // assessments at 100 Hz
+
+// A calm assessment of `vehicle` at simulation time seq / 100 s: low utilization, nothing ahead.
+arbiter::Assessment calm(std::uint64_t seq, std::uint32_t vehicle = 1) {
+  arbiter::Assessment a;
+  a.vehicle_id = vehicle;
+  a.seq = seq;
+  a.sim_time_s = 0.01 * static_cast<double>(seq);
+  a.phi_equ_rad = 0.3;
+  a.util_equ_front = a.util_equ_rear = 0.3;
+  a.util_now_front = a.util_now_rear = 0.3;
+  a.peak_util = 0.4;
+  a.peak_distance_m = 80.0;
+  a.safe_speed_mps = 25.0;
+  a.speed_mps = 20.0;
+  return a;
+}
+
+// A hazard at s 100-150 m whose LOW envelope (19 m/s) the speed (20 m/s) exceeds: LOW with the
+// advice to get down to safe_mps.
+arbiter::Assessment hazard(std::uint64_t seq, double safe_mps) {
+  arbiter::Assessment a = calm(seq);
+  a.hazard_ahead = true;
+  a.hazard_start_s_m = 100.0;
+  a.hazard_binding_s_m = 100.0;
+  a.hazard_end_s_m = 150.0;
+  a.hazard_safe_speed_mps = safe_mps;
+  a.envelope_low_mps = 19.0;
+  a.envelope_medium_mps = 20.0;
+  a.envelope_strong_mps = 20.0;
+  return a;
+}
+
+// The wire sample, with provenance stamps that identify it: the state's publication at
+// seq ms, the assessment's 1 ms later.
+msg::RiskAssessment wire(const arbiter::Assessment& a) {
+  msg::RiskAssessment m;
+  arbiter_wire::to_risk_assessment(a, m);
+  m.header().source_stamp().monotonic_ns(static_cast<std::int64_t>(a.seq) * kMs);
+  m.header().source_stamp().realtime_ns(static_cast<std::int64_t>(a.seq) * kMs + 7);
+  m.header().publish_stamp().monotonic_ns(static_cast<std::int64_t>(a.seq + 1) * kMs);
+  return m;
+}
+
+CoreConfig config(bool lockstep) {
+  CoreConfig c;
+  c.lockstep = lockstep;
+  c.heartbeat_period_s = 0.1;
+  c.arbiter.supervision.risk_deadline_s = 0.1;
+  c.arbiter.supervision.state_deadline_s = 0.2;
+  return c;
+}
+
+// What the rider is told, field by field (the definition of "a change").
+bool tells_the_same(const arbiter::Warning& a, const arbiter::Warning& b) {
+  return a.level == b.level && a.cause == b.cause && a.reason == b.reason &&
+         a.has_recommendation == b.has_recommendation &&
+         a.recommended_speed_mps == b.recommended_speed_mps;
+}
+
+void expect_header_of(const msg::RiderWarning& m, const msg::RiskAssessment& source) {
+  EXPECT_EQ(m.header().source_seq(), source.header().source_seq());
+  EXPECT_EQ(m.header().source_stamp().monotonic_ns(),
+            source.header().source_stamp().monotonic_ns());
+  EXPECT_EQ(m.header().source_stamp().realtime_ns(), source.header().source_stamp().realtime_ns());
+  EXPECT_EQ(m.header().source_stamp().sim_time_s(), source.header().source_stamp().sim_time_s());
+}
+
+TEST(WarningArbiterCore, RealtimePublishesExactlyWhenWhatTheRiderIsToldChanges) {
+  const CoreConfig c = config(false);
+  WarningArbiterCore core(c);
+  arbiter::Arbiter reference(c.arbiter);
+  // Calm, then LOW on the present utilization, then a hazard with advice, a lower safe speed
+  // (new advice), and calm again (de-escalation after the hold).
+  std::vector<arbiter::Assessment> inputs;
+  for (std::uint64_t k = 1; k <= 400; ++k) {
+    arbiter::Assessment a = calm(k);
+    if (k > 50 && k <= 100) a.util_now_front = 0.65;
+    if (k > 100 && k <= 150) a = hazard(k, 15.0);
+    if (k > 150 && k <= 200) a = hazard(k, 14.0);
+    inputs.push_back(a);
+  }
+  AssessmentOutcome out;
+  arbiter::Warning last_published;
+  bool any_published = false;
+  std::set<std::uint64_t> published_seqs;
+  for (const arbiter::Assessment& a : inputs) {
+    const std::int64_t now_ns = static_cast<std::int64_t>(a.seq) * kPeriodNs;
+    const msg::RiskAssessment in = wire(a);
+    core.on_assessment(in, now_ns, out);
+    ASSERT_FALSE(out.dropped());
+    // Realtime decides on the clock it is given, not on the simulation time.
+    const arbiter::Warning expected = reference.decide(a, static_cast<double>(now_ns) * 1e-9);
+    EXPECT_TRUE(tells_the_same(out.decision, expected)) << "seq " << a.seq;
+    const bool change = !any_published || !tells_the_same(expected, last_published);
+    ASSERT_EQ(out.decision_published(), change) << "seq " << a.seq;
+    ASSERT_EQ(out.publications.size(), change ? 1u : 0u) << "seq " << a.seq;
+    if (!change) continue;
+    const Publication& p = out.publications.front();
+    EXPECT_EQ(p.kind, PublicationKind::kDecision);
+    EXPECT_FALSE(p.message.heartbeat());
+    EXPECT_EQ(static_cast<int>(p.message.level()), static_cast<int>(expected.level));
+    EXPECT_EQ(p.message.has_recommendation(), expected.has_recommendation);
+    EXPECT_EQ(p.message.recommended_speed_mps(), expected.recommended_speed_mps);
+    expect_header_of(p.message, in);
+    EXPECT_EQ(p.message.header().publish_stamp().sim_time_s(), a.sim_time_s);
+    last_published = expected;
+    any_published = true;
+    published_seqs.insert(a.seq);
+  }
+  // The first decision, the escalation to LOW, the advice and the new advice come at once.
+  for (std::uint64_t seq : {1u, 51u, 101u, 151u}) EXPECT_TRUE(published_seqs.count(seq)) << seq;
+  // ... and a level held unchanged is not repeated.
+  EXPECT_LT(published_seqs.size(), 10u);
+}
+
+TEST(WarningArbiterCore, LockstepPublishesEveryDecisionThenSupervisionAtTheNewestSimTime) {
+  WarningArbiterCore core(config(true));
+  AssessmentOutcome out;
+  msg::RiskAssessment last_of_vehicle_2;
+  // Both vehicles to sim time 0.50 s; then vehicle 1 alone. Vehicle 2's last assessment is
+  // 0.50 s old at sim time 0.50 + risk_deadline (0.1 s): UNAVAILABLE at the first vehicle-1
+  // assessment past that, sim time 0.61 s (seq 61), whatever the wall clock says.
+  for (std::uint64_t k = 1; k <= 80; ++k) {
+    const std::int64_t wall_ns = 5'000 * kMs + static_cast<std::int64_t>(k);  // nearly frozen
+    if (k <= 50) {
+      last_of_vehicle_2 = wire(calm(k, 2));
+      core.on_assessment(last_of_vehicle_2, wall_ns, out);
+      ASSERT_EQ(out.publications.size(), 1u);
+    }
+    const msg::RiskAssessment in = wire(calm(k, 1));
+    core.on_assessment(in, wall_ns, out);
+    ASSERT_TRUE(out.decision_published()) << "seq " << k;  // unchanged, published anyway
+    expect_header_of(out.publications.front().message, in);
+    if (k != 61) {
+      EXPECT_EQ(out.publications.size(), 1u) << "seq " << k;
+      continue;
+    }
+    ASSERT_EQ(out.publications.size(), 2u);
+    const Publication& change = out.publications[1];
+    EXPECT_EQ(change.kind, PublicationKind::kChange);
+    EXPECT_EQ(change.message.vehicle_id(), 2u);
+    EXPECT_EQ(change.message.level(), msg::WARNING_UNAVAILABLE);
+    EXPECT_EQ(change.message.unavailable_reason(), msg::REASON_RISK_MISSING);
+    expect_header_of(change.message, last_of_vehicle_2);  // vehicle 2's newest decided on
+  }
+  // Lockstep ticks never supervise (a stalled simulation is not a warning), only heartbeat.
+  std::vector<Publication> periodic;
+  core.on_tick(3'600'000 * kMs, periodic);
+  EXPECT_EQ(periodic.size(), 2u);
+  for (const Publication& p : periodic) {
+    EXPECT_EQ(p.kind, PublicationKind::kHeartbeat);
+    EXPECT_TRUE(p.message.heartbeat());
+  }
+  EXPECT_EQ(periodic.at(0).message.level(), msg::WARNING_NONE);
+}
+
+TEST(WarningArbiterCore, HeartbeatsComeWithinTheirPeriodAndOneWakeUpAfter) {
+  CoreConfig c = config(false);
+  c.heartbeat_period_s = 0.1;
+  c.arbiter.supervision.risk_deadline_s = 30.0;  // no supervision change in this test
+  c.arbiter.supervision.state_deadline_s = 30.0;
+  WarningArbiterCore core(c);
+  const std::int64_t tick_ns = core.tick_period().count();
+  const std::int64_t period_ns = 100 * kMs;
+  ASSERT_GT(tick_ns, 0);
+  ASSERT_LE(tick_ns, period_ns / 4);  // late by at most a quarter period
+
+  AssessmentOutcome out;
+  const std::int64_t start_ns = 1'000 * kMs;
+  core.on_assessment(wire(calm(1)), start_ns, out);
+  ASSERT_TRUE(out.decision_published());
+  std::vector<std::int64_t> sent_ns{start_ns};
+  std::vector<Publication> periodic;
+  // Wake-ups off the decision's grid, as a node's are.
+  for (std::int64_t now_ns = start_ns + 7 * kMs; now_ns <= start_ns + 2'000 * kMs;
+       now_ns += tick_ns) {
+    core.on_tick(now_ns, periodic);
+    for (const Publication& p : periodic) {
+      EXPECT_EQ(p.kind, PublicationKind::kHeartbeat);
+      EXPECT_TRUE(p.message.heartbeat());
+      EXPECT_EQ(p.message.level(), msg::WARNING_NONE);
+      EXPECT_EQ(p.message.header().source_seq(), 1u);
+      sent_ns.push_back(now_ns);
+    }
+  }
+  ASSERT_GE(sent_ns.size(), 2000u / (100 + 25));
+  for (std::size_t i = 1; i < sent_ns.size(); ++i) {
+    const std::int64_t gap_ns = sent_ns[i] - sent_ns[i - 1];
+    EXPECT_GE(gap_ns, period_ns) << "heartbeat " << i;
+    EXPECT_LT(gap_ns, period_ns + tick_ns) << "heartbeat " << i;
+  }
+  // A decision that is published restarts the period: no heartbeat right after it.
+  const std::int64_t later_ns = sent_ns.back() + period_ns - tick_ns;
+  arbiter::Assessment low = calm(2);
+  low.util_now_front = 0.65;
+  core.on_assessment(wire(low), later_ns, out);
+  ASSERT_TRUE(out.decision_published());
+  core.on_tick(later_ns + period_ns - 1, periodic);
+  EXPECT_TRUE(periodic.empty());
+  core.on_tick(later_ns + period_ns, periodic);
+  ASSERT_EQ(periodic.size(), 1u);
+  EXPECT_EQ(periodic[0].message.level(), msg::WARNING_LOW);
+}
+
+TEST(WarningArbiterCore, StaleInputTurnsUnavailableAfterTheRiskDeadlineAndRecovers) {
+  WarningArbiterCore core(config(false));  // risk deadline 0.1 s
+  AssessmentOutcome out;
+  const std::int64_t t0_ns = 1'000 * kMs;
+  const msg::RiskAssessment last = wire(calm(7));
+  core.on_assessment(last, t0_ns, out);
+  std::vector<Publication> periodic;
+  core.on_tick(t0_ns + 99 * kMs, periodic);  // within the deadline
+  EXPECT_TRUE(periodic.empty());
+  core.on_tick(t0_ns + 101 * kMs, periodic);
+  ASSERT_EQ(periodic.size(), 1u);
+  EXPECT_EQ(periodic[0].kind, PublicationKind::kChange);
+  EXPECT_EQ(periodic[0].message.level(), msg::WARNING_UNAVAILABLE);
+  EXPECT_EQ(periodic[0].message.unavailable_reason(), msg::REASON_RISK_MISSING);
+  EXPECT_FALSE(periodic[0].message.heartbeat());
+  expect_header_of(periodic[0].message, last);
+  core.on_tick(t0_ns + 150 * kMs, periodic);  // reported once, not again
+  EXPECT_TRUE(periodic.empty());
+  // Assessments return: published at once (a change), available again.
+  core.on_assessment(wire(calm(8)), t0_ns + 160 * kMs, out);
+  ASSERT_TRUE(out.decision_published());
+  EXPECT_EQ(out.publications.front().message.level(), msg::WARNING_NONE);
+  EXPECT_EQ(out.publications.front().message.unavailable_reason(), msg::REASON_NONE);
+}
+
+TEST(WarningArbiterCore, InvalidSamplesAreDroppedNamingTheField) {
+  WarningArbiterCore core(config(false));
+  AssessmentOutcome out;
+  arbiter::Assessment nan = calm(1);
+  nan.util_now_rear = std::numeric_limits<double>::quiet_NaN();
+  core.on_assessment(wire(nan), kMs, out);
+  ASSERT_TRUE(out.dropped());
+  EXPECT_STREQ(out.invalid_field, "util_now_rear");
+  EXPECT_TRUE(out.publications.empty());
+  msg::RiskAssessment bad_enum = wire(calm(2));
+  bad_enum.status(static_cast<msg::RiskStatus>(17));
+  core.on_assessment(bad_enum, 2 * kMs, out);
+  ASSERT_TRUE(out.dropped());
+  EXPECT_STREQ(out.invalid_field, "status");
+  EXPECT_STREQ(out.invalid_reason, "enum out of range");
+  EXPECT_EQ(core.vehicle_count(), 0u);  // nothing was decided
+  core.on_assessment(wire(calm(3)), 3 * kMs, out);
+  EXPECT_FALSE(out.dropped());
+  EXPECT_EQ(core.vehicle_count(), 1u);
+}
+
+TEST(WarningArbiterCore, RejectsAHeartbeatPeriodThatIsNotPositive) {
+  for (double period_s : {0.0, -0.1, std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::quiet_NaN()}) {
+    CoreConfig c = config(false);
+    c.heartbeat_period_s = period_s;
+    EXPECT_THROW(WarningArbiterCore{c}, std::invalid_argument) << period_s;
+  }
+}
+
+}  // namespace
+}  // namespace leanguard::warning_arbiter
