@@ -2,7 +2,7 @@
 // The plant node's conversions between the simulation and the wire types, shared with the
 // batch runner: the batch feeds the pipeline the very VehicleState the node publishes and
 // reacts to a RiderWarning exactly as the node does, so that a lockstep run through the
-// processes and the in-process batch run compute the same bits (issue 6 item 6).
+// processes and the in-process batch run compute the same bits.
 
 #include <cstdint>
 
@@ -27,8 +27,9 @@ void to_state_message(const scenario::ScenarioStepper& stepper, std::uint32_t ve
 void to_truth_message(const scenario::ScenarioStepper& stepper, std::uint32_t vehicle_id,
                       const msg::Stamp& stamp, msg::PlantTruth& truth);
 
-// The node applies a warning as plant_main.cpp's take_inputs() shows: invalid_field(), then
-// the lockstep gate (WarningGate::settle), then rider_warning() to the stepper.
+// The node applies a warning as PlantRunner's take_inputs() shows (plant_runner.cpp):
+// invalid_field(), then the lockstep gate (WarningGate::settle), then rider_warning() to the
+// stepper.
 WarningSample to_sample(const msg::RiderWarning& warning);
 CommandSample to_sample(const msg::RiderCommand& command);
 

@@ -1,0 +1,132 @@
+#include "harness/plant/plant_runner.hpp"
+
+#include <utility>
+
+namespace leanguard::plant {
+
+PlantRunner::PlantRunner(const scenario::Scenario& scenario,
+                         const std::vector<std::uint32_t>& vehicle_ids, PlantIo& io,
+                         health::HealthCounters& counters)
+    : scenario_(scenario), io_(io), counters_(counters) {
+  for (std::uint32_t id : vehicle_ids) {
+    PlantVehicle v{
+        id, std::make_unique<scenario::ScenarioStepper>(scenario),
+        ExternalRider(scenario.vehicle, scenario.rider.chest,
+                      scenario.rider.speed.front_brake_share, scenario.rider.roll.max_steer_rad)};
+    vehicles_.push_back(std::move(v));
+  }
+  counters_.vehicles = static_cast<std::uint32_t>(vehicles_.size());
+}
+
+PlantVehicle* PlantRunner::find(std::uint32_t id) {
+  for (PlantVehicle& v : vehicles_) {
+    if (v.id == id) return &v;
+  }
+  return nullptr;
+}
+
+// Lockstep applies only the warning that answers the pending state (deterministic: each
+// decision acts at the sample it belongs to); realtime applies the newest of each vehicle.
+void PlantRunner::take_inputs(bool lockstep) {
+  io_.take(
+      [&](const WarningSample& s) {
+        if (const std::string why = invalid_field(s); !why.empty()) {
+          return io_.dropped("RiderWarning", s.vehicle_id, why);
+        }
+        PlantVehicle* v = find(s.vehicle_id);
+        if (v == nullptr || v->finished) return;
+        const bool answers = gate_.settle(s);
+        if (lockstep && !answers) return;
+        v->stepper->set_warning(rider_warning(s));
+      },
+      [&](const CommandSample& s) {
+        if (const std::string why = invalid_field(s); !why.empty()) {
+          return io_.dropped("RiderCommand", s.vehicle_id, why);
+        }
+        PlantVehicle* v = find(s.vehicle_id);
+        if (v == nullptr || v->finished) return;
+        v->external.accept(s, v->stepper->time_s());
+      });
+}
+
+// Applies the external rider and publishes sample k of every running vehicle.
+void PlantRunner::publish_samples() {
+  for (PlantVehicle& v : vehicles_) {
+    if (v.finished) continue;
+    scenario::ScenarioStepper& s = *v.stepper;
+    if (v.external.fresh(s.time_s())) {
+      s.set_inputs(v.external.apply(s.inputs(), s.state(), s.time_s()));
+      s.hold_rider_integrators(v.external.held_channels(s.time_s()));
+      v.external.count_override();
+    }
+    gate_.expect(v.id, io_.publish(v.id, s));
+  }
+}
+
+// Steps every running vehicle to its next sample; false when all have finished.
+bool PlantRunner::advance_all() {
+  bool any = false;
+  for (PlantVehicle& v : vehicles_) {
+    if (v.finished) continue;
+    if (v.stepper->done()) {
+      v.finished = true;
+      continue;
+    }
+    v.stepper->advance();
+    any = true;
+  }
+  return any;
+}
+
+RunEnd PlantRunner::run_lockstep(double lockstep_timeout_s) {
+  const auto timeout_ns =
+      static_cast<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                    std::chrono::duration<double>(lockstep_timeout_s))
+                                    .count());
+  for (;;) {
+    take_inputs(true);  // commands that came with the last warning act from this sample on
+    publish_samples();
+    const std::int64_t deadline_ns = io_.now_ns() + timeout_ns;
+    for (;;) {
+      take_inputs(true);
+      if (gate_.open()) break;
+      if (io_.stop_requested()) return RunEnd::kStopped;
+      if (io_.now_ns() >= deadline_ns) return RunEnd::kLockstepTimeout;
+      io_.wait_for_inputs(kStopPoll);
+    }
+    if (!advance_all()) return RunEnd::kFinished;
+  }
+}
+
+RunEnd PlantRunner::run_realtime() {
+  const auto period_ns = static_cast<std::int64_t>(1e9 / scenario_.output_rate_hz + 0.5);
+  const DeadlineSchedule schedule(io_.now_ns() + period_ns, period_ns);
+  for (long k = 0;; ++k) {
+    if (!sleep_until_or_stop(schedule.deadline_ns(k))) return RunEnd::kStopped;
+    const std::int64_t woke = io_.now_ns();
+    counters_.loop_jitter_us.record(schedule.lateness_us(k, woke));
+    if (schedule.overrun(k, woke)) ++counters_.loop_overruns;
+    take_inputs(false);
+    publish_samples();
+    // Sample k + 1 is computed half a period later (DeadlineSchedule), with the newest warning.
+    if (!sleep_until_or_stop(schedule.step_ns(k))) return RunEnd::kStopped;
+    take_inputs(false);
+    if (!advance_all()) return RunEnd::kFinished;
+  }
+}
+
+// Sleeps to an absolute instant in slices, so that a stop is seen even at low output rates;
+// false when a stop was requested.
+bool PlantRunner::sleep_until_or_stop(std::int64_t deadline_ns) {
+  const std::int64_t slice_ns = std::chrono::nanoseconds(kStopPoll).count();
+  for (;;) {
+    if (io_.stop_requested()) return false;
+    const std::int64_t slice_end_ns = io_.now_ns() + slice_ns;
+    if (slice_end_ns >= deadline_ns) break;
+    io_.sleep_until_ns(slice_end_ns);
+  }
+  io_.sleep_until_ns(deadline_ns);
+  return true;
+}
+
+}  // namespace leanguard::plant
