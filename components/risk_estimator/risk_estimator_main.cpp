@@ -3,6 +3,7 @@
 // publishes one RiskAssessment per joined state. All logic is in RiskEstimatorCore
 // (risk_estimator_core.hpp); this file converts wire types and wires the endpoints.
 //   risk_estimator [--config config/nodes/risk_estimator.yaml] [--vehicle FILE] [--mode M] ...
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "components/common/dds/clock.hpp"
+#include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
@@ -69,9 +71,7 @@ int run(int argc, char** argv) {
         "vehicle " + node_config->core.vehicle->parameters().name + ", preview " +
         std::to_string(static_cast<long>(node_config->core.preview_length_m)) + " m";
     std::uint64_t write_failures = 0;
-    std::uint64_t logged_drops = 0;
-    auto last_drop = std::chrono::steady_clock::time_point::min();
-    bool degraded = false;
+    dds::DropCounter drops(node.counters, "dropping input samples", running_detail);
 
     const auto publish = [&](const std::vector<re::Assessment>& out) {
       for (const re::Assessment& a : out) {
@@ -89,24 +89,15 @@ int run(int argc, char** argv) {
     // After every handler: the node's account of what it dropped and whom it tracks.
     const auto account = [&] {
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
-      const std::uint64_t dropped = core.drops().total();
-      if (dropped == node.counters.samples_dropped.load()) return;
-      node.counters.samples_dropped = dropped;
-      last_drop = std::chrono::steady_clock::now();
-      if (dropped - logged_drops >= 1 && (dropped <= 10 || dropped - logged_drops >= 1000)) {
+      drops.count_total(core.drops().total(), [&] {
         const re::DropCounts& d = core.drops();
-        spdlog::warn(
-            "dropped {} samples so far (invalid state/position/horizon {}/{}/{}, unmatched "
-            "stale {}, overflow {}, duplicate {}, too many vehicles {}; last invalid field {})",
-            dropped, d.invalid_state, d.invalid_position, d.invalid_horizon, d.unmatched_stale,
+        return fmt::format(
+            "input samples (invalid state/position/horizon {}/{}/{}, unmatched stale {}, "
+            "overflow {}, duplicate {}, too many vehicles {}; last invalid field {})",
+            d.invalid_state, d.invalid_position, d.invalid_horizon, d.unmatched_stale,
             d.unmatched_overflow, d.duplicate, d.too_many_vehicles,
             core.last_invalid_field() ? core.last_invalid_field() : "-");
-        logged_drops = dropped;
-      }
-      if (!degraded) {
-        degraded = true;
-        node.counters.set_state(health::ProcessState::kDegraded, "dropping input samples");
-      }
+      });
     };
 
     node.loop.on_data(states, [&] {
@@ -127,13 +118,7 @@ int run(int argc, char** argv) {
       });
       account();
     });
-    node.loop.on_wake([&] {
-      // Back to RUNNING once nothing was dropped for 2 s.
-      if (degraded && std::chrono::steady_clock::now() - last_drop > std::chrono::seconds(2)) {
-        degraded = false;
-        node.counters.set_state(health::ProcessState::kRunning, running_detail);
-      }
-    });
+    node.loop.on_wake([&] { drops.tick(); });
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions, horizons))
       spdlog::warn("no RoadPosition and RoadHorizon writers matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, running_detail);

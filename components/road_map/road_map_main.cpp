@@ -3,13 +3,14 @@
 // the first match and whenever the vehicle has used up half of its last one. All logic is in
 // RoadMapCore (road_map_core.hpp); this file converts wire types and wires the endpoints.
 //   road_map [--config config/nodes/road_map.yaml] [--road FILE] [--mode lockstep] ...
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
 
 #include "components/common/dds/clock.hpp"
+#include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/road_map/road_map_config.hpp"
@@ -60,25 +61,17 @@ int run(int argc, char** argv) {
     const std::string running_detail = "road '" + road->name() + "' (" +
                                        std::to_string(static_cast<long>(road->length_m())) + " m)";
     std::uint64_t write_failures = 0;
-    auto last_drop = std::chrono::steady_clock::time_point::min();
-    bool degraded = false;
+    dds::DropCounter drops(node.counters, "dropping invalid VehicleState samples", running_detail);
 
     node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {
         const road_map::StepResult step = core.process(to_sample(state));
         if (!step.accepted()) {
-          const auto dropped = ++node.counters.samples_dropped;
-          if (dropped <= 10 || dropped % 1000 == 0) {
-            spdlog::warn("dropped state vehicle {} seq {}: {} in {} ({} dropped so far)",
-                         state.vehicle_id(), state.header().source_seq(),
-                         road_map::to_string(step.dropped), step.invalid_field, dropped);
-          }
-          last_drop = std::chrono::steady_clock::now();
-          if (!degraded) {
-            degraded = true;
-            node.counters.set_state(health::ProcessState::kDegraded,
-                                    "dropping invalid VehicleState samples");
-          }
+          drops.drop([&] {
+            return fmt::format("state vehicle {} seq {}: {} in {}", state.vehicle_id(),
+                               state.header().source_seq(), road_map::to_string(step.dropped),
+                               step.invalid_field);
+          });
           return;
         }
         // The horizon first: a position never names a horizon that was not written yet.
@@ -95,13 +88,7 @@ int run(int argc, char** argv) {
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
     });
-    node.loop.on_wake([&] {
-      // Back to RUNNING once no invalid sample came for 2 s.
-      if (degraded && std::chrono::steady_clock::now() - last_drop > std::chrono::seconds(2)) {
-        degraded = false;
-        node.counters.set_state(health::ProcessState::kRunning, running_detail);
-      }
-    });
+    node.loop.on_wake([&] { drops.tick(); });
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
     spdlog::info("serving {} with horizon ds {} m, length {} m", running_detail,
                  node_config.horizon.ds_m, node_config.horizon.length_m);

@@ -19,6 +19,7 @@
 #include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/dds/clock.hpp"
+#include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/warning_arbiter/latency_log.hpp"
@@ -87,28 +88,20 @@ int run(int argc, char** argv) {
       if (!warnings.write(p.message)) ++write_failures;
     };
 
-    // Invalid samples: dropped, counted, reported (rate-limited), DEGRADED for 2 s after.
-    auto last_drop = std::chrono::steady_clock::time_point::min();
-    bool degraded = false;
-    const auto drop = [&](const msg::RiskAssessment& a, const char* field, const char* why) {
-      const auto dropped = ++node.counters.samples_dropped;
-      if (dropped <= 10 || dropped % 1000 == 0) {
-        spdlog::warn("dropped assessment vehicle {} seq {}: {} in {} ({} dropped so far)",
-                     a.vehicle_id(), a.header().source_seq(), why, field, dropped);
-      }
-      last_drop = std::chrono::steady_clock::now();
-      if (!degraded) {
-        degraded = true;
-        node.counters.set_state(health::ProcessState::kDegraded,
-                                "dropping invalid RiskAssessment samples");
-      }
-    };
+    dds::DropCounter drops(node.counters, "dropping invalid RiskAssessment samples", "deciding");
 
     warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {
       assessments.take_each([&](const msg::RiskAssessment& in, const auto&) {
         core.on_assessment(in, dds::monotonic_ns(), outcome);
-        if (outcome.dropped()) return drop(in, outcome.invalid_field, outcome.invalid_reason);
+        if (outcome.dropped()) {
+          drops.drop([&] {
+            return fmt::format("assessment vehicle {} seq {}: {} in {}", in.vehicle_id(),
+                               in.header().source_seq(), outcome.invalid_reason,
+                               outcome.invalid_field);
+          });
+          return;
+        }
         for (warning_arbiter::Publication& p : outcome.publications) write(p);
         // Latency ends at the decision's publish stamp (the Writer stamps it just before
         // write(), as bare_chain's arbiter stage does), or, for a decision realtime does not
@@ -131,10 +124,7 @@ int run(int argc, char** argv) {
     node.loop.on_wake([&] {
       core.on_tick(dds::monotonic_ns(), periodic);
       for (warning_arbiter::Publication& p : periodic) write(p);
-      if (degraded && std::chrono::steady_clock::now() - last_drop > std::chrono::seconds(2)) {
-        degraded = false;
-        node.counters.set_state(health::ProcessState::kRunning, "deciding");
-      }
+      drops.tick();
     });
 
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))

@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 #include <sys/mman.h>
 #include <time.h>
@@ -46,7 +47,8 @@ PlantNodeIo::PlantNodeIo(dds::NodeContext& node)
       states_(node.participant, &node.counters),
       truths_(node.participant, &node.counters),
       warnings_(node.participant, &node.counters),
-      commands_(node.participant, &node.counters) {
+      commands_(node.participant, &node.counters),
+      drops_(node.counters) {
   waitset_.attach_condition(warnings_.data_condition());
   waitset_.attach_condition(commands_.data_condition());
 }
@@ -87,11 +89,7 @@ void PlantNodeIo::sleep_until_ns(std::int64_t deadline_ns) {
 }
 
 void PlantNodeIo::dropped(const char* topic, std::uint32_t vehicle_id, const std::string& why) {
-  const auto dropped = ++node_.counters.samples_dropped;
-  if (dropped <= 10 || dropped % 1000 == 0) {
-    spdlog::warn("dropped {} for vehicle {}: {} ({} dropped so far)", topic, vehicle_id, why,
-                 dropped);
-  }
+  drops_.drop([&] { return fmt::format("{} for vehicle {}: {}", topic, vehicle_id, why); });
 }
 
 std::optional<int> PlantNodeIo::wait_to_start(const PlantNodeConfig& config, bool lockstep) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
 #include "harness/plant/plant_config.hpp"
@@ -56,6 +57,9 @@ class PlantNodeIo final : public PlantIo {
   msg::VehicleState state_;
   msg::PlantTruth truth_;
   std::uint64_t write_failures_ = 0;
+  // Invalid warnings and commands: counted and logged, without a DEGRADED latch
+  // (docs/plant.md).
+  dds::DropCounter drops_;
 };
 
 }  // namespace leanguard::plant

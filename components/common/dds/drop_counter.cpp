@@ -1,0 +1,65 @@
+#include "components/common/dds/drop_counter.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <utility>
+
+namespace leanguard::dds {
+
+DropCounter::DropCounter(health::HealthCounters& counters, Options options)
+    : counters_(counters), options_(std::move(options)) {
+  if (!options_.log) {
+    options_.log = [](const std::string& line) { spdlog::warn("{}", line); };
+  }
+}
+
+DropCounter::DropCounter(health::HealthCounters& counters, std::string degraded_detail,
+                         std::string running_detail)
+    : DropCounter(counters, [&] {
+        Options o;
+        o.degraded_detail = std::move(degraded_detail);
+        o.running_detail = std::move(running_detail);
+        return o;
+      }()) {}
+
+bool DropCounter::drop(const std::function<std::string()>& describe) {
+  return add(1, describe);
+}
+
+bool DropCounter::count_total(std::uint64_t total, const std::function<std::string()>& describe) {
+  if (total <= total_) return false;
+  return add(total - total_, describe);
+}
+
+bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& describe) {
+  const auto now = options_.clock();
+  total_ += n;
+  counters_.samples_dropped += n;
+  last_drop_ = now;
+  if (!degraded_ && !options_.degraded_detail.empty()) {
+    degraded_ = true;
+    counters_.set_state(health::ProcessState::kDegraded, options_.degraded_detail);
+  }
+  // The first drops one line each; then a line once the interval has passed since the last.
+  const bool log = total_ - n < options_.logged_each || now - last_log_ >= options_.log_interval;
+  if (!log) {
+    unlogged_ += n;
+    return false;
+  }
+  std::string line = "dropped " + describe() + " (" + std::to_string(total_) + " dropped so far";
+  if (unlogged_ > 0) line += ", " + std::to_string(unlogged_) + " not logged since the last line";
+  line += ")";
+  options_.log(line);
+  unlogged_ = 0;
+  last_log_ = now;
+  return true;
+}
+
+void DropCounter::tick() {
+  if (degraded_ && options_.clock() - last_drop_ > options_.hold) {
+    degraded_ = false;
+    counters_.set_state(health::ProcessState::kRunning, options_.running_detail);
+  }
+}
+
+}  // namespace leanguard::dds

@@ -1,0 +1,66 @@
+#pragma once
+// Dropped input samples, one account for every node (docs/system.md, "Bad input"): each drop
+// counts in health's samples_dropped; the first few are logged one line each, later ones at
+// most one line per log interval (naming how many went unlogged since the line before), so a
+// flood of bad samples cannot flood the log; and, when the node asks for it, the node reports
+// DEGRADED from a drop until `hold` passes without one, then RUNNING again.
+//
+// The clock is injected (steady_clock by default) so that the latch and the throttling are
+// testable; the log line goes to spdlog's warn unless a sink is given.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "components/common/health/health_counters.hpp"
+
+namespace leanguard::dds {
+
+class DropCounter {
+ public:
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
+  struct Options {
+    // Empty: no DEGRADED latch (the drops are counted and logged only).
+    std::string degraded_detail;
+    std::string running_detail;  // the RUNNING detail once the hold has passed
+    std::chrono::nanoseconds hold = std::chrono::seconds(2);
+    std::uint64_t logged_each = 10;  // drops logged one line each
+    std::chrono::nanoseconds log_interval = std::chrono::seconds(1);
+    Clock clock = [] { return std::chrono::steady_clock::now(); };
+    std::function<void(const std::string&)> log;  // empty: spdlog::warn
+  };
+
+  DropCounter(health::HealthCounters& counters, Options options);
+  // Latched: DEGRADED with `degraded_detail` from a drop, RUNNING with `running_detail` after.
+  DropCounter(health::HealthCounters& counters, std::string degraded_detail,
+              std::string running_detail);
+  // Counted and logged only.
+  explicit DropCounter(health::HealthCounters& counters) : DropCounter(counters, Options{}) {}
+
+  // One more dropped sample. `describe` says which and why ("state vehicle 3 seq 7: non-finite
+  // in roll_rad"); it is called only when the drop is logged. Returns whether it was.
+  bool drop(const std::function<std::string()>& describe);
+  // For a node whose core counts its own drops: the core's total so far; the difference since
+  // the last call counts as that many drops (described once). Returns whether it was logged.
+  bool count_total(std::uint64_t total, const std::function<std::string()>& describe);
+  // The node's periodic work: RUNNING again once `hold` passed since the last drop.
+  void tick();
+
+  std::uint64_t total() const { return total_; }
+  bool degraded() const { return degraded_; }
+
+ private:
+  bool add(std::uint64_t n, const std::function<std::string()>& describe);
+
+  health::HealthCounters& counters_;
+  Options options_;
+  std::uint64_t total_ = 0;
+  std::uint64_t unlogged_ = 0;  // drops since the last line that no line named
+  std::chrono::steady_clock::time_point last_log_{};  // the epoch: long before any drop
+  std::chrono::steady_clock::time_point last_drop_{};
+  bool degraded_ = false;
+};
+
+}  // namespace leanguard::dds
