@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "components/arbiter/arbiter.hpp"
+#include "tests/unit/arbiter/arbiter_test_support.hpp"
 
 namespace leanguard::arbiter {
 namespace {
@@ -17,21 +18,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDt = 0.01;  // 100 Hz
 
-// A calm assessment: leaning 0.3 rad, low utilization, nothing ahead.
-Assessment calm(std::uint64_t seq, std::uint32_t vehicle = 1) {
-  Assessment a;
-  a.vehicle_id = vehicle;
-  a.seq = seq;
-  a.sim_time_s = kDt * static_cast<double>(seq);
-  a.phi_equ_rad = 0.3;
-  a.util_equ_front = a.util_equ_rear = 0.3;
-  a.util_now_front = a.util_now_rear = 0.3;
-  a.peak_util = 0.4;
-  a.peak_distance_m = 80.0;
-  a.safe_speed_mps = 25.0;
-  a.speed_mps = 20.0;
-  return a;
-}
+using arbiter_test::calm;  // at simulation time seq * kDt
+using arbiter_test::with_envelopes;
 
 // calm() for vehicle 1, as a plain function of the seq.
 Assessment quiet(std::uint64_t seq) {
@@ -102,20 +90,6 @@ TEST(ArbiterClassify, ZonesOfExceedanceTime) {
   Assessment a = calm(1);
   a.exceed_time_s = 1.0;
   EXPECT_EQ(classify(a, t).level, Level::kNone);
-}
-
-// A hazard ahead with the given envelopes (LOW <= MEDIUM <= STRONG) at speed 20 m/s.
-Assessment with_envelopes(Assessment a, double low, double medium, double strong) {
-  a.hazard_ahead = true;
-  a.s_m = 0.0;
-  a.hazard_start_s_m = 100.0;
-  a.hazard_binding_s_m = 100.0;
-  a.hazard_end_s_m = 150.0;
-  a.hazard_safe_speed_mps = 15.0;
-  a.envelope_low_mps = low;
-  a.envelope_medium_mps = medium;
-  a.envelope_strong_mps = strong;
-  return a;
 }
 
 TEST(ArbiterClassify, ZonesOfTheBrakingEnvelopes) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "components/warning_arbiter/arbiter_wire.hpp"
+#include "tests/unit/arbiter/arbiter_test_support.hpp"
 
 namespace leanguard::warning_arbiter {
 namespace {
@@ -26,34 +27,13 @@ namespace {
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kPeriodNs = 10 * kMs;  // assessments at 100 Hz
 
-// A calm assessment of `vehicle` at simulation time seq / 100 s: low utilization, nothing ahead.
-arbiter::Assessment calm(std::uint64_t seq, std::uint32_t vehicle = 1) {
-  arbiter::Assessment a;
-  a.vehicle_id = vehicle;
-  a.seq = seq;
-  a.sim_time_s = 0.01 * static_cast<double>(seq);
-  a.phi_equ_rad = 0.3;
-  a.util_equ_front = a.util_equ_rear = 0.3;
-  a.util_now_front = a.util_now_rear = 0.3;
-  a.peak_util = 0.4;
-  a.peak_distance_m = 80.0;
-  a.safe_speed_mps = 25.0;
-  a.speed_mps = 20.0;
-  return a;
-}
+using arbiter_test::calm;
 
-// A hazard at s 100-150 m whose LOW envelope (19 m/s) the speed (20 m/s) exceeds: LOW with the
-// advice to get down to safe_mps.
+// A hazard whose LOW envelope (19 m/s) the speed (20 m/s) exceeds: LOW with the advice to get
+// down to safe_mps.
 arbiter::Assessment hazard(std::uint64_t seq, double safe_mps) {
-  arbiter::Assessment a = calm(seq);
-  a.hazard_ahead = true;
-  a.hazard_start_s_m = 100.0;
-  a.hazard_binding_s_m = 100.0;
-  a.hazard_end_s_m = 150.0;
+  arbiter::Assessment a = arbiter_test::with_envelopes(calm(seq), 19.0, 20.0, 20.0);
   a.hazard_safe_speed_mps = safe_mps;
-  a.envelope_low_mps = 19.0;
-  a.envelope_medium_mps = 20.0;
-  a.envelope_strong_mps = 20.0;
   return a;
 }
 
