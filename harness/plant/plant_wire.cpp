@@ -1,4 +1,4 @@
-#include "components/plant/plant_wire.hpp"
+#include "harness/plant/plant_wire.hpp"
 
 #include "components/wire/wire_fields.hpp"
 
