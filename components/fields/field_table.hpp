@@ -391,29 +391,48 @@ inline std::string describe(const Invalid& invalid) {
          std::to_string(invalid.check.min) + ", " + std::to_string(invalid.check.max) + "]";
 }
 
-// Whether every core value of a and b has the same bits (doubles by their representation, so
-// -0.0 differs from 0.0 and a NaN equals itself). Returns the first differing field's name, or
-// nullptr when they are the same.
-template <class Table, class Core>
-const char* first_difference(const Table& table, const Core& a, const Core& b) {
+namespace detail {
+
+// The core side of a row, and the wire side, for the comparisons.
+struct CoreSide {
+  template <class Row>
+  static constexpr bool has = Row::in_core;
+  template <class Row, class Object>
+  static decltype(auto) of(const Row& row, const Object& o) {
+    return row.core.of(o);
+  }
+};
+struct WireSide {
+  template <class Row>
+  static constexpr bool has = true;
+  template <class Row, class Object>
+  static decltype(auto) of(const Row& row, const Object& o) {
+    return row.wire(o);
+  }
+};
+
+template <class Side, class Table, class Object, class Ignore>
+const char* first_difference_on(const Table& table, const Object& a, const Object& b,
+                                Ignore ignore) {
   const char* differs = nullptr;
   any_field(table, [&](const auto& row) {
-    using Row = detail::Bare<decltype(row)>;
-    if constexpr (Row::in_core) {
+    using Row = Bare<decltype(row)>;
+    if constexpr (Side::template has<Row>) {
+      if (ignore(row.name)) return false;
       if constexpr (Row::is_sequence) {
-        const auto& x = row.core.of(a);
-        const auto& y = row.core.of(b);
+        const auto& x = Side::of(row, a);
+        const auto& y = Side::of(row, b);
         if (x.size() != y.size()) {
           differs = row.name.data();
           return true;
         }
         for (std::size_t i = 0; i < x.size(); ++i) {
-          if (const char* d = first_difference(row.element, x[i], y[i])) {
+          if (const char* d = first_difference_on<Side>(row.element, x[i], y[i], ignore)) {
             differs = d;
             return true;
           }
         }
-      } else if (!detail::bit_equal(row.core.of(a), row.core.of(b))) {
+      } else if (const auto x = Side::of(row, a), y = Side::of(row, b); !bit_equal(x, y)) {
         differs = row.name.data();
         return true;
       }
@@ -423,41 +442,24 @@ const char* first_difference(const Table& table, const Core& a, const Core& b) {
   return differs;
 }
 
+}  // namespace detail
+
 inline constexpr auto kCompareEveryField = [](std::string_view) { return false; };
+
+// Whether every core value of a and b has the same bits (doubles by their representation, so
+// -0.0 differs from 0.0 and a NaN equals itself). Returns the first differing field's name, or
+// nullptr when they are the same.
+template <class Table, class Core>
+const char* first_difference(const Table& table, const Core& a, const Core& b) {
+  return detail::first_difference_on<detail::CoreSide>(table, a, b, kCompareEveryField);
+}
 
 // The same over the wire type: every row, whether a core carries it or not, except those
 // ignore(name) names.
 template <class Table, class Message, class Ignore = decltype(kCompareEveryField)>
 const char* first_wire_difference(const Table& table, const Message& a, const Message& b,
                                   Ignore ignore = kCompareEveryField) {
-  const char* differs = nullptr;
-  any_field(table, [&](const auto& row) {
-    using Row = detail::Bare<decltype(row)>;
-    if (ignore(row.name)) return false;
-    if constexpr (Row::is_sequence) {
-      const auto& x = row.wire(a);
-      const auto& y = row.wire(b);
-      if (x.size() != y.size()) {
-        differs = row.name.data();
-        return true;
-      }
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        if (const char* d = first_wire_difference(row.element, x[i], y[i])) {
-          differs = d;
-          return true;
-        }
-      }
-    } else {
-      const auto x = row.wire(a);
-      const auto y = row.wire(b);
-      if (!detail::bit_equal(x, y)) {
-        differs = row.name.data();
-        return true;
-      }
-    }
-    return false;
-  });
-  return differs;
+  return detail::first_difference_on<detail::WireSide>(table, a, b, ignore);
 }
 
 // Whether every floating-point value the core carries is finite (a producer's last guard).

@@ -72,36 +72,35 @@ const IdlStructs& idl_structs() {
   return structs;
 }
 
-// The recorder's flat names of a struct: a member of struct type contributes its own members,
-// prefixed with the member's name ("header" and a "_stamp" suffix dropped). A sequence stays one
-// name (its elements have a table of their own).
-std::vector<std::string> flat_names(const std::string& type, const std::string& prefix = "") {
-  std::vector<std::string> out;
+// The recorder's flat members of a struct, with their IDL types: a member of struct type
+// contributes its own members, prefixed with the member's name ("header" and a "_stamp" suffix
+// dropped). A sequence stays one member (its elements have a table of their own).
+std::vector<IdlMember> flat_members(const std::string& type, const std::string& prefix = "") {
+  std::vector<IdlMember> out;
   for (const IdlMember& m : idl_structs().at(type)) {
     if (idl_structs().count(m.type)) {
       std::string p =
           m.name == "header" ? "" : std::regex_replace(m.name, std::regex("_stamp$"), "");
       if (!prefix.empty()) p = p.empty() ? prefix : prefix + "_" + p;
-      for (const std::string& n : flat_names(m.type, p)) out.push_back(n);
+      for (const IdlMember& n : flat_members(m.type, p)) out.push_back(n);
     } else {
-      out.push_back(prefix.empty() ? m.name : prefix + "_" + m.name);
+      out.push_back({m.type, prefix.empty() ? m.name : prefix + "_" + m.name});
     }
   }
   return out;
 }
 
-// The names of the struct's members the IDL declares as double (flattened).
-std::set<std::string> double_names(const std::string& type, const std::string& prefix = "") {
+std::vector<std::string> flat_names(const std::string& type) {
+  std::vector<std::string> out;
+  for (const IdlMember& m : flat_members(type)) out.push_back(m.name);
+  return out;
+}
+
+// The flat names of the struct's members the IDL declares as double.
+std::set<std::string> double_names(const std::string& type) {
   std::set<std::string> out;
-  for (const IdlMember& m : idl_structs().at(type)) {
-    if (idl_structs().count(m.type)) {
-      std::string p =
-          m.name == "header" ? "" : std::regex_replace(m.name, std::regex("_stamp$"), "");
-      if (!prefix.empty()) p = p.empty() ? prefix : prefix + "_" + p;
-      for (const std::string& n : double_names(m.type, p)) out.insert(n);
-    } else if (m.type == "double") {
-      out.insert(prefix.empty() ? m.name : prefix + "_" + m.name);
-    }
+  for (const IdlMember& m : flat_members(type)) {
+    if (m.type == "double") out.insert(m.name);
   }
   return out;
 }
