@@ -13,21 +13,23 @@
 low:
   utilization: 0.60
   exceedance_time_s: 5.0
-  reaction_time_s: 2.5        # generous: a rider not expecting anything
+  reaction_time_s: 3.0        # generous: a rider not expecting anything, with time to look
   deceleration_mps2: 2.5      # gentle, ~0.25 g
   hazard_utilization: 0.70    # the advice: the bend ridden at 70 % of the grip
 medium:
   utilization: 0.75
   exceedance_time_s: 3.0
-  reaction_time_s: 1.5        # nominal reaction time of road users to an expected signal
+  reaction_time_s: 2.5        # the late rider's 1.5 s (config/riders/late.yaml) and 1 s to spare
   deceleration_mps2: 3.5      # comfortable braking, ~0.35 g
   hazard_utilization: 0.85
 strong:
   utilization: 0.90
   exceedance_time_s: 1.5
-  reaction_time_s: 1.0        # an alert rider
+  reaction_time_s: 2.0        # the late rider's 1.5 s and 0.5 s to spare: the last call that
+                              # still leaves every shipped rider profile time to act
   deceleration_mps2: 5.0      # firm braking, ~0.5 g
-  hazard_utilization: 1.0     # the grip itself: only this is loss of control
+  hazard_utilization: 0.95    # just inside the grip: at 1.0 a bend ridden exactly at its limit
+                              # would never be a hazard, yet it slides
 # Braking while leaned: the envelopes' rider uses at most this share of the longitudinal grip the
 # lateral demand leaves, a_c = min(deceleration_mps2, ellipse_share g mu_x sqrt(1 - l^2)).
 ellipse_share: 0.7

@@ -46,7 +46,7 @@ components/warning_arbiter   components/arbiter components/common/config compone
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/batch             sim/model sim/integrator sim/rider sim/scenario components/plant components/road_map components/risk_estimator components/warning_arbiter components/arbiter components/risk components/road components/vehicle components/wire components/common/config leanguard_idl
-components/score             components/batch sim/scenario sim/integrator components/risk components/road components/vehicle components/common/config
+components/score             components/batch components/arbiter sim/scenario sim/integrator components/risk components/road components/vehicle components/common/config
 bench/risk                   components/risk components/vehicle components/common/config
 bench/batch                  components/batch sim/scenario sim/integrator components/wire components/common/config
 bench/latency                components/common/config components/common/health components/common/dds leanguard_idl

@@ -312,16 +312,19 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   // unless the vehicle is still in a curve that asks nearly the advice's utilization: a bend
   // longer than the preview ends, for the stretch, at the farthest sample seen while the speed
   // was above its v_safe, and at the advised speed the rest of it shows no hazard. Within
-  // kAdviceHoldShare of the utilization (about 5 % of the speed, utilization ~ u^2) the
-  // advice still binds where the vehicle is, and is extended by the distance of one hold time
-  // (the end the rider is told stays ahead of him while the curve lasts).
-  if (track.hazard.active && a.s_m > track.hazard.end_s_m) {
+  // kAdviceHoldShare of the utilization (about 5 % of the speed, utilization ~ u^2) the advice
+  // still binds where the vehicle is: from the hazard's start on, its end is kept at least one
+  // hold time's distance ahead, so the end the rider is told is never reached while the curve
+  // lasts (a rider who holds the advice until its end must not be released inside the bend).
+  if (track.hazard.active) {
     constexpr double kAdviceHoldShare = 0.9;
     const double steady = std::max(a.util_equ_front, a.util_equ_rear);
-    if (preview_usable(a.horizon_status) && a.status == RiskStatus::kOk &&
-        steady >= kAdviceHoldShare * config_.thresholds.low.hazard_utilization) {
-      track.hazard.end_s_m = a.s_m + a.speed_mps * config_.thresholds.hold_s;
-    } else {
+    const bool binds = preview_usable(a.horizon_status) && a.status == RiskStatus::kOk &&
+                       steady >= kAdviceHoldShare * config_.thresholds.low.hazard_utilization;
+    if (binds && a.s_m >= track.hazard.start_s_m) {
+      track.hazard.end_s_m =
+          std::max(track.hazard.end_s_m, a.s_m + a.speed_mps * config_.thresholds.hold_s);
+    } else if (a.s_m > track.hazard.end_s_m) {
       track.hazard = HazardMemory{};
     }
   }

@@ -254,6 +254,12 @@ double envelope_speed_mps(double v_mps, double distance_m, double reaction_time_
   return std::max(u, v_mps);
 }
 
+double advice_reach_m(const AdviceOptions& advice, double speed_mps) {
+  const double u = std::abs(speed_mps);
+  const EnvelopeLevel& low = advice.low;
+  return u * low.reaction_time_s + u * u / (2.0 * low.deceleration_mps2);
+}
+
 double lean_aware_deceleration_mps2(double deceleration_mps2, double ellipse_share, double mu_x,
                                     double lateral_utilization) {
   const double l = std::clamp(lateral_utilization, 0.0, 1.0);

@@ -244,7 +244,13 @@ struct AdviceOptions {
 double envelope_speed_mps(double v_mps, double distance_m, double reaction_time_s,
                           double deceleration_mps2);
 
-// The lean-aware comfortable deceleration of MODEL's envelope (see AdviceOptions).
+// How far ahead the envelopes can bind at speed_mps: the LOW level's stopping distance
+// u t_r + u^2 / (2 a) (upright deceleration). No point farther ahead, whatever its v_safe >= 0,
+// puts the speed above LOW's envelope; a preview window must reach at least this far.
+double advice_reach_m(const AdviceOptions& advice, double speed_mps);
+
+// The lean-aware comfortable deceleration of the envelopes (docs/model.md section 8; see
+// AdviceOptions).
 double lean_aware_deceleration_mps2(double deceleration_mps2, double ellipse_share, double mu_x,
                                     double lateral_utilization);
 

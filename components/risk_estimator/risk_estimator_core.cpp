@@ -170,8 +170,9 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
                          const HorizonInput* horizon, CoreEvents* events) {
   // Off the map the position carries no road (zeros): nothing ahead is known either.
   const bool on_map = position.status == MatchStatus::kOnMap;
-  const PreviewWindow window =
-      preview_window(on_map ? horizon : nullptr, position.s_m, preview_length_m);
+  // At speed the window reaches as far as the envelopes can bind (LOW's stopping distance).
+  const double window_m = std::max(preview_length_m, risk::advice_reach_m(advice, state.speed_mps));
+  const PreviewWindow window = preview_window(on_map ? horizon : nullptr, position.s_m, window_m);
   const risk::OperatingPoint point = operating_point(state, position);
   const bool previewable =
       window.status == HorizonStatus::kOk || window.status == HorizonStatus::kShort;

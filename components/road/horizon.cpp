@@ -1,5 +1,6 @@
 #include "components/road/horizon.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,10 @@ void validate(const HorizonConfig& config) {
     throw std::invalid_argument("horizon ds must be finite and > 0");
   if (!std::isfinite(config.length_m) || config.length_m <= 0.0)
     throw std::invalid_argument("horizon length must be finite and > 0");
+  if (!std::isfinite(config.reach_reaction_time_s) || config.reach_reaction_time_s < 0.0)
+    throw std::invalid_argument("horizon reach reaction time must be finite and >= 0");
+  if (!std::isfinite(config.reach_deceleration_mps2) || config.reach_deceleration_mps2 < 0.0)
+    throw std::invalid_argument("horizon reach deceleration must be finite and >= 0");
   const double needed = std::floor(config.length_m / config.ds_m) + 1.0;
   if (config.max_samples == 0 || needed > static_cast<double>(config.max_samples)) {
     throw std::invalid_argument(
@@ -37,6 +42,37 @@ HorizonSample horizon_sample(const Road& road, double s_m) {
   out.speed_limit_mps = surface.speed_limit_mps;
   out.width_m = surface.width_m;
   return out;
+}
+
+namespace {
+
+double longest_m(const HorizonConfig& config) {
+  return static_cast<double>(config.max_samples - 1) * config.ds_m;
+}
+
+bool reach_enabled(const HorizonConfig& config) {
+  return config.reach_deceleration_mps2 > 0.0 && config.reach_reaction_time_s > 0.0;
+}
+
+double stopping_distance_m(const HorizonConfig& config, double speed_mps) {
+  const double u = std::abs(speed_mps);
+  if (!std::isfinite(u)) return longest_m(config);
+  return u * config.reach_reaction_time_s + u * u / (2.0 * config.reach_deceleration_mps2);
+}
+
+}  // namespace
+
+double required_reach_m(const HorizonConfig& config, double speed_mps) {
+  const double half = 0.5 * config.length_m;
+  if (!reach_enabled(config)) return half;
+  const double reach = std::max(half, stopping_distance_m(config, speed_mps));
+  return std::min(reach, std::max(half, longest_m(config) * 2.0 / 3.0));
+}
+
+double horizon_length_m(const HorizonConfig& config, double speed_mps) {
+  if (!reach_enabled(config)) return config.length_m;
+  const double length = std::max(config.length_m, 1.5 * required_reach_m(config, speed_mps));
+  return std::min(length, std::max(config.length_m, longest_m(config)));
 }
 
 Horizon build_horizon(const Road& road, double s_m, const HorizonConfig& config) {

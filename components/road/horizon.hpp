@@ -13,14 +13,29 @@ namespace leanguard::road {
 
 struct HorizonConfig {
   double ds_m = 1.0;
-  double length_m = 300.0;
+  double length_m = 300.0;  // the shortest horizon
+  // Reach at speed: the road ahead of the vehicle that a horizon must always cover, the
+  // distance a rider who reacts after reach_reaction_time_s and then brakes at
+  // reach_deceleration_mps2 needs to stop. A warning can only name a hazard inside the
+  // horizon, so this is at least what the gentlest warning level's envelope looks ahead
+  // (docs/road_map.md). 0 (either): a fixed length_m, re-sent when half of it is used.
+  double reach_reaction_time_s = 0.0;
+  double reach_deceleration_mps2 = 0.0;
   // Bound of the wire type's sequence (RoadHorizon in the IDL: 1024).
   std::size_t max_samples = 1024;
 };
 
-// Throws std::invalid_argument: ds or length not finite and positive, or more than
-// max_samples samples needed (floor(length / ds) + 1).
+// Throws std::invalid_argument: ds or length not finite and positive, a reach value negative
+// or not finite, or more than max_samples samples needed (floor(length / ds) + 1).
 void validate(const HorizonConfig& config);
+
+// The road that must stay ahead of a vehicle at speed_mps before a new horizon is due: half
+// the fixed length, or the reach at speed, whichever is longer, within two thirds of the
+// longest horizon the wire carries (so that a horizon is never due at every sample).
+double required_reach_m(const HorizonConfig& config, double speed_mps);
+// The length of a horizon built at speed_mps: length_m, or 1.5 times the reach when that is
+// longer (a new one is then due after about a third of it), within the wire's bound.
+double horizon_length_m(const HorizonConfig& config, double speed_mps);
 
 struct HorizonSample {
   double s_m = 0.0;  // reference-line arc length, k * ds

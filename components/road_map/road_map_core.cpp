@@ -70,14 +70,17 @@ RoadMapCore::RoadMapCore(std::shared_ptr<const road::Road> road, CoreConfig conf
   (void)probe;
 }
 
-bool RoadMapCore::horizon_due(const VehicleTrack& track, double s_m) const {
+bool RoadMapCore::horizon_due(const VehicleTrack& track, double s_m, double speed_mps) const {
   if (track.horizon_seq == 0) return true;  // first match
   // Not covered (the track was reacquired elsewhere, or s went back past the grid start).
   if (s_m < track.horizon_begin_m || s_m > track.horizon_end_m) return true;
   // A horizon cut at the road's end already holds everything there is ahead; resending a
   // shorter copy would carry no new sample.
   if (track.horizon_reaches_end) return false;
-  return s_m >= track.horizon_begin_m + 0.5 * (track.horizon_end_m - track.horizon_begin_m);
+  if (s_m >= track.horizon_begin_m + 0.5 * (track.horizon_end_m - track.horizon_begin_m))
+    return true;
+  // At speed the road left ahead must still cover the reach (faster than half the horizon).
+  return track.horizon_end_m - s_m < road::required_reach_m(config_.horizon, speed_mps);
 }
 
 StepResult RoadMapCore::process(const StateSample& state) {
@@ -110,14 +113,16 @@ StepResult RoadMapCore::process(const StateSample& state) {
     return result;
   }
 
-  if (horizon_due(track, match.s_m)) {
+  if (horizon_due(track, match.s_m, state.speed_mps)) {
     HorizonResult horizon;
     horizon.vehicle_id = state.vehicle_id;
     horizon.seq = state.seq;
     horizon.sim_time_s = state.sim_time_s;
     horizon.horizon_seq = ++track.horizon_seq;
     horizon.road_length_m = road_->length_m();
-    horizon.horizon = road::build_horizon(*road_, match.s_m, config_.horizon);
+    road::HorizonConfig at_speed = config_.horizon;
+    at_speed.length_m = road::horizon_length_m(config_.horizon, state.speed_mps);
+    horizon.horizon = road::build_horizon(*road_, match.s_m, at_speed);
     track.horizon_begin_m = horizon.horizon.s_begin_m();
     track.horizon_end_m = horizon.horizon.s_end_m();
     track.horizon_reaches_end = horizon.horizon.reaches_road_end;

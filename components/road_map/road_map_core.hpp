@@ -136,7 +136,7 @@ class RoadMapCore {
     bool horizon_reaches_end = false;
   };
 
-  bool horizon_due(const VehicleTrack& track, double s_m) const;
+  bool horizon_due(const VehicleTrack& track, double s_m, double speed_mps) const;
 
   std::shared_ptr<const road::Road> road_;
   CoreConfig config_;

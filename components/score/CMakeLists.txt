@@ -6,4 +6,4 @@ leanguard_library(leanguard_score
 # The score binary runs the rides through the in-process pipeline on --jobs threads.
 leanguard_executable(score
   SOURCES score_main.cpp
-  DEPS leanguard_score leanguard_batch CLI11::CLI11 Threads::Threads)
+  DEPS leanguard_score leanguard_batch leanguard_arbiter CLI11::CLI11 Threads::Threads)

@@ -85,6 +85,7 @@ std::string unsavable_reason(const RideOutcome& r, const SavabilityLimits& limit
   if (r.open.loss_time_s < limits.min_loss_time_s) return "loss_before_min_time";
   const Hazard& h = r.spec->true_hazard;
   if (h.found && r.spec->speed_mps > h.envelope_at_start_mps) return "hazard_within_reach_at_start";
+  if (h.found && r.spec->map_advice_speed_mps > h.min_safe_speed_mps) return "map_overstates_grip";
   return "";
 }
 
@@ -320,7 +321,13 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
          "true hazard for a reaction of "
       << fmt(suite.savability.reaction_time_s) << " s and "
       << fmt(suite.savability.deceleration_mps2)
-      << " m/s^2 (no warning could have saved it); no_warning: the closed-loop run never warned; "
+      << " m/s^2 (no warning could have saved it); map_overstates_grip: the map's adhesion is "
+         "higher than the road's where the loss happens, and the slowest speed a warning built "
+         "on the map asks for there (its safe speed at utilization "
+      << fmt(suite.savability.advice_utilization)
+      << ", or none where the map shows no hazard) is above the speed the true grip carries (no "
+         "warning from this map could have saved it); no_warning: the closed-loop run never "
+         "warned; "
          "warned_but_lost: warned, the reaction was not enough.\n\n";
   if (!lost.empty()) {
     out << "| ride | rider | speed ratio | open loss at s | first LOW lead s | STRONG lead s | "
@@ -346,7 +353,7 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
                      const SavabilityLimits& limits) {
   out << "id,family,family_type,road_variant,vehicle,rider,speed_ratio,limit_speed_mps,speed_mps,"
          "speed_limit_mps,duration_s,map_hazard_start_s_m,map_hazard_end_s_m,"
-         "true_hazard_start_s_m,true_hazard_end_s_m,true_min_safe_speed_mps,"
+         "true_hazard_start_s_m,true_hazard_end_s_m,true_min_safe_speed_mps,map_advice_speed_mps,"
          "envelope_at_start_mps,class,saved,unsavable_reason,not_saved_reason,"
          "open_loss,open_loss_kind,open_loss_time_s,open_peak_util,open_max_level,"
          "open_first_low_s,open_first_medium_s,open_first_strong_s,lead_medium_s,lead_strong_s,"
@@ -368,6 +375,7 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
         << hz(s.map_hazard, false) << ',' << hz(s.map_hazard, true) << ','
         << hz(s.true_hazard, false) << ',' << hz(s.true_hazard, true) << ','
         << (s.true_hazard.found ? csv_num(s.true_hazard.min_safe_speed_mps) : "") << ','
+        << csv_num(s.map_advice_speed_mps) << ','
         << csv_num(s.true_hazard.envelope_at_start_mps) << ',' << cls << ','
         << (dangerous(r) ? (saved(r) ? "1" : "0") : "") << ',' << unsavable_reason(r, limits) << ','
         << not_saved_reason(r, limits) << ',';

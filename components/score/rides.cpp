@@ -204,10 +204,11 @@ struct SafePoint {
   double safe_mps;
 };
 
-// The steady safe speed (target 1) every 0.5 m over [s0, s1]; mu from the road, or overridden
-// by the truth's patches.
+// The steady safe speed at utilization `target` every 0.5 m over [s0, s1]; mu from the road, or
+// overridden by the truth's patches.
 std::vector<SafePoint> scan(const risk::RiskVehicle& vehicle, const road::Road& road, double s0,
-                            double s1, const std::vector<AdhesionPatch>& truth) {
+                            double s1, const std::vector<AdhesionPatch>& truth,
+                            double target = 1.0) {
   std::vector<SafePoint> out;
   double guess = 20.0;
   const auto steps = static_cast<long>(std::floor((s1 - s0) / kScanStep_m + 1e-9));
@@ -223,7 +224,7 @@ std::vector<SafePoint> scan(const risk::RiskVehicle& vehicle, const road::Road& 
         p.mu_y = patch.mu_y;
       }
     }
-    double v = risk::safe_speed_mps(vehicle, p, 0.0, 1.0, guess);
+    double v = risk::safe_speed_mps(vehicle, p, 0.0, target, guess);
     if (!std::isfinite(v)) v = risk::kMaxSafeSpeed_mps;
     guess = std::max(v, 1.0);
     out.push_back({s, v});
@@ -381,6 +382,17 @@ Generation generate_rides(const Suite& suite) {
               truth.empty() ? map_hazard
                             : find_hazard(scan(*vehicles[vi].risk, road, f0, f1, truth), speed, 0.0,
                                           suite.savability);
+          // The slowest speed advice built on the map asks for over the true hazard: its safe
+          // speed at the advice's utilization, and the ride's own speed where the map shows no
+          // hazard.
+          double map_advice = speed;
+          if (true_hazard.found) {
+            for (const SafePoint& p : scan(*vehicles[vi].risk, road, true_hazard.start_s_m,
+                                           true_hazard.end_s_m, {},
+                                           suite.savability.advice_utilization)) {
+              map_advice = std::min(map_advice, p.safe_mps);
+            }
+          }
           for (const NamedFile& rider : riders) {
             RideSpec r;
             r.index = g.rides.size();
@@ -400,6 +412,7 @@ Generation generate_rides(const Suite& suite) {
             r.duration_s = duration;
             r.map_hazard = map_hazard;
             r.true_hazard = true_hazard;
+            r.map_advice_speed_mps = map_advice;
             r.true_patches = truth;
             r.id = road_name + "_" + rider.name;
             r.road_yaml = road_text;

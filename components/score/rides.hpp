@@ -52,6 +52,9 @@ struct RideSpec {
   double duration_s = 0.0;
   Hazard map_hazard;                        // on the map's adhesion
   Hazard true_hazard;                       // on the plant's (differs with an unmapped patch)
+  // The slowest speed a warning built on the map asks for over the true hazard's stretch
+  // (SavabilityLimits::advice_utilization; the ride's speed where the map shows no hazard).
+  double map_advice_speed_mps = 0.0;
   std::vector<AdhesionPatch> true_patches;  // scenario true_adhesion patches (unmapped wet)
   std::string road_yaml;
   std::string scenario_yaml;  // names road.yaml in its own folder

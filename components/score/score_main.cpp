@@ -23,6 +23,7 @@
 #include <sstream>
 #include <thread>
 
+#include "components/arbiter/arbiter_config.hpp"
 #include "components/batch/pipeline.hpp"
 #include "components/common/config/config_error.hpp"
 #include "components/score/metrics.hpp"
@@ -129,6 +130,15 @@ int main(int argc, char** argv) {
 
   try {
     score::Suite suite = score::load_suite(suite_path);
+    const scenario::PipelineConfig pipeline_config = scenario::default_pipeline_config(config_dir);
+    {
+      // The advice's utilization is the product's, from the thresholds file the arbiter reads.
+      config::YamlMap node = config::YamlMap::load_file(pipeline_config.arbiter_config);
+      suite.savability.advice_utilization =
+          arbiter::load_thresholds_file(
+              arbiter::resolve_thresholds_file(node, "risk_thresholds_file"))
+              .low.hazard_utilization;
+    }
     std::vector<score::Floor> floors = suite.floors;
     if (!floors_path.empty()) {
       const auto extra = score::load_floors(floors_path);
@@ -202,7 +212,7 @@ int main(int argc, char** argv) {
       closed_of[r.index] = work.size();
       work.push_back({r.index, false, {}, {}});
     }
-    const scenario::PipelineConfig base = scenario::default_pipeline_config(config_dir);
+    const scenario::PipelineConfig& base = pipeline_config;
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
     std::mutex progress_mutex;

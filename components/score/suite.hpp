@@ -80,6 +80,11 @@ struct SavabilityLimits {
   double min_loss_time_s = 4.0;
   double reaction_time_s = 1.0;
   double deceleration_mps2 = 5.0;
+  // The utilization the product's advice rides a hazard at (the LOW level's hazard_utilization
+  // of the thresholds file the pipeline uses; the score sets it from that file, not the suite).
+  // A ride whose true limiting speed lies below the slowest speed such advice asks for on the
+  // map cannot be saved by any warning built on that map.
+  double advice_utilization = 0.70;
 };
 
 struct Suite {

@@ -25,6 +25,7 @@ roll_control:
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
 path_control:
   preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
+  preview_window_s: 1.0          # kappa_p: the mean curvature of the next second of road (docs/rider.md "Preview")
   min_preview_distance_m: 1.0
   natural_frequency_radps: 0.8   # offset loop five times slower than the roll loop
   damping_ratio: 0.9

@@ -53,6 +53,7 @@ void require_valid(const RiderParameters& p) {
   check("roll_control.max_steer_rad", p.roll.max_steer_rad, {1 * kDeg, 60 * kDeg});
   check("path_control.preview_time_s", p.path.preview_time_s, {0.0, 3.0});
   check("path_control.min_preview_distance_m", p.path.min_preview_distance_m, {0.0, 50.0});
+  check("path_control.preview_window_s", p.path.preview_window_s, {0.0, 3.0});
   check("path_control.natural_frequency_radps", p.path.natural_frequency_radps, kFrequency);
   check("path_control.damping_ratio", p.path.damping_ratio, kDamping);
   // Routh: the third-order offset loop is stable for integral_rate < 2 zeta omega.
@@ -130,6 +131,8 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
     p.path.preview_time_s = m.required_double("preview_time_s", {0.0, 3.0});
     p.path.min_preview_distance_m =
         m.optional_double("min_preview_distance_m", p.path.min_preview_distance_m, {0.0, 50.0});
+    p.path.preview_window_s =
+        m.optional_double("preview_window_s", p.path.preview_window_s, {0.0, 3.0});
     p.path.natural_frequency_radps = m.required_double("natural_frequency_radps", kFrequency);
     p.path.damping_ratio = m.required_double("damping_ratio", kDamping);
     p.path.integral_rate_1ps = m.optional_double(

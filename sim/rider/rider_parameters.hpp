@@ -34,6 +34,10 @@ struct RollControlParameters {
 // offset and course error, turned into a desired roll.
 struct PathControlParameters {
   double preview_time_s = 0.5;           // kappa_p is taken u * T_preview ahead
+  // kappa_p is the mean curvature over a window of u * preview_window_s centred on the preview
+  // point (0: the curvature at the point itself). A rider reads the bend ahead as a whole: the
+  // lean is built up across the window instead of being asked for in one step.
+  double preview_window_s = 0.0;
   double min_preview_distance_m = 1.0;   // at very low speed
   double natural_frequency_radps = 0.8;  // lateral-offset loop, well below the roll loop
   double damping_ratio = 0.9;

@@ -11,6 +11,8 @@ namespace leanguard::rider {
 namespace {
 
 constexpr double kG = model::kGravity_mps2;
+// Below this window the preview is the curvature at the preview point.
+constexpr double kMinWindow_m = 0.05;
 
 double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
   if (xs.empty()) return 1.0;
@@ -186,7 +188,18 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
   // Path: preview curvature plus second-order offset dynamics e_y'' + 2 zeta w e_y' + w^2 e_y
   // (+ integral), e_y' = u sin(course error), turned into a curvature demand.
   const double preview_m = std::max(u * path.preview_time_s, path.min_preview_distance_m);
-  c.preview_curvature_1pm = lane_point(*road_, s + preview_m).curvature_1pm;
+  const double window_m = std::abs(u) * path.preview_window_s;
+  if (window_m > kMinWindow_m) {
+    // The mean curvature over the window is its heading change over its length (exact for any
+    // segment type, steps included).
+    const double near_m = s + preview_m - 0.5 * window_m;
+    const double turn_rad = std::remainder(lane_point(*road_, near_m + window_m).heading_rad -
+                                               lane_point(*road_, near_m).heading_rad,
+                                           2.0 * std::acos(-1.0));
+    c.preview_curvature_1pm = turn_rad / window_m;
+  } else {
+    c.preview_curvature_1pm = lane_point(*road_, s + preview_m).curvature_1pm;
+  }
   const double course_error = lane.heading_error_rad + std::atan2(state.lateral_speed_mps, us);
   const double w = path.natural_frequency_radps;
   const double offset_rate = u * std::sin(course_error);
