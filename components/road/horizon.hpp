@@ -19,10 +19,11 @@ struct HorizonConfig {
   // reach_deceleration_mps2 needs to stop. A warning can only name a hazard inside the
   // horizon, so this is at least what the gentlest warning level's envelope looks ahead
   // (docs/road_map.md). 0 (either): a fixed length_m, re-sent when half of it is used.
-  double reach_reaction_time_s = 0.0;
-  double reach_deceleration_mps2 = 0.0;
+  // (The two reach fields follow max_samples below.)
   // Bound of the wire type's sequence (RoadHorizon in the IDL: 1024).
   std::size_t max_samples = 1024;
+  double reach_reaction_time_s = 0.0;
+  double reach_deceleration_mps2 = 0.0;
 };
 
 // Throws std::invalid_argument: ds or length not finite and positive, a reach value negative

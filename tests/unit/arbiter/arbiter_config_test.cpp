@@ -3,6 +3,7 @@
 // the QoS deadline, missing file) is rejected located at its key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -59,26 +60,32 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text.replace(at, from.size(), to);
 }
 
-TEST(ArbiterConfig, ShippedThresholdsAreModelDefaults) {
+// A rider profile's reaction time, read from its file (config/riders, docs/rider.md).
+double rider_reaction_time_s(const std::string& name) {
+  auto rider = config::YamlMap::load_file(kSource + "/config/riders/" + name + ".yaml");
+  auto reaction = rider.required_map("warning_reaction");
+  return reaction.required_double("reaction_time_s");
+}
+
+TEST(ArbiterConfig, ShippedThresholds) {
   const Thresholds t = load_thresholds_file(kSource + "/config/risk.yaml");
+  // The present-state zones of docs/model.md section 9.
   EXPECT_EQ(t.low.utilization, 0.60);
-  EXPECT_EQ(t.low.exceedance_time_s, 5.0);
   EXPECT_EQ(t.medium.utilization, 0.75);
-  EXPECT_EQ(t.medium.exceedance_time_s, 3.0);
   EXPECT_EQ(t.strong.utilization, 0.90);
+  EXPECT_EQ(t.low.exceedance_time_s, 5.0);
+  EXPECT_EQ(t.medium.exceedance_time_s, 3.0);
   EXPECT_EQ(t.strong.exceedance_time_s, 1.5);
-  // The envelopes' suggested defaults: t_r 2.5 / 1.5 / 1.0 s, a_c 2.5 / 3.5 / 5.0 m/s^2.
-  EXPECT_EQ(t.low.reaction_time_s, 2.5);
-  EXPECT_EQ(t.medium.reaction_time_s, 1.5);
-  EXPECT_EQ(t.strong.reaction_time_s, 1.0);
-  EXPECT_EQ(t.low.deceleration_mps2, 2.5);
-  EXPECT_EQ(t.medium.deceleration_mps2, 3.5);
-  EXPECT_EQ(t.strong.deceleration_mps2, 5.0);
-  // STRONG aims at the grip itself: loss of control is utilization 1.
-  EXPECT_EQ(t.strong.hazard_utilization, 1.0);
-  EXPECT_EQ(t.hold_s, 1.0);
-  EXPECT_EQ(t.min_on_time_s, 1.5);
-  // The library's built-in defaults are the same numbers.
+  // Every level still leaves the slowest shipped rider profile its reaction time, and STRONG's
+  // hazard lies inside the grip: a bend ridden at its limit is a hazard for it.
+  double slowest = 0.0;
+  for (const char* rider : {"attentive", "average", "late", "default"})
+    slowest = std::max(slowest, rider_reaction_time_s(rider));
+  EXPECT_GT(t.strong.reaction_time_s, slowest);
+  EXPECT_LT(t.strong.hazard_utilization, 1.0);
+  EXPECT_GE(t.medium.reaction_time_s, t.strong.reaction_time_s);
+  EXPECT_GE(t.low.reaction_time_s, t.medium.reaction_time_s);
+  // The library's built-in defaults agree where the file keeps the contract's suggestions.
   const Thresholds d;
   EXPECT_EQ(d.low.utilization, t.low.utilization);
   EXPECT_EQ(d.medium.deceleration_mps2, t.medium.deceleration_mps2);
@@ -86,6 +93,18 @@ TEST(ArbiterConfig, ShippedThresholdsAreModelDefaults) {
   EXPECT_EQ(d.medium.hazard_utilization, t.medium.hazard_utilization);
   EXPECT_EQ(d.ellipse_share, t.ellipse_share);
   EXPECT_EQ(d.strong.exceedance_time_s, t.strong.exceedance_time_s);
+}
+
+// A warning can only name a hazard inside the road horizon: the road_map's reach at speed must
+// hold the LOW envelope's stopping distance (a longer reaction, a gentler deceleration).
+TEST(ArbiterConfig, ShippedHorizonReachHoldsTheLowEnvelope) {
+  const Thresholds t = load_thresholds_file(kSource + "/config/risk.yaml");
+  auto road_map = config::YamlMap::load_file(kSource + "/config/nodes/road_map.yaml");
+  const double reaction_s = road_map.required_double("horizon_reach_reaction_time_s");
+  const double deceleration = road_map.required_double("horizon_reach_deceleration_mps2");
+  EXPECT_GE(reaction_s, t.low.reaction_time_s);
+  EXPECT_LE(deceleration, t.low.deceleration_mps2);
+  EXPECT_GT(deceleration, 0.0);
 }
 
 TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {

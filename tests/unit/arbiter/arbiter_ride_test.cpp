@@ -148,17 +148,22 @@ TEST(ArbiterRide, AReactingRiderGetsOneWarningHeldUntilTheHazardIsBehind) {
     ASSERT_TRUE(log.warnings[i].has_recommendation) << "s " << log.s[i];
     EXPECT_EQ(log.warnings[i].recommended_speed_mps, world.v_low);
     // The end grows with the preview while the speed is above v_safe; the arc is seen whole
-    // before the vehicle enters it.
-    EXPECT_LE(log.warnings[i].hazard_end_s_m, world.end_s_m);
-    if (log.s[i] >= world.start_s_m) {
-      EXPECT_EQ(log.warnings[i].hazard_end_s_m, world.end_s_m);
+    // before the vehicle enters it. Inside the arc, at the advised speed, the end is kept at
+    // least one hold time's distance (at most one sample's travel old) ahead of the vehicle.
+    if (log.s[i] < world.start_s_m) {
+      EXPECT_LE(log.warnings[i].hazard_end_s_m, world.end_s_m);
+    } else {
+      EXPECT_GE(log.warnings[i].hazard_end_s_m, world.end_s_m);
+      EXPECT_LE(log.warnings[i].hazard_end_s_m,
+                std::max(world.end_s_m, log.s[i] + log.u[i] * world.levels.hold_s) + 1e-9);
     }
     EXPECT_NE(log.levels[i], Level::kNone) << "s " << log.s[i];
   }
-  // Once past the end: no advice, and NONE after the hold (1 s) and minimum on-time (1.5 s).
+  // Once past the end (and the hold time's distance the end was kept ahead inside the arc):
+  // no advice, and NONE after the hold (1 s) and minimum on-time (1.5 s).
   bool cleared = false;
   for (std::size_t i = 0; i < log.levels.size(); ++i) {
-    if (log.s[i] <= world.end_s_m) continue;
+    if (log.s[i] <= world.end_s_m + log.u[i] * world.levels.hold_s + 0.3) continue;
     EXPECT_FALSE(log.warnings[i].has_recommendation) << "s " << log.s[i];
     if (log.levels[i] == Level::kNone) cleared = true;
   }
@@ -180,6 +185,13 @@ TEST(ArbiterRide, ABendLongerThanThePreviewHoldsTheAdviceToItsEnd) {
   for (std::size_t i = first; i < log.levels.size(); ++i) {
     if (log.s[i] <= world.end_s_m) {
       ASSERT_TRUE(log.warnings[i].has_recommendation) << "s " << log.s[i];
+      // Inside the bend the end the rider is told stays a hold time's distance ahead (less one
+      // sample's travel): a rider holding the advice to its end is never released in the bend.
+      if (log.s[i] >= world.start_s_m) {
+        EXPECT_GE(log.warnings[i].hazard_end_distance_m,
+                  log.u[i] * (world.levels.hold_s - kDt) - 1e-9)
+            << "s " << log.s[i];
+      }
     } else if (log.s[i] > world.end_s_m + 20.0 + 0.3) {
       past = true;
       EXPECT_FALSE(log.warnings[i].has_recommendation) << "s " << log.s[i];

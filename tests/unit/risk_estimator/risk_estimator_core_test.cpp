@@ -3,6 +3,7 @@
 // the risk library's answer to the bit, and never a non-finite number out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -163,11 +164,16 @@ TEST(RiskEstimatorCore, OutputEqualsTheRiskLibraryBitForBit) {
     core.on_state(st);
     const auto out = core.on_position(p);
     ASSERT_EQ(out.size(), 1u);
-    // The library called directly, with the window built here from the grid.
+    // The library called directly, with the window built here from the grid: the preview
+    // length, or at speed LOW's stopping distance u t_r + u^2 / (2 a).
+    const double u = st.speed_mps;
+    const double window_m =
+        std::max(c.preview_length_m, u * c.advice.low.reaction_time_s +
+                                         u * u / (2.0 * c.advice.low.deceleration_mps2));
     std::vector<risk::HorizonPoint> window;
     for (std::size_t i = 0; i < h.samples.size(); ++i) {
       const double si = static_cast<double>(h.first_index + static_cast<std::int64_t>(i)) * 1.0;
-      if (si < s || si > s + c.preview_length_m) continue;
+      if (si < s || si > s + window_m) continue;
       const HorizonSampleValue& v = h.samples[i];
       window.push_back(
           {si, v.curvature_1pm, v.dcurvature_ds_1pm2, v.bank_rad, v.mu_x_map, v.mu_y_map});
@@ -322,6 +328,38 @@ TEST(RiskEstimatorCore, MarksMissingStaleAndShortHorizons) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].horizon_status, HorizonStatus::kOk);
   for (const auto& a : out) EXPECT_TRUE(all_finite(a));
+}
+
+// At speed the window reaches LOW's stopping distance, u t_r + u^2 / (2 a) (written out here),
+// beyond the configured preview_length_m: a tight circle 390 m ahead is a hazard at 45 m/s,
+// and beyond the window at 20 m/s (where the stopping distance is shorter than 150 m).
+TEST(RiskEstimatorCore, AtSpeedTheWindowReachesTheLowStoppingDistance) {
+  const CoreConfig c = config();
+  const risk::EnvelopeLevel& low = c.advice.low;
+  const auto stop_m = [&](double u) {
+    return u * low.reaction_time_s + u * u / (2.0 * low.deceleration_mps2);
+  };
+  ASSERT_GT(stop_m(45.0), 400.0);
+  ASSERT_LT(stop_m(20.0), c.preview_length_m);
+  for (double speed : {45.0, 20.0}) {
+    RiskEstimatorCore core(c);
+    HorizonInput h = horizon(1, 1, 0, 1000);
+    for (std::size_t i = 0; i < h.samples.size(); ++i)
+      h.samples[i].curvature_1pm = i < 400 ? 0.0 : 1.0 / 60.0;
+    core.on_horizon(h);
+    core.on_state(state(1, 1, speed));
+    PositionSample p = position(1, 1, 10.0, 1);
+    p.curvature_1pm = p.dcurvature_ds_1pm2 = 0.0;
+    const auto out = core.on_position(p);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].horizon_status, HorizonStatus::kOk);
+    if (speed > 40.0) {
+      EXPECT_TRUE(out[0].hazard_ahead);
+      EXPECT_EQ(out[0].hazard_start_s_m, 400.0);
+    } else {
+      EXPECT_FALSE(out[0].hazard_ahead);
+    }
+  }
 }
 
 TEST(RiskEstimatorCore, StatusMappingAndCaps) {

@@ -1,6 +1,8 @@
 // Horizon: absolute s grid, bit-identical overlaps, bounds, and contents from the road.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "components/road/horizon.hpp"
@@ -86,6 +88,32 @@ TEST(Horizon, ConfigIsBoundedByTheWireSequence) {
   EXPECT_THROW(validate({0.0, 300.0, 1024}), std::invalid_argument);
   EXPECT_THROW(validate({1.0, -1.0, 1024}), std::invalid_argument);
   EXPECT_THROW(validate({std::nan(""), 300.0, 1024}), std::invalid_argument);
+}
+
+
+// Reach at speed, against the stopping distance u t + u^2 / (2 a) written out here.
+TEST(Horizon, ReachAtSpeedIsTheStoppingDistanceWithinTheWireBound) {
+  HorizonConfig fixed;  // no reach: half the fixed length, the fixed length
+  EXPECT_DOUBLE_EQ(required_reach_m(fixed, 40.0), 150.0);
+  EXPECT_DOUBLE_EQ(horizon_length_m(fixed, 40.0), 300.0);
+
+  HorizonConfig c;
+  c.reach_reaction_time_s = 3.0;
+  c.reach_deceleration_mps2 = 2.5;
+  for (double u : {0.0, 10.0, 20.0, 30.0, 40.0, 45.0, 60.0, 150.0}) {
+    const double stop = u * 3.0 + u * u / 5.0;
+    const double longest = 1023.0;
+    const double reach = std::min(std::max(150.0, stop), longest * 2.0 / 3.0);
+    EXPECT_DOUBLE_EQ(required_reach_m(c, u), reach) << u;
+    EXPECT_DOUBLE_EQ(required_reach_m(c, -u), reach) << u;  // reversing: the same distance
+    EXPECT_DOUBLE_EQ(horizon_length_m(c, u), std::min(std::max(300.0, 1.5 * reach), longest)) << u;
+    EXPECT_NO_THROW(validate({c.ds_m, horizon_length_m(c, u), c.max_samples}));
+  }
+  HorizonConfig bad = c;
+  bad.reach_deceleration_mps2 = -1.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad.reach_deceleration_mps2 = std::nan("");
+  EXPECT_THROW(validate(bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -196,6 +196,38 @@ TEST(RoadMapCore, HorizonSizeIsBoundedAndStopsAtTheRoadEnd) {
   EXPECT_GE(horizons, 8);
 }
 
+// At speed every position still has the stopping distance of the reach ahead inside the
+// newest horizon (u t + u^2 / (2 a), written out here), on a ride over the whole road.
+TEST(RoadMapCore, AtSpeedTheHorizonKeepsTheStoppingDistanceAhead) {
+  CoreConfig config;
+  config.horizon.reach_reaction_time_s = 3.0;
+  config.horizon.reach_deceleration_mps2 = 2.5;
+  RoadMapCore core(mountain(), config);
+  const road::Road& road = *mountain();
+  std::uint64_t seq = 0;
+  int horizons = 0;
+  for (double speed : {20.0, 35.0, 45.0}) {
+    core.forget(1);
+    double end = 0.0;
+    for (double s = 1.0; s < road.length_m(); s += speed * 0.005) {
+      StateSample st = state_at(road, 1, ++seq, s);
+      st.speed_mps = speed;
+      const StepResult r = core.process(st);
+      ASSERT_TRUE(r.position.on_map);
+      if (r.horizon) {
+        ++horizons;
+        end = r.horizon->horizon.s_end_m();
+        if (r.horizon->horizon.reaches_road_end) end = road.length_m();
+      }
+      const double stop = speed * 3.0 + speed * speed / 5.0;
+      EXPECT_GE(end - r.position.s_m, std::min(stop, road.length_m() - r.position.s_m) - 1.0)
+          << "speed " << speed << " at s " << r.position.s_m;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  EXPECT_GT(horizons, 10);
+}
+
 TEST(RoadMapCore, OffMapAnswersCarryZerosAndKeepTheHorizonSeq) {
   RoadMapCore core(mountain());
   const road::Road& road = *mountain();

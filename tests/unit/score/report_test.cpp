@@ -92,6 +92,29 @@ TEST(Score, ClassesLeadsAndSavedFractions) {
   EXPECT_FALSE(results[2].pass);
 }
 
+// A loss where the map's grip is higher than the road's: when the slowest speed the map's advice
+// asks for over the true hazard is above the true limiting speed there, no warning from that
+// map could have saved the ride; when the advice is below it, the ride counts as savable.
+TEST(Score, AMapThatOverstatesTheGripIsNamedAsTheReason) {
+  sc::Suite s = suite();
+  sc::RideSpec spec;
+  spec.speed_mps = 20.0;
+  spec.true_hazard.found = true;
+  spec.true_hazard.min_safe_speed_mps = 15.0;      // the true grip carries 15 m/s
+  spec.true_hazard.envelope_at_start_mps = 30.0;   // far enough at the start
+  sc::RideOutcome r;
+  r.spec = &spec;
+  r.open = loss(12.0);
+  r.closed = loss(14.0);
+  r.closed.max_level = 1;
+  spec.map_advice_speed_mps = 18.0;  // the map asks for 18 m/s at most
+  EXPECT_EQ(sc::unsavable_reason(r, s.savability), "map_overstates_grip");
+  EXPECT_EQ(sc::not_saved_reason(r, s.savability), "map_overstates_grip");
+  spec.map_advice_speed_mps = 14.0;  // following the map's advice would have been enough
+  EXPECT_EQ(sc::unsavable_reason(r, s.savability), "");
+  EXPECT_EQ(sc::not_saved_reason(r, s.savability), "warned_but_lost");
+}
+
 TEST(Score, NoDangerousRideIsNotMeasuredAndFailsAFloor) {
   const sc::Score score = sc::compute_score(suite(), {});
   EXPECT_TRUE(std::isnan(score.find("saved_fraction_late")->value));
