@@ -13,7 +13,8 @@
 low:
   utilization: 0.60
   exceedance_time_s: 5.0
-  reaction_time_s: 3.0        # generous: a rider not expecting anything, with time to look
+  reaction_time_s: 3.5        # the early notice: the late rider's 1.5 s and 2 s to spare, so
+                              # that even he acts on LOW before MEDIUM's envelope is reached
   deceleration_mps2: 2.5      # gentle, ~0.25 g
   hazard_utilization: 0.70    # the advice: the bend ridden at 70 % of the grip
 medium:
@@ -25,8 +26,8 @@ medium:
 strong:
   utilization: 0.90
   exceedance_time_s: 1.5
-  reaction_time_s: 2.0        # the late rider's 1.5 s and 0.5 s to spare: the last call that
-                              # still leaves every shipped rider profile time to act
+  reaction_time_s: 2.5        # as MEDIUM's: the last call still leaves the late rider 1 s to
+                              # spare before firm braking must begin
   deceleration_mps2: 5.0      # firm braking, ~0.5 g
   hazard_utilization: 0.95    # just inside the grip: at 1.0 a bend ridden exactly at its limit
                               # would never be a hazard, yet it slides

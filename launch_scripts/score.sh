@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # score.sh [--suite FILE] [--jobs N] [--out DIR] [--keep-traces] [--assert-floors FILE]
-#          [--only REGEX] [--no-plots]: the effectiveness score (docs/score.md).
+#          [--only REGEX] [--no-plots] [--seed N]: the effectiveness score (docs/score.md).
+#   --seed N draws the suite's roads with seed N instead of the suite file's (a held-out set).
 #   - generates the suite's rides (default config/score/full.yaml) and writes each one's road and
 #     scenario under DIR/rides/<id>/ (replay one: launch_scripts/run_batch.sh
 #     DIR/rides/<id>/scenario.yaml --out ... [--open-loop]);

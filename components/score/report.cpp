@@ -115,6 +115,7 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   };
   int total = 0, failed = 0, n_dangerous = 0, n_safe = 0;
   int late_enough = 0, strong_met = 0, n_calm = 0, calm_low = 0, safe_ms = 0, safe_low = 0;
+  int late_map_visible = 0, strong_met_map_visible = 0;
   int warned_rides = 0, over_two = 0, cycles = 0, cycling_rides = 0, above_limit = 0;
   double max_cph = kNaN;
   std::vector<double> strong_leads, medium_leads, all_strong, cph;
@@ -133,6 +134,11 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
         ++late_enough;
         if (!std::isnan(sl)) strong_leads.push_back(sl);
         if (passes(sl, true, kStrongLeadTarget_s)) ++strong_met;
+        // A STRONG can only come for a hazard the map holds.
+        if (unsavable_reason(r, suite.savability) != "map_overstates_grip") {
+          ++late_map_visible;
+          if (passes(sl, true, kStrongLeadTarget_s)) ++strong_met_map_visible;
+        }
       }
     }
     if (safe(r)) {
@@ -163,6 +169,8 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
       "dangerous rides losing control >= min_loss_time_s into the ride");
   add("strong_lead_met_fraction", fraction(strong_met, late_enough),
       "of late_losses: STRONG >= 2.5 s before the loss (open loop)");
+  add("strong_lead_met_fraction_map_visible", fraction(strong_met_map_visible, late_map_visible),
+      "the same without the losses where the map overstates the grip (map_overstates_grip)");
   add("strong_lead_min_s", minimum(strong_leads), "of late_losses with a STRONG: shortest lead");
   add("strong_lead_median_s", median(all_strong), "of dangerous rides with a STRONG: median lead");
   add("strong_missing", late_enough - static_cast<int>(strong_leads.size()),
@@ -207,6 +215,8 @@ std::vector<Target> targets(const Suite& suite) {
   std::vector<Target> t = {
       {"strong_lead_met_fraction", true, 1.0,
        "STRONG >= 2.5 s before every loss of control >= 4 s into a ride"},
+      {"strong_lead_met_fraction_map_visible", true, 1.0,
+       "the same, of the losses at hazards the map holds"},
   };
   for (const NamedFile& r : suite.riders) {
     if (r.name == "average")

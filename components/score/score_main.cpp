@@ -1,5 +1,5 @@
 // score [--suite FILE] [--jobs N] [--out DIR] [--keep-traces] [--assert-floors FILE]
-// [--no-plots]: the effectiveness score (docs/score.md). Generates the suite's rides, writes
+// [--no-plots] [--seed N]: the effectiveness score (docs/score.md). Generates the suite's rides, writes
 // each ride's road and scenario under DIR/rides/<id>/ (replayable with run_batch.sh), runs each
 // ride through the in-process pipeline open loop (no warning reaches the rider) and closed loop
 // on N threads, and writes DIR/summary.md (also on stdout), DIR/rides.csv and the plots.
@@ -19,6 +19,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -83,10 +84,9 @@ score::RunMetrics run_one(const score::RideSpec& spec, const fs::path& ride_dir,
       s.hazard_start_s_m = w->hazard_start_s_m();
     }
   }
-  const score::Hazard& h = spec.true_hazard.found ? spec.true_hazard : spec.map_hazard;
-  const double hazard_end =
-      h.found ? std::max(h.end_s_m, spec.map_hazard.found ? spec.map_hazard.end_s_m : h.end_s_m)
-              : std::nan("");
+  // Past the road feature (the bend, S-bend or hairpin, which holds every hazard of the ride),
+  // accelerating back to the profile ends a reaction; before it, it is a cycle.
+  const double hazard_end = spec.feature_end_s_m;
   score::RunMetrics m = score::run_metrics(samples, spec.speed_mps, hazard_end);
   if (result.run.first_event) {
     m.loss_of_control = true;
@@ -121,6 +121,9 @@ int main(int argc, char** argv) {
                  "are always asserted)");
   app.add_option("--only", only, "run only the rides whose id matches this regular expression");
   app.add_flag("--no-plots", no_plots, "do not run gnuplot");
+  std::optional<std::uint64_t> seed;
+  app.add_option("--seed", seed,
+                 "draw the roads with this seed instead of the suite's (rides nobody tuned on)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -130,6 +133,7 @@ int main(int argc, char** argv) {
 
   try {
     score::Suite suite = score::load_suite(suite_path);
+    if (seed) suite.seed = *seed;
     const scenario::PipelineConfig pipeline_config = scenario::default_pipeline_config(config_dir);
     {
       // The advice's utilization is the product's, from the thresholds file the arbiter reads.
