@@ -40,6 +40,8 @@ speed_control:
   max_acceleration_mps2: 3.0
   max_deceleration_mps2: 7.0
   front_brake_share: 0.7         # road riding: most braking on the front
+  drive_grip_share: 0.7          # drive within 70 % of the rear tyre's grip as the rider judges it
+                                 # (docs/rider.md "Drive"): no wheel spin, little throttle leaned
 chest_control:
   stiffness_nmprad: 3000.0       # holds 10 deg of chest lean to ~0.4 deg against gravity
   damping_nmsprad: 180.0         # zeta ~0.8 on the chest's 4.1 kg m^2

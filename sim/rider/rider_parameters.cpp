@@ -66,6 +66,7 @@ void require_valid(const RiderParameters& p) {
   check("speed_control.max_acceleration_mps2", p.speed.max_acceleration_mps2, {0.1, 15.0});
   check("speed_control.max_deceleration_mps2", p.speed.max_deceleration_mps2, {0.1, 15.0});
   check("speed_control.front_brake_share", p.speed.front_brake_share, kUnit);
+  check("speed_control.drive_grip_share", p.speed.drive_grip_share, kUnit);
   check("chest_control.stiffness_nmprad", p.chest.stiffness_nmprad, {0.0, 1e5});
   check("chest_control.damping_nmsprad", p.chest.damping_nmsprad, {0.0, 1e4});
   check("chest_control.max_torque_nm", p.chest.max_torque_nm, {0.0, 5000.0});
@@ -152,6 +153,8 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
     p.speed.proportional_gain_1ps = m.required_double("proportional_gain_1ps", {0.0, 20.0});
     p.speed.integral_gain_1ps2 = m.required_double("integral_gain_1ps2", {0.0, 20.0});
     p.speed.max_acceleration_mps2 = m.required_double("max_acceleration_mps2", {0.1, 15.0});
+    p.speed.drive_grip_share =
+        m.optional_double("drive_grip_share", p.speed.drive_grip_share, {0.0, 1.0});
     p.speed.max_deceleration_mps2 = m.required_double("max_deceleration_mps2", {0.1, 15.0});
     p.speed.front_brake_share = m.required_double("front_brake_share", kUnit);
     m.finish();

@@ -55,6 +55,10 @@ struct SpeedControlParameters {
   double max_acceleration_mps2 = 3.0;
   double max_deceleration_mps2 = 7.0;
   double front_brake_share = 0.7;  // share of braking force on the front wheel
+  // Drive as a road rider gives it: at most this share of the rear tyre's grip as the rider
+  // judges it (warning_reaction.lateral_limit_mps2 times the rear's static load, less the lean's
+  // part on the rider's own ellipse), resistance included. 0: no limit but max_acceleration_mps2.
+  double drive_grip_share = 0.0;
 };
 
 // Chest-lean PD: Mrider = -k_c (phi_r - phi_r_cmd) - c_c phi_r_dot.

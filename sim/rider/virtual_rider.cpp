@@ -11,6 +11,8 @@ namespace leanguard::rider {
 namespace {
 
 constexpr double kG = model::kGravity_mps2;
+// The drive limit's floor (VirtualRider::drive_limit_mps2).
+constexpr double kMinDrive_mps2 = 0.2;
 // Below this window the preview is the curvature at the preview point.
 constexpr double kMinWindow_m = 0.05;
 
@@ -170,6 +172,22 @@ double VirtualRider::warned_deceleration(const model::DipState& state) const {
   return std::max(ellipse, std::min(wr.closed_throttle_mps2, wr.deceleration_mps2));
 }
 
+double VirtualRider::drive_limit_mps2(const model::DipState& state, double resistance_n) const {
+  const SpeedControlParameters& sp = parameters_.speed;
+  if (sp.drive_grip_share <= 0.0) return sp.max_acceleration_mps2;
+  const WarningReactionParameters& wr = parameters_.warning;
+  const double ay = lateral_acceleration_for_roll(state.roll_rad, state.chest_lean_rad);
+  const double used = std::min(1.0, std::abs(ay) / wr.lateral_limit_mps2);
+  // The rear's static load times the rider's idea of full grip, shrunk by the lean.
+  const double grip_n = sp.drive_grip_share * vehicle_.total_mass_kg() * wr.lateral_limit_mps2 *
+                        vehicle_.front_contact_ahead_m / vehicle_.wheelbase_m() *
+                        std::sqrt(1.0 - used * used);
+  // Never below a touch of throttle: a rider can always add a little (and holding the speed,
+  // which the resistance feedforward does, stays inside the limit rather than on it).
+  return std::clamp((grip_n - resistance_n) / effective_mass_kg_, kMinDrive_mps2,
+                    sp.max_acceleration_mps2);
+}
+
 RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
                                    const LanePosition& lane, const RiderState& rider_state,
                                    const SpeedCap& cap) const {
@@ -235,11 +253,12 @@ RiderCommand VirtualRider::command(double t_s, const model::DipState& state,
     c.braking_for_warning = true;
     accel = std::max(std::min(accel, wr.capture_gain_1ps * error), -warned_deceleration(state));
   }
-  const double limited = std::clamp(accel, -sp.max_deceleration_mps2, sp.max_acceleration_mps2);
+  const double resistance_n = resistance_feedforward_n(u, surface.bank_rad, surface.grade_rad);
+  const double limited =
+      std::clamp(accel, -sp.max_deceleration_mps2, drive_limit_mps2(state, resistance_n));
   c.acceleration_limited = limited != accel;
   c.acceleration_command_mps2 = limited;
-  const double force = effective_mass_kg_ * limited +
-                       resistance_feedforward_n(u, surface.bank_rad, surface.grade_rad);
+  const double force = effective_mass_kg_ * limited + resistance_n;
   model::DipInputs split;
   model::set_longitudinal_force(split, force, sp.front_brake_share);
   c.front_longitudinal_force_n = split.front_longitudinal_force_n;

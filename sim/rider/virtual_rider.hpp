@@ -86,6 +86,9 @@ class VirtualRider {
   // deceleration on the rider's own ellipse, a = a_c sqrt(1 - (a_y / a_y,limit)^2), a_y the
   // lateral acceleration the roll holds, floored at the closed-throttle deceleration.
   double warned_deceleration(const model::DipState& state) const;
+  // The highest acceleration command the rider gives at the lean of `state` with resistance_n
+  // to overcome (SpeedControlParameters::drive_grip_share), in [0.2, max_acceleration_mps2].
+  double drive_limit_mps2(const model::DipState& state, double resistance_n) const;
   // Time derivative of the rider's integrators under `command` (conditional integration).
   RiderState state_rate(const model::DipState& state, const LanePosition& lane,
                         const RiderCommand& command, const RiderState& rider_state) const;
@@ -153,6 +156,7 @@ class VirtualRider {
   // tyre's immediate slip force (C_f delta / M) as the limit at high speed.
   double steer_compliance(double scheduled_speed_mps) const;
   double resistance_feedforward_n(double speed_mps, double bank_rad, double grade_rad) const;
+
 
   model::VehicleParameters vehicle_;
   RiderParameters parameters_;

@@ -6,6 +6,7 @@
 // profile resumed within the acceleration limit afterwards.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -121,7 +122,11 @@ TEST(WarningReaction, CapsBrakesHoldsAndResumesOnAStraight) {
     peak_ax = std::max(peak_ax, samples[k].ax_mps2);
     ASSERT_LE(samples[k].ax_mps2, p.speed.max_acceleration_mps2 + 0.02) << samples[k].t_s;
   }
-  EXPECT_GT(peak_ax, 2.9);  // the P term saturates on a 10 m/s error
+  // The P term saturates on a 10 m/s error: the drive limit binds (docs/rider.md "Drive": the
+  // rear's grip as the rider judges it, less the resistance, over the effective mass).
+  const double bound = rider.drive_limit_mps2(samples[release + 1].state, 0.0);
+  EXPECT_GT(peak_ax, 0.8 * bound);
+  EXPECT_LT(peak_ax, bound + 0.02);
   std::cout << "[ cap 15 m/s from 25: braking from " << samples[react].t_s << " s, at the cap "
             << samples[arrive].t_s << " s, released at " << samples[release].t_s << " s ("
             << samples[release].odometer_m - odometer_at_warning << " m after the warning) ]\n";
@@ -235,6 +240,42 @@ TEST(WarningReaction, InABendTheModelDeceleratesAtTheEllipseValue) {
   std::cout << "[ leaned braking: commanded " << first << " m/s^2 at 0.5 g, mean model ax "
             << sum_ax / static_cast<double>(n) << " for commanded " << sum_cmd / static_cast<double>(n)
             << ", peak utilization " << peak_util << " ]\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Drive (docs/rider.md "Drive"): accelerating on a dry straight from 15 m/s toward 50 m/s, the
+// rider never asks the rear tyre for more than drive_grip_share of the grip he judges it to have
+// (lateral_limit_mps2 times the rear's static load, computed here from the vehicle file), the
+// plant's rear tyre on mu 0.8 stays below the slide band with that margin, the acceleration
+// falls as the drag grows, and the ride still gets fast.
+TEST(Drive, WithinTheRearTyresGripAsTheRiderJudgesIt) {
+  const lr::RiderParameters p = lrt::default_rider();
+  ASSERT_GT(p.speed.drive_grip_share, 0.0);
+  const lm::VehicleParameters v = lrt::vehicle("sport_tourer");
+  lr::VirtualRider rider(v, p, lrt::straight_road(0.8), lr::Profile(50.0));
+  const std::vector<Sample> samples = ride(rider, straight_at(15.0), 30.0, [](double, auto&) {});
+  const double rear_load_n =
+      v.total_mass_kg() * kG * v.front_contact_ahead_m / v.wheelbase_m();
+  const double bound_n =
+      p.speed.drive_grip_share * rear_load_n * p.warning.lateral_limit_mps2 / kG;
+  const lm::DipModel model(v);
+  double peak_rear = 0.0, ax_at_20 = 0.0, ax_at_35 = 0.0;
+  for (const Sample& s : samples) {
+    EXPECT_LE(s.command.rear_longitudinal_force_n, bound_n + 1e-6) << "t " << s.t_s;
+    const auto e = model.evaluate(s.state, rider.plant_inputs(s.command, rider.locate(s.state)));
+    peak_rear = std::max(peak_rear, e.rear.utilization);
+    if (ax_at_20 == 0.0 && s.state.speed_mps >= 20.0) ax_at_20 = s.ax_mps2;
+    if (ax_at_35 == 0.0 && s.state.speed_mps >= 35.0) ax_at_35 = s.ax_mps2;
+  }
+  std::cout << "[ drive: bound " << bound_n << " N, peak rear utilization " << peak_rear
+            << ", ax at 20 / 35 m/s " << ax_at_20 << " / " << ax_at_35 << " m/s^2, final speed "
+            << samples.back().state.speed_mps << " m/s ]\n";
+  EXPECT_LT(peak_rear, p.speed.drive_grip_share * p.warning.lateral_limit_mps2 / (0.8 * kG) + 0.05);
+  EXPECT_GT(ax_at_20, ax_at_35);
+  EXPECT_GT(samples.back().state.speed_mps, 35.0);
 }
 
 }  // namespace
