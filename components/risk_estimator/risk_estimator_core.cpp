@@ -31,6 +31,12 @@ double finite_or(double x, double cap) {
   return std::isfinite(x) ? x : cap;
 }
 
+// A deceleration beyond kUnreachableDeceleration_mps2 is as unreachable as an infinite one (a
+// binding point just past the reaction distance gives any value up to +inf).
+double deceleration_or_unreachable(double x) {
+  return std::min(finite_or(x, kUnreachableDeceleration_mps2), kUnreachableDeceleration_mps2);
+}
+
 // The assessment of a sample that could not be assessed: every number zero, provenance kept.
 Assessment invalid_assessment(const StateSample& state, HorizonStatus horizon_status) {
   Assessment a;
@@ -219,7 +225,7 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
     a.peak_util = p.peak_utilization;
     a.peak_distance_m = p.peak_distance_m;
     a.safe_speed_mps = finite_or(p.safe_speed_mps, kUnboundedSafeSpeed_mps);
-    a.required_decel_mps2 = finite_or(p.required_deceleration_mps2, kUnreachableDeceleration_mps2);
+    a.required_decel_mps2 = deceleration_or_unreachable(p.required_deceleration_mps2);
     const risk::AdviceResult& d = r.advice;
     if (d.status == risk::RiskStatus::kOk && d.hazard_ahead) {
       a.hazard_ahead = true;
@@ -230,8 +236,7 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
       a.envelope_low_mps = d.envelope_low_mps;
       a.envelope_medium_mps = d.envelope_medium_mps;
       a.envelope_strong_mps = d.envelope_strong_mps;
-      a.hazard_required_decel_mps2 =
-          finite_or(d.required_deceleration_mps2, kUnreachableDeceleration_mps2);
+      a.hazard_required_decel_mps2 = deceleration_or_unreachable(d.required_deceleration_mps2);
     }
   }
   // The library promises finite numbers on valid input; this keeps the wire free of NaN even if

@@ -38,7 +38,7 @@ drive() {
 }
 
 # 1. No --config: the shipped config (sport_tourer, 150 m preview), three vehicles.
-drive shipped "" "--vehicle-file $SPORT --vehicles 3 --samples 300"
+drive shipped "" "--vehicle-file $SPORT --thresholds $LG_REPO/config/risk.yaml --vehicles 3 --samples 300"
 
 # 2. A config of our own: vehicle paths relative to the config's folder, vehicle 2 a scooter,
 # a shorter preview, the brake-distribution split is not used by the driver so stays paper.
@@ -54,7 +54,7 @@ drive own "--config $WORK/deploy/own.yaml" \
 ROAD_MAP="$LG_BIN/road_map"
 if [ -x "$ROAD_MAP" ]; then
   lg_start loop.road_map "$ROAD_MAP" --mode lockstep --road "$ROAD"
-  drive loop "" "--vehicle-file $SPORT --vehicles 2 --samples 300 --road-map-loop"
+  drive loop "" "--vehicle-file $SPORT --thresholds $LG_REPO/config/risk.yaml --vehicles 2 --samples 300 --road-map-loop"
   rc=0; lg_stop loop.road_map || rc=$?
   lg_check "loop: road_map stops with exit 0 (got $rc)" test "$rc" -eq 0
 else

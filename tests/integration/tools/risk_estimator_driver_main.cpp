@@ -32,8 +32,10 @@
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/arbiter/arbiter_config.hpp"
 #include "components/risk/horizon_adapter.hpp"
 #include "components/risk/risk.hpp"
+#include "components/risk_estimator/risk_estimator_config.hpp"
 #include "components/road/horizon.hpp"
 #include "components/road/road_file.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
@@ -80,7 +82,8 @@ struct VehicleRun {
 
 class Driver {
  public:
-  Driver(const road::Road& road, double preview_m) : road_(road), preview_m_(preview_m) {}
+  Driver(const road::Road& road, double preview_m, risk::AdviceOptions levels)
+      : road_(road), preview_m_(preview_m), levels_(levels) {}
 
   int failures() const { return failures_; }
   std::size_t assessments() const { return assessments_; }
@@ -173,21 +176,27 @@ class Driver {
     op.mu_y_max = p.mu_y_map();
     op.measured_roll_rad = st.roll_rad();
     const double s = p.s_m();
+    // The node's window: preview_length_m, or at speed LOW's stopping distance u t_r + u^2 / 2a
+    // (the node's levels: --thresholds, or the library's defaults without a thresholds file).
+    const double u = std::abs(st.speed_mps());
+    const double window_m =
+        std::max(preview_m_, u * levels_.low.reaction_time_s +
+                                 u * u / (2.0 * levels_.low.deceleration_mps2));
     bool preview = false;
     if (h == nullptr) {
       e.horizon_status = msg::HORIZON_MISSING;
     } else if (h->samples.empty() || s < h->s_begin_m() || s > h->s_end_m()) {
       e.horizon_status = msg::HORIZON_STALE;
     } else {
-      e.horizon_status = h->s_end_m() < s + preview_m_ ? msg::HORIZON_SHORT : msg::HORIZON_OK;
+      e.horizon_status = h->s_end_m() < s + window_m ? msg::HORIZON_SHORT : msg::HORIZON_OK;
       preview = true;
     }
     if (preview) {
       std::vector<risk::HorizonPoint> window;
       for (const road::HorizonSample& x : h->samples) {
-        if (x.s_m >= s && x.s_m <= s + preview_m_) window.push_back(risk::to_horizon_point(x));
+        if (x.s_m >= s && x.s_m <= s + window_m) window.push_back(risk::to_horizon_point(x));
       }
-      e.library = risk::assess(vehicle, op, s, window);
+      e.library = risk::assess(vehicle, op, s, window, {}, levels_);
     } else {
       e.library.now = risk::assess_roll(vehicle, op);
     }
@@ -240,6 +249,8 @@ class Driver {
     const bool found = valid && ahead.exceedance_found;
     // The wire carries no infinity: the node's documented caps (docs/risk_estimator.md).
     const auto cap = [](double x, double c) { return std::isfinite(x) ? x : c; };
+    // Decelerations: anything beyond 1e3 m/s^2 is reported as 1e3 (unreachable).
+    const auto decel = [](double x) { return std::isfinite(x) ? std::min(x, 1.0e3) : 1.0e3; };
     const bool previewed =
         valid && (e.horizon_status == msg::HORIZON_OK || e.horizon_status == msg::HORIZON_SHORT);
     const double expected[] = {
@@ -258,7 +269,7 @@ class Driver {
         previewed ? ahead.peak_utilization : 0.0,
         previewed ? ahead.peak_distance_m : 0.0,
         previewed ? cap(ahead.safe_speed_mps, risk::kMaxSafeSpeed_mps) : 0.0,
-        previewed ? cap(ahead.required_deceleration_mps2, 1.0e3) : 0.0,
+        previewed ? decel(ahead.required_deceleration_mps2) : 0.0,
     };
     const double got[] = {
         a.mu_x_map(),      a.mu_y_map(),        a.phi_equ_rad(),       a.phi_min_rad(),
@@ -293,7 +304,7 @@ class Driver {
         hazard ? advice.envelope_low_mps : 0.0,
         hazard ? advice.envelope_medium_mps : 0.0,
         hazard ? advice.envelope_strong_mps : 0.0,
-        hazard ? cap(advice.required_deceleration_mps2, 1.0e3) : 0.0,
+        hazard ? decel(advice.required_deceleration_mps2) : 0.0,
     };
     const double got_advice[] = {a.hazard_start_s_m(),    a.hazard_end_s_m(),
                                  a.hazard_binding_s_m(),  a.hazard_safe_speed_mps(),
@@ -322,6 +333,7 @@ class Driver {
  private:
   const road::Road& road_;
   double preview_m_;
+  risk::AdviceOptions levels_;
   int failures_ = 0;
   std::size_t assessments_ = 0;
   std::size_t bits_compared_ = 0;
@@ -346,6 +358,7 @@ int run(int argc, char** argv) {
   std::uint32_t vehicles = 2;
   std::uint64_t samples = 300;
   double preview_m = 150.0;
+  std::string thresholds_file;
   double timeout_s = 10.0;
   bool road_map_loop = false;
   dds::NodeSpec spec{"risk_estimator_driver",
@@ -362,6 +375,9 @@ int run(int argc, char** argv) {
     app.add_option("--vehicles", vehicles, "vehicles driven at once")->check(CLI::Range(1u, 8u));
     app.add_option("--samples", samples, "states per vehicle")->check(CLI::Range(4ull, 100000ull));
     app.add_option("--preview", preview_m, "the node's preview_length_m");
+    app.add_option("--thresholds", thresholds_file,
+                   "the node's risk_thresholds_file (default: none, the library's levels)")
+        ->check(CLI::ExistingFile);
     app.add_option("--timeout", timeout_s, "seconds to wait for each answer");
     app.add_flag("--road-map-loop", road_map_loop,
                  "a real road_map answers the states: send states only, check the node "
@@ -380,7 +396,11 @@ int run(int argc, char** argv) {
       return override_vehicle && id == override_id ? *override_vehicle : default_vehicle;
     };
     road::HorizonConfig horizon_config;  // road_map's default: 1 m grid, 300 m
-    Driver driver(road, preview_m);
+    const risk::AdviceOptions levels =
+        thresholds_file.empty()
+            ? risk::AdviceOptions{}
+            : risk_estimator::advice_options(arbiter::load_thresholds_file(thresholds_file));
+    Driver driver(road, preview_m, levels);
     std::map<std::uint32_t, VehicleRun> runs;
     for (std::uint32_t v = 1; v <= vehicles; ++v) {
       VehicleRun r;
