@@ -61,8 +61,7 @@ struct CycleDefinition {
 };
 
 // profile_speed_mps: the scenario's constant speed; hazard_end_s_m: past it, accelerating back to
-// the profile is the reaction's end, not a cycle (the score passes the road feature's end; NaN:
-// every cycle counts).
+// the profile is the reaction's end, not a cycle (NaN: every cycle counts).
 RunMetrics run_metrics(const std::vector<Sample>& samples, double profile_speed_mps,
                        double hazard_end_s_m, const CycleDefinition& cycles = {});
 

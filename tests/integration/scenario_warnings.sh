@@ -6,9 +6,9 @@
 #     reports a loss-of-control event, and a STRONG warning came at least 2 s before it.
 #  2. config/scenarios/too_fast_bend.yaml as shipped (the rider reacts to warnings): a warning
 #     names the bend before the vehicle reaches it (the bend starts at s = 100 m, 4 s at 90 km/h)
-#     with a recommended speed below the speed, and the ride has at most two level changes (one
-#     hazard: NONE -> LOW -> NONE; a rider who reacts is not escalated, docs/arbiter.md section
-#     3); whether the reaction avoids the loss of control is reported.
+#     with a recommended speed below the speed, and the levels rise to a peak and then fall, once
+#     (one hazard: no second rise, no brake-release cycle); whether the reaction avoids the loss
+#     of control is reported.
 #  3. the default ride (well within grip): nothing above LOW, no loss of control.
 # After each run no process it started is left running.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -34,8 +34,20 @@ lg_check "too_fast_bend: a warning names the bend before it (t = ${advice_t:-non
   awk -v t="${advice_t:-1e9}" 'BEGIN { exit !(t < 4.0) }'
 lg_check "too_fast_bend: its recommended speed is below the speed (${rec:-none} km/h)" \
   awk -v r="${rec:-0 0}" 'BEGIN { split(r, x, " "); exit !(x[1] > 0 && x[1] < x[2]) }'
-changes=$(summary_value '^level changes: \([0-9]*\)')
-lg_check "too_fast_bend: at most two level changes (${changes:-none})" test "${changes:-99}" -le 2
+# One hazard, so the levels rise to their peak and then fall, never rising again (a second rise
+# is a brake-release-accelerate cycle). The ride starts 4 s before the bend, inside MEDIUM's and
+# STRONG's envelopes (docs/arbiter.md), so the warning may climb to STRONG before the reaction.
+levels=$(sed -n 's/^warning: vehicle 1 t = [0-9.]* s  WARNING_\([A-Z]*\) .*/\1/p' "$RUN_OUT/summary.txt" | tr '\n' ' ')
+lg_check "too_fast_bend: the levels rise, then fall, once (${levels:-none})" \
+  awk -v seq="$levels" 'BEGIN {
+    split("NONE LOW MEDIUM STRONG", names, " "); for (i in names) rank[names[i]] = i
+    n = split(seq, l, " "); if (n == 0) exit 1
+    falling = 0
+    for (i = 2; i <= n; i++) {
+      if (rank[l[i]] < rank[l[i-1]]) falling = 1
+      else if (falling) exit 1
+    }
+  }'
 echo "    too_fast_bend (rider reacts): $(grep '^loss of control' "$RUN_OUT/summary.txt")"
 
 # 3. The default ride.
