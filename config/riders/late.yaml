@@ -25,6 +25,7 @@ roll_control:
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
 path_control:
   preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
+  preview_window_s: 1.0          # kappa_p: the mean curvature of the next second of road (docs/rider.md "Preview")
   min_preview_distance_m: 1.0
   natural_frequency_radps: 0.8   # offset loop five times slower than the roll loop
   damping_ratio: 0.9
@@ -39,6 +40,8 @@ speed_control:
   max_acceleration_mps2: 3.0
   max_deceleration_mps2: 7.0
   front_brake_share: 0.7         # road riding: most braking on the front
+  drive_grip_share: 0.7          # drive within 70 % of the rear tyre's grip as the rider judges it
+                                 # (docs/rider.md "Drive"): no wheel spin, little throttle leaned
 chest_control:
   stiffness_nmprad: 3000.0       # holds 10 deg of chest lean to ~0.4 deg against gravity
   damping_nmsprad: 180.0         # zeta ~0.8 on the chest's 4.1 kg m^2

@@ -85,6 +85,7 @@ std::string unsavable_reason(const RideOutcome& r, const SavabilityLimits& limit
   if (r.open.loss_time_s < limits.min_loss_time_s) return "loss_before_min_time";
   const Hazard& h = r.spec->true_hazard;
   if (h.found && r.spec->speed_mps > h.envelope_at_start_mps) return "hazard_within_reach_at_start";
+  if (h.found && r.spec->map_advice_speed_mps > h.min_safe_speed_mps) return "map_overstates_grip";
   return "";
 }
 
@@ -114,6 +115,7 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   };
   int total = 0, failed = 0, n_dangerous = 0, n_safe = 0;
   int late_enough = 0, strong_met = 0, n_calm = 0, calm_low = 0, safe_ms = 0, safe_low = 0;
+  int late_map_visible = 0, strong_met_map_visible = 0;
   int warned_rides = 0, over_two = 0, cycles = 0, cycling_rides = 0, above_limit = 0;
   double max_cph = kNaN;
   std::vector<double> strong_leads, medium_leads, all_strong, cph;
@@ -132,6 +134,11 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
         ++late_enough;
         if (!std::isnan(sl)) strong_leads.push_back(sl);
         if (passes(sl, true, kStrongLeadTarget_s)) ++strong_met;
+        // A STRONG can only come for a hazard the map holds.
+        if (unsavable_reason(r, suite.savability) != "map_overstates_grip") {
+          ++late_map_visible;
+          if (passes(sl, true, kStrongLeadTarget_s)) ++strong_met_map_visible;
+        }
       }
     }
     if (safe(r)) {
@@ -162,6 +169,8 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
       "dangerous rides losing control >= min_loss_time_s into the ride");
   add("strong_lead_met_fraction", fraction(strong_met, late_enough),
       "of late_losses: STRONG >= 2.5 s before the loss (open loop)");
+  add("strong_lead_met_fraction_map_visible", fraction(strong_met_map_visible, late_map_visible),
+      "the same without the losses where the map overstates the grip (map_overstates_grip)");
   add("strong_lead_min_s", minimum(strong_leads), "of late_losses with a STRONG: shortest lead");
   add("strong_lead_median_s", median(all_strong), "of dangerous rides with a STRONG: median lead");
   add("strong_missing", late_enough - static_cast<int>(strong_leads.size()),
@@ -206,6 +215,8 @@ std::vector<Target> targets(const Suite& suite) {
   std::vector<Target> t = {
       {"strong_lead_met_fraction", true, 1.0,
        "STRONG >= 2.5 s before every loss of control >= 4 s into a ride"},
+      {"strong_lead_met_fraction_map_visible", true, 1.0,
+       "the same, of the losses at hazards the map holds"},
   };
   for (const NamedFile& r : suite.riders) {
     if (r.name == "average")
@@ -320,7 +331,13 @@ void write_summary(std::ostream& out, const ReportContext& c, const std::vector<
          "true hazard for a reaction of "
       << fmt(suite.savability.reaction_time_s) << " s and "
       << fmt(suite.savability.deceleration_mps2)
-      << " m/s^2 (no warning could have saved it); no_warning: the closed-loop run never warned; "
+      << " m/s^2 (no warning could have saved it); map_overstates_grip: the map's adhesion is "
+         "higher than the road's where the loss happens, and the slowest speed a warning built "
+         "on the map asks for there (its safe speed at utilization "
+      << fmt(suite.savability.advice_utilization)
+      << ", or none where the map shows no hazard) is above the speed the true grip carries (no "
+         "warning from this map could have saved it); no_warning: the closed-loop run never "
+         "warned; "
          "warned_but_lost: warned, the reaction was not enough.\n\n";
   if (!lost.empty()) {
     out << "| ride | rider | speed ratio | open loss at s | first LOW lead s | STRONG lead s | "
@@ -346,7 +363,7 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
                      const SavabilityLimits& limits) {
   out << "id,family,family_type,road_variant,vehicle,rider,speed_ratio,limit_speed_mps,speed_mps,"
          "speed_limit_mps,duration_s,map_hazard_start_s_m,map_hazard_end_s_m,"
-         "true_hazard_start_s_m,true_hazard_end_s_m,true_min_safe_speed_mps,"
+         "true_hazard_start_s_m,true_hazard_end_s_m,true_min_safe_speed_mps,map_advice_speed_mps,"
          "envelope_at_start_mps,class,saved,unsavable_reason,not_saved_reason,"
          "open_loss,open_loss_kind,open_loss_time_s,open_peak_util,open_max_level,"
          "open_first_low_s,open_first_medium_s,open_first_strong_s,lead_medium_s,lead_strong_s,"
@@ -368,6 +385,7 @@ void write_rides_csv(std::ostream& out, const std::vector<RideOutcome>& rides,
         << hz(s.map_hazard, false) << ',' << hz(s.map_hazard, true) << ','
         << hz(s.true_hazard, false) << ',' << hz(s.true_hazard, true) << ','
         << (s.true_hazard.found ? csv_num(s.true_hazard.min_safe_speed_mps) : "") << ','
+        << csv_num(s.map_advice_speed_mps) << ','
         << csv_num(s.true_hazard.envelope_at_start_mps) << ',' << cls << ','
         << (dangerous(r) ? (saved(r) ? "1" : "0") : "") << ',' << unsavable_reason(r, limits) << ','
         << not_saved_reason(r, limits) << ',';
