@@ -23,6 +23,17 @@ roll_control:
     speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
     roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
+  # Leaned (docs/rider.md "Gain schedule"): the same front-tyre force rolls the leaned vehicle
+  # k(phi) = B_c(phi) / (B_c(0) cos(phi)) times less (B_c the roll inertia about the contact
+  # line, 2.7 at 37 deg), and the tyres near their cap give less force per steer. Gains times
+  # k^exponent: the smallest exponents found for which the loop linearized about steady turns
+  # at 15-40 m/s and 0.3-0.85 of the grip (mu 1.0 and 0.8, flat and 8 deg adverse bank) keeps
+  # every eigenvalue in the open left half-plane and damps the steer-roll modes (real part
+  # < -0.5 up to 0.8 of the grip, < -0.3 at 0.85). Without it that mode grows at 25-40 m/s
+  # (sport tourer, 30 m/s, 0.8 of mu 0.8: +0.70 +- 12.5i). Upright k = 1: the schedule above holds.
+  lean_schedule:
+    roll_gain_exponent: 1.25
+    roll_rate_gain_exponent: 2.0
 path_control:
   preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0

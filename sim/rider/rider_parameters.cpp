@@ -16,6 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const Bounds kFrequency = {0.05, 50.0, true, true};
 const Bounds kDamping = {0.05, 5.0, true, true};
 const Bounds kUnit = Bounds::closed(0.0, 1.0);
+const Bounds kLeanExponent = Bounds::closed(0.0, 4.0);
 
 void check(const char* key, double value, const Bounds& bounds) {
   if (!std::isfinite(value) || !bounds.contains(value)) {
@@ -89,6 +90,10 @@ void require_valid(const RiderParameters& p) {
     check("roll_control.schedule.roll_rate_gain_scale", p.roll.roll_rate_gain_scale[i],
           {0.01, 100.0});
   }
+  check("roll_control.lean_schedule.roll_gain_exponent", p.roll.lean_roll_gain_exponent,
+        kLeanExponent);
+  check("roll_control.lean_schedule.roll_rate_gain_exponent", p.roll.lean_roll_rate_gain_exponent,
+        kLeanExponent);
   if (p.warning.min_level == WarningLevel::kNone) {
     throw std::invalid_argument("warning_reaction.min_level: must be low, medium or strong");
   }
@@ -122,6 +127,12 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
         }
       }
       schedule->finish();
+    }
+    if (auto lean = m.optional_map("lean_schedule")) {
+      p.roll.lean_roll_gain_exponent = lean->required_double("roll_gain_exponent", kLeanExponent);
+      p.roll.lean_roll_rate_gain_exponent =
+          lean->required_double("roll_rate_gain_exponent", kLeanExponent);
+      lean->finish();
     }
     m.finish();
   }

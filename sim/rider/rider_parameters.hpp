@@ -28,6 +28,13 @@ struct RollControlParameters {
   std::vector<double> schedule_speeds_mps;
   std::vector<double> roll_gain_scale;
   std::vector<double> roll_rate_gain_scale;
+  // Lean schedule (docs/rider.md "Gain schedule"): K_phi and K_phidot times k(phi)^exponent,
+  // k(phi) = B_c(phi) / (B_c(0) cos(phi)), B_c(phi) = B - A^2 cos^2(phi) / M the roll inertia
+  // about the contact line with the lateral motion free. k is how much less the front tyre's
+  // force rolls the leaned vehicle than the upright one (1 upright, 2.7 at 37 deg for the
+  // sport tourer); 0: no lean schedule.
+  double lean_roll_gain_exponent = 0.0;
+  double lean_roll_rate_gain_exponent = 0.0;
 };
 
 // Path following: desired curvature from the preview curvature plus feedback on lateral

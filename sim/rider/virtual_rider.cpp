@@ -55,6 +55,9 @@ VirtualRider::VirtualRider(model::VehicleParameters vehicle, RiderParameters par
       (f.crown_radius_m * p.rear_contact_behind_m + r.crown_radius_m * p.front_contact_ahead_m) /
       p.wheelbase_m();
   chest_ratio_ = mc * lc / first_moment_kgm_;
+  // Positive for every vehicle: A^2 / M <= sum m h^2 (Cauchy-Schwarz), so B_c(0) >= sum I_xx.
+  upright_contact_roll_inertia_kgm2_ =
+      roll_inertia_kgm2_ - first_moment_kgm_ * first_moment_kgm_ / p.total_mass_kg();
   // Fy / Fz of each tyre per unit of (total lateral force / total load) in a steady turn.
   const double lf = p.front_contact_ahead_m, lr = p.rear_contact_behind_m;
   const double tpf = f.pneumatic_trail_m, tpr = r.pneumatic_trail_m;
@@ -88,11 +91,25 @@ double VirtualRider::roll_rate_gain(double speed_mps) const {
          roll_inertia_kgm2_ / first_moment_kgm_ * steer_compliance(u);
 }
 
+double VirtualRider::lean_factor(double roll_rad) const {
+  const double c = std::cos(std::min(std::abs(roll_rad), parameters_.path.max_roll_rad));
+  const double contact_roll_inertia_kgm2 =
+      roll_inertia_kgm2_ - first_moment_kgm_ * first_moment_kgm_ * c * c / vehicle_.total_mass_kg();
+  return contact_roll_inertia_kgm2 / (upright_contact_roll_inertia_kgm2_ * c);
+}
+
 double VirtualRider::roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
                                 double desired_roll_rad, double feedforward_steer_rad) const {
-  const double steer = feedforward_steer_rad -
-                       roll_gain(speed_mps) * (roll_rad - desired_roll_rad) -
-                       roll_rate_gain(speed_mps) * roll_rate_radps;
+  // The gains the upright design gives, carried to the lean: leaned, the same front-tyre force
+  // rolls the vehicle k(phi) times less (a larger inertia about the contact line, a shorter arm),
+  // while the tyres near their cap give less force per steer (docs/rider.md "Gain schedule").
+  const RollControlParameters& r = parameters_.roll;
+  const double k = lean_factor(roll_rad);
+  const double steer =
+      feedforward_steer_rad -
+      roll_gain(speed_mps) * std::pow(k, r.lean_roll_gain_exponent) *
+          (roll_rad - desired_roll_rad) -
+      roll_rate_gain(speed_mps) * std::pow(k, r.lean_roll_rate_gain_exponent) * roll_rate_radps;
   return std::clamp(steer, -parameters_.roll.max_steer_rad, parameters_.roll.max_steer_rad);
 }
 

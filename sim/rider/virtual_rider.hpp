@@ -90,7 +90,8 @@ class VirtualRider {
   RiderState state_rate(const model::DipState& state, const LanePosition& lane,
                         const RiderCommand& command, const RiderState& rider_state) const;
   // Roll loop alone: the steer for a wanted roll (roll-step tests use it without the path),
-  // around a feedforward steer (steady_steer of the turn the rider expects).
+  // around a feedforward steer (steady_steer of the turn the rider expects); the gains are
+  // K_phi(u) and K_phidot(u) on the lean schedule at roll_rad (lean_factor).
   double roll_steer(double speed_mps, double roll_rad, double roll_rate_radps,
                     double desired_roll_rad, double feedforward_steer_rad) const;
   // Steer that holds a steady turn at lateral acceleration a_y (= u^2 kappa) and roll roll_rad
@@ -105,6 +106,13 @@ class VirtualRider {
   double chest_torque(double chest_lean_rad, double chest_lean_rate_radps, double target_rad) const;
   double roll_gain(double speed_mps) const;       // K_phi(u), rad of steer per rad of roll
   double roll_rate_gain(double speed_mps) const;  // K_phidot(u), rad per rad/s
+  // k(phi) = B_c(phi) / (B_c(0) cos(phi)), B_c(phi) = B - A^2 cos^2(phi) / M: the roll inertia
+  // about the contact line with the lateral motion free, over the roll moment a lateral force
+  // at the contact has (A cos(phi) / M per N), relative to upright. roll_steer scales K_phi by
+  // k^lean_roll_gain_exponent and K_phidot by k^lean_roll_rate_gain_exponent (docs/rider.md
+  // "Gain schedule"). Even in the roll (from the road normal), 1 upright; |roll| is held at
+  // path_control.max_roll beyond it.
+  double lean_factor(double roll_rad) const;
   // Roll (from the road normal, bank excluded) that holds lateral acceleration a_y with chest
   // lean chest_lean_rad, per the rider's corrections (docs/model.md sections 3 and 7).
   double steady_roll(double lateral_acceleration_mps2, double chest_lean_rad) const;
@@ -171,6 +179,8 @@ class VirtualRider {
   double front_force_authority_mps2_ = 0.0;
   double front_force_share_ = 0.0;  // (Fyf / Fzf) / (sum Fy / sum Fz), steady turn
   double rear_force_share_ = 0.0;   // C_f / M = k_alpha,f g Lr / L, per rad of steer
+  // B_c(0) = B11 - A^2 / M, the upright roll inertia about the contact line (lean_factor).
+  double upright_contact_roll_inertia_kgm2_ = 0.0;
 
   RiderState rider_state_;
   IntegratorHold hold_;

@@ -24,7 +24,8 @@ struct SteadyTurnEquilibrium {
 // chest_free: Mrider = 0 and phi_r unknown; otherwise phi_r = chest_lean_rad and Mrider unknown.
 inline SteadyTurnEquilibrium steady_turn_equilibrium(const DipModel& model, double speed_mps,
                                                      double radius_m, bool chest_free,
-                                                     double chest_lean_rad = 0.0, double mu = 1.2) {
+                                                     double chest_lean_rad = 0.0, double mu = 1.2,
+                                                     double bank_rad = 0.0) {
   using Vector7 = Eigen::Matrix<double, 7, 1>;
   auto assemble = [&](const Vector7& z, DipState& s, DipInputs& in) {
     s = DipState{};
@@ -40,6 +41,7 @@ inline SteadyTurnEquilibrium steady_turn_equilibrium(const DipModel& model, doub
     in.rear_longitudinal_force_n = z[5];
     in.rider_torque_nm = chest_free ? 0.0 : z[6];
     in.front_adhesion = in.rear_adhesion = {mu, mu};
+    in.bank_rad = bank_rad;
   };
   auto residual = [&](const Vector7& z) {
     DipState s;
