@@ -25,14 +25,15 @@ roll_control:
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
   # Leaned (docs/rider.md "Gain schedule"): the same front-tyre force rolls the leaned vehicle
   # k(phi) = B_c(phi) / (B_c(0) cos(phi)) times less (B_c the roll inertia about the contact
-  # line, 2.7 at 37 deg), and the tyres near their cap give less force per steer. Gains times
-  # k^exponent: the smallest exponents found for which the loop linearized about steady turns
-  # at 15-40 m/s and 0.3-0.85 of the grip (mu 1.0 and 0.8, flat and 8 deg adverse bank) keeps
-  # every eigenvalue in the open left half-plane and damps the steer-roll modes (real part
-  # < -0.5 up to 0.8 of the grip, < -0.3 at 0.85). Without it that mode grows at 25-40 m/s
-  # (sport tourer, 30 m/s, 0.8 of mu 0.8: +0.70 +- 12.5i). Upright k = 1: the schedule above holds.
+  # line: k = 2.7 at 37 deg), and the tyres near their cap give less force per steer. Gains
+  # times k^exponent, the smallest exponents (0.25 steps) for which the loop linearized about
+  # steady turns at 15-40 m/s and 0.3-0.85 of the grip (mu 1.0 and 0.8, flat and 8 deg adverse
+  # bank) has every eigenvalue in the open left half-plane, the steer-roll modes above 5 rad/s
+  # at real part < -0.5 up to 0.8 of the grip (< -0.3 at 0.85) and the roll-path modes
+  # (0.5-5 rad/s) at < -0.3. Without it the steer-roll mode grows at 25-40 m/s (sport tourer,
+  # 30 m/s, 0.8 of mu 0.8: +0.70 +- 12.5i). Upright k = 1: the speed schedule above holds.
   lean_schedule:
-    roll_gain_exponent: 1.25
+    roll_gain_exponent: 1.5
     roll_rate_gain_exponent: 2.0
 path_control:
   preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag

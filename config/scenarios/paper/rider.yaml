@@ -28,6 +28,9 @@ roll_control:
     speeds_mps: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0]
     roll_gain_scale: [1.0, 1.0, 1.0, 1.0, 3.0, 6.0, 10.0, 10.0]
     roll_rate_gain_scale: [1.0, 1.5, 1.8, 1.8, 4.0, 8.0, 14.0, 14.0]
+  lean_schedule:                 # docs/rider.md "Lean schedule", as config/riders/default.yaml
+    roll_gain_exponent: 1.5
+    roll_rate_gain_exponent: 2.0
 path_control:
   preview_time_s: 0.5            # docs/model.md section 6: 0.5-1.2 s; the short end matches the roll lag
   min_preview_distance_m: 1.0

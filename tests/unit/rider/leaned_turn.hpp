@@ -89,7 +89,15 @@ inline LeanedTurn leaned_turn(const model::DipModel& model, const VirtualRider& 
     const auto steer_error = [&](double offset_integral) {
       return rider.command(0.0, s, lane, {0.0, offset_integral}).steer_rad - plant.inputs.steer_rad;
     };
-    double i0 = 0.0, i1 = 1.0, e0 = steer_error(i0), e1 = steer_error(i1);
+    // Start where the rider's wanted roll is the plant's (no offset, no course error): its
+    // commanded turn is the one that roll holds.
+    const PathControlParameters& path = rider.parameters().path;
+    const double held_ay =
+        rider.lateral_acceleration_for_roll(s.roll_rad + surface_at(road, s0).bank_rad, 0.0);
+    double i0 =
+        (lane_point(road, s0).curvature_1pm * speed_mps * speed_mps - held_ay) /
+        (path.integral_rate_1ps * path.natural_frequency_radps * path.natural_frequency_radps);
+    double i1 = i0 + 1e-3, e0 = steer_error(i0), e1 = steer_error(i1);
     for (int k = 0; k < 20 && std::abs(e1) > 1e-12 && e1 != e0; ++k) {
       const double i2 = i1 - e1 * (i1 - i0) / (e1 - e0);
       i0 = i1;
@@ -118,14 +126,14 @@ inline LeanedTurn leaned_turn(const model::DipModel& model, const VirtualRider& 
     g[model::kRearLateralForce] /= 1e3;
     return g;
   };
-  for (int iteration = 0; iteration < 40; ++iteration) {
+  for (int iteration = 0; iteration < 100; ++iteration) {
     const ClosedLoopVector g = residual(z);
     turn.residual = g.lpNorm<Eigen::Infinity>();
-    if (turn.residual < 1e-9) {
+    if (turn.residual < 1e-8) {
       // The plant's own steady turn is the start: the closed loop's is the same turn, so a
       // root far from it (a roll wrapped by 2 pi, the saturated tyres' far branch) is not it.
       turn.converged =
-          plant.residual < 1e-9 && std::abs(z[model::kRoll] - plant.state.roll_rad) < 0.05;
+          plant.residual < 1e-8 && std::abs(z[model::kRoll] - plant.state.roll_rad) < 0.05;
       break;
     }
     Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize> j;
@@ -136,10 +144,13 @@ inline LeanedTurn leaned_turn(const model::DipModel& model, const VirtualRider& 
       m[k] -= h;
       j.col(k) = (residual(p) - residual(m)) / (2.0 * h);
     }
-    // Damped: halve the step until the residual falls (the saturated tyres' far branch of
-    // steady turns is not the one wanted).
+    // Damped, within 0.01 rad of roll per step, halved until the residual falls: near the cap
+    // a full step can land on another branch of steady turns (a saturated tyre, the steer at
+    // its clamp), not the one the plant's turn started.
     const ClosedLoopVector step = j.fullPivLu().solve(g);
-    double lambda = 1.0;
+    double lambda = std::min({1.0, 0.01 / std::max(std::abs(step[model::kRoll]), 1e-12),
+                              0.1 / std::max(std::abs(step[model::kStateSize]), 1e-12),
+                              0.1 / std::max(std::abs(step[model::kStateSize + 1]), 1e-12)});
     while (lambda > 1e-3 && residual(z - lambda * step).lpNorm<Eigen::Infinity>() >= turn.residual)
       lambda *= 0.5;
     z -= lambda * step;

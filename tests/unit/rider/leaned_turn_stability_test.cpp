@@ -3,12 +3,14 @@
 // circle (tests/unit/rider/leaned_turn.hpp: the turn is a fixed point in the frame turning with
 // it) at 15-40 m/s, lateral demand 0.3-0.85 of the road's grip on mu 1.0 and 0.8, flat and on an
 // 8 deg adverse bank, for every shipped vehicle. Every eigenvalue but the one of sliding along
-// the circle is in the open left half-plane, and the oscillatory steer-roll modes (above 5
-// rad/s) decay with real part below -0.5 up to 0.8 of the grip (the upright criterion's floor)
-// and below -0.3 at 0.85, where the tyres' slope near their cap is lowest. The truth the
+// the circle is in the open left half-plane, the oscillatory steer-roll modes (above 5 rad/s)
+// decay with real part below -0.5 up to 0.8 of the grip (the upright criterion's floor) and
+// below -0.3 at 0.85, where the tyres' slope near their cap is lowest, and the roll-path modes
+// (0.5-5 rad/s: the lean following the path loop) with real part below -0.3, so that a leaned
+// turn settles within seconds. The truth the
 // linearization point is checked against is the plant's own steady turn (Newton on the model
 // alone, tests/unit/model/steady_turn_equilibrium.hpp); where that turn already puts a tyre
-// above 0.95 of its cap (the drive force against drag at 37.5-40 m/s), it is left out. The upright
+// above 0.95 of its cap (the drive force against drag above 35 m/s), it is left out. The upright
 // eigenvalues are in stability_test.cpp, the time-domain bend in steady_bend_test.cpp.
 #include <gtest/gtest.h>
 
@@ -32,6 +34,7 @@ TEST_P(LeanedTurnStability, EveryEigenvalueInTheOpenLeftHalfPlaneAndTheWeaveDamp
   const std::string name = GetParam();
   const lm::DipModel model(lr::test::vehicle(name));
   double worst = -1e9, worst_weave = -1e9, worst_weave_at_cap = -1e9, least_damping = 1e9;
+  double worst_roll_path = -1e9;
   int turns = 0, beyond_grip = 0;
   for (double u = 15.0; u <= 40.0 + 1e-9; u += 2.5) {
     for (double mu : {1.0, 0.8}) {
@@ -48,8 +51,9 @@ TEST_P(LeanedTurnStability, EveryEigenvalueInTheOpenLeftHalfPlaneAndTheWeaveDamp
                                     std::to_string(mu) + ", bank " + std::to_string(bank_deg) +
                                     " deg, " + std::to_string(share) + " of the grip";
           // The drive force against drag takes part of the rear tyre's ellipse: at 37.5-40 m/s
-          // (scooter, mu 0.8) the plant's own steady turn puts a tyre above 0.95 of its cap, or
-          // has none. Those turns are beyond the grid (only at high speed, where drag is large).
+          // (scooter, mu 0.8) 0.85 of the lateral grip puts a tyre of the plant's own steady
+          // turn above 0.95 of its cap, or leaves no steady turn at all. Those turns are beyond
+          // the grid; nowhere below 35 m/s.
           if (turn.plant_utilization > 0.95) {
             EXPECT_GE(u, 35.0) << where << ": plant utilization " << turn.plant_utilization;
             ++beyond_grip;
@@ -62,7 +66,12 @@ TEST_P(LeanedTurnStability, EveryEigenvalueInTheOpenLeftHalfPlaneAndTheWeaveDamp
             const std::complex<double> l = turn.eigenvalues[i];
             EXPECT_LT(l.real(), 0.0) << where << ": " << l;
             worst = std::max(worst, l.real());
-            if (std::abs(l.imag()) <= 5.0) continue;
+            if (std::abs(l.imag()) <= 0.5) continue;
+            if (std::abs(l.imag()) <= 5.0) {
+              EXPECT_LT(l.real(), -0.3) << where << ": " << l;
+              worst_roll_path = std::max(worst_roll_path, l.real());
+              continue;
+            }
             least_damping = std::min(least_damping, -l.real() / std::abs(l));
             if (share <= 0.8 + 1e-9) {
               EXPECT_LT(l.real(), -0.5) << where << ": " << l;
@@ -81,7 +90,8 @@ TEST_P(LeanedTurnStability, EveryEigenvalueInTheOpenLeftHalfPlaneAndTheWeaveDamp
             << " beyond the grip with the drive force): largest real part " << worst
             << "; steer-roll modes above 5 rad/s: largest real part " << worst_weave
             << " (<= 0.8 of the grip), " << worst_weave_at_cap << " (0.85), least damping ratio "
-            << least_damping << " ]\n";
+            << least_damping << "; roll-path modes (0.5-5 rad/s): largest real part "
+            << worst_roll_path << " ]\n";
 }
 
 // The linearization point is the plant's own steady turn: the closed loop settles where the
