@@ -54,6 +54,7 @@ void require_valid(const RiderParameters& p) {
   check("roll_control.max_steer_rad", p.roll.max_steer_rad, {1 * kDeg, 60 * kDeg});
   check("path_control.preview_time_s", p.path.preview_time_s, {0.0, 3.0});
   check("path_control.min_preview_distance_m", p.path.min_preview_distance_m, {0.0, 50.0});
+  check("path_control.preview_window_s", p.path.preview_window_s, {0.0, 3.0});
   check("path_control.natural_frequency_radps", p.path.natural_frequency_radps, kFrequency);
   check("path_control.damping_ratio", p.path.damping_ratio, kDamping);
   // Routh: the third-order offset loop is stable for integral_rate < 2 zeta omega.
@@ -66,6 +67,7 @@ void require_valid(const RiderParameters& p) {
   check("speed_control.max_acceleration_mps2", p.speed.max_acceleration_mps2, {0.1, 15.0});
   check("speed_control.max_deceleration_mps2", p.speed.max_deceleration_mps2, {0.1, 15.0});
   check("speed_control.front_brake_share", p.speed.front_brake_share, kUnit);
+  check("speed_control.drive_grip_share", p.speed.drive_grip_share, kUnit);
   check("chest_control.stiffness_nmprad", p.chest.stiffness_nmprad, {0.0, 1e5});
   check("chest_control.damping_nmsprad", p.chest.damping_nmsprad, {0.0, 1e4});
   check("chest_control.max_torque_nm", p.chest.max_torque_nm, {0.0, 5000.0});
@@ -141,6 +143,8 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
     p.path.preview_time_s = m.required_double("preview_time_s", {0.0, 3.0});
     p.path.min_preview_distance_m =
         m.optional_double("min_preview_distance_m", p.path.min_preview_distance_m, {0.0, 50.0});
+    p.path.preview_window_s =
+        m.optional_double("preview_window_s", p.path.preview_window_s, {0.0, 3.0});
     p.path.natural_frequency_radps = m.required_double("natural_frequency_radps", kFrequency);
     p.path.damping_ratio = m.required_double("damping_ratio", kDamping);
     p.path.integral_rate_1ps = m.optional_double(
@@ -160,6 +164,8 @@ RiderParameters read_rider_parameters(YamlMap& doc) {
     p.speed.proportional_gain_1ps = m.required_double("proportional_gain_1ps", {0.0, 20.0});
     p.speed.integral_gain_1ps2 = m.required_double("integral_gain_1ps2", {0.0, 20.0});
     p.speed.max_acceleration_mps2 = m.required_double("max_acceleration_mps2", {0.1, 15.0});
+    p.speed.drive_grip_share =
+        m.optional_double("drive_grip_share", p.speed.drive_grip_share, {0.0, 1.0});
     p.speed.max_deceleration_mps2 = m.required_double("max_deceleration_mps2", {0.1, 15.0});
     p.speed.front_brake_share = m.required_double("front_brake_share", kUnit);
     m.finish();

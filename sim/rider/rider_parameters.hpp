@@ -41,6 +41,10 @@ struct RollControlParameters {
 // offset and course error, turned into a desired roll.
 struct PathControlParameters {
   double preview_time_s = 0.5;           // kappa_p is taken u * T_preview ahead
+  // kappa_p is the mean curvature over a window of u * preview_window_s centred on the preview
+  // point (0: the curvature at the point itself). A rider reads the bend ahead as a whole: the
+  // lean is built up across the window instead of being asked for in one step.
+  double preview_window_s = 0.0;
   double min_preview_distance_m = 1.0;   // at very low speed
   double natural_frequency_radps = 0.8;  // lateral-offset loop, well below the roll loop
   double damping_ratio = 0.9;
@@ -58,6 +62,10 @@ struct SpeedControlParameters {
   double max_acceleration_mps2 = 3.0;
   double max_deceleration_mps2 = 7.0;
   double front_brake_share = 0.7;  // share of braking force on the front wheel
+  // Drive as a road rider gives it: at most this share of the rear tyre's grip as the rider
+  // judges it (warning_reaction.lateral_limit_mps2 times the rear's static load, less the lean's
+  // part on the rider's own ellipse), resistance included. 0: no limit but max_acceleration_mps2.
+  double drive_grip_share = 0.0;
 };
 
 // Chest-lean PD: Mrider = -k_c (phi_r - phi_r_cmd) - c_c phi_r_dot.
