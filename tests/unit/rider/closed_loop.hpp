@@ -4,6 +4,8 @@
 // sampling). Shared by the rider tests.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -16,6 +18,22 @@ namespace leanguard::rider::test {
 
 inline constexpr int kClosedLoopSize = model::kStateSize + RiderState::kSize;
 using ClosedLoopVector = Eigen::Matrix<double, kClosedLoopSize, 1>;
+using ClosedLoopMatrix = Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize>;
+
+// Central-difference Jacobian of f: ClosedLoopVector -> ClosedLoopVector, step scaled per
+// component.
+template <class F>
+ClosedLoopMatrix central_difference_jacobian(const F& f, const ClosedLoopVector& z) {
+  ClosedLoopMatrix j;
+  for (int k = 0; k < kClosedLoopSize; ++k) {
+    const double h = 1e-6 * std::max(1.0, std::abs(z[k]));
+    ClosedLoopVector a = z, b = z;
+    a[k] += h;
+    b[k] -= h;
+    j.col(k) = (f(a) - f(b)) / (2.0 * h);
+  }
+  return j;
+}
 
 inline std::string source_path(const std::string& relative) {
   return std::string(LEANGUARD_TEST_SOURCE_DIR) + "/" + relative;
@@ -59,18 +77,9 @@ class ClosedLoop {
     return dz;
   }
 
-  // Central-difference Jacobian, step scaled per component.
-  Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize> jacobian(
-      double t_s, const ClosedLoopVector& z) const {
-    Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize> j;
-    for (int k = 0; k < kClosedLoopSize; ++k) {
-      const double h = 1e-6 * std::max(1.0, std::abs(z[k]));
-      ClosedLoopVector a = z, b = z;
-      a[k] += h;
-      b[k] -= h;
-      j.col(k) = (derivative(t_s, a) - derivative(t_s, b)) / (2.0 * h);
-    }
-    return j;
+  ClosedLoopMatrix jacobian(double t_s, const ClosedLoopVector& z) const {
+    return central_difference_jacobian(
+        [&](const ClosedLoopVector& y) { return derivative(t_s, y); }, z);
   }
 
  private:

@@ -136,14 +136,7 @@ inline LeanedTurn leaned_turn(const model::DipModel& model, const VirtualRider& 
           plant.residual < 1e-8 && std::abs(z[model::kRoll] - plant.state.roll_rad) < 0.05;
       break;
     }
-    Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize> j;
-    for (int k = 0; k < kClosedLoopSize; ++k) {
-      const double h = 1e-6 * std::max(1.0, std::abs(z[k]));
-      ClosedLoopVector p = z, m = z;
-      p[k] += h;
-      m[k] -= h;
-      j.col(k) = (residual(p) - residual(m)) / (2.0 * h);
-    }
+    const ClosedLoopMatrix j = central_difference_jacobian(residual, z);
     // Damped, within 0.01 rad of roll per step, halved until the residual falls: near the cap
     // a full step can land on another branch of steady turns (a saturated tyre, the steer at
     // its clamp), not the one the plant's turn started.
@@ -157,7 +150,7 @@ inline LeanedTurn leaned_turn(const model::DipModel& model, const VirtualRider& 
   }
 
   // Linearization in the turning frame: DF - Omega Dxi.
-  Eigen::Matrix<double, kClosedLoopSize, kClosedLoopSize> jac = loop.jacobian(0.0, z);
+  ClosedLoopMatrix jac = loop.jacobian(0.0, z);
   const double omega = z[model::kYawRate];
   jac(model::kX, model::kY) += omega;
   jac(model::kY, model::kX) -= omega;
