@@ -16,7 +16,9 @@ low:
   reaction_time_s: 3.5        # the early notice: the late rider's 1.5 s and 2 s to spare, so
                               # that even he acts on LOW before MEDIUM's envelope is reached
   deceleration_mps2: 2.5      # gentle, ~0.25 g
-  hazard_utilization: 0.70    # the advice: the bend ridden at 70 % of the grip
+  hazard_utilization: 0.65    # the advice: the bend ridden at 65 % of the grip, so that the
+                              # lean overshoot of a bend's entry (about a tenth more) stays
+                              # below MEDIUM's now trigger (0.75)
 medium:
   utilization: 0.75
   exceedance_time_s: 3.0

@@ -279,17 +279,33 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   // still binds where the vehicle is: from the hazard's start on, its end is kept at least one
   // hold time's distance ahead, so the end the rider is told is never reached while the curve
   // lasts (a rider who holds the advice until its end must not be released inside the bend).
+  // The same holds for the road ahead (the preview's peak: the next bend of an S, the rest of a
+  // bend after a wet patch) where it would ask as much at the speed the rider came with, the one
+  // a released rider goes back to: he would speed up and brake again, or find himself too fast
+  // inside the bend. Utilization grows with the square of the speed (lateral demand u^2 kappa),
+  // so the peak at the present speed is scaled to the entry speed; inside the hazard the end
+  // then reaches at least to that peak, and a hold time's distance ahead.
   if (track.hazard.active) {
     constexpr double kAdviceHoldShare = 0.9;
+    const double hold_utilization = kAdviceHoldShare * config_.thresholds.low.hazard_utilization;
+    const bool usable = preview_usable(a.horizon_status) && a.status == RiskStatus::kOk;
     const double steady = std::max(a.util_equ_front, a.util_equ_rear);
-    const bool binds = preview_usable(a.horizon_status) && a.status == RiskStatus::kOk &&
-                       steady >= kAdviceHoldShare * config_.thresholds.low.hazard_utilization;
-    if (binds && a.s_m >= track.hazard.start_s_m) {
+    const bool inside = a.s_m >= track.hazard.start_s_m;
+    if (usable && inside && steady >= hold_utilization) {
       track.hazard.end_s_m =
           std::max(track.hazard.end_s_m, a.s_m + a.speed_mps * config_.thresholds.hold_s);
-    } else if (a.s_m > track.hazard.end_s_m) {
-      track.hazard = HazardMemory{};
     }
+    // Only while the hazard lasts: past its end the rider has been released, and the preview
+    // (which holds the present acceleration) would read his speeding up as a new peak.
+    const double entry_ratio =
+        a.speed_mps > 0.0 ? std::max(1.0, track.hazard.entry_speed_mps / a.speed_mps) : 1.0;
+    const double peak_at_entry = a.peak_util * entry_ratio * entry_ratio;
+    if (usable && inside && a.s_m <= track.hazard.end_s_m && peak_at_entry >= hold_utilization) {
+      track.hazard.end_s_m =
+          std::max(track.hazard.end_s_m,
+                   a.s_m + std::max(a.peak_distance_m, a.speed_mps * config_.thresholds.hold_s));
+    }
+    if (a.s_m > track.hazard.end_s_m) track.hazard = HazardMemory{};
   }
 
   // A rider already braking hard enough for the hazard is not escalated by the envelopes: the
@@ -358,7 +374,8 @@ void Arbiter::remember_hazard(Track& track, const Assessment& a, Level envelope_
   if (!h.active) {
     // A hazard becomes the warning's once a level's envelope asks for action on it.
     if (rank(envelope_level) < rank(Level::kLow)) return;
-    h = {true, a.hazard_start_s_m, a.hazard_end_s_m, a.hazard_binding_s_m, a.hazard_safe_speed_mps};
+    h = {true,          a.hazard_start_s_m,      a.hazard_end_s_m,
+         a.hazard_binding_s_m, a.hazard_safe_speed_mps, a.speed_mps};
     return;
   }
   // The same hazard seen again (its stretch shrinks as the rider slows), or another one that
@@ -367,6 +384,7 @@ void Arbiter::remember_hazard(Track& track, const Assessment& a, Level envelope_
   if (!overlaps && rank(envelope_level) < rank(Level::kLow)) return;
   h.start_s_m = std::min(h.start_s_m, a.hazard_start_s_m);
   h.end_s_m = std::max(h.end_s_m, a.hazard_end_s_m);
+  h.entry_speed_mps = std::max(h.entry_speed_mps, a.speed_mps);
   if (a.hazard_safe_speed_mps < h.safe_speed_mps) {
     h.safe_speed_mps = a.hazard_safe_speed_mps;
     h.binding_s_m = a.hazard_binding_s_m;

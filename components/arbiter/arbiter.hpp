@@ -48,7 +48,7 @@ struct LevelThresholds {
 };
 
 struct Thresholds {
-  LevelThresholds low{0.60, 5.0, 2.5, 2.5, 0.70};
+  LevelThresholds low{0.60, 5.0, 2.5, 2.5, 0.65};
   LevelThresholds medium{0.75, 3.0, 1.5, 3.5, 0.85};
   LevelThresholds strong{0.90, 1.5, 1.0, 5.0, 1.0};
   // Share of the longitudinal grip left at the lateral demand that the envelopes' rider uses
@@ -139,6 +139,8 @@ class Arbiter {
   struct HazardMemory {
     bool active = false;
     double start_s_m = 0.0, end_s_m = 0.0, binding_s_m = 0.0, safe_speed_mps = 0.0;
+    double entry_speed_mps = 0.0;  // the speed when the hazard was taken: what a released
+                                   // rider goes back to
   };
   struct Track {
     Warning warning;

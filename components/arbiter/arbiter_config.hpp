@@ -8,7 +8,7 @@
 // risk_estimator reads the same file for the envelopes (reaction_time_s, deceleration_mps2,
 // hazard_utilization, ellipse_share), so that one file defines each level:
 //   low:    {utilization: 0.60, exceedance_time_s: 5.0,
-//            reaction_time_s: 3.5, deceleration_mps2: 2.5, hazard_utilization: 0.70}
+//            reaction_time_s: 3.5, deceleration_mps2: 2.5, hazard_utilization: 0.65}
 //   medium: {utilization: 0.75, exceedance_time_s: 3.0,
 //            reaction_time_s: 2.5, deceleration_mps2: 3.5, hazard_utilization: 0.85}
 //   strong: {utilization: 0.90, exceedance_time_s: 1.5,

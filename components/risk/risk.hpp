@@ -228,7 +228,7 @@ struct AdviceOptions {
   // The LOW level's hazard_utilization is also the advice's: its stretches are the hazards and
   // its v_safe the recommended speed. Levels must be concentric: reaction times not rising,
   // decelerations and hazard utilizations not falling from LOW to STRONG.
-  EnvelopeLevel low{2.5, 2.5, 0.70};
+  EnvelopeLevel low{2.5, 2.5, 0.65};
   EnvelopeLevel medium{1.5, 3.5, 0.85};
   EnvelopeLevel strong{1.0, 5.0, 1.0};
   // Fraction of the longitudinal grip left by the lateral demand that a braking rider uses:

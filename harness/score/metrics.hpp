@@ -42,9 +42,12 @@ struct RunMetrics {
   // hazards the warnings named (hazard_start_s_m of decisions with a recommendation, 1 m apart).
   int level_changes = 0;
   int hazards_named = 0;
+  // Warning episodes (LOW to STRONG without a NONE between) that named no hazard: the measured
+  // state's warnings, each a hazard of its own for the changes per hazard.
+  int episodes_without_hazard = 0;
   // Brake-release cycles (docs/score.md): braking below -brake for at least hold, then
-  // accelerating above +accel for at least hold, while the speed is below the profile's and the
-  // vehicle has not yet passed the last hazard.
+  // accelerating above +accel for at least hold, then braking again, all before the speed is
+  // back at the profile's.
   int brake_release_cycles = 0;
   // Decisions shown to the rider (a recommendation, or level LOW-STRONG) whose recommended speed
   // is above the road's speed limit at the vehicle.
@@ -60,9 +63,8 @@ struct CycleDefinition {
   double speed_margin_mps = 0.5;  // "below the profile": more than this below it
 };
 
-// profile_speed_mps: the scenario's constant speed; hazard_end_s_m: past it, accelerating back to
-// the profile is the reaction's end, not a cycle (NaN: every cycle counts).
+// profile_speed_mps: the scenario's constant speed; back at it, a reaction is over.
 RunMetrics run_metrics(const std::vector<Sample>& samples, double profile_speed_mps,
-                       double hazard_end_s_m, const CycleDefinition& cycles = {});
+                       const CycleDefinition& cycles = {});
 
 }  // namespace leanguard::score

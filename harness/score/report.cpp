@@ -77,7 +77,8 @@ double medium_lead_s(const RideOutcome& r) {
   return r.open.loss_time_s - r.open.first_medium_s;
 }
 double changes_per_hazard(const RideOutcome& r) {
-  return static_cast<double>(r.closed.level_changes) / std::max(1, r.closed.hazards_named);
+  return static_cast<double>(r.closed.level_changes) /
+         std::max(1, r.closed.hazards_named + r.closed.episodes_without_hazard);
 }
 
 std::string unsavable_reason(const RideOutcome& r, const SavabilityLimits& limits) {

@@ -84,13 +84,7 @@ score::RunMetrics run_one(const score::RideSpec& spec, const fs::path& ride_dir,
       s.hazard_start_s_m = w->hazard_start_s_m();
     }
   }
-  // Past the hazard (the later of the true and the map's; the road feature's end where the ride
-  // is at neither's limit), accelerating back to the profile ends a reaction, not a cycle.
-  const score::Hazard& h = spec.true_hazard.found ? spec.true_hazard : spec.map_hazard;
-  const double hazard_end =
-      h.found ? std::max(h.end_s_m, spec.map_hazard.found ? spec.map_hazard.end_s_m : h.end_s_m)
-              : spec.feature_end_s_m;
-  score::RunMetrics m = score::run_metrics(samples, spec.speed_mps, hazard_end);
+  score::RunMetrics m = score::run_metrics(samples, spec.speed_mps);
   if (result.run.first_event) {
     m.loss_of_control = true;
     m.loss_kind = integrator::kind_name(result.run.first_event->kind);

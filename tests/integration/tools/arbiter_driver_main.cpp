@@ -60,8 +60,8 @@ arbiter::Assessment scripted(std::uint32_t vehicle, std::uint64_t k) {
   a.exceedance_ahead = ahead_s < 6.0;
   a.exceed_time_s = a.exceedance_ahead ? ahead_s : 0.0;
   a.exceed_distance_m = a.exceedance_ahead ? 18.0 * ahead_s : 0.0;
-  a.peak_util = 0.7 + 0.3 * std::cos(0.7 * phase);
-  a.peak_distance_m = 60.0 + 40.0 * std::sin(phase);
+  a.peak_util = 0.3 + 0.3 * std::cos(0.7 * phase);
+  a.peak_distance_m = 6.0 + 5.0 * std::sin(phase);  // a near peak: the hazards still end
   a.safe_speed_mps = 15.0 + 5.0 * std::cos(phase);
   a.required_decel_mps2 = std::max(0.0, 3.0 * std::sin(1.7 * phase) + 1.0);
   // Moving at 20 m/s past a 30 m hazard every 200 m of road (seen when its envelopes ask, so

@@ -86,6 +86,10 @@ TEST(ArbiterConfig, ShippedThresholds) {
   EXPECT_LT(t.strong.hazard_utilization, 1.0);
   EXPECT_GE(t.medium.reaction_time_s, t.strong.reaction_time_s);
   EXPECT_GE(t.low.reaction_time_s, t.medium.reaction_time_s);
+  // A rider who rides the advice overshoots it on a bend's entry (the lean lags the curvature,
+  // then passes it: about a tenth more utilization for a while); that must not reach MEDIUM's
+  // now trigger, or the warning would rise on a rider doing what he was told.
+  EXPECT_LE(t.low.hazard_utilization * 1.1, t.medium.utilization);
   // The library's built-in defaults agree where the file keeps the contract's suggestions.
   const Thresholds d;
   EXPECT_EQ(d.low.utilization, t.low.utilization);

@@ -23,12 +23,24 @@ double envelope(double v, double d, double t, double a) {
   return std::max(u, v);
 }
 
+struct Arc {
+  double start_s_m, end_s_m;
+};
+
 struct World {
   double start_s_m = 200.0, end_s_m = 260.0;
-  // v_safe of the arc at each level's hazard utilization (LOW's is the advice).
+  // A second arc at the same v_safe (the other bend of an S), if second.start_s_m >= 0.
+  Arc second{-1.0, -1.0};
+  // v_safe of the arcs at each level's hazard utilization (LOW's is the advice).
   double v_low = 20.0, v_medium = 22.0, v_strong = 24.0;
   double window_m = 150.0;  // the preview length
   Thresholds levels;
+
+  std::vector<Arc> arcs() const {
+    std::vector<Arc> out{{start_s_m, end_s_m}};
+    if (second.start_s_m >= 0.0) out.push_back(second);
+    return out;
+  }
 
   Assessment assess(std::uint64_t seq, double s, double u, double ax) const {
     Assessment a;
@@ -39,16 +51,25 @@ struct World {
     a.speed_mps = u;
     a.ax_mps2 = ax;
     a.phi_equ_rad = 0.3;
-    const bool inside = s >= start_s_m && s <= end_s_m;
-    // Steady point mass: utilization grows with u^2 and is 0.7 at v_low.
-    const double util = inside ? 0.7 * (u / v_low) * (u / v_low) : 0.1;
+    // Steady point mass: utilization grows with u^2 and is the advice's at v_low.
+    const double arc_util = levels.low.hazard_utilization * (u / v_low) * (u / v_low);
+    bool inside = false;
+    for (const Arc& arc : arcs()) inside = inside || (s >= arc.start_s_m && s <= arc.end_s_m);
+    const double util = inside ? arc_util : 0.1;
     a.util_equ_front = a.util_equ_rear = a.util_now_front = a.util_now_rear = util;
-    const bool visible = start_s_m - s <= window_m && s <= end_s_m;
-    if (visible && u > v_low) {
+    for (const Arc& arc : arcs()) {
+      const bool visible = arc.start_s_m - s <= window_m && s <= arc.end_s_m;
+      if (!visible) continue;
+      // The preview's peak (ax ~ 0 here): the nearest arc in the window.
+      if (a.peak_util < arc_util) {
+        a.peak_util = arc_util;
+        a.peak_distance_m = std::max(0.0, arc.start_s_m - s);
+      }
+      if (u <= v_low || a.hazard_ahead) continue;
       a.hazard_ahead = true;
-      a.hazard_start_s_m = std::max(start_s_m, std::ceil(s));
+      a.hazard_start_s_m = std::max(arc.start_s_m, std::ceil(s));
       a.hazard_binding_s_m = a.hazard_start_s_m;
-      a.hazard_end_s_m = std::min(end_s_m, std::floor(s + window_m));  // the preview's end
+      a.hazard_end_s_m = std::min(arc.end_s_m, std::floor(s + window_m));  // the preview's end
       a.hazard_safe_speed_mps = v_low;
       const double d = a.hazard_start_s_m - s;
       const auto level = [&](const LevelThresholds& l, double v) {
@@ -307,6 +328,41 @@ TEST(ArbiterRide, TheAdviceCoversAShrinkingStretchAndAFurtherHazard) {
   a.hazard_ahead = false;
   w = arbiter.decide(a, 0.05);
   EXPECT_FALSE(w.has_recommendation);
+}
+
+// An S: a second bend at the same safe speed 40 m after the first. At the advised speed neither
+// is a hazard any more when the rider reaches the gap, but the preview's peak (the second bend)
+// asks the advice's utilization: the advice is held through both, so the rider brakes once and
+// never speeds up between them. With the second bend beyond the preview from the first's end,
+// the rider is released between the two.
+TEST(ArbiterRide, TheAdviceIsHeldThroughBothBendsOfAnS) {
+  World world;
+  world.second = {300.0, 360.0};
+  Rider rider;
+  const RideLog log = ride(world, rider, 25.0);
+  EXPECT_EQ(log.braking_phases, 1);
+  EXPECT_EQ(log.level_changes, 2);  // NONE -> LOW, then LOW -> NONE past the second bend
+  const auto first = static_cast<std::size_t>(
+      std::find(log.levels.begin(), log.levels.end(), Level::kLow) - log.levels.begin());
+  ASSERT_LT(first, log.levels.size());
+  for (std::size_t i = first; i < log.s.size() && log.s[i] <= world.second.end_s_m; ++i) {
+    ASSERT_TRUE(log.warnings[i].has_recommendation) << "s " << log.s[i];
+    if (log.s[i] >= world.start_s_m) {
+      EXPECT_LE(log.u[i], world.v_low + 1e-9) << "s " << log.s[i];
+    }
+  }
+
+  World far = world;
+  far.second = {world.end_s_m + far.window_m + 200.0, world.end_s_m + far.window_m + 260.0};
+  const RideLog apart = ride(far, rider, 40.0);
+  bool released_between = false;
+  for (std::size_t i = 0; i < apart.s.size(); ++i) {
+    if (apart.s[i] > world.end_s_m + 30.0 && apart.s[i] < far.second.start_s_m - far.window_m) {
+      released_between = released_between || !apart.warnings[i].has_recommendation;
+    }
+  }
+  EXPECT_TRUE(released_between);
+  EXPECT_EQ(apart.braking_phases, 2);
 }
 
 }  // namespace

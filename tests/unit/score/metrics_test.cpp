@@ -39,7 +39,7 @@ TEST(RunMetrics, LevelChangesAndFirstTimes) {
   set(v, 3.0, 4.0, [](sc::Sample& s) { s.level = 3; });
   set(v, 4.0, 5.0, [](sc::Sample& s) { s.level = 2; });
   // NONE -> LOW -> STRONG -> MEDIUM -> NONE: four changes.
-  const sc::RunMetrics m = sc::run_metrics(v, 20.0, std::nan(""));
+  const sc::RunMetrics m = sc::run_metrics(v, 20.0);
   EXPECT_EQ(m.level_changes, 4);
   EXPECT_EQ(m.max_level, 3);
   EXPECT_NEAR(m.first_low_s, 2.0, 1e-9);
@@ -56,7 +56,7 @@ TEST(RunMetrics, UndecidedSamplesChangeNothing) {
     s.has_warning = false;
     s.level = 0;
   });
-  EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).level_changes, 2);
+  EXPECT_EQ(sc::run_metrics(v, 20.0).level_changes, 2);
 }
 
 TEST(RunMetrics, HazardsNamedOneMetreApart) {
@@ -76,13 +76,28 @@ TEST(RunMetrics, HazardsNamedOneMetreApart) {
     s.has_recommendation = true;
     s.hazard_start_s_m = 260.0;
   });
-  EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).hazards_named, 2);
+  EXPECT_EQ(sc::run_metrics(v, 20.0).hazards_named, 2);
+}
+
+TEST(RunMetrics, HazardlessEpisodesCountAsHazards) {
+  auto v = ride(10.0);
+  // Three warning episodes: the first and the last name no hazard, the second does.
+  set(v, 1.0, 2.0, [](sc::Sample& s) { s.level = 1; });
+  set(v, 3.0, 4.0, [](sc::Sample& s) {
+    s.level = 1;
+    s.has_recommendation = true;
+    s.hazard_start_s_m = 100.0;
+  });
+  set(v, 4.0, 5.0, [](sc::Sample& s) { s.level = 2; });  // still the named episode
+  set(v, 9.0, 10.1, [](sc::Sample& s) { s.level = 2; });  // runs to the end of the ride
+  const sc::RunMetrics m = sc::run_metrics(v, 20.0);
+  EXPECT_EQ(m.hazards_named, 1);
+  EXPECT_EQ(m.episodes_without_hazard, 2);
+  EXPECT_EQ(m.level_changes, 6);
 }
 
 TEST(RunMetrics, BrakeReleaseCycles) {
   auto v = ride(20.0);
-  // Two cycles before the hazard's end (s 300 m at t 15 s): brake, then accelerate while below
-  // the profile; a third brake-accelerate after the hazard's end is the reaction's end.
   const auto brake = [](sc::Sample& s) {
     s.ax_mps2 = -3.0;
     s.speed_mps = 15.0;
@@ -91,21 +106,36 @@ TEST(RunMetrics, BrakeReleaseCycles) {
     s.ax_mps2 = 2.0;
     s.speed_mps = 15.0;
   };
+  const auto slow = [](sc::Sample& s) { s.speed_mps = 15.0; };
+  // Below the profile from 1 s to 9 s: brake, accelerate, brake, accelerate, brake: two cycles.
+  set(v, 1.0, 9.0, slow);
   set(v, 1.0, 2.0, brake);
   set(v, 2.0, 3.0, accel);
   set(v, 4.0, 5.0, brake);
   set(v, 5.0, 6.0, accel);
-  set(v, 15.0, 16.0, brake);
-  set(v, 16.0, 17.0, accel);
+  set(v, 7.0, 8.0, brake);
+  // Back at the profile from 9 s: then brake, accelerate and brake again only after the profile's
+  // speed was reached in between (12-13 s): no cycle.
+  set(v, 10.0, 11.0, brake);
+  set(v, 11.0, 12.0, accel);
+  set(v, 13.0, 14.0, brake);
+  // Braking and accelerating out once is a reaction, not a cycle.
+  set(v, 14.0, 16.0, slow);
+  set(v, 14.0, 15.0, accel);
   // Ripple shorter than hold_s (0.2 s) is no stretch.
-  set(v, 8.0, 8.1, brake);
-  set(v, 8.1, 8.2, accel);
-  EXPECT_EQ(sc::run_metrics(v, 20.0, 300.0).brake_release_cycles, 2);
-  // Without a hazard every cycle counts, the ripple still not.
-  EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).brake_release_cycles, 3);
+  set(v, 16.0, 18.0, slow);
+  set(v, 16.0, 16.1, accel);
+  set(v, 16.1, 16.2, brake);
+  set(v, 16.2, 16.3, accel);
+  set(v, 16.3, 16.4, brake);
+  EXPECT_EQ(sc::run_metrics(v, 20.0).brake_release_cycles, 2);
+  // The same with the speed held below the profile throughout: the braking at 13 s closes a
+  // third (released at 11-12 s; 10 s follows 7-8 s with no release between).
+  set(v, 0.0, 20.1, slow);
+  EXPECT_EQ(sc::run_metrics(v, 20.0).brake_release_cycles, 3);
   // Accelerating at the profile's speed is not a release.
-  set(v, 0.0, 20.0, [](sc::Sample& s) { s.speed_mps = 20.0; });
-  EXPECT_EQ(sc::run_metrics(v, 20.0, std::nan("")).brake_release_cycles, 0);
+  set(v, 0.0, 20.1, [](sc::Sample& s) { s.speed_mps = 20.0; });
+  EXPECT_EQ(sc::run_metrics(v, 20.0).brake_release_cycles, 0);
 }
 
 TEST(RunMetrics, RecommendedAboveLimitAndPeaks) {
@@ -122,7 +152,7 @@ TEST(RunMetrics, RecommendedAboveLimitAndPeaks) {
     s.utilization = 0.91;
     s.speed_mps = 12.0;
   });
-  const sc::RunMetrics m = sc::run_metrics(v, 20.0, std::nan(""));
+  const sc::RunMetrics m = sc::run_metrics(v, 20.0);
   EXPECT_EQ(m.recommended_above_limit, 50);
   EXPECT_NEAR(m.max_recommended_over_limit_mps, 8.3, 1e-9);
   EXPECT_DOUBLE_EQ(m.peak_utilization, 0.91);
