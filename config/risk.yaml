@@ -13,8 +13,8 @@
 low:
   utilization: 0.60
   exceedance_time_s: 5.0
-  reaction_time_s: 3.5        # the early notice: the late rider's 1.5 s and 2 s to spare, so
-                              # that even he acts on LOW before MEDIUM's envelope is reached
+  reaction_time_s: 4.0        # the early notice: MEDIUM's 2.5 s plus the late rider's 1.5 s,
+                              # so that even he is braking before MEDIUM's envelope is reached
   deceleration_mps2: 2.5      # gentle, ~0.25 g
   hazard_utilization: 0.65    # the advice: the bend ridden at 65 % of the grip, so that the
                               # lean overshoot of a bend's entry (about a tenth more) stays
@@ -31,8 +31,8 @@ strong:
   reaction_time_s: 2.5        # as MEDIUM's: the last call still leaves the late rider 1 s to
                               # spare before firm braking must begin
   deceleration_mps2: 5.0      # firm braking, ~0.5 g
-  hazard_utilization: 0.95    # just inside the grip: at 1.0 a bend ridden exactly at its limit
-                              # would never be a hazard, yet it slides
+  hazard_utilization: 0.90    # inside the grip by the lean overshoot of a bend's entry (about
+                              # a tenth): a bend ridden at 0.9-1.0 of its grip slides on entry
 # Braking while leaned: the envelopes' rider uses at most this share of the longitudinal grip the
 # lateral demand leaves, a_c = min(deceleration_mps2, ellipse_share g mu_x sqrt(1 - l^2)).
 ellipse_share: 0.7

@@ -34,18 +34,20 @@ void to_message(const HorizonResult& h, const msg::VehicleState& state, msg::Roa
   out.road_length_m(h.road_length_m);
   auto& samples = out.samples();
   samples.resize(h.horizon.samples.size());  // keeps its capacity between horizons
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const road::HorizonSample& in = h.horizon.samples[i];
-    msg::HorizonSample& o = samples[i];
-    o.curvature_1pm(in.curvature_1pm);
-    o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
-    o.bank_rad(in.bank_rad);
-    o.grade_rad(in.grade_rad);
-    o.mu_x_map(in.mu_x);
-    o.mu_y_map(in.mu_y);
-    o.speed_limit_mps(in.speed_limit_mps);
-    o.road_width_m(in.width_m);
-  }
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = to_message(h.horizon.samples[i]);
+}
+
+msg::HorizonSample to_message(const road::HorizonSample& in) {
+  msg::HorizonSample o;
+  o.curvature_1pm(in.curvature_1pm);
+  o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
+  o.bank_rad(in.bank_rad);
+  o.grade_rad(in.grade_rad);
+  o.mu_x_map(in.mu_x);
+  o.mu_y_map(in.mu_y);
+  o.speed_limit_mps(in.speed_limit_mps);
+  o.road_width_m(in.width_m);
+  return o;
 }
 
 }  // namespace leanguard::road_map

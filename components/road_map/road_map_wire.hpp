@@ -21,5 +21,7 @@ void to_message(const PositionResult& position, const msg::VehicleState& state,
 // Reuses `out`'s sample storage between horizons.
 void to_message(const HorizonResult& horizon, const msg::VehicleState& state,
                 msg::RoadHorizon& out);
+// One grid sample as the wire carries it.
+msg::HorizonSample to_message(const road::HorizonSample& sample);
 
 }  // namespace leanguard::road_map

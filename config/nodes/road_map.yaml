@@ -11,5 +11,5 @@ horizon_length_m: 300.0
 # Reach at speed (docs/road_map.md): each horizon keeps at least the stopping distance of a rider
 # reacting after this time and braking at this deceleration ahead of the vehicle. The LOW level's
 # envelope (config/risk.yaml: low.reaction_time_s, low.deceleration_mps2) must fit inside it.
-horizon_reach_reaction_time_s: 3.5
+horizon_reach_reaction_time_s: 4.0
 horizon_reach_deceleration_mps2: 2.5

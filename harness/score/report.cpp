@@ -119,6 +119,7 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   int late_map_visible = 0, strong_met_map_visible = 0;
   int warned_rides = 0, over_two = 0, cycles = 0, cycling_rides = 0, above_limit = 0;
   double max_cph = kNaN;
+  double max_cph_kept = kNaN;  // of the rides the closed loop ends without a loss of control
   std::vector<double> strong_leads, medium_leads, all_strong, cph;
   for (const RideOutcome& r : rides) {
     ++total;
@@ -156,6 +157,9 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
       const double c = changes_per_hazard(r);
       cph.push_back(c);
       max_cph = std::isnan(max_cph) ? c : std::max(max_cph, c);
+      if (!r.closed.loss_of_control) {
+        max_cph_kept = std::isnan(max_cph_kept) ? c : std::max(max_cph_kept, c);
+      }
       if (c > 2.0) ++over_two;
     }
     cycles += r.closed.brake_release_cycles;
@@ -200,6 +204,8 @@ Score compute_score(const Suite& suite, const std::vector<RideOutcome>& rides) {
   add("calm_rides", n_calm, "safe rides with open-loop peak utilization <= 0.55");
   add("safe_low_rate_055", fraction(calm_low, n_calm), "calm rides with LOW or above");
   add("max_changes_per_hazard", max_cph, "closed loop: most level changes per named hazard");
+  add("max_changes_per_hazard_kept", max_cph_kept,
+      "the same, of the rides the closed loop ends without a loss of control");
   double cph_sum = 0.0;
   for (double c : cph) cph_sum += c;
   add("mean_changes_per_hazard", warned_rides ? cph_sum / warned_rides : kNaN,

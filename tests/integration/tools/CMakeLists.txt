@@ -6,4 +6,5 @@ leanguard_executable(recorded_states_check SOURCES recorded_states_check_main.cp
 # What the node drivers share (health after a run, waits, percentiles, the road's horizon on
 # the wire).
 leanguard_library(leanguard_driver_support SOURCES driver_support.cpp
-  PUBLIC_DEPS leanguard_dds leanguard_road leanguard_wire)
+  PUBLIC_DEPS leanguard_dds leanguard_road leanguard_wire
+  PRIVATE_DEPS leanguard_road_map)

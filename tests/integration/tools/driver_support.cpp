@@ -6,6 +6,8 @@
 #include <string>
 #include <thread>
 
+#include "components/road_map/road_map_wire.hpp"
+
 namespace leanguard::testing {
 
 std::optional<msg::ComponentHealth> health_after(dds::Reader<msg::ComponentHealth>& health,
@@ -43,16 +45,7 @@ void print_latency(std::string_view tool, std::string_view answer, const std::ve
 }
 
 msg::HorizonSample to_wire(const road::HorizonSample& in) {
-  msg::HorizonSample o;
-  o.curvature_1pm(in.curvature_1pm);
-  o.dcurvature_1pm2(in.dcurvature_ds_1pm2);
-  o.bank_rad(in.bank_rad);
-  o.grade_rad(in.grade_rad);
-  o.mu_x_map(in.mu_x);
-  o.mu_y_map(in.mu_y);
-  o.speed_limit_mps(in.speed_limit_mps);
-  o.road_width_m(in.width_m);
-  return o;
+  return road_map::to_message(in);
 }
 
 msg::RoadHorizon to_wire(std::uint32_t vehicle, std::uint64_t horizon_seq, const road::Horizon& h,

@@ -86,10 +86,19 @@ TEST(ArbiterConfig, ShippedThresholds) {
   EXPECT_LT(t.strong.hazard_utilization, 1.0);
   EXPECT_GE(t.medium.reaction_time_s, t.strong.reaction_time_s);
   EXPECT_GE(t.low.reaction_time_s, t.medium.reaction_time_s);
+  // LOW comes at least the slowest rider's reaction time before MEDIUM's envelope is crossed
+  // (the gap is t_low - t_medium + (u^2 - v^2) (1 / (2 a_low) - 1 / (2 a_medium)) / u, and the
+  // second term is >= 0 with LOW's gentler deceleration): a rider acting on LOW is braking
+  // before MEDIUM would be shown.
+  EXPECT_GE(t.low.reaction_time_s - t.medium.reaction_time_s, slowest);
+  EXPECT_LE(t.low.deceleration_mps2, t.medium.deceleration_mps2);
   // A rider who rides the advice overshoots it on a bend's entry (the lean lags the curvature,
   // then passes it: about a tenth more utilization for a while); that must not reach MEDIUM's
   // now trigger, or the warning would rise on a rider doing what he was told.
   EXPECT_LE(t.low.hazard_utilization * 1.1, t.medium.utilization);
+  // The same overshoot on a bend ridden at STRONG's aim must stay inside the grip, or STRONG
+  // would come after the point where the tyres let go.
+  EXPECT_LE(t.strong.hazard_utilization * 1.1, 1.0);
   // The library's built-in defaults agree where the file keeps the contract's suggestions.
   const Thresholds d;
   EXPECT_EQ(d.low.utilization, t.low.utilization);

@@ -4,4 +4,3 @@ leanguard_gtest(score_tests
   SOURCES suite_test.cpp metrics_test.cpp report_test.cpp
   DEPS leanguard_score
   LABELS score TIMEOUT 300)
-target_compile_definitions(score_tests PRIVATE LEANGUARD_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -45,6 +45,8 @@ TEST(Score, ClassesLeadsAndSavedFractions) {
   rides[1].open.first_strong_s = 7.5;
   rides[1].closed = loss(9.5);
   rides[1].closed.max_level = 3;
+  rides[1].closed.level_changes = 4;  // NONE LOW MEDIUM STRONG MEDIUM, then the loss
+  rides[1].closed.hazards_named = 1;
   // 2: average, dangerous at 2 s: no warning could save it.
   rides[2].open = loss(2.0);
   rides[2].closed = loss(2.0);
@@ -79,7 +81,8 @@ TEST(Score, ClassesLeadsAndSavedFractions) {
   EXPECT_DOUBLE_EQ(value("safe_false_alarm_rate"), 0.5);
   EXPECT_DOUBLE_EQ(value("safe_low_rate"), 1.0);
   EXPECT_DOUBLE_EQ(value("safe_low_rate_055"), 1.0);  // ride 3 only is calm
-  EXPECT_DOUBLE_EQ(value("max_changes_per_hazard"), 3.0);
+  EXPECT_DOUBLE_EQ(value("max_changes_per_hazard"), 4.0);
+  EXPECT_DOUBLE_EQ(value("max_changes_per_hazard_kept"), 3.0);  // ride 1 ends in a loss
 
   // Floors: one passes, one fails, an unmeasured figure fails.
   std::vector<sc::Floor> floors = {{"saved_fraction_savable_average", 0.9, std::nullopt, "f:1:1"},
