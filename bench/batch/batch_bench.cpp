@@ -1,4 +1,4 @@
-// Batch real-time factor (issue 4): the default scenario (60 s, 200 Hz output) with CVODE and with
+// Batch real-time factor: the default scenario (60 s, 200 Hz output) with CVODE and with
 // the fixed-step RK4 baseline, both against a tight CVODE reference (rtol 1e-10). Prints
 // simulated seconds per wall second, the largest roll deviation from the reference (accuracy
 // requirement: 0.05 deg), the solver work per output interval, and the CVODE / RK4 speed ratio

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # latency_bench.sh [--seconds S] [--reps N] [--rate HZ] [--out DIR] [--no-hops] [--with-recorder]
 #                  [--bare-topology pipeline|chain]
-# End-to-end latency (issue 6): the plant's publication of a VehicleState to the
+# End-to-end latency: the plant's publication of a VehicleState to the
 # warning_arbiter's decision for it, LeanGuard's four processes run the way users run them
 # (launch_scripts/run_scenario.sh --mode realtime --arbiter-latency-log --no-recorder, the
 # default scenario cut to S seconds at HZ), beside the same three hops made by bare Fast DDS

@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   std::printf("brute-force scan baseline (0.05 deg grid): median %.0f us, p99 %.0f us (%zu runs)\n",
               s.median_us, s.p99_us, slow.size());
   std::printf("speed-up against the baseline: %.0fx (median)\n", s.median_us / f.median_us);
-  constexpr double kTargetMedian_us = 50.0;  // issue 5: > 100 vehicles at 200 Hz per core
+  constexpr double kTargetMedian_us = 50.0;  // > 100 vehicles at 200 Hz per core
   std::printf("target: median <= %.0f us -> %s; vehicles served at 200 Hz by one core: %.0f\n",
               kTargetMedian_us, f.median_us <= kTargetMedian_us ? "met" : "NOT MET",
               1e6 / (200.0 * f.median_us));

@@ -4,7 +4,7 @@
 // by sequence number (either may come first), picks the horizon the position names and calls
 // the risk library. Plain value types in and out, so that the node main, the unit tests and the
 // batch runner all drive the same code and a lockstep run through the processes gives the same
-// bits as the batch run (issue 6 item 6).
+// bits as the batch run.
 //
 // Determinism: an assessment depends only on (state k, position k, the horizon whose
 // horizon_seq position k names), never on the order in which the three topics were taken.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Determinism (issue 6 item 6): for every scenario in config/scenarios/ (top level *.yaml), the
+# Determinism: for every scenario in config/scenarios/ (top level *.yaml), the
 # lockstep run through the four processes (launch_scripts/run_scenario.sh, merged trace.csv)
 # gives the batch runner's (launch_scripts/run_batch.sh) risk and warning columns byte for byte.
 # Columns are compared by name (trace_merge --print-risk-warning-columns: wire::risk_column_names()

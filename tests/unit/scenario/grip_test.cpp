@@ -1,4 +1,4 @@
-// Grip (issue 4): a ride that asks more lateral adhesion than the road gives ends in a slide
+// Grip: a ride that asks more lateral adhesion than the road gives ends in a slide
 // at the moment an independent prediction says; the same ride with enough grip has no event.
 // The predictions are closed forms written here from docs/model.md sections 4-5 (quasi-static
 // Newton's laws on the whole vehicle, friction ellipse, the slide detector's definition), not
