@@ -26,7 +26,8 @@ std::string default_profiles_file() {
 
 NodeCommandLine::NodeCommandLine(std::string program, std::string description,
                                  std::string default_config)
-    : app_(std::move(description), std::move(program)) {
+    : app_(std::move(description), program) {
+  options_.program = std::move(program);
   if (const char* domain = std::getenv("LEANGUARD_DOMAIN"); domain && *domain) {
     // Validated like the flag: a bad environment value is a bad flag, not a silent 0.
     app_.add_option("--domain", options_.domain_id, "DDS domain id (env LEANGUARD_DOMAIN)")

@@ -21,9 +21,10 @@ struct NodeOptions {
   std::string dds_profile = "localhost";
   TimingMode mode = TimingMode::kRealtime;
   std::string log_level = "info";
+  std::string program;  // the process's name, which names its participant
 
   ParticipantConfig participant_config() const {
-    return {domain_id, dds_profiles_file, dds_profile, mode};
+    return {domain_id, dds_profiles_file, dds_profile, mode, "leanguard/" + program};
   }
 };
 

@@ -61,9 +61,9 @@ Participant::Participant(const ParticipantConfig& config,
     for (const auto& problem : problems) text += "\n  - it " + problem;
     throw SetupError(text);
   }
-  participant_ = factory->create_participant_with_profile(
-      static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), config.profile_name,
-      listener);
+  if (!config.participant_name.empty()) qos.name(config.participant_name);
+  participant_ = factory->create_participant(
+      static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), qos, listener);
   if (participant_ == nullptr) {
     throw SetupError(config.profiles_file +
                      ": Fast DDS could not create a participant from profile '" +

@@ -23,6 +23,9 @@ struct ParticipantConfig {
   std::string profiles_file;                // Fast DDS XML with LeanGuard's profiles
   std::string profile_name = "localhost";   // participant profile in that file
   TimingMode mode = TimingMode::kRealtime;  // picks the per-sample topics' QoS profiles
+  // The participant's name as discovery shows it to other participants and tools; empty: the
+  // profile's <name>. Nodes use "leanguard/<program>" so that tools can tell them apart.
+  std::string participant_name;
 };
 
 // Loads the profiles file into Fast DDS, after checking that it exists and is well-formed XML

@@ -1,6 +1,16 @@
 // A participant is created only from an existing, well-formed, known and compliant profile;
-// every refusal names the file (and, for broken XML, the line).
+// every refusal names the file (and, for broken XML, the line). Discovery shows the name a
+// participant was given.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include "components/common/dds/participant.hpp"
 #include "tests/unit/dds/dds_test_support.hpp"
@@ -84,4 +94,47 @@ TEST(Participant, DomainOutOfRangeIsRefused) {
   auto config = leanguard::testing::localhost_config();
   config.domain_id = 233;
   EXPECT_NE(setup_error(config).find("233"), std::string::npos);
+}
+
+namespace {
+
+// Records the names of the participants discovery reports.
+class NameRecorder : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    std::lock_guard lock(mutex_);
+    names_.insert(info.info.m_participantName.to_string());
+  }
+  bool saw(const std::string& name) {
+    std::lock_guard lock(mutex_);
+    return names_.count(name) > 0;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::string> names_;
+};
+
+bool discovered_within(NameRecorder& recorder, const std::string& name, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (recorder.saw(name)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return recorder.saw(name);
+}
+
+}  // namespace
+
+TEST(Participant, DiscoveryShowsTheNameItWasGiven) {
+  NameRecorder recorder;
+  Participant observer(leanguard::testing::localhost_config(), &recorder);
+  auto named = leanguard::testing::localhost_config();
+  named.participant_name = "leanguard/participant_test_" + std::to_string(::getpid());
+  Participant participant(named);
+  EXPECT_TRUE(discovered_within(recorder, named.participant_name, 10.0));
+  // Without a name the profile's <name> stands (config/dds/leanguard_profiles.xml: leanguard).
+  Participant unnamed(leanguard::testing::localhost_config());
+  EXPECT_TRUE(discovered_within(recorder, "leanguard", 10.0));
 }
