@@ -2,9 +2,10 @@
 // the bend from s = 100 m to 288.5 m; 1.06 g asked, a slide without a reaction). The advice is
 // what a hazard-anchored warning would say: the bend's safe speed at 70 % of its grip,
 // v = sqrt(0.7 mu g R), until the bend's end. Given where the braking envelope puts it for the
-// profile (MODEL's envelope, written here: d = u t_r + (u^2 - v^2) / (2 a_c), plus the capture's
-// tail, about v / capture_gain), each profile reaches v by the bend and rides it without a
-// loss of control; given at half that distance the late rider is still above v at the bend.
+// profile (docs/model.md section 8's envelope, written here: d = u t_r + (u^2 - v^2) / (2 a_c),
+// plus the capture's tail, about v / capture_gain), each profile reaches v by the bend and
+// rides it without a loss of control; given at half that distance the late rider is still above
+// v at the bend.
 #include <gtest/gtest.h>
 
 #include <cmath>
