@@ -35,7 +35,7 @@ components/vehicle           components/common/config
 components/wire              components/fields leanguard_idl
 components/road              components/common/config
 components/risk              components/vehicle components/road
-components/arbiter           components/fields components/common/config
+components/arbiter           components/fields components/vehicle components/common/config
 components/road_map          components/fields components/wire components/road components/common/config components/common/health components/common/dds leanguard_idl
 components/risk_estimator    components/fields components/wire components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
 components/warning_arbiter   components/wire components/arbiter components/common/config components/common/health components/common/dds leanguard_idl

@@ -3,4 +3,5 @@
 # time is an argument), so that the node, the unit tests and the batch runner decide alike.
 leanguard_library(leanguard_arbiter
   SOURCES arbiter.cpp arbiter_config.cpp
-  PUBLIC_DEPS leanguard_fields leanguard_config)
+  PUBLIC_DEPS leanguard_fields leanguard_config
+  PRIVATE_DEPS leanguard_vehicle)

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "components/vehicle/vehicle_physics.hpp"
+
 namespace leanguard::arbiter {
 namespace {
 
@@ -179,7 +181,21 @@ bool braking_suffices(const Assessment& a) {
   return -a.ax_mps2 * 2.0 * distance >= u * u - v * v;
 }
 
-RawDecision classify(const Assessment& a, const Thresholds& t, Level envelope_cap) {
+double lateral_utilization(const Assessment& a) {
+  const double util_now =
+      std::max({a.util_now_front, a.util_now_rear, a.util_equ_front, a.util_equ_rear});
+  if (!(a.mu_x_map > 0.0)) return util_now;
+  // Under the paper's split (mu_long,i = ax / g at both tyres, docs/model.md section 7) the
+  // ellipse is E_i = lateral_i^2 + (ax / (g mu_x))^2 at either tyre, so the longitudinal term
+  // comes off the largest utilization alike. With a brake distribution configured in
+  // risk_estimator the two tyres' terms differ from this common one by the distribution's
+  // deviation from the loads.
+  const double longitudinal = a.ax_mps2 / (model::kGravity_mps2 * a.mu_x_map);
+  return std::sqrt(std::max(0.0, util_now * util_now - longitudinal * longitudinal));
+}
+
+RawDecision classify(const Assessment& a, const Thresholds& t, Level envelope_cap,
+                     bool braking_for_advice) {
   if (a.status == RiskStatus::kInvalidInput)
     return {Level::kUnavailable, Cause::kNone, UnavailableReason::kInvalidInput, Level::kNone};
   // Braking or accelerating harder than the ellipse allows even upright: no lean is safe.
@@ -188,8 +204,14 @@ RawDecision classify(const Assessment& a, const Thresholds& t, Level envelope_ca
 
   const double util_now =
       std::max({a.util_now_front, a.util_now_rear, a.util_equ_front, a.util_equ_rear});
-  const Level now_level =
-      zone(t, [&](const LevelThresholds& l) { return util_now >= l.utilization; });
+  Level now_level = zone(t, [&](const LevelThresholds& l) { return util_now >= l.utilization; });
+  if (braking_for_advice && now_level != Level::kStrong) {
+    // The rider is doing what the advice asked: the grip his braking takes is no new alarm
+    // (a rider warned for braking would ease off the brake the warning asked for). Below
+    // STRONG's utilization only the part the lean takes can raise the level.
+    const double lateral = lateral_utilization(a);
+    now_level = zone(t, [&](const LevelThresholds& l) { return lateral >= l.utilization; });
+  }
   const Cause now_cause = std::fabs(a.phi_equ_rad) < t.longitudinal_lean_max_rad
                               ? Cause::kLongitudinalDemand
                               : Cause::kCurrentLean;
@@ -314,7 +336,11 @@ Warning Arbiter::decide(const Assessment& a, double now_s) {
   const Level envelope_cap = braking_suffices(a)
                                  ? (rank(shown) >= rank(Level::kLow) ? shown : Level::kLow)
                                  : Level::kStrong;
-  RawDecision raw = classify(a, config_.thresholds, envelope_cap);
+  // Slowing toward the advice shown: a warned rider above the hazard's recommended speed who
+  // decelerates.
+  const bool braking_for_advice = track.hazard.active && rank(shown) >= rank(Level::kLow) &&
+                                  a.speed_mps > track.hazard.safe_speed_mps && a.ax_mps2 < 0.0;
+  RawDecision raw = classify(a, config_.thresholds, envelope_cap, braking_for_advice);
   if (now_s - track.last_advance_now_s > config_.supervision.state_deadline_s) {
     // Assessments still come, but of a state that no longer advances: they describe the past.
     raw = {Level::kUnavailable, Cause::kNone, UnavailableReason::kStateMissing, Level::kNone};

@@ -95,6 +95,9 @@ const char* find_invalid_field(const Assessment& assessment, DropReason* reason 
 // The level the thresholds give one assessment, before the hazard memory and hysteresis
 // (exposed for tests/tools). envelope_cap limits the level the braking envelopes alone can ask
 // for (Arbiter::decide lowers it while the rider's present braking already suffices).
+// braking_for_advice: the rider is slowing toward the advice shown (Arbiter::decide: a hazard
+// held, its warning shown, the speed above its recommended speed, ax < 0). Then a utilization
+// trigger below STRONG's counts only the lean's part of the utilization (lateral_utilization).
 struct RawDecision {
   Level level = Level::kNone;
   Cause cause = Cause::kNone;
@@ -102,7 +105,13 @@ struct RawDecision {
   Level envelope_level = Level::kNone;  // the highest level whose envelope the speed exceeds
 };
 RawDecision classify(const Assessment& assessment, const Thresholds& thresholds,
-                     Level envelope_cap = Level::kStrong);
+                     Level envelope_cap = Level::kStrong, bool braking_for_advice = false);
+
+// The largest of the assessment's four utilizations (now and at phi_equ, front and rear)
+// without the longitudinal term of the ellipse, (ax / (g mu_x_map))^2: what the lean alone
+// takes of the grip. Exact under the paper's longitudinal split; the utilization itself when
+// mu_x_map is 0.
+double lateral_utilization(const Assessment& assessment);
 
 // Whether the rider's present deceleration, held, brings the speed to the hazard's safe speed
 // by its binding point (no reaction time: the rider is already acting). True without a hazard

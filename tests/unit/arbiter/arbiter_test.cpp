@@ -149,6 +149,52 @@ TEST(ArbiterClassify, EachCause) {
   EXPECT_EQ(classify(with_exceedance(with_util(calm(1), 0.8), 2.0), t).cause, Cause::kCurrentLean);
 }
 
+// An assessment whose friction ellipse holds the lateral share `lateral` at both tyres while the
+// vehicle accelerates at ax on mu_x 0.8 (paper split: the longitudinal share ax / (g mu_x) at
+// both): utilization sqrt(lateral^2 + (ax / (g mu_x))^2), the largest at the front.
+Assessment on_ellipse(Assessment a, double lateral, double ax_mps2) {
+  constexpr double kG = 9.80665;
+  a.mu_x_map = a.mu_y_map = 0.8;
+  a.ax_mps2 = ax_mps2;
+  const double longitudinal = ax_mps2 / (kG * 0.8);
+  const double util = std::hypot(lateral, longitudinal);
+  a.util_now_front = util;
+  a.util_now_rear = 0.9 * util;
+  a.util_equ_front = a.util_equ_rear = 0.95 * util;
+  return a;
+}
+
+TEST(ArbiterClassify, LateralUtilizationIsTheEllipseWithoutTheLongitudinalTerm) {
+  EXPECT_NEAR(lateral_utilization(on_ellipse(calm(1), 0.5, -4.9)), 0.5, 1e-12);
+  EXPECT_NEAR(lateral_utilization(on_ellipse(calm(1), 0.3, 2.0)), 0.3, 1e-12);
+  EXPECT_NEAR(lateral_utilization(on_ellipse(calm(1), 0.7, 0.0)), 0.7, 1e-15);
+  // Upright braking: nothing left for the lean.
+  EXPECT_NEAR(lateral_utilization(on_ellipse(calm(1), 0.0, -6.0)), 0.0, 1e-7);
+  // Without a mapped adhesion there is nothing to take off.
+  Assessment unknown = on_ellipse(calm(1), 0.5, -4.9);
+  unknown.mu_x_map = 0.0;
+  EXPECT_EQ(lateral_utilization(unknown), unknown.util_now_front);
+}
+
+TEST(ArbiterClassify, BrakingForTheAdviceCountsOnlyTheLeansShareBelowStrong) {
+  const Thresholds t = defaults();
+  // Half the grip for the lean, braking to 0.8 in all: MEDIUM's utilization, but the lean's own
+  // share is below LOW's.
+  const Assessment braking = on_ellipse(calm(1), 0.5, -4.9);
+  ASSERT_GT(braking.util_now_front, t.medium.utilization);
+  ASSERT_LT(braking.util_now_front, t.strong.utilization);
+  EXPECT_EQ(classify(braking, t).level, Level::kMedium);
+  EXPECT_EQ(classify(braking, t, Level::kStrong, true).level, Level::kNone);
+  // The lean alone at MEDIUM's utilization: MEDIUM, braking or not.
+  const Assessment leaned = on_ellipse(calm(1), 0.78, -2.4);
+  EXPECT_EQ(classify(leaned, t, Level::kStrong, true).level, Level::kMedium);
+  EXPECT_EQ(classify(leaned, t, Level::kStrong, true).cause, Cause::kCurrentLean);
+  // STRONG's utilization is shown whatever takes the grip.
+  const Assessment hard = on_ellipse(calm(1), 0.5, -6.0);
+  ASSERT_GE(hard.util_now_front, t.strong.utilization);
+  EXPECT_EQ(classify(hard, t, Level::kStrong, true).level, Level::kStrong);
+}
+
 TEST(ArbiterClassify, InvalidInputAndMissingHorizon) {
   const Thresholds t = defaults();
   Assessment invalid = calm(1);
@@ -340,6 +386,38 @@ TEST(Arbiter, AdviceOnlyWithAHazard) {
   EXPECT_EQ(w.hazard_end_distance_m, 120.0);
   EXPECT_EQ(w.binding_distance_m, 70.0);
   EXPECT_EQ(w.time_to_binding_s, 3.5);
+}
+
+TEST(Arbiter, ARiderBrakingForTheAdviceIsNotWarnedForTheBraking) {
+  // LOW for the hazard at s 100 m (recommended 15 m/s); the rider brakes at 4.9 m/s^2 leaned
+  // (lateral share 0.5, utilization 0.8, MEDIUM's) on his way down from 20 m/s.
+  const auto warned = [](std::uint64_t k) {
+    return with_envelopes(calm(k), 19.0, 20.0, 20.0);
+  };
+  const auto braking = [&](std::uint64_t k, double speed_mps) {
+    Assessment a = on_ellipse(warned(k), 0.5, -4.9);
+    a.speed_mps = speed_mps;
+    a.s_m = 0.2 * static_cast<double>(k);
+    return a;
+  };
+  Arbiter arbiter(config());
+  EXPECT_EQ(feed(arbiter, 1, 10, warned).level, Level::kLow);
+  const Warning w = feed(arbiter, 11, 60, [&](std::uint64_t k) { return braking(k, 19.0); });
+  EXPECT_EQ(w.level, Level::kLow);
+  EXPECT_EQ(w.level_changes, 1u);
+  EXPECT_TRUE(w.has_recommendation);
+
+  // The same braking with no advice shown, or below the recommended speed, or the same
+  // utilization while accelerating: MEDIUM.
+  Arbiter unwarned(config());
+  EXPECT_EQ(unwarned.decide(on_ellipse(calm(1), 0.5, -4.9), 0.01).level, Level::kMedium);
+  Arbiter slow(config());
+  feed(slow, 1, 10, warned);
+  EXPECT_EQ(slow.decide(braking(11, 14.0), 0.11).level, Level::kMedium);
+  Arbiter accelerating(config());
+  feed(accelerating, 1, 10, warned);
+  Assessment pushing = on_ellipse(warned(11), 0.5, 4.9);
+  EXPECT_EQ(accelerating.decide(pushing, 0.11).level, Level::kMedium);
 }
 
 TEST(Arbiter, AHazardNoLevelAsksForIsNotAdvice) {
