@@ -151,14 +151,17 @@
         </builtin>
       </rtps>
     </participant>
-    <!-- Client of a Fast DDS Discovery Server (fastdds discovery, see discovery_server below).
-         Edit the server's address for a multi-host deployment; the default is this host. -->
+    <!-- Client of a Fast DDS Discovery Server on this host (fastdds discovery, see
+         discovery_server below): loopback only, like localhost_udp, and the nodes refuse it
+         otherwise. For a server on another host, copy this profile under another name (only
+         localhost, localhost_udp, discovery_client and discovery_server are held to loopback),
+         use udp_any and edit the addresses. -->
     <participant profile_name="discovery_client">
       <rtps>
         <name>leanguard</name>
         <userTransports>
           <transport_id>shm</transport_id>
-          <transport_id>udp_any</transport_id>
+          <transport_id>udp_loopback</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -187,7 +190,7 @@
           <metatrafficUnicastLocatorList>
             <locator>
               <udpv4>
-                <address>0.0.0.0</address>
+                <address>127.0.0.1</address>
               </udpv4>
             </locator>
           </metatrafficUnicastLocatorList>

@@ -4,7 +4,10 @@
 # on every interface sees none on their domain's DDS ports. A second round trip, on the
 # localhost_udp profile in the next domain, sends its discovery and data over UDP: its packets
 # are seen on lo (the positive control, so an empty capture means something) and never off
-# loopback; and nothing anywhere goes to a multicast group.
+# loopback. A third, on the discovery_client profile in the domain after, finds its peers
+# through a Discovery Server (fast-discovery-server, the program `fastdds discovery` runs, on the
+# shipped discovery_server profile): its traffic to the server's port 11811 is seen on lo and
+# never off it. Nothing anywhere goes to a multicast group.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 if ! command -v tcpdump > /dev/null || ! tcpdump -D > /dev/null 2>&1; then
@@ -15,15 +18,19 @@ fi
 
 # RTPS ports of domain d: 7400 + 250 d + offsets (< 250).
 udp_domain=$((LEANGUARD_DOMAIN + 1))
+ds_domain=$((LEANGUARD_DOMAIN + 2))
+ds_port=11811
 first_port=$((7400 + 250 * LEANGUARD_DOMAIN))
 last_port=$((first_port + 249))
 udp_first=$((7400 + 250 * udp_domain))
 udp_last=$((udp_first + 249))
-off_loopback="(dst net 224.0.0.0/4 or (udp and portrange $first_port-$udp_last)) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
+ds_last=$((7400 + 250 * ds_domain + 249))
+off_loopback="(dst net 224.0.0.0/4 or (udp and (portrange $first_port-$ds_last or port $ds_port))) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
 lg_start capture_any tcpdump -i any -n -U -w "$LG_LOG_DIR/any.pcap" "$off_loopback"
 lg_start capture_default tcpdump -i any -n -U -w "$LG_LOG_DIR/default.pcap" "portrange $first_port-$last_port"
 lg_start capture_lo tcpdump -i lo -n -U -w "$LG_LOG_DIR/lo.pcap" "udp and portrange $udp_first-$udp_last"
-for capture in capture_any capture_default capture_lo; do
+lg_start capture_ds tcpdump -i lo -n -U -w "$LG_LOG_DIR/ds.pcap" "udp and port $ds_port"
+for capture in capture_any capture_default capture_lo capture_ds; do
   for _ in $(seq 100); do grep -q "listening on" "$LG_LOG_DIR/$capture.log" && break; sleep 0.05; done
 done
 
@@ -45,12 +52,19 @@ round_trip() {
 }
 round_trip ""
 round_trip _localhost_udp --dds-profile localhost_udp --domain "$udp_domain"
+lg_start discovery_server fast-discovery-server -x "discovery_server@$LG_REPO/config/dds/leanguard_profiles.xml"
+round_trip _discovery_client --dds-profile discovery_client --domain "$ds_domain"
+# The server has no SIGTERM handler: it ends by the signal (143).
+ds_rc=0
+lg_stop discovery_server || ds_rc=$?
+lg_check "discovery server stopped by SIGTERM (rc $ds_rc)" test "$ds_rc" -eq 0 -o "$ds_rc" -eq 143
 sleep 1.5   # let a few periodic announcements go out too
 for node in plant road_map risk_estimator warning_arbiter; do lg_check "$node stopped cleanly" lg_stop "$node"; done
 sleep 0.3
 lg_stop capture_any || true
 lg_stop capture_default || true
 lg_stop capture_lo || true
+lg_stop capture_ds || true
 
 packets() { tcpdump -r "$LG_LOG_DIR/$1.pcap" -n 2>/dev/null; }
 # expect_none CAPTURE TEXT: the capture holds no packet; else its first ones are shown.
@@ -64,4 +78,6 @@ expect_none any "no packet off loopback or to multicast"
 expect_none default "default profile: no IP packet at all on its domain's ports"
 lo_count=$(packets lo | wc -l)
 lg_check "control: localhost_udp traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
+ds_count=$(packets ds | wc -l)
+lg_check "control: Discovery Server traffic seen on lo (saw $ds_count packets)" test "$ds_count" -gt 0
 lg_finish

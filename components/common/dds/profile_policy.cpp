@@ -33,7 +33,8 @@ void require_loopback(const List& locators, const std::string& list_name,
 }  // namespace
 
 NetworkScope required_scope(const std::string& profile_name) {
-  return profile_name == "localhost" || profile_name == "localhost_udp"
+  return profile_name == "localhost" || profile_name == "localhost_udp" ||
+                 profile_name == "discovery_client" || profile_name == "discovery_server"
              ? NetworkScope::kLoopbackOnly
              : NetworkScope::kAny;
 }
@@ -92,9 +93,27 @@ std::vector<std::string> check_participant_qos(
   require_loopback(builtin.initialPeersList, "initialPeersList", problems);
   require_loopback(qos.wire_protocol().default_unicast_locator_list, "defaultUnicastLocatorList",
                    problems);
-  if (builtin.discovery_config.discoveryProtocol !=
-      eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE) {
-    problems.emplace_back("does not use simple (unicast initial peers) discovery");
+  // Simple discovery over the unicast peers above, or a Discovery Server on this host: a
+  // client (or server) finds its servers only at their own locators, so those must be loopback
+  // too.
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  const DiscoveryProtocol_t protocol = builtin.discovery_config.discoveryProtocol;
+  const bool client =
+      protocol == DiscoveryProtocol_t::CLIENT || protocol == DiscoveryProtocol_t::SUPER_CLIENT;
+  const bool server =
+      protocol == DiscoveryProtocol_t::SERVER || protocol == DiscoveryProtocol_t::BACKUP;
+  if (protocol != DiscoveryProtocol_t::SIMPLE && !client && !server) {
+    problems.emplace_back("uses neither simple discovery nor a Discovery Server");
+  }
+  if (client && builtin.discovery_config.m_DiscoveryServers.empty()) {
+    problems.emplace_back("is a Discovery Server client that lists no server");
+  }
+  for (const auto& remote : builtin.discovery_config.m_DiscoveryServers) {
+    require_loopback(remote.metatrafficUnicastLocatorList, "a discovery server's locator list",
+                     problems);
+    if (!remote.metatrafficMulticastLocatorList.empty()) {
+      problems.emplace_back("has a discovery server reached by multicast");
+    }
   }
   return problems;
 }

@@ -12,12 +12,13 @@
 namespace leanguard::dds {
 
 enum class NetworkScope {
-  kLoopbackOnly,  // every locator on 127.0.0.1 or shared memory, no multicast at all
-  kAny            // multi-host profiles (lan, discovery_client)
+  kLoopbackOnly,  // every locator (discovery servers' included) on 127.0.0.1 or shared memory,
+                  // no multicast at all
+  kAny            // multi-host profiles (lan, or a copy of discovery_client naming another host)
 };
 
-// The scope a profile must honour: "localhost" and "localhost_udp" are loopback-only by contract
-// (docs/system.md).
+// The scope a profile must honour: "localhost", "localhost_udp", "discovery_client" and
+// "discovery_server" are loopback-only by contract (docs/system.md).
 NetworkScope required_scope(const std::string& profile_name);
 
 // Every way `qos` breaks the policy, one human-readable line each; empty when it complies.

@@ -56,7 +56,7 @@ const std::string kUnicastMeta =
 }  // namespace
 
 TEST(ProfilePolicy, ShippedLocalhostProfilesAreLoopbackOnly) {
-  for (const char* profile : {"localhost", "localhost_udp"}) {
+  for (const char* profile : {"localhost", "localhost_udp", "discovery_client", "discovery_server"}) {
     EXPECT_EQ(leanguard::dds::required_scope(profile), NetworkScope::kLoopbackOnly) << profile;
     const auto problems = check_participant_qos(qos_of(profile), NetworkScope::kLoopbackOnly);
     EXPECT_TRUE(problems.empty()) << profile << ": " << problems.front();
@@ -77,7 +77,7 @@ TEST(ProfilePolicy, SharedMemoryAloneNeedsNoMetatrafficLocators) {
 }
 
 TEST(ProfilePolicy, ShippedMultiHostProfilesNameTheirTransports) {
-  for (const char* profile : {"lan", "discovery_client", "discovery_server"}) {
+  for (const char* profile : {"lan"}) {
     EXPECT_TRUE(check_participant_qos(qos_of(profile), NetworkScope::kAny).empty()) << profile;
   }
   // ... and the LAN profile could never pass for a loopback one.
@@ -138,4 +138,32 @@ TEST(ProfilePolicy, ALoopbackProfileWrittenByHandPasses) {
                                     kUnicastMeta,
                                 udp_transport("t_ok", "127.0.0.1"));
   EXPECT_TRUE(check_participant_qos(qos, NetworkScope::kLoopbackOnly).empty());
+}
+
+TEST(ProfilePolicy, ADiscoveryServerOffLoopbackIsRefusedForLocalhost) {
+  // A client whose own locators are loopback but whose server is on another host: its
+  // discovery would leave the host.
+  const auto client = [](const std::string& name, const std::string& server_address) {
+    return qos_from_xml(
+        name,
+        "<userTransports><transport_id>t_" + name + "</transport_id></userTransports>"
+        "<useBuiltinTransports>false</useBuiltinTransports>"
+        "<builtin><discovery_config><discoveryProtocol>CLIENT</discoveryProtocol>"
+        "<discoveryServersList><RemoteServer prefix=\"44.53.00.5f.45.50.52.4f.53.49.4d.41\">"
+        "<metatrafficUnicastLocatorList><locator><udpv4><address>" +
+            server_address +
+            "</address><port>11811</port></udpv4></locator></metatrafficUnicastLocatorList>"
+            "</RemoteServer></discoveryServersList></discovery_config>"
+            "<metatrafficUnicastLocatorList><locator><udpv4><address>127.0.0.1</address>"
+            "</udpv4></locator></metatrafficUnicastLocatorList></builtin>",
+        udp_transport("t_" + name, "127.0.0.1"));
+  };
+  EXPECT_TRUE(check_participant_qos(client("policy_ds_lo", "127.0.0.1"),
+                                    NetworkScope::kLoopbackOnly).empty());
+  const auto problems =
+      check_participant_qos(client("policy_ds_far", "192.0.2.7"), NetworkScope::kLoopbackOnly);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("discovery server"), std::string::npos) << problems[0];
+  EXPECT_TRUE(check_participant_qos(client("policy_ds_far2", "192.0.2.7"), NetworkScope::kAny)
+                  .empty());
 }
