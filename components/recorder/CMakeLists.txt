@@ -1,1 +1,2 @@
 leanguard_executable(recorder SOURCES recorder_main.cpp DEPS leanguard_dds leanguard_wire)
+leanguard_executable(leanguard_echo SOURCES echo_main.cpp DEPS leanguard_dds leanguard_wire)

@@ -8,58 +8,13 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <memory>
 #include <string>
-#include <vector>
 
-#include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
-#include "components/wire/csv_writer.hpp"
-#include "components/wire/wire_fields.hpp"
+#include "components/recorder/topic_csv.hpp"
 
 namespace leanguard {
 namespace {
-
-// One recorded topic: its reader and its file, the header written before any sample.
-template <class T>
-class TopicRecording {
- public:
-  TopicRecording(dds::Participant& participant, health::HealthCounters& counters,
-                 const std::filesystem::path& file)
-      : reader_(participant, &counters), csv_(file.string()) {
-    T prototype;
-    if constexpr (std::is_same_v<T, msg::RoadHorizon>) {
-      prototype.samples().resize(1);
-      csv_.write_header_once([&](auto&& v) { wire::visit_fields(prototype, 0, v); });
-    } else {
-      csv_.write_header_once([&](auto&& v) { wire::visit_fields(prototype, v); });
-    }
-  }
-
-  void attach(dds::EventLoop& loop) {
-    loop.on_data(reader_, [this] { take(); });
-  }
-
-  void take() {
-    reader_.take_each([this](const T& sample, const auto&) {
-      if constexpr (std::is_same_v<T, msg::RoadHorizon>) {
-        for (std::size_t i = 0; i < sample.samples().size(); ++i) {
-          csv_.write_row([&](auto&& v) { wire::visit_fields(sample, i, v); });
-        }
-      } else {
-        csv_.write_row([&](auto&& v) { wire::visit_fields(sample, v); });
-      }
-    });
-  }
-
-  void flush() { csv_.flush(); }
-  dds::Reader<T>& reader() { return reader_; }
-  std::size_t rows() const { return csv_.rows(); }
-
- private:
-  dds::Reader<T> reader_;
-  wire::CsvWriter csv_;
-};
 
 int run(int argc, char** argv) {
   std::string out_dir;
@@ -80,14 +35,14 @@ int run(int argc, char** argv) {
 
     auto& p = node.participant;
     auto& c = node.counters;
-    TopicRecording<msg::VehicleState> states(p, c, dir / "vehicle_state.csv");
-    TopicRecording<msg::RoadPosition> positions(p, c, dir / "road_position.csv");
-    TopicRecording<msg::RoadHorizon> horizons(p, c, dir / "road_horizon.csv");
-    TopicRecording<msg::RiskAssessment> risks(p, c, dir / "risk.csv");
-    TopicRecording<msg::RiderWarning> warnings(p, c, dir / "warning.csv");
-    TopicRecording<msg::PlantTruth> truths(p, c, dir / "plant_truth.csv");
-    TopicRecording<msg::RiderCommand> commands(p, c, dir / "rider_command.csv");
-    TopicRecording<msg::ComponentHealth> healths(p, c, dir / "health.csv");
+    TopicCsv<msg::VehicleState> states(p, c, dir / "vehicle_state.csv");
+    TopicCsv<msg::RoadPosition> positions(p, c, dir / "road_position.csv");
+    TopicCsv<msg::RoadHorizon> horizons(p, c, dir / "road_horizon.csv");
+    TopicCsv<msg::RiskAssessment> risks(p, c, dir / "risk.csv");
+    TopicCsv<msg::RiderWarning> warnings(p, c, dir / "warning.csv");
+    TopicCsv<msg::PlantTruth> truths(p, c, dir / "plant_truth.csv");
+    TopicCsv<msg::RiderCommand> commands(p, c, dir / "rider_command.csv");
+    TopicCsv<msg::ComponentHealth> healths(p, c, dir / "health.csv");
     states.attach(node.loop);
     positions.attach(node.loop);
     horizons.attach(node.loop);

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The recorder, a separate process, writes every VehicleState of a known stream to
 # vehicle_state.csv exactly once, with numbers that parse back to the very bits sent; every
-# topic gets its CSV with a header even when nothing was published on it.
+# topic gets its CSV with a header even when nothing was published on it. leanguard_echo, its
+# one-topic sibling on standard output, prints another known stream just as exactly, ends after
+# --count samples, and refuses an unknown topic with exit 2 before it joins the domain.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 out="$LG_LOG_DIR/recording"
@@ -23,4 +25,19 @@ for topic in vehicle_state road_position road_horizon risk warning plant_truth r
     grep -qE "^(vehicle_id|component_name)," "$out/$topic.csv"
 done
 lg_check "health.csv recorded the sender's health" grep -q "^state_sender," "$out/health.csv"
+
+echo_csv="$LG_LOG_DIR/echo.csv"
+lg_start echo bash -c "exec '$LG_BIN/leanguard_echo' leanguard/vehicle_state --count 1000 --mode lockstep --log-level warn > '$echo_csv'"
+lg_start sender2 "$LG_BIN/state_sender" --mode lockstep --vehicles 2 --count 500 --seed 77 --log-level warn
+sender_rc=0; lg_wait sender2 120 || sender_rc=$?
+echo_rc=0; lg_wait echo 60 || echo_rc=$?
+lg_check "sender for the echo: $(tail -n 1 "$LG_LOG_DIR/sender2.log")" test "$sender_rc" -eq 0
+lg_check "echo ended by itself after --count samples (rc $echo_rc)" test "$echo_rc" -eq 0
+lg_check "echo printed a header and 1000 rows ($(wc -l < "$echo_csv") lines)" test "$(wc -l < "$echo_csv")" -eq 1001
+lg_check "$("$LG_BIN/recorded_states_check" "$echo_csv" 2 500 77 2>&1 | tail -n 1)" \
+  "$LG_BIN/recorded_states_check" "$echo_csv" 2 500 77
+unknown_rc=0
+"$LG_BIN/leanguard_echo" vehicle_stat > /dev/null 2> "$LG_LOG_DIR/echo_unknown.log" || unknown_rc=$?
+lg_check "an unknown topic exits 2 (rc $unknown_rc)" test "$unknown_rc" -eq 2
+lg_check "and names it: $(head -n 1 "$LG_LOG_DIR/echo_unknown.log")" grep -q "vehicle_stat" "$LG_LOG_DIR/echo_unknown.log"
 lg_finish
