@@ -48,15 +48,20 @@ int main(int argc, char** argv) {
     leanguard::scenario::RunOptions options;
     if (rk4) options.integrator = leanguard::scenario::Integrator::kRk4;
     const auto start = std::chrono::steady_clock::now();
-    const auto result = leanguard::scenario::run_pipeline(sc, pipeline, options);
+    // Each row goes to the file as it comes: the memory does not grow with the ride.
+    leanguard::scenario::PipelineTraceFile trace(out_dir);
+    double simulated_s = 0.0;
+    const auto result = leanguard::scenario::run_pipeline(
+        sc, pipeline, options, [&](const leanguard::scenario::PipelineSample& sample) {
+          trace.write(sample);
+          simulated_s = sample.row.t_s;
+        });
+    trace.close();
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    leanguard::scenario::write_pipeline_trace_csv(out_dir, result);
-    const auto& rows = result.run.rows;
-    const double simulated_s = rows.empty() ? 0.0 : rows.back().t_s;
-    const auto& first_event = result.run.first_event;
+    const auto& first_event = result.first_event;
     std::printf("scenario %s: %ld samples, %.3f s simulated in %.3f s wall (%.0fx real time)%s%s\n",
-                sc.name.c_str(), result.run.samples, simulated_s, wall_s,
+                sc.name.c_str(), result.samples, simulated_s, wall_s,
                 wall_s > 0 ? simulated_s / wall_s : 0.0, first_event ? ", first event: " : "",
                 first_event ? leanguard::integrator::describe(*first_event).c_str() : "");
     return 0;

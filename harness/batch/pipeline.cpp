@@ -54,8 +54,8 @@ PipelineConfig default_pipeline_config(const std::string& config_dir) {
   return c;
 }
 
-PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
-                            const RunOptions& options) {
+RunResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
+                       const RunOptions& options, const PipelineSink& sink) {
   // Every config first: a bad file ends the run before anything is simulated.
   const road_map::RoadMapNodeConfig road_config =
       read_node_file(config.road_map_config, [&](config::YamlMap& map) {
@@ -78,7 +78,7 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
   warning_arbiter::AssessmentOutcome outcome;
 
   ScenarioStepper stepper(sc, options);
-  PipelineResult result;
+  RunResult result;
   plant::WarningGate gate;
   msg::VehicleState state;
   msg::RoadPosition position;
@@ -111,7 +111,28 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
     }
   };
 
-  std::vector<std::uint64_t> row_seqs;
+  // Sample k goes to the sink one sample late, so that whatever the cores answer it with has
+  // come in whichever sample's work it came; then everything up to its seq is forgotten.
+  struct Pending {
+    wire::TraceRow row;
+    msg::VehicleState state;
+    std::optional<msg::RoadPosition> position;
+  };
+  std::optional<Pending> pending;
+  const auto emit_pending = [&] {
+    if (!pending) return;
+    const std::uint64_t seq = pending->state.header().source_seq();
+    const auto a = assessed.find(seq);
+    const auto w = decided.find(seq);
+    const std::optional<msg::RiskAssessment> a_cell =
+        a == assessed.end() ? std::nullopt : std::optional(a->second);
+    const std::optional<msg::RiderWarning> w_cell =
+        w == decided.end() ? std::nullopt : std::optional(w->second);
+    sink(PipelineSample{pending->row, pending->state, pending->position, a_cell, w_cell});
+    assessed.erase(assessed.begin(), assessed.upper_bound(seq));
+    decided.erase(decided.begin(), decided.upper_bound(seq));
+    pending.reset();
+  };
   for (;;) {
     stamp.sim_time_s(stepper.time_s());
     plant::to_state_message(stepper, config.vehicle_id, stamp, state);
@@ -131,25 +152,33 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
       kept_position = position;
       decide_all(risk.on_position(risk_estimator::to_sample(position)));
     }
+    emit_pending();
     if (options.keep_rows || stepper.index() == stepper.last_index()) {
-      result.run.rows.push_back(stepper.row());
-      result.states.push_back(state);
-      result.positions.push_back(kept_position);
-      row_seqs.push_back(state.header().source_seq());
+      pending = Pending{stepper.row(), state, kept_position};
     }
-    ++result.run.samples;
+    ++result.samples;
     if (stepper.done()) break;
     stepper.advance();
   }
-  result.run.first_event = stepper.first_event();
-  if (options.integrator == Integrator::kCvode) result.run.statistics = stepper.statistics();
+  emit_pending();
+  result.first_event = stepper.first_event();
+  if (options.integrator == Integrator::kCvode) result.statistics = stepper.statistics();
+  return result;
+}
 
-  for (std::uint64_t seq : row_seqs) {
-    const auto a = assessed.find(seq);
-    result.assessments.push_back(a == assessed.end() ? std::nullopt : std::optional(a->second));
-    const auto w = decided.find(seq);
-    result.warnings.push_back(w == decided.end() ? std::nullopt : std::optional(w->second));
-  }
+PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
+                            const RunOptions& options) {
+  PipelineResult result;
+  std::vector<wire::TraceRow> rows;
+  RunResult run = run_pipeline(sc, config, options, [&](const PipelineSample& sample) {
+    rows.push_back(sample.row);
+    result.states.push_back(sample.state);
+    result.positions.push_back(sample.position);
+    result.assessments.push_back(sample.assessment);
+    result.warnings.push_back(sample.warning);
+  });
+  result.run = std::move(run);
+  result.run.rows = std::move(rows);
   return result;
 }
 
@@ -187,16 +216,31 @@ void write_pipeline_trace_row(std::ostream& out, const wire::TraceRow& row,
   out << '\n';
 }
 
-void write_pipeline_trace_csv(const std::string& directory, const PipelineResult& result) {
+PipelineTraceFile::PipelineTraceFile(const std::string& directory) {
   std::filesystem::create_directories(directory);
-  const std::string path = (std::filesystem::path(directory) / "trace.csv").string();
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  write_pipeline_trace_header(out);
+  path_ = (std::filesystem::path(directory) / "trace.csv").string();
+  out_.open(path_);
+  if (!out_) throw std::runtime_error("cannot write " + path_);
+  write_pipeline_trace_header(out_);
+}
+
+void PipelineTraceFile::write(const PipelineSample& sample) {
+  write_pipeline_trace_row(out_, sample.row, sample.assessment, sample.warning);
+  if (!out_) throw std::runtime_error("write failed: " + path_);
+}
+
+void PipelineTraceFile::close() {
+  out_.close();
+  if (!out_) throw std::runtime_error("write failed: " + path_);
+}
+
+void write_pipeline_trace_csv(const std::string& directory, const PipelineResult& result) {
+  PipelineTraceFile file(directory);
   for (std::size_t i = 0; i < result.run.rows.size(); ++i) {
-    write_pipeline_trace_row(out, result.run.rows[i], result.assessments[i], result.warnings[i]);
+    file.write(PipelineSample{result.run.rows[i], result.states[i], result.positions[i],
+                              result.assessments[i], result.warnings[i]});
   }
-  if (!out) throw std::runtime_error("write failed: " + path);
+  file.close();
 }
 
 }  // namespace leanguard::scenario

@@ -9,6 +9,8 @@
 // are the bits a lockstep run through DDS produces.
 
 #include <cstdint>
+#include <fstream>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,8 +52,25 @@ struct PipelineResult {
   std::vector<std::optional<msg::RiderWarning>> warnings;
 };
 
-// Throws config::ConfigError for a bad node config (or the files it names), std::runtime_error
-// and std::invalid_argument as run_scenario does.
+// What the pipeline produced for one sample: the plant's row and state, road_map's answer, and
+// the assessment and decision of that state (nothing where there was none, e.g. a dropped
+// invalid state).
+struct PipelineSample {
+  const wire::TraceRow& row;
+  const msg::VehicleState& state;
+  const std::optional<msg::RoadPosition>& position;
+  const std::optional<msg::RiskAssessment>& assessment;
+  const std::optional<msg::RiderWarning>& warning;
+};
+using PipelineSink = std::function<void(const PipelineSample&)>;
+
+// Streams the run: `sink` gets every sample (only the last one without options.keep_rows) in
+// order, and nothing is kept per sample, so the memory stays the same however long the ride.
+// The returned RunResult has no rows. Throws config::ConfigError for a bad node config (or the
+// files it names), std::runtime_error and std::invalid_argument as run_scenario does.
+RunResult run_pipeline(const Scenario& scenario, const PipelineConfig& config,
+                       const RunOptions& options, const PipelineSink& sink);
+// The same, every sample kept.
 PipelineResult run_pipeline(const Scenario& scenario, const PipelineConfig& config,
                             const RunOptions& options = {});
 
@@ -62,7 +81,19 @@ void write_pipeline_trace_header(std::ostream& out);
 void write_pipeline_trace_row(std::ostream& out, const wire::TraceRow& row,
                               const std::optional<msg::RiskAssessment>& assessment,
                               const std::optional<msg::RiderWarning>& warning);
-// Writes DIR/trace.csv (creates DIR); throws std::runtime_error when it cannot.
+// DIR/trace.csv written as the samples come (creates DIR); throws std::runtime_error when it
+// cannot open or write it.
+class PipelineTraceFile {
+ public:
+  explicit PipelineTraceFile(const std::string& directory);
+  void write(const PipelineSample& sample);
+  void close();  // flushes; throws when the data did not reach the file
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+// Writes DIR/trace.csv of a whole result.
 void write_pipeline_trace_csv(const std::string& directory, const PipelineResult& result);
 
 }  // namespace leanguard::scenario

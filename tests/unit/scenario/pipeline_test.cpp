@@ -168,6 +168,42 @@ TEST(Pipeline, RiskCellsAreTheRiskLibraryOnTheMapsAdhesion) {
   EXPECT_GT(in_patch, 50) << "the ride must cross the wet patch";
 }
 
+// The streaming run hands on each sample once, in order, with the assessment and decision
+// that answer that very state (their source seq is the state's), and keeps none of it: without
+// keep_rows only the last sample comes.
+TEST(Pipeline, TheStreamingRunHandsOnEachSampleWithItsOwnAnswers) {
+  const Scenario sc = load_scenario(source("config/scenarios/too_fast_bend.yaml"));
+  std::uint64_t expected_seq = 1;
+  long answered = 0;
+  const RunResult run = run_pipeline(sc, shipped(), {}, [&](const PipelineSample& sample) {
+    const std::uint64_t seq = sample.state.header().source_seq();
+    EXPECT_EQ(seq, expected_seq);
+    expected_seq = seq + 1;
+    EXPECT_TRUE(same_bits(sample.row.t_s, sample.state.header().source_stamp().sim_time_s()));
+    if (sample.assessment) {
+      EXPECT_EQ(sample.assessment->header().source_seq(), seq);
+    }
+    if (sample.warning) {
+      EXPECT_EQ(sample.warning->header().source_seq(), seq);
+    }
+    if (sample.assessment && sample.warning) ++answered;
+  });
+  EXPECT_TRUE(run.rows.empty());
+  EXPECT_EQ(static_cast<long>(expected_seq - 1), run.samples);
+  EXPECT_EQ(answered, run.samples) << "every state of this ride is assessed and decided";
+
+  RunOptions last_only;
+  last_only.keep_rows = false;
+  int calls = 0;
+  std::uint64_t last_seq = 0;
+  const RunResult short_run = run_pipeline(sc, shipped(), last_only, [&](const PipelineSample& s) {
+    ++calls;
+    last_seq = s.state.header().source_seq();
+  });
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(static_cast<long>(last_seq), short_run.samples);
+}
+
 // The arbiter library on the assessment sequence, as the warning_arbiter node runs it in
 // lockstep (decide at the assessment's sim time, then supervise), gives the warning cells.
 TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
