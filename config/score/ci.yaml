@@ -36,17 +36,16 @@ floors:
   - {metric: failed_rides, max: 0, why: "every ride runs"}
   - {metric: dangerous_rides, min: 20, why: "the suite keeps testing dangerous rides (about 60 now)"}
   - {metric: safe_rides, min: 10, why: "and safe ones (about 24 now)"}
-  # This deterministic suite meets every target but the level changes today (STRONG lead 1,
-  # saved 1 / 1, no false alarm, no LOW on calm rides, no brake-release cycle; at most 4 changes
-  # per hazard, from riders braking leaned after a LOW that reaches them inside the bend). The
+  # This deterministic suite meets every target (STRONG lead 1, saved 1 / 1, no false alarm,
+  # no LOW on calm rides, at most 2 level changes per hazard, no brake-release cycle). The
   # floors keep that: a target met is a floor at the target, less one distinct case where the
-  # figure is a fraction; the level changes are a ratchet at today's 4 (target 2).
+  # figure is a fraction.
   - {metric: strong_lead_met_fraction, min: 0.9,
      why: "target 1.0 (STRONG >= 2.5 s before every late loss of control); one distinct case (3 of 60) short"}
   - {metric: saved_fraction_savable_average, min: 0.9, why: "target 0.95; met at 1"}
   - {metric: saved_fraction_savable_late, min: 0.8, why: "target 0.80; met at 1"}
   - {metric: safe_false_alarm_rate, max: 0.0, why: "target 0, met: no MEDIUM or STRONG on a safe ride"}
   - {metric: safe_low_rate_055, max: 0.05, why: "target 0.05; met at 0"}
-  - {metric: max_changes_per_hazard, max: 4, why: "ratchet at today's figure; target 2"}
+  - {metric: max_changes_per_hazard, max: 2, why: "target 2, met: a warning on and off per hazard"}
   - {metric: rides_with_brake_release_cycles, max: 0, why: "target: no cycle; met"}
   - {metric: recommended_above_limit_rides, max: 0, why: "a speed above the limit is a bug, not a tolerance: no slack"}
