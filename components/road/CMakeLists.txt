@@ -4,7 +4,7 @@ leanguard_library(leanguard_road
   SOURCES
     segment.cpp spiral.cpp poly3.cpp param_poly3.cpp profile.cpp road.cpp
     horizon.cpp map_matcher.cpp road_yaml.cpp opendrive.cpp road_file.cpp
-  PUBLIC_DEPS leanguard_config Eigen3::Eigen
+  PUBLIC_DEPS leanguard_config leanguard_fields Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)
 
 # Inspection CLI: segments, profile CSV, map-matching query.

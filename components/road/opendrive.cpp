@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "components/common/config/config_error.hpp"
 #include "components/common/config/config_file.hpp"
+#include "components/road/road_limits.hpp"
 
 namespace leanguard::road {
 namespace {
@@ -18,18 +21,54 @@ namespace {
 using config::ConfigError;
 using tinyxml2::XMLElement;
 
-// Records of one road must join within this; a larger gap is a broken file, not rounding.
-constexpr double kMaxGeometryGap_m = 0.05;
-constexpr double kMaxSGap_m = 1e-3;
+// Joints of one road's geometries (position and s): up to kSilentJoint_m is the rounding of the
+// file's printed digits; up to kMaxJoint_m is accepted with a warning, as other tools do; a
+// larger gap is a broken file. Headings likewise, up to kMaxJointKink_rad (the chain limit).
+constexpr double kSilentJoint_m = 1e-3;
+constexpr double kMaxJoint_m = 0.05;
+constexpr double kSilentJointKink_rad = 1e-3;
+constexpr double kMaxJointKink_rad = 0.01;
+// A geometry shorter than this is a zero-length record (tools write them at joints): skipped.
+constexpr double kZeroLength_m = 1e-6;
+constexpr double kClosedLane_m = kRoadLimits.closed_lane_width_m;
+// Records whose s are this close are at the same s.
+constexpr double kSameS_m = 1e-9;
+
+std::string number(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
 
 // Locates every error at an element: "file:line: road[7]/planView/geometry@length: reason".
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, LoadWarnings* warnings) : file_(std::move(file)), warnings_(warnings) {}
 
   [[noreturn]] void fail(const XMLElement* element, const std::string& key,
                          const std::string& reason) const {
     throw ConfigError(file_, element ? element->GetLineNum() : 0, 0, key, reason);
+  }
+
+  void warn(const XMLElement* element, const std::string& key, const std::string& reason) const {
+    const LoadWarning warning{file_, element ? element->GetLineNum() : 0, key, reason};
+    if (warnings_) {
+      warnings_->push_back(warning);
+    } else {
+      std::cerr << warning.what() << "\n";
+    }
+  }
+
+  // A required number inside [lo, hi].
+  double bounded(const XMLElement* e, const char* attribute, const std::string& path, double lo,
+                 double hi) const {
+    const double value = required(e, attribute, path);
+    if (!(value >= lo && value <= hi)) {
+      fail(e, path + "@" + attribute,
+           "must lie in [" + number(lo) + ", " + number(hi) + "], found " + number(value));
+    }
+    return value;
   }
 
   double required(const XMLElement* e, const char* attribute, const std::string& path) const {
@@ -49,6 +88,12 @@ class Reader {
       fail(e, path + "@" + attribute,
            "expected a finite number, found '" + std::string(text) + "'");
     }
+    // Below the smallest normal double: no tool writes a physical value like that, a corrupted
+    // or hostile file does (and it would turn into 0 or infinity in the first division).
+    if (std::fpclassify(value) == FP_SUBNORMAL) {
+      fail(e, path + "@" + attribute,
+           "'" + std::string(text) + "' is a subnormal number, not a physical value");
+    }
     return value;
   }
 
@@ -67,9 +112,16 @@ class Reader {
     return child;
   }
 
+  // A record's s (or sOffset) on a road: within the road length bound.
+  double record_s(const XMLElement* e, const char* attribute, const std::string& path) const {
+    const double bound = kRoadLimits.max_road_length_m;
+    return bounded(e, attribute, path, std::strcmp(attribute, "sOffset") == 0 ? 0.0 : -bound,
+                   bound);
+  }
+
   CubicRecord cubic(const XMLElement* e, const char* s_attribute, const std::string& path,
                     double s_shift) const {
-    return {required(e, s_attribute, path) + s_shift, required(e, "a", path),
+    return {record_s(e, s_attribute, path) + s_shift, required(e, "a", path),
             required(e, "b", path), required(e, "c", path), required(e, "d", path)};
   }
 
@@ -77,6 +129,7 @@ class Reader {
 
  private:
   std::string file_;
+  LoadWarnings* warnings_;
 };
 
 bool is_named(const XMLElement* e, const char* name) {
@@ -91,16 +144,91 @@ void for_each_child(const XMLElement* parent, const char* name, Fn&& fn) {
   }
 }
 
-// Piecewise cubic from sorted records; out-of-order s is the file's error at that element.
-CubicProfile cubic_profile(const Reader& reader, const std::vector<CubicRecord>& records,
-                           const std::vector<const XMLElement*>& elements, const std::string& path,
-                           double fallback) {
-  if (records.empty()) return CubicProfile(fallback);
-  for (std::size_t i = 1; i < records.size(); ++i) {
-    if (!(records[i].s_m > records[i - 1].s_m))
+// Records in file order with their elements: s must not decrease; a record at the same s as
+// the one before replaces it (the last one wins, as in other OpenDRIVE tools), with a warning.
+template <typename Record>
+void drop_repeated_s(const Reader& reader, std::vector<Record>& records,
+                     std::vector<const XMLElement*>& elements, const std::string& path) {
+  std::vector<Record> kept;
+  std::vector<const XMLElement*> kept_elements;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (!kept.empty() && std::abs(records[i].s_m - kept.back().s_m) <= kSameS_m) {
+      reader.warn(elements[i], path,
+                  "a second record at s=" + number(records[i].s_m) +
+                      " m: it replaces the one on line " +
+                      std::to_string(kept_elements.back()->GetLineNum()));
+      kept.back() = records[i];
+      kept_elements.back() = elements[i];
+      continue;
+    }
+    if (!kept.empty() && records[i].s_m < kept.back().s_m)
       reader.fail(elements[i], path, "s must increase from one record to the next");
+    kept.push_back(records[i]);
+    kept_elements.push_back(elements[i]);
   }
-  return CubicProfile(records);
+  records = std::move(kept);
+  elements = std::move(kept_elements);
+}
+
+// What a cubic record describes, with its physical range (kRoadLimits).
+struct CubicKind {
+  const char* what;
+  int order;  // 0: the value is bounded, 1: its slope
+  double lo, hi;
+  double scale;  // for the message
+  const char* unit;
+};
+
+const CubicKind kBankKind{"bank",
+                          0,
+                          -kRoadLimits.max_abs_bank_rad,
+                          kRoadLimits.max_abs_bank_rad,
+                          180.0 / 3.141592653589793,
+                          "deg"};
+const CubicKind kGradeKind{"grade", 1,  -kRoadLimits.max_abs_grade, kRoadLimits.max_abs_grade,
+                           100.0,   "%"};
+const CubicKind kElevationKind{
+    "elevation", 0, -kRoadLimits.max_abs_elevation_m, kRoadLimits.max_abs_elevation_m, 1.0, "m"};
+const CubicKind kOffsetKind{
+    "lane offset", 0,  -kRoadLimits.max_abs_lane_offset_m, kRoadLimits.max_abs_lane_offset_m,
+    1.0,           "m"};
+const CubicKind kWidthKind{"lane width", 0, -kClosedLane_m, kRoadLimits.max_lane_width_m, 1.0, "m"};
+
+// Each record over the s range where it applies, inside [begin, end]: the first record from
+// begin (a profile extrapolates it backwards), each up to the next record's start.
+void check_records(const Reader& reader, const std::vector<CubicRecord>& records,
+                   const std::vector<const XMLElement*>& elements, const std::string& path,
+                   double begin, double end, const CubicKind& kind) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const double from = i == 0 ? begin : std::max(begin, records[i].s_m);
+    const double to = i + 1 < records.size() ? std::min(end, records[i + 1].s_m) : end;
+    if (from > to) continue;
+    const CubicExtremes e = cubic_extremes(records[i], from, to, kind.order);
+    for (const auto& [value, at] : {std::pair{e.min, e.s_at_min_m}, {e.max, e.s_at_max_m}}) {
+      if (value >= kind.lo && value <= kind.hi) continue;
+      reader.fail(elements[i], path,
+                  std::string(kind.what) + " " + number(value * kind.scale) + " " + kind.unit +
+                      " at s=" + number(at) + " m is outside [" + number(kind.lo * kind.scale) +
+                      ", " + number(kind.hi * kind.scale) + "] " + kind.unit);
+    }
+  }
+}
+
+// Piecewise cubic from the records; out-of-order s is the file's error at that element.
+// Each record is checked against `kinds` where it applies inside [begin, end].
+CubicProfile cubic_profile(const Reader& reader, std::vector<CubicRecord> records,
+                           std::vector<const XMLElement*> elements, const std::string& path,
+                           double fallback, double begin, double end,
+                           std::initializer_list<const CubicKind*> kinds) {
+  drop_repeated_s(reader, records, elements, path);
+  if (records.empty()) return CubicProfile(fallback);
+  for (const CubicKind* kind : kinds)
+    check_records(reader, records, elements, path, begin, end, *kind);
+  try {
+    return CubicProfile(records);
+  } catch (const std::invalid_argument& e) {
+    reader.fail(elements.front(), path, e.what());
+  }
 }
 
 Geometry read_shape(const Reader& reader, const XMLElement* geometry, const std::string& path,
@@ -113,15 +241,35 @@ Geometry read_shape(const Reader& reader, const XMLElement* geometry, const std:
   }
   if (!shape) reader.fail(geometry, path, "geometry has no shape element (line, arc, spiral, ...)");
   const std::string p = path + "/" + shape->Name();
+  const double k_max = kRoadLimits.max_abs_curvature_1pm;
+  // A cubic term reaching beyond the map's coordinates within the geometry is not a road.
+  const auto check_reach = [&](std::initializer_list<double> coefficients, double p_end,
+                               const char* which) {
+    double reach = 0.0;
+    double power = 1.0;
+    for (double c : coefficients) {
+      reach += std::abs(c) * power;
+      power *= p_end;
+    }
+    if (!(reach <= kRoadLimits.max_abs_coordinate_m)) {
+      reader.fail(shape, p,
+                  std::string(which) + " reaches " + number(reach) +
+                      " m within the geometry, beyond the map's " +
+                      number(kRoadLimits.max_abs_coordinate_m) + " m");
+    }
+  };
   if (is_named(shape, "line")) return LineGeometry{};
-  if (is_named(shape, "arc")) return ArcGeometry{reader.required(shape, "curvature", p)};
+  if (is_named(shape, "arc"))
+    return ArcGeometry{reader.bounded(shape, "curvature", p, -k_max, k_max)};
   if (is_named(shape, "spiral")) {
-    return SpiralGeometry{reader.required(shape, "curvStart", p),
-                          reader.required(shape, "curvEnd", p)};
+    return SpiralGeometry{reader.bounded(shape, "curvStart", p, -k_max, k_max),
+                          reader.bounded(shape, "curvEnd", p, -k_max, k_max)};
   }
   if (is_named(shape, "poly3")) {
-    return Poly3Geometry{reader.required(shape, "a", p), reader.required(shape, "b", p),
-                         reader.required(shape, "c", p), reader.required(shape, "d", p)};
+    const Poly3Geometry g{reader.required(shape, "a", p), reader.required(shape, "b", p),
+                          reader.required(shape, "c", p), reader.required(shape, "d", p)};
+    check_reach({g.a, g.b, g.c, g.d}, length, "v(u)");
+    return g;
   }
   if (is_named(shape, "paramPoly3")) {
     ParamPoly3Geometry g;
@@ -143,7 +291,9 @@ Geometry read_shape(const Reader& reader, const XMLElement* geometry, const std:
       reader.fail(shape, p + "@pRange",
                   "expected 'arcLength' or 'normalized', found '" + std::string(range) + "'");
     }
-    (void)length;
+    const double p_end = g.normalized ? 1.0 : length;
+    check_reach({g.au, g.bu, g.cu, g.du}, p_end, "u(p)");
+    check_reach({g.av, g.bv, g.cv, g.dv}, p_end, "v(p)");
     return g;
   }
   reader.fail(shape, p, "unknown geometry <" + std::string(shape->Name()) + ">");
@@ -157,34 +307,63 @@ struct PlanView {
 PlanView read_plan_view(const Reader& reader, const XMLElement* road, const std::string& rpath) {
   const std::string path = rpath + "/planView";
   const XMLElement* plan = reader.required_child(road, "planView", rpath);
+  const RoadLimits& limits = kRoadLimits;
   PlanView out;
   double expected_s = 0.0;
+  double total_m = 0.0;
   for_each_child(plan, "geometry", [&](const XMLElement* g) {
     const std::string gp = path + "/geometry";
-    const double s = reader.required(g, "s", gp);
-    const Pose2 start{reader.required(g, "x", gp), reader.required(g, "y", gp),
-                      reader.required(g, "hdg", gp)};
+    const double s = reader.record_s(g, "s", gp);
+    const double xy = limits.max_abs_coordinate_m;
+    const Pose2 start{
+        reader.bounded(g, "x", gp, -xy, xy), reader.bounded(g, "y", gp, -xy, xy),
+        reader.bounded(g, "hdg", gp, -limits.max_abs_heading_rad, limits.max_abs_heading_rad)};
     const double length = reader.required(g, "length", gp);
-    if (!(length > 0.0))
-      reader.fail(g, gp + "@length", "must be > 0, found " + std::to_string(length));
-    if (out.segments.empty()) {
-      out.s0 = s;
-    } else {
-      if (std::abs(s - expected_s) > kMaxSGap_m) {
+    if (!(length >= 0.0)) reader.fail(g, gp + "@length", "must be > 0, found " + number(length));
+    if (!out.segments.empty()) {
+      const double s_gap = std::abs(s - expected_s);
+      if (s_gap > kMaxJoint_m) {
         reader.fail(g, gp + "@s",
-                    "s=" + std::to_string(s) +
-                        " does not continue the previous "
-                        "record, which ends at s=" +
-                        std::to_string(expected_s));
+                    "s=" + number(s) + " does not continue the previous record, which ends at s=" +
+                        number(expected_s));
+      }
+      if (s_gap > kSilentJoint_m) {
+        reader.warn(g, gp + "@s",
+                    "s=" + number(s) + " is " + number(s_gap) +
+                        " m off the previous record's end: s continues from that end");
       }
       const Pose2 end = out.segments.back().end_pose();
       const double gap = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
-      if (gap > kMaxGeometryGap_m) {
+      const double kink = std::abs(wrap_angle(end.heading_rad - start.heading_rad));
+      if (gap > kMaxJoint_m) {
         reader.fail(g, gp,
-                    "starts " + std::to_string(gap) +
-                        " m away from where the previous "
-                        "geometry ends");
+                    "starts " + number(gap) + " m away from where the previous geometry ends");
       }
+      if (kink > kMaxJointKink_rad) {
+        reader.fail(g, gp + "@hdg",
+                    "turns " + number(kink) + " rad from the previous geometry's end heading (at " +
+                        "most " + number(kMaxJointKink_rad) + " rad)");
+      }
+      if (gap > kSilentJoint_m || kink > kSilentJointKink_rad) {
+        reader.warn(g, gp,
+                    "starts " + number(gap) + " m and " + number(kink) +
+                        " rad off the previous geometry's end");
+      }
+    }
+    if (length < kZeroLength_m) {
+      reader.warn(g, gp + "@length", "zero-length geometry (" + number(length) + " m): skipped");
+      return;
+    }
+    if (out.segments.empty()) out.s0 = s;
+    total_m += length;
+    if (total_m > limits.max_road_length_m) {
+      reader.fail(g, gp + "@length",
+                  "the road reaches " + number(total_m) + " m, longer than the " +
+                      number(limits.max_road_length_m) + " m a road may be");
+    }
+    if (out.segments.size() >= limits.max_segments) {
+      reader.fail(g, gp,
+                  "more than " + std::to_string(limits.max_segments) + " geometries in one road");
     }
     expected_s = s + length;
     const Geometry shape = read_shape(reader, g, gp, length);
@@ -194,19 +373,22 @@ PlanView read_plan_view(const Reader& reader, const XMLElement* road, const std:
       reader.fail(g, gp, e.what());
     }
   });
-  if (out.segments.empty()) reader.fail(plan, path, "planView has no <geometry>");
+  if (out.segments.empty())
+    reader.fail(plan, path, "planView has no <geometry> of positive length");
   return out;
 }
 
+// A road-level list (elevation, superelevation, laneOffset), checked over the road [0, length].
 CubicProfile read_cubic_list(const Reader& reader, const XMLElement* parent, const char* name,
-                             const std::string& path, double s0) {
+                             const std::string& path, double s0, double length,
+                             std::initializer_list<const CubicKind*> kinds) {
   std::vector<CubicRecord> records;
   std::vector<const XMLElement*> elements;
   for_each_child(parent, name, [&](const XMLElement* e) {
     records.push_back(reader.cubic(e, "s", path + "/" + name, -s0));
     elements.push_back(e);
   });
-  return cubic_profile(reader, records, elements, path + "/" + name, 0.0);
+  return cubic_profile(reader, records, elements, path + "/" + name, 0.0, 0.0, length, kinds);
 }
 
 // The piece of `profile` on [begin, end), as records (first one re-expanded at begin).
@@ -225,12 +407,22 @@ double speed_in_mps(const Reader& reader, const XMLElement* e, const std::string
   if (!max) reader.fail(e, path + "@max", "missing attribute 'max'");
   if (std::strcmp(max, "no limit") == 0 || std::strcmp(max, "undefined") == 0) return fallback;
   const double value = reader.required(e, "max", path);
-  if (!(value > 0.0)) reader.fail(e, path + "@max", "must be > 0");
   const char* unit = e->Attribute("unit");
-  if (!unit || std::strcmp(unit, "m/s") == 0) return value;
-  if (std::strcmp(unit, "km/h") == 0) return value / 3.6;
-  if (std::strcmp(unit, "mph") == 0) return value * 0.44704;
-  reader.fail(e, path + "@unit", "unknown speed unit '" + std::string(unit) + "'");
+  double mps = value;
+  if (!unit || std::strcmp(unit, "m/s") == 0) {
+  } else if (std::strcmp(unit, "km/h") == 0) {
+    mps = value / 3.6;
+  } else if (std::strcmp(unit, "mph") == 0) {
+    mps = value * 0.44704;
+  } else {
+    reader.fail(e, path + "@unit", "unknown speed unit '" + std::string(unit) + "'");
+  }
+  if (!(mps > 0.0 && mps <= kRoadLimits.max_speed_limit_mps)) {
+    reader.fail(e, path + "@max",
+                "must lie in (0, " + number(kRoadLimits.max_speed_limit_mps * 3.6) +
+                    "] km/h, found " + number(mps * 3.6) + " km/h");
+  }
+  return mps;
 }
 
 struct LaneData {
@@ -251,8 +443,9 @@ const XMLElement* find_lane(const XMLElement* section, int id) {
   return nullptr;
 }
 
+// The lane's width over its laneSection [section_s, section_end].
 CubicProfile lane_width(const Reader& reader, const XMLElement* lane, double section_s,
-                        const std::string& path) {
+                        double section_end, const std::string& path) {
   std::vector<CubicRecord> records;
   std::vector<const XMLElement*> elements;
   for_each_child(lane, "width", [&](const XMLElement* w) {
@@ -264,17 +457,25 @@ CubicProfile lane_width(const Reader& reader, const XMLElement* lane, double sec
       reader.fail(lane, path, "lane borders (<border>) are not supported, give <width>");
     reader.fail(lane, path, "lane has no <width>");
   }
-  return cubic_profile(reader, records, elements, path + "/width", 0.0);
+  return cubic_profile(reader, records, elements, path + "/width", 0.0, section_s, section_end,
+                       {&kWidthKind});
 }
 
 LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::string& rpath,
                     double s0, double length, const OpenDriveSelection& selection) {
   const std::string path = rpath + "/lanes";
   const XMLElement* lanes = reader.required_child(road, "lanes", rpath);
-  const CubicProfile offset = read_cubic_list(reader, lanes, "laneOffset", path, s0);
+  const CubicProfile offset =
+      read_cubic_list(reader, lanes, "laneOffset", path, s0, length, {&kOffsetKind});
+  const std::string sp = path + "/laneSection";
+  std::vector<StepRecord> section_starts;  // value unused: drop_repeated_s needs s_m
   std::vector<const XMLElement*> sections;
-  for_each_child(lanes, "laneSection", [&](const XMLElement* e) { sections.push_back(e); });
+  for_each_child(lanes, "laneSection", [&](const XMLElement* e) {
+    section_starts.push_back({reader.record_s(e, "s", sp) - s0, 0.0});
+    sections.push_back(e);
+  });
   if (sections.empty()) reader.fail(lanes, path, "no <laneSection>");
+  drop_repeated_s(reader, section_starts, sections, sp);
 
   const int id = selection.lane_id;
   const int side = id > 0 ? 1 : -1;
@@ -282,20 +483,18 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
   std::vector<CubicRecord> width_records;
   std::vector<StepRecord> mu_records;
   LaneData out;
-  double previous_s = -1.0;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const XMLElement* section = sections[i];
-    const std::string sp = path + "/laneSection";
-    const double begin = reader.required(section, "s", sp) - s0;
-    if (!(begin > previous_s)) reader.fail(section, sp + "@s", "laneSection s must increase");
-    previous_s = begin;
-    const double end = i + 1 < sections.size() ? reader.required(sections[i + 1], "s", sp) - s0
-                                               : std::max(length, begin) + 1.0;
+    const double begin = section_starts[i].s_m;
+    const double end =
+        i + 1 < sections.size() ? section_starts[i + 1].s_m : std::max(length, begin) + 1.0;
+    // Where the section's values are checked: its part of the road.
+    const double check_end = std::max(begin, std::min(end, length));
     const XMLElement* lane = find_lane(section, id);
     if (!lane) {
       reader.fail(section, sp,
                   "no lane with id " + std::to_string(id) +
-                      " in the laneSection at s=" + std::to_string(begin + s0));
+                      " in the laneSection at s=" + number(begin + s0));
     }
     const std::string lp = sp + "/lane[" + std::to_string(id) + "]";
     // Centre of the chosen lane: laneOffset, plus the full widths of the lanes between it and
@@ -305,10 +504,23 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
     for (int inner = side; inner != id; inner += side) {
       const XMLElement* e = find_lane(section, inner);
       if (!e) reader.fail(section, sp, "lane " + std::to_string(inner) + " is missing");
-      widths.push_back(lane_width(reader, e, begin, sp + "/lane[" + std::to_string(inner) + "]"));
+      widths.push_back(
+          lane_width(reader, e, begin, check_end, sp + "/lane[" + std::to_string(inner) + "]"));
       weights.push_back(side);
     }
-    const CubicProfile own = lane_width(reader, lane, begin, lp);
+    const CubicProfile own = lane_width(reader, lane, begin, check_end, lp);
+    // A lane may open from (or close to) zero width; one that is closed throughout is not there.
+    const CubicExtremes own_range = own.extremes(begin, check_end, 0);
+    if (own_range.max <= kClosedLane_m) {
+      reader.fail(lane, lp + "/width",
+                  "lane " + std::to_string(id) +
+                      " has zero width over its whole laneSection at s=" + number(begin + s0));
+    }
+    if (own_range.min <= kClosedLane_m) {
+      reader.warn(lane, lp + "/width",
+                  "lane " + std::to_string(id) + " has zero width at s=" +
+                      number(own_range.s_at_min_m + s0) + " m (it opens or closes there)");
+    }
     widths.push_back(own);
     weights.push_back(0.5 * side);
     std::vector<std::pair<double, const CubicProfile*>> terms{{1.0, &offset}};
@@ -318,27 +530,34 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
 
     // Friction: the section starts at the default unless the lane's first material starts there.
     std::vector<StepRecord> materials;
+    std::vector<const XMLElement*> material_elements;
+    const std::string mp = lp + "/material";
     for_each_child(lane, "material", [&](const XMLElement* m) {
-      const std::string mp = lp + "/material";
-      const double at = begin + reader.required(m, "sOffset", mp);
+      const double at = begin + reader.record_s(m, "sOffset", mp);
       const double friction = reader.required(m, "friction", mp);
-      if (!(friction > 0.0 && friction <= 2.0))
-        reader.fail(m, mp + "@friction", "must lie in (0, 2], found " + std::to_string(friction));
-      if (!materials.empty() && !(at > materials.back().s_m))
-        reader.fail(m, mp + "@sOffset", "sOffset must increase");
+      if (!(friction > 0.0 && friction <= kRoadLimits.max_mu)) {
+        reader.fail(
+            m, mp + "@friction",
+            "must lie in (0, " + number(kRoadLimits.max_mu) + "], found " + number(friction));
+      }
       materials.push_back({at, friction});
+      material_elements.push_back(m);
     });
+    drop_repeated_s(reader, materials, material_elements, mp);
     if (materials.empty() || materials.front().s_m > begin) {
       mu_records.push_back({begin, selection.default_mu});
     }
     for (const auto& m : materials) mu_records.push_back(m);
 
     std::vector<StepRecord> speeds;
+    std::vector<const XMLElement*> speed_elements;
+    const std::string ep = lp + "/speed";
     for_each_child(lane, "speed", [&](const XMLElement* e) {
-      const std::string ep = lp + "/speed";
-      speeds.push_back({begin + reader.required(e, "sOffset", ep),
+      speeds.push_back({begin + reader.record_s(e, "sOffset", ep),
                         speed_in_mps(reader, e, ep, selection.default_speed_limit_mps)});
+      speed_elements.push_back(e);
     });
+    drop_repeated_s(reader, speeds, speed_elements, ep);
     for (const auto& sp_record : speeds) out.lane_speed.push_back(sp_record);
   }
   out.lane_offset = CubicProfile(centre_records);
@@ -357,12 +576,23 @@ Road read_road(const Reader& reader, const XMLElement* road, const std::string& 
   const PlanView plan = read_plan_view(reader, road, rpath);
   double length = 0.0;
   for (const auto& s : plan.segments) length += s.length_m();
+  // The road's own length attribute only restates the planView's; the planView is what is used.
+  if (road->Attribute("length")) {
+    const double stated = reader.bounded(road, "length", rpath, 0.0, kRoadLimits.max_road_length_m);
+    if (std::abs(stated - length) > kSilentJoint_m) {
+      reader.warn(road, rpath + "@length",
+                  "states " + number(stated) + " m, its planView is " + number(length) +
+                      " m long: the planView's length is used");
+    }
+  }
 
   RoadProfiles profiles;
-  profiles.elevation_m = read_cubic_list(reader, road->FirstChildElement("elevationProfile"),
-                                         "elevation", rpath + "/elevationProfile", plan.s0);
-  profiles.bank_rad = read_cubic_list(reader, road->FirstChildElement("lateralProfile"),
-                                      "superelevation", rpath + "/lateralProfile", plan.s0);
+  profiles.elevation_m =
+      read_cubic_list(reader, road->FirstChildElement("elevationProfile"), "elevation",
+                      rpath + "/elevationProfile", plan.s0, length, {&kGradeKind, &kElevationKind});
+  profiles.bank_rad =
+      read_cubic_list(reader, road->FirstChildElement("lateralProfile"), "superelevation",
+                      rpath + "/lateralProfile", plan.s0, length, {&kBankKind});
   const LaneData lanes = read_lanes(reader, road, rpath, plan.s0, length, selection);
   profiles.lane_offset_m = lanes.lane_offset;
   profiles.width_m = lanes.width;
@@ -370,21 +600,26 @@ Road read_road(const Reader& reader, const XMLElement* road, const std::string& 
   profiles.mu_y = lanes.mu;
 
   // Speed: the road type's limit, overridden where the lane states its own.
-  std::vector<StepRecord> speed{{0.0, selection.default_speed_limit_mps}};
+  const std::string tp = rpath + "/type";
+  std::vector<StepRecord> types;
+  std::vector<const XMLElement*> type_elements;
   for_each_child(road, "type", [&](const XMLElement* t) {
-    const std::string tp = rpath + "/type";
-    const double at = reader.required(t, "s", tp) - plan.s0;
+    const double at = reader.record_s(t, "s", tp) - plan.s0;
     const XMLElement* sp = t->FirstChildElement("speed");
-    const double value =
-        sp ? speed_in_mps(reader, sp, tp + "/speed", selection.default_speed_limit_mps)
-           : selection.default_speed_limit_mps;
-    if (at <= speed.back().s_m) {
-      if (at < speed.back().s_m) reader.fail(t, tp + "@s", "road type s must increase");
-      speed.back().value = value;
-    } else {
-      speed.push_back({at, value});
-    }
+    types.push_back(
+        {at, sp ? speed_in_mps(reader, sp, tp + "/speed", selection.default_speed_limit_mps)
+                : selection.default_speed_limit_mps});
+    type_elements.push_back(t);
   });
+  drop_repeated_s(reader, types, type_elements, tp);
+  std::vector<StepRecord> speed{{0.0, selection.default_speed_limit_mps}};
+  for (const auto& t : types) {
+    if (t.s_m <= 0.0) {
+      speed.back().value = t.value;  // a type from the road's start on replaces the default
+    } else {
+      speed.push_back(t);
+    }
+  }
   StepProfile speed_profile(speed);
   for (std::size_t i = 0; i < lanes.lane_speed.size(); ++i) {
     const double to = i + 1 < lanes.lane_speed.size() ? lanes.lane_speed[i + 1].s_m : length + 1.0;
@@ -439,16 +674,47 @@ void check_linked(const Reader& reader, const XMLElement* from, const std::strin
                   " (no successor or predecessor link between them)");
 }
 
+// tinyxml2's message without its "Error=XML_ERROR_... ErrorID=14 (0xe) Line number=6: " prefix:
+// the location is already in front of the message.
+std::string xml_error_text(const tinyxml2::XMLDocument& doc) {
+  std::string what;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      what = "an element is closed by the wrong end tag";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      what = "an element is not well-formed";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      what = "an attribute is not well-formed";
+      break;
+    default:
+      what = doc.ErrorName();
+  }
+  const std::string raw = doc.ErrorStr() ? doc.ErrorStr() : "";
+  const std::size_t detail = raw.find(": ", raw.find("Line number="));
+  if (raw.find("Line number=") != std::string::npos && detail != std::string::npos)
+    what += " (" + raw.substr(detail + 2) + ")";
+  return what;
+}
+
 }  // namespace
 
+std::string LoadWarning::what() const {
+  return config::format_location(file, line, 0, key, "warning: " + reason);
+}
+
 Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
-                     const OpenDriveSelection& selection) {
-  const Reader reader(file_name);
+                     const OpenDriveSelection& selection, LoadWarnings* warnings) {
+  const Reader reader(file_name, warnings);
+  if (xml_text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw ConfigError(file_name, 1, 0, "OpenDRIVE",
+                      "the file is empty: expected an <OpenDRIVE> document");
+  }
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml_text.c_str(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* what = doc.ErrorStr();
-    throw ConfigError(file_name, doc.ErrorLineNum(), 0, "",
-                      std::string("broken XML: ") + (what ? what : "parse error"));
+    throw ConfigError(file_name, std::max(1, doc.ErrorLineNum()), 0, "",
+                      "broken XML: " + xml_error_text(doc));
   }
   const XMLElement* root = doc.RootElement();
   if (!root || !is_named(root, "OpenDRIVE")) {
@@ -485,9 +751,14 @@ Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
   std::vector<std::string> ids = selection.road_ids;
   if (ids.empty()) {
     if (order.size() != 1) {
+      std::size_t junctions = 0;
+      for_each_child(root, "junction", [&](const XMLElement*) { ++junctions; });
       throw ConfigError(
           file_name, root->GetLineNum(), 0, "road_id",
-          "the file has " + std::to_string(order.size()) + " roads: choose one (or a chain) by id");
+          "the file has " + std::to_string(order.size()) + " roads" +
+              (junctions > 0 ? " and " + std::to_string(junctions) + " junctions" : std::string()) +
+              ": choose one road, or a chain of linked roads in driving order, by "
+              "id (routes through junctions are not supported)");
     }
     ids = order;
   }
@@ -513,8 +784,9 @@ Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
   }
 }
 
-Road load_opendrive(const std::string& path, const OpenDriveSelection& selection) {
-  return parse_opendrive(config::read_config_file(path), path, selection);
+Road load_opendrive(const std::string& path, const OpenDriveSelection& selection,
+                    LoadWarnings* warnings) {
+  return parse_opendrive(config::read_config_file(path), path, selection, warnings);
 }
 
 }  // namespace leanguard::road

@@ -5,7 +5,10 @@
 // bank_rad = superelevation), laneOffset and lane widths (the lane centre's offset and the
 // lane's width), lane material friction (mu_x = mu_y = friction), road type / lane speed.
 // Everything else (objects, signals, junction geometry, road marks) is ignored.
-// Every problem is a config::ConfigError naming file, line and element/attribute.
+// Every problem is a config::ConfigError naming file, line and element/attribute; every value is
+// checked against kRoadLimits (road_limits.hpp). Irregularities other tools accept (records at
+// the same s, zero-length geometries, small joint gaps, lanes opening from zero width) load with
+// a LoadWarning.
 
 #include <string>
 #include <vector>
@@ -27,8 +30,23 @@ struct OpenDriveSelection {
   double default_speed_limit_mps = 100.0 / 3.6;
 };
 
-Road load_opendrive(const std::string& path, const OpenDriveSelection& selection);
+// An irregularity the loader accepted (docs/road.md, "OpenDRIVE import"), located like a
+// ConfigError.
+struct LoadWarning {
+  std::string file;
+  int line = 0;
+  std::string key;
+  std::string reason;
+  // "file:line: key: warning: reason"
+  std::string what() const;
+};
+using LoadWarnings = std::vector<LoadWarning>;
+
+// Warnings go to `warnings`, or, when it is null, one a line to std::cerr (what a user of
+// road_tool, road_map or a scenario sees).
+Road load_opendrive(const std::string& path, const OpenDriveSelection& selection,
+                    LoadWarnings* warnings = nullptr);
 Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
-                     const OpenDriveSelection& selection);
+                     const OpenDriveSelection& selection, LoadWarnings* warnings = nullptr);
 
 }  // namespace leanguard::road

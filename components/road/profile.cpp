@@ -30,7 +30,65 @@ void check_sorted(const std::vector<Record>& records) {
   }
 }
 
+// Real roots of c0 + c1 x + c2 x^2 (the cancellation-free form of the quadratic formula).
+std::vector<double> quadratic_roots(double c0, double c1, double c2) {
+  if (c2 == 0.0) return c1 == 0.0 ? std::vector<double>{} : std::vector<double>{-c0 / c1};
+  const double discriminant = c1 * c1 - 4.0 * c2 * c0;
+  if (!(discriminant >= 0.0)) return {};
+  const double q = -0.5 * (c1 + std::copysign(std::sqrt(discriminant), c1));
+  if (q == 0.0) return {0.0};
+  return {q / c2, c0 / q};
+}
+
 }  // namespace
+
+CubicExtremes cubic_extremes(const CubicRecord& r, double s_begin_m, double s_end_m, int order) {
+  const auto at = [&](double s) {
+    const double x = s - r.s_m;
+    return order == 0 ? r.a + x * (r.b + x * (r.c + x * r.d))
+                      : r.b + x * (2.0 * r.c + 3.0 * r.d * x);
+  };
+  // Stationary points of the value (roots of the slope) or of the slope (the vertex).
+  std::vector<double> local = order == 0   ? quadratic_roots(r.b, 2.0 * r.c, 3.0 * r.d)
+                              : r.d != 0.0 ? std::vector<double>{-r.c / (3.0 * r.d)}
+                                           : std::vector<double>{};
+  std::vector<double> candidates{s_begin_m, s_end_m};
+  for (double x : local) {
+    const double s = r.s_m + x;
+    if (s > s_begin_m && s < s_end_m) candidates.push_back(s);
+  }
+  CubicExtremes out;
+  out.min = out.max = at(s_begin_m);
+  out.s_at_min_m = out.s_at_max_m = s_begin_m;
+  for (double s : candidates) {
+    const double v = at(s);
+    // NaN (an overflowing polynomial) is reported as the extreme: no range contains it.
+    if (v < out.min || std::isnan(v)) out = {v, out.max, s, out.s_at_max_m};
+    if (v > out.max || std::isnan(v)) out = {out.min, v, out.s_at_min_m, s};
+  }
+  return out;
+}
+
+CubicExtremes CubicProfile::extremes(double s_begin_m, double s_end_m, int order) const {
+  CubicExtremes out;
+  bool first = true;
+  for (std::size_t i = 0; i < records_.size(); ++i) {
+    const double begin = i == 0 ? s_begin_m : std::max(s_begin_m, records_[i].s_m);
+    const double end = i + 1 < records_.size() ? std::min(s_end_m, records_[i + 1].s_m) : s_end_m;
+    if (begin > end) continue;
+    const CubicExtremes piece = cubic_extremes(records_[i], begin, end, order);
+    if (first || piece.min < out.min || std::isnan(piece.min)) {
+      out.min = piece.min;
+      out.s_at_min_m = piece.s_at_min_m;
+    }
+    if (first || piece.max > out.max || std::isnan(piece.max)) {
+      out.max = piece.max;
+      out.s_at_max_m = piece.s_at_max_m;
+    }
+    first = false;
+  }
+  return out;
+}
 
 CubicProfile::CubicProfile(double constant) : records_{{0.0, constant, 0.0, 0.0, 0.0}} {
   if (!std::isfinite(constant)) throw std::invalid_argument("profile value must be finite");

@@ -12,6 +12,17 @@ struct CubicRecord {
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
 };
 
+// Smallest and largest value of a cubic (or of its slope) over an s range, and where they lie.
+struct CubicExtremes {
+  double min = 0.0, max = 0.0;
+  double s_at_min_m = 0.0, s_at_max_m = 0.0;
+};
+
+// Of one record's polynomial over [s_begin_m, s_end_m] (absolute s, s_begin_m <= s_end_m):
+// order 0 the value, order 1 the slope d/ds. Exact: the ends and the interior stationary points.
+CubicExtremes cubic_extremes(const CubicRecord& record, double s_begin_m, double s_end_m,
+                             int order);
+
 struct CubicValue {
   double value = 0.0;
   double first = 0.0;   // d/ds
@@ -31,6 +42,8 @@ class CubicProfile {
   CubicValue evaluate(double s_m) const;
   double value(double s_m) const { return evaluate(s_m).value; }
   const std::vector<CubicRecord>& records() const { return records_; }
+  // Over every piece of the profile on [s_begin_m, s_end_m] (see cubic_extremes).
+  CubicExtremes extremes(double s_begin_m, double s_end_m, int order) const;
 
   // This profile up to s_join_m, then `next` shifted by s_join_m (chains of roads).
   CubicProfile joined(const CubicProfile& next, double s_join_m) const;

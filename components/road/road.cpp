@@ -1,7 +1,10 @@
 #include "components/road/road.hpp"
 
+#include "components/road/road_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,36 +27,83 @@ std::string at_s(double s_m) {
 Road::Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles)
     : name_(std::move(name)), segments_(std::move(segments)), profiles_(std::move(profiles)) {
   if (segments_.empty()) throw std::invalid_argument("a road needs at least one segment");
+  if (segments_.size() > kRoadLimits.max_segments) {
+    throw std::invalid_argument("a road has at most " + std::to_string(kRoadLimits.max_segments) +
+                                " segments, found " + std::to_string(segments_.size()));
+  }
   double s = 0.0;
   for (const auto& segment : segments_) {
     segment_starts_m_.push_back(s);
     s += segment.length_m();
+    if (s > kRoadLimits.max_road_length_m) {
+      throw InvalidRoad(
+          "a road is at most " + std::to_string(kRoadLimits.max_road_length_m) + " m long",
+          segment_starts_m_.back());
+    }
   }
   length_m_ = s;
   check_profiles();
 }
 
 void Road::check_profiles() const {
-  // Sample every record start plus a 1 m grid and every segment end: cubic pieces cannot hide
-  // a sign change between samples that close on any realistic road.
+  const RoadLimits& limits = kRoadLimits;
+  // Cubic profiles: exact extremes over the road (ends and stationary points of each piece).
+  const auto check_range = [&](const CubicProfile& profile, int order, double lo, double hi,
+                               const std::string& what, double scale, const char* unit) {
+    const CubicExtremes e = profile.extremes(0.0, length_m_, order);
+    const auto describe = [&](double v) {
+      std::ostringstream out;
+      out << what << " " << v * scale << " " << unit << " is outside [" << lo * scale << ", "
+          << hi * scale << "]";
+      return out.str();
+    };
+    if (!(e.min >= lo)) throw InvalidRoad(describe(e.min) + at_s(e.s_at_min_m), e.s_at_min_m);
+    if (!(e.max <= hi)) throw InvalidRoad(describe(e.max) + at_s(e.s_at_max_m), e.s_at_max_m);
+  };
+  const double bank = limits.max_abs_bank_rad;
+  check_range(profiles_.bank_rad, 0, -bank, bank, "bank", 180.0 / std::numbers::pi, "deg");
+  check_range(profiles_.elevation_m, 1, -limits.max_abs_grade, limits.max_abs_grade, "grade", 100.0,
+              "%");
+  check_range(profiles_.elevation_m, 0, -limits.max_abs_elevation_m, limits.max_abs_elevation_m,
+              "elevation", 1.0, "m");
+  check_range(profiles_.width_m, 0, -limits.closed_lane_width_m, limits.max_lane_width_m,
+              "lane width", 1.0, "m");
+  check_range(profiles_.lane_offset_m, 0, -limits.max_abs_lane_offset_m,
+              limits.max_abs_lane_offset_m, "lane offset", 1.0, "m");
+  const auto check_steps = [&](const StepProfile& profile, double hi, const std::string& what) {
+    for (const auto& r : profile.records()) {
+      const double s = std::clamp(r.s_m, 0.0, length_m_);
+      if (r.s_m > length_m_) continue;
+      if (!(r.value > 0.0 && r.value <= hi)) {
+        std::ostringstream out;
+        out << what << " " << r.value << " is outside (0, " << hi << "]" << at_s(s);
+        throw InvalidRoad(out.str(), s);
+      }
+    }
+  };
+  check_steps(profiles_.mu_x, limits.max_mu, "adhesion mu_x");
+  check_steps(profiles_.mu_y, limits.max_mu, "adhesion mu_y");
+  check_steps(profiles_.speed_limit_mps, limits.max_speed_limit_mps, "speed limit (m/s)");
+
+  // Curvature and the lane's distance from the centre of curvature: every record start, a 1 m
+  // grid and every segment end; cubic pieces cannot hide a sign change between samples that
+  // close on any realistic road.
   std::vector<double> samples;
   for (double s = 0.0; s < length_m_; s += 1.0) samples.push_back(s);
   samples.push_back(length_m_);
   for (double s0 : segment_starts_m_) samples.push_back(s0);
-  for (const auto* p : {&profiles_.width_m, &profiles_.lane_offset_m}) {
-    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
-  }
-  for (const auto* p : {&profiles_.mu_x, &profiles_.mu_y, &profiles_.speed_limit_mps}) {
-    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
-  }
+  for (const auto& r : profiles_.lane_offset_m.records())
+    samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
   std::sort(samples.begin(), samples.end());  // report the first bad place along the road
   for (double s : samples) {
-    const RoadSurface surface = this->surface(s);
-    if (!(surface.width_m > 0.0)) throw InvalidRoad("lane width must be > 0" + at_s(s), s);
-    if (!(surface.mu_x > 0.0 && surface.mu_x <= 2.0 && surface.mu_y > 0.0 && surface.mu_y <= 2.0))
-      throw InvalidRoad("adhesion mu must lie in (0, 2]" + at_s(s), s);
-    if (!(surface.speed_limit_mps > 0.0)) throw InvalidRoad("speed limit must be > 0" + at_s(s), s);
-    const double stretch = 1.0 - reference(s).curvature_1pm * surface.lane_offset_m;
+    const CurvePoint ref = reference(s);
+    if (!(std::abs(ref.curvature_1pm) <= limits.max_abs_curvature_1pm)) {
+      std::ostringstream out;
+      out << "curvature " << ref.curvature_1pm << " 1/m is beyond +-"
+          << limits.max_abs_curvature_1pm << " 1/m" << at_s(s);
+      throw InvalidRoad(out.str(), s);
+    }
+    const double stretch = 1.0 - ref.curvature_1pm * profiles_.lane_offset_m.value(s);
     if (stretch < kMinLaneStretch)
       throw InvalidRoad("lane offset reaches the centre of curvature" + at_s(s), s);
   }
@@ -115,7 +165,8 @@ RoadSurface Road::surface(double s_m) const {
   out.mu_x = profiles_.mu_x.value(s_m);
   out.mu_y = profiles_.mu_y.value(s_m);
   out.speed_limit_mps = profiles_.speed_limit_mps.value(s_m);
-  out.width_m = profiles_.width_m.value(s_m);
+  // A closed lane's rounding (a few 1e-16 m below 0) is no width.
+  out.width_m = std::max(0.0, profiles_.width_m.value(s_m));
   out.lane_offset_m = profiles_.lane_offset_m.value(s_m);
   return out;
 }

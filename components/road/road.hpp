@@ -51,9 +51,10 @@ class InvalidRoad : public std::invalid_argument {
 
 class Road {
  public:
-  // Throws std::invalid_argument for no segments, and InvalidRoad for profile values out of
-  // range (width <= 0, mu outside (0, 2], speed limit <= 0) or a lane offset reaching the
-  // centre of curvature.
+  // Throws std::invalid_argument for no segments or more than kRoadLimits allows, and InvalidRoad
+  // for a road longer than kRoadLimits allows or any value outside kRoadLimits' ranges (bank,
+  // grade, elevation, lane width and offset, adhesion, speed limit, curvature), or a lane offset
+  // reaching the centre of curvature.
   Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles);
 
   const std::string& name() const { return name_; }

@@ -10,6 +10,8 @@
 namespace leanguard::road {
 
 // Throws config::ConfigError for an unknown extension or any problem in the file.
-Road load_road_file(const std::string& path, const OpenDriveSelection& selection = {});
+// OpenDRIVE warnings as in load_opendrive.
+Road load_road_file(const std::string& path, const OpenDriveSelection& selection = {},
+                    LoadWarnings* warnings = nullptr);
 
 }  // namespace leanguard::road

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "components/road/road_limits.hpp"
+
 namespace leanguard::road {
 namespace {
 
@@ -13,16 +15,25 @@ using config::Bounds;
 using config::YamlMap;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kKphToMps = 1.0 / 3.6;
 
-// Tighter than any ridable road (a 1 m radius), loose enough for test tracks.
-const Bounds kCurvature = Bounds::closed(-1.0, 1.0);
-const Bounds kRadius = {1.0, std::numeric_limits<double>::infinity(), true, true};
-const Bounds kBank = Bounds::closed(-45.0, 45.0);
-const Bounds kGrade = Bounds::closed(-30.0, 30.0);
-const Bounds kWidth = {0.0, 50.0, false, true};
-const Bounds kMu = {0.0, 2.0, false, true};
-const Bounds kSpeedKph = {0.0, 400.0, false, true};
+// The ranges of kRoadLimits in this format's units.
+const RoadLimits& kL = kRoadLimits;
+const Bounds kCurvature = Bounds::closed(-kL.max_abs_curvature_1pm, kL.max_abs_curvature_1pm);
+const Bounds kRadius = {1.0 / kL.max_abs_curvature_1pm, std::numeric_limits<double>::infinity(),
+                        true, true};
+const Bounds kBank =
+    Bounds::closed(-kL.max_abs_bank_rad * kRadToDeg, kL.max_abs_bank_rad* kRadToDeg);
+const Bounds kGrade = Bounds::closed(-std::atan(kL.max_abs_grade) * kRadToDeg,
+                                     std::atan(kL.max_abs_grade) * kRadToDeg);
+const Bounds kWidth = {0.0, kL.max_lane_width_m, false, true};
+const Bounds kLaneOffset = Bounds::closed(-kL.max_abs_lane_offset_m, kL.max_abs_lane_offset_m);
+const Bounds kMu = {0.0, kL.max_mu, false, true};
+const Bounds kSpeedMps = {0.0, kL.max_speed_limit_mps, false, true};
+const Bounds kSpeedKph = {0.0, kL.max_speed_limit_mps / kKphToMps, false, true};
+const Bounds kLength = {0.0, kL.max_road_length_m, false, true};
+const Bounds kCoordinate = Bounds::closed(-kL.max_abs_coordinate_m, kL.max_abs_coordinate_m);
 const std::vector<std::string> kDirections = {"left", "right"};
 
 struct Defaults {
@@ -49,8 +60,7 @@ std::optional<double> read_speed_limit(YamlMap& map) {
     map.optional_double("speed_limit_kph", 0.0);
     return std::nullopt;
   }
-  if (map.has("speed_limit_mps"))
-    return map.required_double("speed_limit_mps", {0.0, 400.0 * kKphToMps, false, true});
+  if (map.has("speed_limit_mps")) return map.required_double("speed_limit_mps", kSpeedMps);
   return map.required_double("speed_limit_kph", kSpeedKph) * kKphToMps;
 }
 
@@ -78,7 +88,7 @@ Defaults read_defaults(YamlMap& doc) {
   d.mu_x = map->optional_double("mu_x", d.mu_x, kMu);
   d.mu_y = map->optional_double("mu_y", d.mu_y, kMu);
   if (auto limit = read_speed_limit(*map)) d.speed_limit_mps = *limit;
-  d.lane_offset_m = map->optional_double("lane_offset_m", d.lane_offset_m, Bounds::closed(-50, 50));
+  d.lane_offset_m = map->optional_double("lane_offset_m", d.lane_offset_m, kLaneOffset);
   map->finish();
   return d;
 }
@@ -87,8 +97,8 @@ Pose2 read_start(YamlMap& doc) {
   auto map = doc.optional_map("start");
   if (!map) return {};
   Pose2 start;
-  start.x_m = map->optional_double("x_m", 0.0);
-  start.y_m = map->optional_double("y_m", 0.0);
+  start.x_m = map->optional_double("x_m", 0.0, kCoordinate);
+  start.y_m = map->optional_double("y_m", 0.0, kCoordinate);
   start.heading_rad =
       map->optional_double("heading_deg", 0.0, Bounds::closed(-360, 360)) * kDegToRad;
   map->finish();
@@ -117,13 +127,17 @@ Road read_road_yaml(YamlMap& doc) {
 
   auto items = doc.required_map_list("segments");
   if (items.empty()) doc.fail_at("segments", "a road needs at least one segment");
+  if (items.size() > kL.max_segments) {
+    doc.fail_at("segments", "a road has at most " + std::to_string(kL.max_segments) +
+                                " segments, found " + std::to_string(items.size()));
+  }
   for (auto& item : items) {
     const std::string type = item.required_choice("type", {"line", "arc", "clothoid"});
     double length = 0.0;
     Geometry geometry = LineGeometry{};
     bool used_radius = false;
     if (type == "line") {
-      length = item.required_double("length_m", Bounds::positive());
+      length = item.required_double("length_m", kLength);
       end_curvature = 0.0;
     } else if (type == "arc") {
       const double curvature =
@@ -131,14 +145,14 @@ Road read_road_yaml(YamlMap& doc) {
       if (curvature == 0.0) item.fail_at("curvature_1pm", "an arc needs a non-zero curvature");
       check_exclusive(item, "length_m", "angle_deg", true);
       length = item.has("length_m")
-                   ? item.required_double("length_m", Bounds::positive())
+                   ? item.required_double("length_m", kLength)
                    : item.required_double("angle_deg", {0.0, 3600.0, false, true}) * kDegToRad /
                          std::abs(curvature);
       item.optional_double(item.has("length_m") ? "angle_deg" : "length_m", 0.0);
       geometry = ArcGeometry{curvature};
       end_curvature = curvature;
     } else {
-      length = item.required_double("length_m", Bounds::positive());
+      length = item.required_double("length_m", kLength);
       // The start defaults to the previous segment's end: curvature stays continuous.
       const double k0 =
           read_curvature(item, "curvature_start_1pm", "radius_start_m", false, used_radius)
@@ -198,7 +212,7 @@ Road read_road_yaml(YamlMap& doc) {
   // Patches override the segments' adhesion over any s range (a wet patch mid-bend).
   for (auto& patch : doc.optional_map_list("adhesion_patches")) {
     const double s0 = patch.required_double("s_start_m", Bounds::non_negative());
-    const double s1 = patch.required_double("s_end_m", Bounds::positive());
+    const double s1 = patch.required_double("s_end_m", kLength);
     if (!(s1 > s0)) patch.fail_at("s_end_m", "must be greater than s_start_m");
     if (s1 > s + 1e-9)
       patch.fail_at("s_end_m", "beyond the road's end at s = " + std::to_string(s) + " m");
