@@ -517,7 +517,12 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
                       " has zero width over its whole laneSection at s=" + number(begin + s0));
     }
     if (own_range.min <= kClosedLane_m) {
-      reader.warn(lane, lp + "/width",
+      // Located at the width record in force where the lane is closed.
+      const XMLElement* record = lane->FirstChildElement("width");
+      for_each_child(lane, "width", [&](const XMLElement* w) {
+        if (begin + w->DoubleAttribute("sOffset") <= own_range.s_at_min_m) record = w;
+      });
+      reader.warn(record, lp + "/width",
                   "lane " + std::to_string(id) + " has zero width at s=" +
                       number(own_range.s_at_min_m + s0) + " m (it opens or closes there)");
     }

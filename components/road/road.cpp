@@ -36,9 +36,10 @@ Road::Road(std::string name, std::vector<Segment> segments, RoadProfiles profile
     segment_starts_m_.push_back(s);
     s += segment.length_m();
     if (s > kRoadLimits.max_road_length_m) {
-      throw InvalidRoad(
-          "a road is at most " + std::to_string(kRoadLimits.max_road_length_m) + " m long",
-          segment_starts_m_.back());
+      std::ostringstream out;
+      out << "the road reaches " << s << " m here, longer than the "
+          << kRoadLimits.max_road_length_m << " m a road may be";
+      throw InvalidRoad(out.str(), segment_starts_m_.back());
     }
   }
   length_m_ = s;

@@ -51,6 +51,9 @@ TEST(BadInput, MalformedYamlRoadsAreLocated) {
       {"top_level_list.yaml", 1, "", "must be a mapping"},
       {"length_not_a_number.yaml", 3, "segments[0].length_m", "expected a number"},
       {"heading_in_radians.yaml", 2, "start.heading_rad", "unknown key"},
+      {"grade_too_steep.yaml", 4, "segments[1].grade_deg", "outside [-16.6992, 16.6992]"},
+      {"length_too_long.yaml", 3, "segments[0].length_m", "outside (0, 100000]"},
+      {"road_too_long.yaml", 4, "segments[1]", "longer than the 100000 m a road may be"},
   };
   std::size_t files = 0;
   for (const auto& entry :
@@ -74,7 +77,7 @@ struct BadXodr {
 TEST(BadInput, MalformedOpenDriveIsLocated) {
   const std::vector<BadXodr> corpus = {
       // tinyxml2 reports a mismatched end tag (line 8) at the element it fails to close.
-      {{"broken_xml.xodr", 6, "", "broken XML"}, {}},
+      {{"broken_xml.xodr", 6, "", "broken XML: an element is closed by the wrong end tag"}, {}},
       {{"unknown_geometry.xodr", 7, "geometry/clothoid", "unknown geometry <clothoid>"}, {}},
       {{"negative_length.xodr", 6, "geometry@length", "must be > 0"}, {}},
       {{"missing_hdg.xodr", 6, "geometry@hdg", "missing attribute 'hdg'"}, {}},
@@ -93,6 +96,24 @@ TEST(BadInput, MalformedOpenDriveIsLocated) {
       {{"unknown_road_id.xodr", 2, "road_id", "no road with id '7'"}, {"7"}},
       {{"unlinked_chain.xodr", 4, "road[1]/link", "not linked to road 2"}, {"1", "2"}},
       {{"duplicate_road_id.xodr", 18, "road@id", "duplicate road id '1'"}, {}},
+      // Values out of their physical range (road_limits.hpp), each at its record.
+      {{"bank_cubic_runaway.xodr", 11, "lateralProfile/superelevation", "outside [-60, 60] deg"},
+       {}},
+      {{"bank_too_steep.xodr", 12, "lateralProfile/superelevation", "bank 63.0"}, {}},
+      {{"grade_too_steep.xodr", 11, "elevationProfile/elevation", "grade 35 %"}, {}},
+      {{"road_length_nan.xodr", 4, "road[1]@length", "finite number, found 'nan'"}, {}},
+      {{"width_nan.xodr", 14, "lane[-1]/width@a", "finite number, found 'nan'"}, {}},
+      {{"width_subnormal.xodr", 14, "lane[-1]/width@a", "subnormal"}, {}},
+      {{"width_soffset_huge_negative.xodr", 14, "width@sOffset", "must lie in [0, 100000]"}, {}},
+      {{"width_coefficient_huge.xodr", 14, "lane[-1]/width", "lane width inf m"}, {}},
+      {{"width_negative.xodr", 14, "lane[-1]/width", "lane width -6.5 m at s=100 m"}, {}},
+      {{"lane_closed_throughout.xodr", 13, "lane[-1]/width", "zero width over its whole"}, {}},
+      {{"road_1e8_m.xodr", 6, "geometry@length", "longer than the 100000 m"}, {}},
+      {{"road_1e12_m.xodr", 6, "geometry@length", "longer than the 100000 m"}, {}},
+      {{"speed_too_high.xodr", 11, "type/speed@max", "found 900 km/h"}, {}},
+      {{"arc_too_tight.xodr", 7, "arc@curvature", "must lie in [-1, 1]"}, {}},
+      {{"empty.xodr", 1, "OpenDRIVE", "the file is empty"}, {}},
+      {{"blank.xodr", 1, "OpenDRIVE", "the file is empty"}, {}},
   };
   std::size_t files = 0;
   for (const auto& entry :
@@ -108,6 +129,33 @@ TEST(BadInput, MalformedOpenDriveIsLocated) {
                      load_opendrive(path, {bad.road_ids, -1});
                    }),
                    path, bad.expect);
+  }
+}
+
+TEST(BadInput, RoadsWithMoreGeometriesThanTheBoundAreRefused) {
+  // 20001 geometries of 1 m: 20 km, inside the length bound, beyond the segment bound.
+  std::string text =
+      "<OpenDRIVE>\n<header revMajor=\"1\" revMinor=\"6\"/>\n<road id=\"1\">\n<planView>\n";
+  constexpr int kGeometries = 20001;
+  for (int k = 0; k < kGeometries; ++k) {
+    text += "<geometry s=\"" + std::to_string(k) + "\" x=\"" + std::to_string(k) +
+            "\" y=\"0\" hdg=\"0\" length=\"1\"><line/></geometry>\n";
+  }
+  text += "</planView>\n</road>\n</OpenDRIVE>\n";
+  const auto e = config_error_of([&] { parse_opendrive(text, "many.xodr", {}); });
+  EXPECT_EQ(e.line(), 4 + kGeometries) << e.what();  // the first geometry beyond the bound
+  EXPECT_NE(e.reason().find("more than 20000 geometries"), std::string::npos) << e.what();
+}
+
+TEST(BadInput, NonRegularFilesAreRefusedUnread) {
+  // A directory and a device that never ends: refused before a byte is parsed.
+  for (const std::string& path :
+       {source_path("tests/data/bad_roads/opendrive"), std::string("/dev/zero")}) {
+    const auto e = config_error_of([&] { load_opendrive(path, {}); });
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(e.reason().find("not a regular file"), std::string::npos) << e.what();
+    const auto y = config_error_of([&] { load_road_yaml(path); });
+    EXPECT_NE(y.reason().find("not a regular file"), std::string::npos) << y.what();
   }
 }
 

@@ -90,7 +90,6 @@ TEST(Horizon, ConfigIsBoundedByTheWireSequence) {
   EXPECT_THROW(validate({std::nan(""), 300.0, 1024}), std::invalid_argument);
 }
 
-
 // Reach at speed, against the stopping distance u t + u^2 / (2 a) written out here.
 TEST(Horizon, ReachAtSpeedIsTheStoppingDistanceWithinTheWireBound) {
   HorizonConfig fixed;  // no reach: half the fixed length, the fixed length
