@@ -16,6 +16,7 @@ double poly3_u_at(const Poly3Geometry& g, double s_m, double u_hint, double u_ma
 CurvePoint evaluate_poly3_local(const Poly3Geometry& g, double u);
 
 CurvePoint evaluate_param_poly3_local(const ParamPoly3Geometry& g, double length_m, double s_m);
+ParameterRate param_poly3_rate(const ParamPoly3Geometry& g, double length_m, double s_m);
 // Smallest |d(position)/ds| over the segment, sampled; 0 means the curve stalls somewhere.
 double param_poly3_min_speed(const ParamPoly3Geometry& g, double length_m);
 

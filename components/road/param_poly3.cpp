@@ -43,6 +43,13 @@ CurvePoint evaluate_param_poly3_local(const ParamPoly3Geometry& g, double length
   return {d.u, d.v, std::atan2(d.v1, d.u1), curvature, dcurvature_dp / speed};
 }
 
+ParameterRate param_poly3_rate(const ParamPoly3Geometry& g, double length_m, double s_m) {
+  const Derivatives d = at(g, p_of(g, length_m, s_m));
+  const double dp_ds = g.normalized ? 1.0 / length_m : 1.0;
+  const double speed_p = std::hypot(d.u1, d.v1);  // |d position / dp|
+  return {speed_p * dp_ds, (d.u1 * d.u2 + d.v1 * d.v2) / speed_p * dp_ds * dp_ds};
+}
+
 double param_poly3_min_speed(const ParamPoly3Geometry& g, double length_m) {
   constexpr int kSamples = 256;
   const double dp_ds = g.normalized ? 1.0 / length_m : 1.0;

@@ -133,25 +133,38 @@ CurvePoint Road::lane(double s_m) const {
   const CurvePoint ref = reference(s_m);
   const CubicValue t = profiles_.lane_offset_m.evaluate(s_m);
   if (t.value == 0.0 && t.first == 0.0 && t.second == 0.0 && t.third == 0.0) return ref;
+  const std::size_t i = segment_at(s_m);
+  const ParameterRate rate = segments_[i].parameter_rate(s_m - segment_starts_m_[i]);
+  // Offset curve P(s) = r(s) + t(s) N(s), s the road's s. With r' = sigma T, T' = sigma k N,
+  // N' = -sigma k T (sigma = |r'|, 1 unless the segment is a paramPoly3):
+  //   P' = u T + v N,  u = sigma (1 - k t),  v = t'.
+  // Heading: the reference's plus atan2(v, u). Curvature: (P' x P'') / |P'|^3 with
+  //   P' x P'' = u v' - v u' + sigma k (u^2 + v^2),
+  // both exact. Its rate per metre of lane neglects k'' and sigma'' (non-zero only for poly3 and
+  // paramPoly3 under a varying lane offset).
+  const double sigma = rate.speed;
+  const double sigma1 = rate.dspeed_ds_1pm;
   const double k = ref.curvature_1pm;
-  const double k1 = ref.dcurvature_ds_1pm2;
-  // Offset curve P = r + t N: P' = m T + t' N with m = 1 - k t. Curvature = (P' x P'') / |P'|^3
-  // and its rate per metre of lane; the k'' term (non-zero only for poly3/paramPoly3 with a
-  // varying lane offset) is neglected.
+  const double k1 = sigma * ref.dcurvature_ds_1pm2;  // dk/ds along the road's s
   const double m = 1.0 - k * t.value;
   const double m1 = -(k1 * t.value + k * t.first);
-  const double a = m * (k * m + t.second) + t.first * (k1 * t.value + 2.0 * k * t.first);
-  const double a1 = m1 * (k * m + t.second) + m * (k1 * m + k * m1 + t.third) +
-                    t.second * (k1 * t.value + 2.0 * k * t.first) +
-                    t.first * (3.0 * k1 * t.first + 2.0 * k * t.second);
-  const double b = m * m + t.first * t.first;
-  const double b1 = 2.0 * m * m1 + 2.0 * t.first * t.second;
+  const double m2 = -(2.0 * k1 * t.first + k * t.second);
+  const double u = sigma * m;
+  const double u1 = sigma1 * m + sigma * m1;
+  const double u2 = 2.0 * sigma1 * m1 + sigma * m2;
+  const double v = t.first;
+  const double v1 = t.second;
+  const double v2 = t.third;
+  const double b = u * u + v * v;
+  const double b1 = 2.0 * (u * u1 + v * v1);
+  const double a = u * v1 - v * u1 + sigma * k * b;
+  const double a1 = u * v2 - v * u2 + (sigma1 * k + sigma * k1) * b + sigma * k * b1;
   const double nx = -std::sin(ref.heading_rad);
   const double ny = std::cos(ref.heading_rad);
   CurvePoint out;
   out.x_m = ref.x_m + t.value * nx;
   out.y_m = ref.y_m + t.value * ny;
-  out.heading_rad = wrap_angle(ref.heading_rad + std::atan2(t.first, m));
+  out.heading_rad = wrap_angle(ref.heading_rad + std::atan2(v, u));
   out.curvature_1pm = a / (b * std::sqrt(b));
   out.dcurvature_ds_1pm2 = (a1 * b - 1.5 * a * b1) / (b * b * b);
   return out;

@@ -97,6 +97,12 @@ CurvePoint Segment::evaluate(double s_local_m) const {
   return place(start_, local);
 }
 
+ParameterRate Segment::parameter_rate(double s_local_m) const {
+  if (const auto* g = std::get_if<ParamPoly3Geometry>(&geometry_))
+    return detail::param_poly3_rate(*g, length_m_, std::clamp(s_local_m, 0.0, length_m_));
+  return {};
+}
+
 Pose2 Segment::end_pose() const {
   const CurvePoint end = evaluate(length_m_);
   return {end.x_m, end.y_m, end.heading_rad};

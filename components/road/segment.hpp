@@ -39,6 +39,14 @@ struct ParamPoly3Geometry {
 using Geometry =
     std::variant<LineGeometry, ArcGeometry, SpiralGeometry, Poly3Geometry, ParamPoly3Geometry>;
 
+// How fast the curve is traced per unit of the road's s: |d position / ds| and its rate. 1 and 0
+// wherever s is the true arc length; a paramPoly3 maps s to p linearly, so its true arc length
+// runs faster or slower than s.
+struct ParameterRate {
+  double speed = 1.0;
+  double dspeed_ds_1pm = 0.0;
+};
+
 class Segment {
  public:
   // Throws std::invalid_argument for a non-finite or non-positive length, non-finite
@@ -47,6 +55,7 @@ class Segment {
 
   // Exact point at local arc length s_local_m, clamped to [0, length].
   CurvePoint evaluate(double s_local_m) const;
+  ParameterRate parameter_rate(double s_local_m) const;
 
   const Pose2& start() const { return start_; }
   double length_m() const { return length_m_; }
