@@ -52,12 +52,7 @@ class Reader {
   }
 
   void warn(const XMLElement* element, const std::string& key, const std::string& reason) const {
-    const LoadWarning warning{file_, element ? element->GetLineNum() : 0, key, reason};
-    if (warnings_) {
-      warnings_->push_back(warning);
-    } else {
-      std::cerr << warning.what() << "\n";
-    }
+    warnings_->push_back({file_, element ? element->GetLineNum() : 0, key, reason});
   }
 
   // A required number inside [lo, hi].
@@ -709,9 +704,11 @@ std::string LoadWarning::what() const {
   return config::format_location(file, line, 0, key, "warning: " + reason);
 }
 
-Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
-                     const OpenDriveSelection& selection, LoadWarnings* warnings) {
-  const Reader reader(file_name, warnings);
+namespace {
+
+Road parse_collecting(const std::string& xml_text, const std::string& file_name,
+                      const OpenDriveSelection& selection, LoadWarnings& warnings) {
+  const Reader reader(file_name, &warnings);
   if (xml_text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw ConfigError(file_name, 1, 0, "OpenDRIVE",
                       "the file is empty: expected an <OpenDRIVE> document");
@@ -787,6 +784,23 @@ Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
   } catch (const std::invalid_argument& e) {
     throw ConfigError(file_name, root->GetLineNum(), 0, "road_id", e.what());
   }
+}
+
+}  // namespace
+
+Road parse_opendrive(const std::string& xml_text, const std::string& file_name,
+                     const OpenDriveSelection& selection, LoadWarnings* warnings) {
+  // Warnings are passed on only once the road has loaded: a refused file shows its error alone.
+  LoadWarnings collected;
+  Road road = parse_collecting(xml_text, file_name, selection, collected);
+  for (auto& warning : collected) {
+    if (warnings) {
+      warnings->push_back(std::move(warning));
+    } else {
+      std::cerr << warning.what() << "\n";
+    }
+  }
+  return road;
 }
 
 Road load_opendrive(const std::string& path, const OpenDriveSelection& selection,

@@ -43,7 +43,8 @@ struct LoadWarning {
 using LoadWarnings = std::vector<LoadWarning>;
 
 // Warnings go to `warnings`, or, when it is null, one a line to std::cerr (what a user of
-// road_tool, road_map or a scenario sees).
+// road_tool, road_map or a scenario sees); only for a road that loads (a refused file's error
+// stands alone).
 Road load_opendrive(const std::string& path, const OpenDriveSelection& selection,
                     LoadWarnings* warnings = nullptr);
 Road parse_opendrive(const std::string& xml_text, const std::string& file_name,

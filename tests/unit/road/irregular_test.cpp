@@ -95,13 +95,26 @@ TEST(Irregular, ALaneMayOpenFromZeroWidth) {
   EXPECT_NEAR(road.lane(10.0).heading_rad, std::atan(-0.05), 1e-15);
 }
 
+std::string text_of(const std::string& name) {
+  std::ifstream in(data(name));
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(Irregular, ARefusedFileShowsItsErrorAlone) {
+  // The lane opens from zero width (a warning) and then narrows to below zero (an error).
+  std::string text = text_of("lane_opens.xodr");
+  const std::string wide = "sOffset=\"35\" a=\"3.5\" b=\"0\"";
+  text.replace(text.find(wide), wide.size(), "sOffset=\"35\" a=\"3.5\" b=\"-1\"");
+  LoadWarnings warnings;
+  const auto e = config_error_of([&] { parse_opendrive(text, "narrows.xodr", {}, &warnings); });
+  EXPECT_EQ(e.line(), 16) << e.what();
+  EXPECT_NE(e.reason().find("lane width -61.5 m at s=100 m"), std::string::npos) << e.what();
+  EXPECT_TRUE(warnings.empty());
+}
+
 TEST(Irregular, JointsBeyondTheToleranceAreStillRefused) {
   // The corpus's gap of 5 m is refused (tests/data/bad_roads); so is 6 cm, just beyond 5 cm.
-  std::string text;
-  {
-    std::ifstream in(data("joint_off.xodr"));
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  std::string text = text_of("joint_off.xodr");
   const std::string moved = "x=\"50.06\"";
   text.replace(text.find("x=\"50.002\""), std::string("x=\"50.002\"").size(), moved);
   const auto e = config_error_of([&] { parse_opendrive(text, "moved.xodr", {}); });
