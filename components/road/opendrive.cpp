@@ -560,9 +560,10 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
     drop_repeated_s(reader, speeds, speed_elements, ep);
     for (const auto& sp_record : speeds) out.lane_speed.push_back(sp_record);
   }
-  out.lane_offset = CubicProfile(centre_records);
-  out.width = CubicProfile(width_records);
   try {
+    // Each piece is range-checked already; this only guards the sums' coefficients.
+    out.lane_offset = CubicProfile(centre_records);
+    out.width = CubicProfile(width_records);
     out.mu = StepProfile(mu_records);
   } catch (const std::invalid_argument& e) {
     reader.fail(lanes, path, e.what());
