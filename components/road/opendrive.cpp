@@ -756,12 +756,13 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
     if (order.size() != 1) {
       std::size_t junctions = 0;
       for_each_child(root, "junction", [&](const XMLElement*) { ++junctions; });
-      throw ConfigError(
-          file_name, root->GetLineNum(), 0, "road_id",
-          "the file has " + std::to_string(order.size()) + " roads" +
-              (junctions > 0 ? " and " + std::to_string(junctions) + " junctions" : std::string()) +
-              ": choose one road, or a chain of linked roads in driving order, by "
-              "id (routes through junctions are not supported)");
+      throw ConfigError(file_name, root->GetLineNum(), 0, "road_id",
+                        "the file has " + std::to_string(order.size()) + " roads" +
+                            (junctions > 0 ? " and " + std::to_string(junctions) +
+                                                 (junctions == 1 ? " junction" : " junctions")
+                                           : std::string()) +
+                            ": choose one road, or a chain of linked roads in driving order, by "
+                            "id (routes through junctions are not supported)");
     }
     ids = order;
   }
