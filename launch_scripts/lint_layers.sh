@@ -33,7 +33,7 @@ components/common/dds        components/common/config components/common/health l
 components/fields
 components/vehicle           components/common/config
 components/wire              components/fields leanguard_idl
-components/road              components/common/config
+components/road              components/fields components/common/config
 components/risk              components/vehicle components/road
 components/arbiter           components/fields components/vehicle components/common/config
 components/road_map          components/fields components/wire components/road components/common/config components/common/health components/common/dds leanguard_idl
