@@ -25,6 +25,7 @@ option(LEANGUARD_BUILD_TESTS "Build the test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(LeanGuardTargets)
+include(LeanGuardSanitizers)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)

@@ -111,6 +111,7 @@ function(leanguard_gtest name)
     set(ARG_TIMEOUT 300)
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "unit;${ARG_LABELS}")
+  set_property(GLOBAL APPEND PROPERTY LEANGUARD_UNIT_TEST_TARGETS ${name})
 endfunction()
 
 # A shell-driven integration test: runs the real executables through launch_scripts.

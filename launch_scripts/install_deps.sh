@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libsundials-dev libtinyxml2-dev        # maths, config, ODEs, XML
   libcli11-dev libspdlog-dev libfmt-dev                                # flags, logging
   googletest libgtest-dev                                              # tests
+  clang libclang-rt-14-dev llvm                                        # sanitizers, libFuzzer, symbolizer
   gnuplot-nox                                                          # plots
   tcpdump iproute2 procps                                              # traffic checks, netns, ps
 )

@@ -3,6 +3,9 @@
 // lines were counted from the corpus files, not taken from the loader.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <iterator>
 #include <string>
 
 #include "components/common/config/config_error.hpp"
@@ -87,6 +90,7 @@ struct BadCase {
   const char* file;
   int line;
   const char* key;
+  const char* reason = nullptr;  // when set, the reason must be exactly this
 };
 
 class BadVehicleFile : public ::testing::TestWithParam<BadCase> {};
@@ -105,31 +109,53 @@ TEST_P(BadVehicleFile, FailsWithFileLineAndKey) {
     const std::string prefix = path + ":" + std::to_string(bad.line) + ":";
     EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find(bad.key), std::string::npos) << e.what();
+    if (bad.reason) EXPECT_EQ(e.reason(), bad.reason) << e.what();
   }
 }
 
 // Lines: the line of the offending value; a missing key is reported at its mapping (first key
 // of main_body), a rule on a whole tensor at the tensor's mapping.
-INSTANTIATE_TEST_SUITE_P(
-    Corpus, BadVehicleFile,
-    ::testing::Values(BadCase{"missing_mass", 8, "main_body.mass_kg"},
-                      BadCase{"unknown_key", 26, "geometry.wheel_base_m"},
-                      BadCase{"wrong_type", 16, "chest.mass_kg"},
-                      BadCase{"negative_mass", 8, "main_body.mass_kg"},
-                      BadCase{"nan_stiffness", 28, "tyres.front.cornering_stiffness_per_rad"},
-                      BadCase{"infinite_drag", 46, "resistance.drag_area_m2"},
-                      BadCase{"non_pd_inertia", 14, "main_body.inertia.xz_kgm2"},
-                      BadCase{"negative_inertia", 22, "chest.inertia.zz_kgm2"},
-                      BadCase{"out_of_range_cm", 18, "chest.cog_above_joint_m"},
-                      BadCase{"out_of_range_mm", 24, "geometry.front_contact_ahead_m"},
-                      BadCase{"triangle_inequality", 20, "chest.inertia"},
-                      BadCase{"wheelbase", 25, "geometry.rear_contact_behind_m"},
-                      BadCase{"crown_radius", 39, "tyres.rear.crown_radius_m"},
-                      BadCase{"list_instead_of_map", 27, "tyres.front"},
-                      BadCase{"name_not_string", 6, "name"}),
-    [](const ::testing::TestParamInfo<BadCase>& param_info) {
-      return std::string(param_info.param.file);
-    });
+const BadCase kBadCases[] = {
+    BadCase{"missing_mass", 8, "main_body.mass_kg"},
+    BadCase{"unknown_key", 26, "geometry.wheel_base_m"},
+    BadCase{"wrong_type", 16, "chest.mass_kg"},
+    BadCase{"negative_mass", 8, "main_body.mass_kg"},
+    BadCase{"nan_stiffness", 28, "tyres.front.cornering_stiffness_per_rad"},
+    BadCase{"infinite_drag", 46, "resistance.drag_area_m2"},
+    BadCase{"non_pd_inertia", 14, "main_body.inertia.xz_kgm2"},
+    BadCase{"negative_inertia", 22, "chest.inertia.zz_kgm2"},
+    BadCase{"out_of_range_cm", 18, "chest.cog_above_joint_m"},
+    BadCase{"out_of_range_mm", 24, "geometry.front_contact_ahead_m"},
+    BadCase{"triangle_inequality", 20, "chest.inertia"},
+    BadCase{"wheelbase", 25, "geometry.rear_contact_behind_m"},
+    BadCase{"crown_radius", 39, "tyres.rear.crown_radius_m"},
+    BadCase{"list_instead_of_map", 27, "tyres.front"},
+    BadCase{"name_not_string", 6, "name"},
+    BadCase{"duplicate_key", 26, "tyres.front.cornering_stiffness_per_rad",
+            "duplicate key (first given at line 25)"},
+    BadCase{"duplicate_top_key", 44, "name",
+            "duplicate key (first given at line 3)"}};
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadVehicleFile, ::testing::ValuesIn(kBadCases),
+                         [](const ::testing::TestParamInfo<BadCase>& param_info) {
+                           return std::string(param_info.param.file);
+                         });
+
+// A file added to the corpus without its expected line and key would be checked only loosely
+// (batch_e2e: exit 2 and some line): every one must be in the table above.
+TEST(VehicleFiles, EveryBadFileHasItsExpectedLocation) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(source("tests/data/bad_vehicles"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const std::string stem = entry.path().stem().string();
+    const bool listed = std::any_of(std::begin(kBadCases), std::end(kBadCases),
+                                    [&](const BadCase& bad) { return stem == bad.file; });
+    EXPECT_TRUE(listed) << entry.path() << " is not in kBadCases";
+  }
+  EXPECT_EQ(files, static_cast<int>(std::size(kBadCases)));
+}
 
 TEST(VehicleFiles, MissingFileIsAConfigError) {
   EXPECT_THROW(load_vehicle_parameters("/nonexistent/vehicle.yaml"), ConfigError);

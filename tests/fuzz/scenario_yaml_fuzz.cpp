@@ -1,0 +1,39 @@
+// Scenario files (sim/scenario/scenario.hpp), with the files they name. load_scenario() reads a
+// path, so each input is written to scenarios/fuzz.yaml of a small tree in the working
+// directory whose vehicles/, roads/ and riders/ link to the shipped config folders: the shipped
+// scenarios' relative names ("../vehicles/sport_tourer.yaml") resolve, and mutated names reach
+// other files, folders and devices as a user's typo would.
+#include <filesystem>
+#include <fstream>
+
+#include "sim/scenario/scenario.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
+
+namespace {
+
+std::filesystem::path scenario_path;
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  namespace fs = std::filesystem;
+  const fs::path tree = fs::current_path() / "scenario_fuzz_tree";
+  fs::create_directories(tree / "scenarios");
+  for (const char* folder : {"vehicles", "roads", "riders"}) {
+    const fs::path link = tree / folder;
+    if (!fs::exists(fs::symlink_status(link)))
+      fs::create_directory_symlink(fs::path(LEANGUARD_FUZZ_CONFIG_DIR) / folder, link);
+  }
+  scenario_path = tree / "scenarios" / "fuzz.yaml";
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  {
+    std::ofstream out(scenario_path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  leanguard::fuzz::expect_accepted_or_located(
+      [&] { leanguard::scenario::load_scenario(scenario_path.string()); });
+  return 0;
+}
