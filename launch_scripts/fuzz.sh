@@ -61,9 +61,10 @@ for t in "${targets[@]}"; do
   (cd "$work" && "$fuzz_dir/${t}_fuzz" -max_total_time="$seconds" -timeout="$timeout_s" \
      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" \
      "$work/corpus" "${dirs[@]}") > "$log" 2>&1 || code=$?
+  # A run that stops at its first seed prints no statistics: the fields stay "?".
   runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   speed="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
-  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
+  cov="$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)"
   after="$(find "$work/corpus" -type f | wc -l)"
   found=()
   while IFS= read -r f; do found+=("$f"); done < <(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log")

@@ -9,8 +9,11 @@
 lg_checked_repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 LG_CHECKED_BUILD_DIR="${LEANGUARD_SANITIZE_BUILD_DIR:-$lg_checked_repo/build-sanitize}"
 
-# Sanitizer reports go to stderr with symbolized stacks; any report fails the program.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+# Sanitizer reports go to stderr with symbolized stacks; any report fails the program. One
+# check is off: Debian's Fast DDS 2.9.1 deletes each DataWriter's statistics part through a
+# pointer to a smaller type (RTPSWriter::~RTPSWriter, StatisticsWriterImpl), a mismatch inside
+# the library that every deleted writer would report.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && command -v llvm-symbolizer > /dev/null; then
   export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer)"

@@ -18,7 +18,7 @@ const std::string kFile = kConfigDir + "/nodes/fuzz_node.yaml";
 
 template <class ReadNodeKeys>
 void read_as_node(const std::string& text, ReadNodeKeys&& read_node_keys) {
-  leanguard::fuzz::expect_accepted_or_located([&] {
+  leanguard::fuzz::expect_accepted_or_located(text, [&] {
     auto map = leanguard::config::YamlMap::load_string(text, kFile);
     leanguard::config::read_common_node_keys(map);
     read_node_keys(map);

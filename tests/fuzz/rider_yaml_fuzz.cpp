@@ -5,7 +5,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = leanguard::fuzz::text_of(data, size);
-  leanguard::fuzz::expect_accepted_or_located([&] {
+  leanguard::fuzz::expect_accepted_or_located(text, [&] {
     auto doc = leanguard::config::YamlMap::load_string(text, "fuzz_rider.yaml");
     leanguard::rider::read_rider_parameters(doc);
   });

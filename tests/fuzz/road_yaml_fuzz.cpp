@@ -5,6 +5,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = leanguard::fuzz::text_of(data, size);
   leanguard::fuzz::expect_accepted_or_located(
-      [&] { leanguard::road::parse_road_yaml(text, "fuzz_road.yaml"); });
+      text, [&] { leanguard::road::parse_road_yaml(text, "fuzz_road.yaml"); });
   return 0;
 }

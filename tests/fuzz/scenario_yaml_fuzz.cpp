@@ -29,11 +29,12 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text = leanguard::fuzz::text_of(data, size);
   {
     std::ofstream out(scenario_path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    out << text;
   }
   leanguard::fuzz::expect_accepted_or_located(
-      [&] { leanguard::scenario::load_scenario(scenario_path.string()); });
+      text, [&] { leanguard::scenario::load_scenario(scenario_path.string()); });
   return 0;
 }

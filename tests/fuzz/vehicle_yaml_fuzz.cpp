@@ -5,6 +5,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = leanguard::fuzz::text_of(data, size);
   leanguard::fuzz::expect_accepted_or_located(
-      [&] { leanguard::model::parse_vehicle_parameters(text, "fuzz_vehicle.yaml"); });
+      text, [&] { leanguard::model::parse_vehicle_parameters(text, "fuzz_vehicle.yaml"); });
   return 0;
 }

@@ -1,13 +1,12 @@
 // RiderWarning as the plant takes it: deserialized, converted, checked, and an accepted one
 // turned into the rider's advice.
 #include "harness/plant/plant_wire.hpp"
-#include "leanguard_idl/RiderWarningPubSubTypes.h"
-#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/fuzz/wire_fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
   lg::msg::RiderWarning warning;
-  if (!lg::fuzz::deserialize_as_dds<lg::msg::RiderWarningPubSubType>(data, size, warning))
+  if (!lg::fuzz::deserialize_as_dds(data, size, warning))
     return 0;
   const lg::plant::WarningSample sample = lg::plant::to_sample(warning);
   if (lg::plant::invalid_field(sample).empty()) lg::plant::rider_warning(sample);

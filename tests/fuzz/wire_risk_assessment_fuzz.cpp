@@ -2,13 +2,12 @@
 // on_assessment (conversion, enum and field checks, and the decision on an accepted sample).
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/warning_arbiter/warning_arbiter_core.hpp"
-#include "leanguard_idl/RiskAssessmentPubSubTypes.h"
-#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/fuzz/wire_fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
   lg::msg::RiskAssessment assessment;
-  if (!lg::fuzz::deserialize_as_dds<lg::msg::RiskAssessmentPubSubType>(data, size, assessment))
+  if (!lg::fuzz::deserialize_as_dds(data, size, assessment))
     return 0;
   for (const bool lockstep : {true, false}) {
     lg::warning_arbiter::WarningArbiterCore core(

@@ -1,12 +1,11 @@
 // RoadHorizon as risk_estimator takes it: deserialized, converted into reused storage, checked.
 #include "components/risk_estimator/risk_estimator_wire.hpp"
-#include "leanguard_idl/RoadHorizonPubSubTypes.h"
-#include "tests/fuzz/fuzz_support.hpp"
+#include "tests/fuzz/wire_fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
   lg::msg::RoadHorizon horizon;
-  if (!lg::fuzz::deserialize_as_dds<lg::msg::RoadHorizonPubSubType>(data, size, horizon))
+  if (!lg::fuzz::deserialize_as_dds(data, size, horizon))
     return 0;
   static lg::risk_estimator::HorizonInput input;  // reused, as the node reuses it
   lg::risk_estimator::to_input(horizon, input);

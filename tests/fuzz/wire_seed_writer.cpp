@@ -33,7 +33,6 @@ void write(const fs::path& folder, const std::string& name, Message message) {
 }
 
 void stamp(msg::SampleHeader& header, double sim_time_s) {
-  header.seq(42);
   header.source_seq(42);
   header.source_stamp().sim_time_s(sim_time_s);
   header.source_stamp().monotonic_ns(1'000'000'000);

@@ -58,7 +58,9 @@ for node in plant road_map risk_estimator warning_arbiter; do
   expect_rejection "$node" "unknown_key.yaml:$((prefix_lines + 2)):1: helth_period_s: unknown key" --config "$work/unknown_key.yaml"
   expect_rejection "$node" "out_of_range.yaml:$((prefix_lines + 1)):18: health_period_s:" --config "$work/out_of_range.yaml"
   expect_rejection "$node" "syntax.yaml:" --config "$work/syntax.yaml"
-  expect_rejection "$node" "$work/missing.xml: DDS profiles file not found" --dds-profiles "$work/missing.xml"
+  expect_rejection "$node" "$work/missing.xml: DDS profiles file: cannot open file (no such file)" --dds-profiles "$work/missing.xml"
+  expect_rejection "$node" "$work: DDS profiles file: not a regular file (a directory)" --dds-profiles "$work"
+  expect_rejection "$node" "/dev/zero: DDS profiles file: not a regular file (a character device)" --dds-profiles /dev/zero
   expect_rejection "$node" "$work/broken.xml:4:" --dds-profiles "$work/broken.xml"
   expect_rejection "$node" "built-in transports" --dds-profiles "$work/falls_back.xml" --dds-profile falls_back
   expect_rejection "$node" "no participant profile named 'nosuch'" --dds-profile nosuch

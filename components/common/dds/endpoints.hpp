@@ -14,11 +14,13 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/participant.hpp"
+#include "components/common/dds/topics.hpp"
 #include "components/common/health/health_counters.hpp"
 
 namespace leanguard::dds {
@@ -183,13 +185,21 @@ class Reader {
   }
 
   // Takes every waiting sample and calls handle(sample, info) for those carrying data.
-  // Returns how many samples with data were taken. No allocation for plain types.
+  // Returns how many samples with data were taken. No allocation for plain types. A sample
+  // whose bytes do not decode (CheckedPubSubType) never reaches `handle`: it counts in
+  // samples_dropped and in undecodable().
   template <class Handle>
   std::size_t take_each(Handle&& handle) {
     std::size_t taken = 0;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample_, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (true) {
+      const std::uint64_t refused_before = detail::refused_payloads;
+      const auto code = reader_->take_next_sample(&sample_, &info);
+      if (const std::uint64_t refused = detail::refused_payloads - refused_before) {
+        undecodable_ += refused;
+        if (counters_) counters_->samples_dropped += refused;
+      }
+      if (code != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
       ++taken;
       if (counters_) ++counters_->samples_in;
@@ -214,6 +224,9 @@ class Reader {
     return ok;
   }
 
+  // Samples dropped because their bytes did not decode, since the reader was created.
+  std::uint64_t undecodable() const { return undecodable_; }
+
   eprosima::fastdds::dds::DataReader& get() { return *reader_; }
 
  private:
@@ -222,6 +235,7 @@ class Reader {
   health::HealthCounters* counters_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   T sample_;
+  std::uint64_t undecodable_ = 0;
 };
 
 }  // namespace leanguard::dds

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "components/common/config/config_file.hpp"
 #include "components/common/dds/profile_policy.hpp"
 
 namespace leanguard::dds {
@@ -22,8 +23,10 @@ void load_profiles_file(const std::string& path) {
   const std::string canonical =
       std::filesystem::exists(path) ? std::filesystem::canonical(path).string() : path;
   if (loaded.count(canonical)) return;
-  if (!std::filesystem::is_regular_file(path)) {
-    throw SetupError(path + ": DDS profiles file not found");
+  // The gate every configuration file passes: no directory, device, FIFO or oversized file
+  // reaches tinyxml2 (a FIFO would block it, /dev/zero grow it without bound).
+  if (auto problem = config::config_file_problem(path)) {
+    throw SetupError(path + ": DDS profiles file: " + *problem);
   }
   tinyxml2::XMLDocument document;
   if (document.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {

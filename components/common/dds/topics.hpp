@@ -7,6 +7,10 @@
 #include <string>
 #include <string_view>
 
+#include <fastcdr/exceptions/Exception.h>
+
+#include <cstdint>
+
 #include "leanguard_idl/ComponentHealthPubSubTypes.h"
 #include "leanguard_idl/PlantTruthPubSubTypes.h"
 #include "leanguard_idl/RiderCommandPubSubTypes.h"
@@ -27,10 +31,39 @@ inline std::string_view to_string(TimingMode mode) {
 template <class T>
 struct TopicTraits;
 
+namespace detail {
+// Payloads CheckedPubSubType refused in this thread. Fast DDS deserializes a sample inside the
+// take() that returns it, in the taking thread, so a reader that reads this count around its
+// take learns how many samples it dropped, even with other readers of the type in the process.
+inline thread_local std::uint64_t refused_payloads = 0;
+}  // namespace detail
+
+// The generated type, except that a payload its deserializer cannot decode is refused instead
+// of thrown on. Fast CDR throws for bytes no LeanGuard writer produces (an encapsulation that
+// is not CDR, a boolean byte other than 0 or 1) and the generated code catches only a short
+// payload, so one forged sample would escape take() and end the node; refused, Fast DDS drops
+// the sample and the reader counts it (Reader::take_each).
+template <class GeneratedType>
+class CheckedPubSubType : public GeneratedType {
+ public:
+  using Generated = GeneratedType;
+
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool decoded = false;
+    try {
+      decoded = Generated::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      decoded = false;
+    }
+    if (!decoded) ++detail::refused_payloads;
+    return decoded;
+  }
+};
+
 #define LEANGUARD_TOPIC(Type, topic, qos, per_mode)                    \
   template <>                                                          \
   struct TopicTraits<msg::Type> {                                      \
-    using PubSubType = msg::Type##PubSubType;                          \
+    using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;       \
     static constexpr std::string_view topic_name = "leanguard/" topic; \
     static constexpr std::string_view qos_profile = qos;               \
     static constexpr bool qos_per_mode = per_mode;                     \
