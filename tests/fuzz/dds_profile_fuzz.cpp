@@ -4,9 +4,9 @@
 // under both scopes. Fast DDS's profile store is emptied after each input.
 #include <tinyxml2.h>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <string>
 #include <vector>
@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> names;
   collect_participant_profiles(document.RootElement(), names);
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  if (factory->load_XML_profiles_string(text, size) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  if (factory->load_XML_profiles_string(text, size) ==
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     for (const std::string& name : names) {
       dds::DomainParticipantQos qos;
       if (factory->get_participant_qos_from_profile(name, qos) !=

@@ -39,8 +39,7 @@ void expect_accepted_or_located(const std::string& text, Load&& load) {
     load();
   } catch (const config::ConfigError& e) {
     if (e.file().empty()) finding(std::string("refusal names no file: ") + e.what());
-    if (e.line() < 1 && !blank(text))
-      finding(std::string("refusal names no line: ") + e.what());
+    if (e.line() < 1 && !blank(text)) finding(std::string("refusal names no line: ") + e.what());
     if (e.reason().empty()) finding(std::string("refusal gives no reason: ") + e.what());
   } catch (const std::exception& e) {
     finding(std::string("a loader threw something other than ConfigError: ") + e.what());

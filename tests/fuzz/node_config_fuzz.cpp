@@ -32,13 +32,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace lg = leanguard;
   const std::string text = lg::fuzz::text_of(data, size);
   read_as_node(text, [](lg::config::YamlMap& map) {
-    const auto config = lg::road_map::read_road_map_config(
-        map, "", lg::fields::kLimits.max_horizon_samples);
+    const auto config =
+        lg::road_map::read_road_map_config(map, "", lg::fields::kLimits.max_horizon_samples);
     if (!config.road_file.empty()) lg::road_map::load_configured_road(config);
   });
   read_as_node(text, [](lg::config::YamlMap& map) {
-    lg::risk_estimator::read_risk_estimator_config(map,
-                                                   kConfigDir + "/vehicles/sport_tourer.yaml");
+    lg::risk_estimator::read_risk_estimator_config(map, kConfigDir + "/vehicles/sport_tourer.yaml");
   });
   read_as_node(text, [](lg::config::YamlMap& map) { lg::arbiter::read_arbiter_node_config(map); });
   read_as_node(text, [](lg::config::YamlMap& map) {

@@ -26,4 +26,13 @@ bool deserialize_as_dds(const std::uint8_t* data, std::size_t size, Message& out
   return type.deserialize(&payload, &out);
 }
 
+// A wire target's whole body: the payload as DDS delivers it, then `node_step` (what the node
+// that reads Message does with a sample) on what decoded.
+template <class Message, class NodeStep>
+int fuzz_payload(const std::uint8_t* data, std::size_t size, NodeStep&& node_step) {
+  Message message;
+  if (deserialize_as_dds(data, size, message)) node_step(message);
+  return 0;
+}
+
 }  // namespace leanguard::fuzz

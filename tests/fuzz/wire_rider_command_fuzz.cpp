@@ -4,9 +4,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::RiderCommand command;
-  if (!lg::fuzz::deserialize_as_dds(data, size, command))
-    return 0;
-  lg::plant::invalid_field(lg::plant::to_sample(command));
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::RiderCommand>(
+      data, size, [](const lg::msg::RiderCommand& command) {
+        lg::plant::invalid_field(lg::plant::to_sample(command));
+      });
 }

@@ -5,10 +5,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::RiderWarning warning;
-  if (!lg::fuzz::deserialize_as_dds(data, size, warning))
-    return 0;
-  const lg::plant::WarningSample sample = lg::plant::to_sample(warning);
-  if (lg::plant::invalid_field(sample).empty()) lg::plant::rider_warning(sample);
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::RiderWarning>(
+      data, size, [](const lg::msg::RiderWarning& warning) {
+        const lg::plant::WarningSample sample = lg::plant::to_sample(warning);
+        if (lg::plant::invalid_field(sample).empty()) lg::plant::rider_warning(sample);
+      });
 }

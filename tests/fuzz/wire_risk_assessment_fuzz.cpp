@@ -6,14 +6,13 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::RiskAssessment assessment;
-  if (!lg::fuzz::deserialize_as_dds(data, size, assessment))
-    return 0;
-  for (const bool lockstep : {true, false}) {
-    lg::warning_arbiter::WarningArbiterCore core(
-        lg::warning_arbiter::core_config(lg::arbiter::ArbiterNodeConfig{}, lockstep));
-    lg::warning_arbiter::AssessmentOutcome outcome;
-    core.on_assessment(assessment, 1'000'000'000, outcome);
-  }
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::RiskAssessment>(
+      data, size, [](const lg::msg::RiskAssessment& assessment) {
+        for (const bool lockstep : {true, false}) {
+          lg::warning_arbiter::WarningArbiterCore core(
+              lg::warning_arbiter::core_config(lg::arbiter::ArbiterNodeConfig{}, lockstep));
+          lg::warning_arbiter::AssessmentOutcome outcome;
+          core.on_assessment(assessment, 1'000'000'000, outcome);
+        }
+      });
 }

@@ -4,11 +4,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::RoadHorizon horizon;
-  if (!lg::fuzz::deserialize_as_dds(data, size, horizon))
-    return 0;
-  static lg::risk_estimator::HorizonInput input;  // reused, as the node reuses it
-  lg::risk_estimator::to_input(horizon, input);
-  lg::risk_estimator::find_invalid_field(input);
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::RoadHorizon>(
+      data, size, [](const lg::msg::RoadHorizon& horizon) {
+        static lg::risk_estimator::HorizonInput input;  // reused, as the node reuses it
+        lg::risk_estimator::to_input(horizon, input);
+        lg::risk_estimator::find_invalid_field(input);
+      });
 }

@@ -4,9 +4,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::RoadPosition position;
-  if (!lg::fuzz::deserialize_as_dds(data, size, position))
-    return 0;
-  lg::risk_estimator::find_invalid_field(lg::risk_estimator::to_sample(position));
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::RoadPosition>(
+      data, size, [](const lg::msg::RoadPosition& position) {
+        lg::risk_estimator::find_invalid_field(lg::risk_estimator::to_sample(position));
+      });
 }

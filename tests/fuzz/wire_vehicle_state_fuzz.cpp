@@ -5,9 +5,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace lg = leanguard;
-  lg::msg::VehicleState state;
-  if (!lg::fuzz::deserialize_as_dds(data, size, state)) return 0;
-  lg::road_map::find_invalid_field(lg::road_map::to_sample(state));
-  lg::risk_estimator::find_invalid_field(lg::risk_estimator::to_sample(state));
-  return 0;
+  return lg::fuzz::fuzz_payload<lg::msg::VehicleState>(
+      data, size, [](const lg::msg::VehicleState& state) {
+        lg::road_map::find_invalid_field(lg::road_map::to_sample(state));
+        lg::risk_estimator::find_invalid_field(lg::risk_estimator::to_sample(state));
+      });
 }

@@ -70,9 +70,9 @@ std::vector<Message> receive_after_forged(std::vector<std::uint8_t> bad, const M
   dds::Participant forger(leanguard::testing::localhost_config(dds::TimingMode::kLockstep));
   eprosima::fastdds::dds::TypeSupport type(new ForgingType<Message, Generated>());
   EXPECT_EQ(type.register_type(&forger.get()), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
-  auto* topic = forger.get().create_topic(std::string(dds::TopicTraits<Message>::topic_name),
-                                          type.get_type_name(),
-                                          eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  auto* topic =
+      forger.get().create_topic(std::string(dds::TopicTraits<Message>::topic_name),
+                                type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   EXPECT_NE(topic, nullptr);
   auto* writer = forger.publisher().create_datawriter_with_profile(
       topic, dds::qos_profile_name<Message>(dds::TimingMode::kLockstep));

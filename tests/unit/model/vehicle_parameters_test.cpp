@@ -133,8 +133,7 @@ const BadCase kBadCases[] = {
     BadCase{"name_not_string", 6, "name"},
     BadCase{"duplicate_key", 26, "tyres.front.cornering_stiffness_per_rad",
             "duplicate key (first given at line 25)"},
-    BadCase{"duplicate_top_key", 44, "name",
-            "duplicate key (first given at line 3)"}};
+    BadCase{"duplicate_top_key", 44, "name", "duplicate key (first given at line 3)"}};
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadVehicleFile, ::testing::ValuesIn(kBadCases),
                          [](const ::testing::TestParamInfo<BadCase>& param_info) {
@@ -145,8 +144,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadVehicleFile, ::testing::ValuesIn(kBadCases),
 // (batch_e2e: exit 2 and some line): every one must be in the table above.
 TEST(VehicleFiles, EveryBadFileHasItsExpectedLocation) {
   int files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(source("tests/data/bad_vehicles"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(source("tests/data/bad_vehicles"))) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     const std::string stem = entry.path().stem().string();
