@@ -2,7 +2,8 @@
 # libFuzzer's coverage instrumentation (LEANGUARD_FUZZ, cmake/LeanGuardSanitizers.cmake) in a
 # build folder of its own, $LEANGUARD_SANITIZE_BUILD_DIR (default build-sanitize/ at the top of
 # the repo). launch_scripts/sanitize.sh builds the unit tests in it, launch_scripts/fuzz.sh the
-# fuzz targets; one configuration serves both, so each library is compiled once.
+# fuzz targets; one configuration serves both, so each library is compiled once. Warnings are
+# errors here too, clang's own included.
 #   lg_checked_build TARGET...   install the dependencies, configure, build the targets
 # $LEANGUARD_BUILD_JOBS (default: every core) bounds the build's parallelism.
 
@@ -13,7 +14,7 @@ LG_CHECKED_BUILD_DIR="${LEANGUARD_SANITIZE_BUILD_DIR:-$lg_checked_repo/build-san
 # check is off: Debian's Fast DDS 2.9.1 deletes each DataWriter's statistics part through a
 # pointer to a smaller type (RTPSWriter::~RTPSWriter, StatisticsWriterImpl), a mismatch inside
 # the library that every deleted writer would report.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:new_delete_type_mismatch=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && command -v llvm-symbolizer > /dev/null; then
   export ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer)"

@@ -109,7 +109,9 @@ TEST_P(BadVehicleFile, FailsWithFileLineAndKey) {
     const std::string prefix = path + ":" + std::to_string(bad.line) + ":";
     EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find(bad.key), std::string::npos) << e.what();
-    if (bad.reason) EXPECT_EQ(e.reason(), bad.reason) << e.what();
+    if (bad.reason) {
+      EXPECT_EQ(e.reason(), bad.reason) << e.what();
+    }
   }
 }
 
