@@ -48,7 +48,24 @@ TEST(Participant, MissingFileIsNamed) {
   config.profiles_file = "/nonexistent/profiles.xml";
   const auto message = setup_error(config);
   EXPECT_NE(message.find("/nonexistent/profiles.xml"), std::string::npos) << message;
-  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot open file (no such file)"), std::string::npos) << message;
+}
+
+// The gate every configuration file passes (components/common/config/config_file.hpp): neither
+// is read, so /dev/zero cannot grow tinyxml2's buffer without bound.
+TEST(Participant, DirectoryOrDeviceIsRefusedUnread) {
+  auto config = leanguard::testing::localhost_config();
+  config.profiles_file = std::filesystem::temp_directory_path().string();
+  std::string message = setup_error(config);
+  EXPECT_NE(message.find(config.profiles_file + ": DDS profiles file: not a regular file (a "
+                                                "directory)"),
+            std::string::npos)
+      << message;
+  config.profiles_file = "/dev/zero";
+  message = setup_error(config);
+  EXPECT_NE(message.find("/dev/zero: DDS profiles file: not a regular file (a character device)"),
+            std::string::npos)
+      << message;
 }
 
 TEST(Participant, BrokenXmlNamesFileAndLine) {
@@ -101,8 +118,9 @@ namespace {
 // Records the names of the participants discovery reports.
 class NameRecorder : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     std::lock_guard lock(mutex_);
     names_.insert(info.info.m_participantName.to_string());
   }
