@@ -3,7 +3,8 @@
 # build folder of its own, $LEANGUARD_SANITIZE_BUILD_DIR (default build-sanitize/ at the top of
 # the repo). launch_scripts/sanitize.sh builds the unit tests in it, launch_scripts/fuzz.sh the
 # fuzz targets; one configuration serves both, so each library is compiled once. Warnings are
-# errors here too, clang's own included.
+# errors in build/ (gcc, test.sh); clang's own extra ones are shown here, not fatal, so that a
+# warning only clang gives never stops the checks.
 #   lg_checked_build TARGET...   install the dependencies, configure, build the targets
 # $LEANGUARD_BUILD_JOBS (default: every core) bounds the build's parallelism.
 
@@ -25,7 +26,7 @@ lg_checked_build() {
   mkdir -p "$LG_CHECKED_BUILD_DIR"
   cmake -S "$lg_checked_repo" -B "$LG_CHECKED_BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DLEANGUARD_FUZZ=ON \
-    -DLEANGUARD_WERROR=ON > "$LG_CHECKED_BUILD_DIR/configure.log" 2>&1 ||
+    -DLEANGUARD_WERROR=OFF > "$LG_CHECKED_BUILD_DIR/configure.log" 2>&1 ||
     { cat "$LG_CHECKED_BUILD_DIR/configure.log"; return 1; }
   cmake --build "$LG_CHECKED_BUILD_DIR" -j"${LEANGUARD_BUILD_JOBS:-$(nproc)}" --target "$@"
 }

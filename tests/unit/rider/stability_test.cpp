@@ -22,6 +22,8 @@ using lr::test::kClosedLoopSize;
 
 namespace {
 
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
 // Straight running at speed u: every state zero but x and u, the speed integrator at whatever
 // holds u_dot = 0 (the feedforward already cancels the resistances; one Newton step checks).
 ClosedLoopVector straight_equilibrium(const ClosedLoop& loop, double speed_mps) {
