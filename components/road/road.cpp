@@ -1,7 +1,10 @@
 #include "components/road/road.hpp"
 
+#include "components/road/road_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,36 +27,84 @@ std::string at_s(double s_m) {
 Road::Road(std::string name, std::vector<Segment> segments, RoadProfiles profiles)
     : name_(std::move(name)), segments_(std::move(segments)), profiles_(std::move(profiles)) {
   if (segments_.empty()) throw std::invalid_argument("a road needs at least one segment");
+  if (segments_.size() > kRoadLimits.max_segments) {
+    throw std::invalid_argument("a road has at most " + std::to_string(kRoadLimits.max_segments) +
+                                " segments, found " + std::to_string(segments_.size()));
+  }
   double s = 0.0;
   for (const auto& segment : segments_) {
     segment_starts_m_.push_back(s);
     s += segment.length_m();
+    if (s > kRoadLimits.max_road_length_m) {
+      std::ostringstream out;
+      out << "the road reaches " << s << " m here, longer than the "
+          << kRoadLimits.max_road_length_m << " m a road may be";
+      throw InvalidRoad(out.str(), segment_starts_m_.back());
+    }
   }
   length_m_ = s;
   check_profiles();
 }
 
 void Road::check_profiles() const {
-  // Sample every record start plus a 1 m grid and every segment end: cubic pieces cannot hide
-  // a sign change between samples that close on any realistic road.
+  const RoadLimits& limits = kRoadLimits;
+  // Cubic profiles: exact extremes over the road (ends and stationary points of each piece).
+  const auto check_range = [&](const CubicProfile& profile, int order, double lo, double hi,
+                               const std::string& what, double scale, const char* unit) {
+    const CubicExtremes e = profile.extremes(0.0, length_m_, order);
+    const auto describe = [&](double v) {
+      std::ostringstream out;
+      out << what << " " << v * scale << " " << unit << " is outside [" << lo * scale << ", "
+          << hi * scale << "]";
+      return out.str();
+    };
+    if (!(e.min >= lo)) throw InvalidRoad(describe(e.min) + at_s(e.s_at_min_m), e.s_at_min_m);
+    if (!(e.max <= hi)) throw InvalidRoad(describe(e.max) + at_s(e.s_at_max_m), e.s_at_max_m);
+  };
+  const double bank = limits.max_abs_bank_rad;
+  check_range(profiles_.bank_rad, 0, -bank, bank, "bank", 180.0 / std::numbers::pi, "deg");
+  check_range(profiles_.elevation_m, 1, -limits.max_abs_grade, limits.max_abs_grade, "grade", 100.0,
+              "%");
+  check_range(profiles_.elevation_m, 0, -limits.max_abs_elevation_m, limits.max_abs_elevation_m,
+              "elevation", 1.0, "m");
+  check_range(profiles_.width_m, 0, -limits.closed_lane_width_m, limits.max_lane_width_m,
+              "lane width", 1.0, "m");
+  check_range(profiles_.lane_offset_m, 0, -limits.max_abs_lane_offset_m,
+              limits.max_abs_lane_offset_m, "lane offset", 1.0, "m");
+  const auto check_steps = [&](const StepProfile& profile, double hi, const std::string& what) {
+    for (const auto& r : profile.records()) {
+      const double s = std::clamp(r.s_m, 0.0, length_m_);
+      if (r.s_m > length_m_) continue;
+      if (!(r.value > 0.0 && r.value <= hi)) {
+        std::ostringstream out;
+        out << what << " " << r.value << " is outside (0, " << hi << "]" << at_s(s);
+        throw InvalidRoad(out.str(), s);
+      }
+    }
+  };
+  check_steps(profiles_.mu_x, limits.max_mu, "adhesion mu_x");
+  check_steps(profiles_.mu_y, limits.max_mu, "adhesion mu_y");
+  check_steps(profiles_.speed_limit_mps, limits.max_speed_limit_mps, "speed limit (m/s)");
+
+  // Curvature and the lane's distance from the centre of curvature: every record start, a 1 m
+  // grid and every segment end; cubic pieces cannot hide a sign change between samples that
+  // close on any realistic road.
   std::vector<double> samples;
   for (double s = 0.0; s < length_m_; s += 1.0) samples.push_back(s);
   samples.push_back(length_m_);
   for (double s0 : segment_starts_m_) samples.push_back(s0);
-  for (const auto* p : {&profiles_.width_m, &profiles_.lane_offset_m}) {
-    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
-  }
-  for (const auto* p : {&profiles_.mu_x, &profiles_.mu_y, &profiles_.speed_limit_mps}) {
-    for (const auto& r : p->records()) samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
-  }
+  for (const auto& r : profiles_.lane_offset_m.records())
+    samples.push_back(std::clamp(r.s_m, 0.0, length_m_));
   std::sort(samples.begin(), samples.end());  // report the first bad place along the road
   for (double s : samples) {
-    const RoadSurface surface = this->surface(s);
-    if (!(surface.width_m > 0.0)) throw InvalidRoad("lane width must be > 0" + at_s(s), s);
-    if (!(surface.mu_x > 0.0 && surface.mu_x <= 2.0 && surface.mu_y > 0.0 && surface.mu_y <= 2.0))
-      throw InvalidRoad("adhesion mu must lie in (0, 2]" + at_s(s), s);
-    if (!(surface.speed_limit_mps > 0.0)) throw InvalidRoad("speed limit must be > 0" + at_s(s), s);
-    const double stretch = 1.0 - reference(s).curvature_1pm * surface.lane_offset_m;
+    const CurvePoint ref = reference(s);
+    if (!(std::abs(ref.curvature_1pm) <= limits.max_abs_curvature_1pm)) {
+      std::ostringstream out;
+      out << "curvature " << ref.curvature_1pm << " 1/m is beyond +-"
+          << limits.max_abs_curvature_1pm << " 1/m" << at_s(s);
+      throw InvalidRoad(out.str(), s);
+    }
+    const double stretch = 1.0 - ref.curvature_1pm * profiles_.lane_offset_m.value(s);
     if (stretch < kMinLaneStretch)
       throw InvalidRoad("lane offset reaches the centre of curvature" + at_s(s), s);
   }
@@ -82,25 +133,38 @@ CurvePoint Road::lane(double s_m) const {
   const CurvePoint ref = reference(s_m);
   const CubicValue t = profiles_.lane_offset_m.evaluate(s_m);
   if (t.value == 0.0 && t.first == 0.0 && t.second == 0.0 && t.third == 0.0) return ref;
+  const std::size_t i = segment_at(s_m);
+  const ParameterRate rate = segments_[i].parameter_rate(s_m - segment_starts_m_[i]);
+  // Offset curve P(s) = r(s) + t(s) N(s), s the road's s. With r' = sigma T, T' = sigma k N,
+  // N' = -sigma k T (sigma = |r'|, 1 unless the segment is a paramPoly3):
+  //   P' = u T + v N,  u = sigma (1 - k t),  v = t'.
+  // Heading: the reference's plus atan2(v, u). Curvature: (P' x P'') / |P'|^3 with
+  //   P' x P'' = u v' - v u' + sigma k (u^2 + v^2),
+  // both exact. Its rate per metre of lane neglects k'' and sigma'' (non-zero only for poly3 and
+  // paramPoly3 under a varying lane offset).
+  const double sigma = rate.speed;
+  const double sigma1 = rate.dspeed_ds_1pm;
   const double k = ref.curvature_1pm;
-  const double k1 = ref.dcurvature_ds_1pm2;
-  // Offset curve P = r + t N: P' = m T + t' N with m = 1 - k t. Curvature = (P' x P'') / |P'|^3
-  // and its rate per metre of lane; the k'' term (non-zero only for poly3/paramPoly3 with a
-  // varying lane offset) is neglected.
+  const double k1 = sigma * ref.dcurvature_ds_1pm2;  // dk/ds along the road's s
   const double m = 1.0 - k * t.value;
   const double m1 = -(k1 * t.value + k * t.first);
-  const double a = m * (k * m + t.second) + t.first * (k1 * t.value + 2.0 * k * t.first);
-  const double a1 = m1 * (k * m + t.second) + m * (k1 * m + k * m1 + t.third) +
-                    t.second * (k1 * t.value + 2.0 * k * t.first) +
-                    t.first * (3.0 * k1 * t.first + 2.0 * k * t.second);
-  const double b = m * m + t.first * t.first;
-  const double b1 = 2.0 * m * m1 + 2.0 * t.first * t.second;
+  const double m2 = -(2.0 * k1 * t.first + k * t.second);
+  const double u = sigma * m;
+  const double u1 = sigma1 * m + sigma * m1;
+  const double u2 = 2.0 * sigma1 * m1 + sigma * m2;
+  const double v = t.first;
+  const double v1 = t.second;
+  const double v2 = t.third;
+  const double b = u * u + v * v;
+  const double b1 = 2.0 * (u * u1 + v * v1);
+  const double a = u * v1 - v * u1 + sigma * k * b;
+  const double a1 = u * v2 - v * u2 + (sigma1 * k + sigma * k1) * b + sigma * k * b1;
   const double nx = -std::sin(ref.heading_rad);
   const double ny = std::cos(ref.heading_rad);
   CurvePoint out;
   out.x_m = ref.x_m + t.value * nx;
   out.y_m = ref.y_m + t.value * ny;
-  out.heading_rad = wrap_angle(ref.heading_rad + std::atan2(t.first, m));
+  out.heading_rad = wrap_angle(ref.heading_rad + std::atan2(v, u));
   out.curvature_1pm = a / (b * std::sqrt(b));
   out.dcurvature_ds_1pm2 = (a1 * b - 1.5 * a * b1) / (b * b * b);
   return out;
@@ -115,7 +179,8 @@ RoadSurface Road::surface(double s_m) const {
   out.mu_x = profiles_.mu_x.value(s_m);
   out.mu_y = profiles_.mu_y.value(s_m);
   out.speed_limit_mps = profiles_.speed_limit_mps.value(s_m);
-  out.width_m = profiles_.width_m.value(s_m);
+  // A closed lane's rounding (a few 1e-16 m below 0) is no width.
+  out.width_m = std::max(0.0, profiles_.width_m.value(s_m));
   out.lane_offset_m = profiles_.lane_offset_m.value(s_m);
   return out;
 }
