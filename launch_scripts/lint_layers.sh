@@ -29,6 +29,7 @@ fi
 read -r -d '' table <<'EOF' || true
 components/common/config
 components/common/health
+components/common/tracking   components/common/config
 components/common/dds        components/common/config components/common/health leanguard_idl
 components/fields
 components/vehicle           components/common/config
@@ -36,9 +37,9 @@ components/wire              components/fields leanguard_idl
 components/road              components/common/config
 components/risk              components/vehicle components/road
 components/arbiter           components/fields components/common/config
-components/road_map          components/fields components/wire components/road components/common/config components/common/health components/common/dds leanguard_idl
-components/risk_estimator    components/fields components/wire components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl
-components/warning_arbiter   components/wire components/arbiter components/common/config components/common/health components/common/dds leanguard_idl
+components/road_map          components/fields components/wire components/road components/common/config components/common/health components/common/dds leanguard_idl components/common/tracking
+components/risk_estimator    components/fields components/wire components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl components/common/tracking
+components/warning_arbiter   components/wire components/arbiter components/common/config components/common/health components/common/dds leanguard_idl components/common/tracking
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
 components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
 sim/model                    components/vehicle

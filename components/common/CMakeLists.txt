@@ -9,4 +9,11 @@ leanguard_library(leanguard_health
   SOURCES health/health_counters.cpp health/percentile_window.cpp
   PUBLIC_DEPS Threads::Threads)
 
+# leanguard_tracking: per-vehicle tracks, bounded, and the freshness of a source's samples by
+# writer incarnation and seq (no DDS): the one rule road_map, risk_estimator and warning_arbiter
+# share.
+leanguard_library(leanguard_tracking
+  SOURCES tracking/vehicle_table_config.cpp
+  PUBLIC_DEPS leanguard_config)
+
 add_subdirectory(dds)

@@ -1,8 +1,9 @@
 #pragma once
 // Common.idl's Stamp as a plain struct, and the SampleHeader's rows that every field table starts
-// with (after its key). The cores carry a sample's provenance as `seq` (header.source_seq) and
-// `source_stamp`; the publish stamp is the writer's (dds::Writer stamps its wall clocks), and
-// its simulation time is the source's, as every node publishes it.
+// with (after its key). The cores carry a sample's provenance as `seq` (header.source_seq),
+// `incarnation` (header.source_incarnation) and `source_stamp`; the publish stamp is the writer's
+// (dds::Writer stamps its wall clocks), and its simulation time is the source's, as every node
+// publishes it.
 
 #include <cstdint>
 #include <tuple>
@@ -40,13 +41,15 @@ constexpr auto start(Member member) {
 
 }  // namespace detail
 
-// The header's seven rows. `seq` and `source_stamp` are the core's members (kWireOnly for a
-// type no core carries).
-template <class Seq, class SourceStamp>
-constexpr auto header_fields(Seq seq, SourceStamp source_stamp) {
+// The header's eight rows. `seq`, `incarnation` and `source_stamp` are the core's members
+// (kWireOnly for a type no core carries).
+template <class Seq, class Incarnation, class SourceStamp>
+constexpr auto header_fields(Seq seq, Incarnation incarnation, SourceStamp source_stamp) {
   return std::tuple{
       field("source_seq", detail::start(seq),
             [](auto& m) -> decltype(auto) { return m.header().source_seq(); }),
+      field("source_incarnation", detail::start(incarnation),
+            [](auto& m) -> decltype(auto) { return m.header().source_incarnation(); }),
       field(
           "source_sim_time_s", detail::then(source_stamp, &Stamp::sim_time_s),
           [](auto& m) -> decltype(auto) { return m.header().source_stamp().sim_time_s(); },
@@ -66,11 +69,12 @@ constexpr auto header_fields(Seq seq, SourceStamp source_stamp) {
 }
 
 // A vehicle's key and the header: the first rows of every type keyed by vehicle_id.
-template <class Id, class Seq, class SourceStamp>
-constexpr auto vehicle_header_fields(Id vehicle_id, Seq seq, SourceStamp source_stamp) {
+template <class Id, class Seq, class Incarnation, class SourceStamp>
+constexpr auto vehicle_header_fields(Id vehicle_id, Seq seq, Incarnation incarnation,
+                                     SourceStamp source_stamp) {
   return std::tuple_cat(std::tuple{field("vehicle_id", detail::start(vehicle_id),
                                          [](auto& m) -> decltype(auto) { return m.vehicle_id(); })},
-                        header_fields(seq, source_stamp));
+                        header_fields(seq, incarnation, source_stamp));
 }
 
 }  // namespace leanguard::fields

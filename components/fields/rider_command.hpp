@@ -19,7 +19,8 @@ namespace leanguard::fields {
 // Each channel overrides the virtual rider only while its flag is set and the command is fresh.
 struct RiderCommand {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // the VehicleState this command reacts to (0: none)
+  std::uint64_t seq = 0;          // the VehicleState this command reacts to (0: none)
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
   Stamp source_stamp;
   bool override_steer = false;
   bool override_longitudinal = false;
@@ -34,7 +35,7 @@ inline constexpr auto kRiderCommandFields = [] {
   using C = RiderCommand;
   constexpr ValidationLimits l = kLimits;
   return std::tuple_cat(
-      vehicle_header_fields(&C::vehicle_id, &C::seq, &C::source_stamp),
+      vehicle_header_fields(&C::vehicle_id, &C::seq, &C::incarnation, &C::source_stamp),
       std::tuple{
           field("override_steer", &C::override_steer,
                 [](auto& m) -> decltype(auto) { return m.override_steer(); }),

@@ -26,7 +26,8 @@ enum class UnavailableReason { kNone, kRiskMissing, kStateMissing, kHorizonMissi
 // (seq 0: none yet); `heartbeat` is the publisher's, not the decision's.
 struct RiderWarning {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // header.source_seq: the VehicleState behind the decision
+  std::uint64_t seq = 0;          // header.source_seq: the VehicleState behind the decision
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
   Stamp source_stamp;
   WarningLevel level = WarningLevel::kNone;
   WarningCause cause = WarningCause::kNone;
@@ -57,7 +58,7 @@ inline constexpr auto kRiderWarningFields = [] {
   constexpr ValidationLimits l = kLimits;
   const Check ahead = between(0.0, l.max_advice_distance_m);
   return std::tuple_cat(
-      vehicle_header_fields(&W::vehicle_id, &W::seq, &W::source_stamp),
+      vehicle_header_fields(&W::vehicle_id, &W::seq, &W::incarnation, &W::source_stamp),
       std::tuple{
           field(
               "level", &W::level, [](auto& m) -> decltype(auto) { return m.level(); },

@@ -26,8 +26,9 @@ enum class HorizonStatus { kOk, kMissing, kStale, kShort };
 // hazard_ahead false every hazard field and envelope is 0: no advice, never a sentinel.
 struct RiskAssessment {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // header.source_seq: the VehicleState assessed
-  Stamp source_stamp;     // that state's publication stamp, with its simulation time
+  std::uint64_t seq = 0;          // header.source_seq: the VehicleState assessed
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
+  Stamp source_stamp;             // that state's publication stamp, with its simulation time
   RiskStatus status = RiskStatus::kOk;
   HorizonStatus horizon_status = HorizonStatus::kOk;
   double mu_x_map = 0.0;
@@ -80,7 +81,7 @@ inline constexpr auto kRiskAssessmentFields = [] {
   const Check s = magnitude(l.max_abs_s_m);
   const Check roll = magnitude(l.max_abs_roll_rad);
   return std::tuple_cat(
-      vehicle_header_fields(&A::vehicle_id, &A::seq, &A::source_stamp),
+      vehicle_header_fields(&A::vehicle_id, &A::seq, &A::incarnation, &A::source_stamp),
       std::tuple{
           field(
               "status", &A::status, [](auto& m) -> decltype(auto) { return m.status(); },

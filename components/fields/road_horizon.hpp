@@ -24,7 +24,8 @@ using HorizonSample = RoadQuantities;
 
 struct RoadHorizon {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // the VehicleState whose position triggered it
+  std::uint64_t seq = 0;          // the VehicleState whose position triggered it
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
   Stamp source_stamp;
   std::uint64_t horizon_seq = 0;  // 1, 2, ... per vehicle
   std::int64_t first_index = 0;
@@ -39,7 +40,7 @@ inline constexpr auto kRoadHorizonFields = [] {
   using R = RoadHorizon;
   constexpr ValidationLimits l = kLimits;
   return std::tuple_cat(
-      vehicle_header_fields(&R::vehicle_id, &R::seq, &R::source_stamp),
+      vehicle_header_fields(&R::vehicle_id, &R::seq, &R::incarnation, &R::source_stamp),
       std::tuple{
           field(
               "horizon_seq", &R::horizon_seq,

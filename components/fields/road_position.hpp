@@ -23,8 +23,9 @@ enum class MatchStatus { kOnMap, kOffMap, kNotInitialized };
 // a consumer must never mistake a guess for the map.
 struct RoadPosition : RoadQuantities {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // the VehicleState matched
-  Stamp source_stamp;     // that state's publication stamp, with its simulation time
+  std::uint64_t seq = 0;          // the VehicleState matched
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
+  Stamp source_stamp;             // that state's publication stamp, with its simulation time
   MatchStatus status = MatchStatus::kOnMap;
   double s_m = 0.0;
   double lateral_offset_m = 0.0;
@@ -36,7 +37,7 @@ inline constexpr auto kRoadPositionFields = [] {
   using P = RoadPosition;
   constexpr ValidationLimits l = kLimits;
   return std::tuple_cat(
-      vehicle_header_fields(&P::vehicle_id, &P::seq, &P::source_stamp),
+      vehicle_header_fields(&P::vehicle_id, &P::seq, &P::incarnation, &P::source_stamp),
       std::tuple{
           field(
               "status", &P::status, [](auto& m) -> decltype(auto) { return m.status(); },

@@ -18,8 +18,9 @@ namespace leanguard::fields {
 
 struct VehicleState {
   std::uint32_t vehicle_id = 0;
-  std::uint64_t seq = 0;  // the state's own sequence number, echoed by every answer
-  Stamp source_stamp;     // a state is its own source
+  std::uint64_t seq = 0;          // the state's own sequence number, echoed by every answer
+  std::uint64_t incarnation = 0;  // header.source_incarnation: the seq's writer incarnation
+  Stamp source_stamp;             // a state is its own source
   double x_m = 0.0;
   double y_m = 0.0;
   double yaw_rad = 0.0;
@@ -39,7 +40,7 @@ inline constexpr auto kVehicleStateFields = [] {
   using S = VehicleState;
   constexpr ValidationLimits l = kLimits;
   return std::tuple_cat(
-      vehicle_header_fields(&S::vehicle_id, &S::seq, &S::source_stamp),
+      vehicle_header_fields(&S::vehicle_id, &S::seq, &S::incarnation, &S::source_stamp),
       std::tuple{
           field(
               "x_m", &S::x_m, [](auto& m) -> decltype(auto) { return m.x_m(); },

@@ -28,7 +28,7 @@ inline constexpr auto kTyreTruthFields = std::tuple{
 };
 
 inline constexpr auto kPlantTruthFields = std::tuple_cat(
-    vehicle_header_fields(kWireOnly, kWireOnly, kWireOnly),
+    vehicle_header_fields(kWireOnly, kWireOnly, kWireOnly, kWireOnly),
     nested(
         "front", [](auto& m) -> decltype(auto) { return m.front(); }, kTyreTruthFields),
     nested(
@@ -45,7 +45,7 @@ inline constexpr auto kComponentHealthFields = std::tuple_cat(
               [](auto& m) -> decltype(auto) { return m.component_name(); }),
         field("instance_id", kWireOnly, [](auto& m) -> decltype(auto) { return m.instance_id(); }),
     },
-    header_fields(kWireOnly, kWireOnly),
+    header_fields(kWireOnly, kWireOnly, kWireOnly),
     std::tuple{
         field("state", kWireOnly, [](auto& m) -> decltype(auto) { return m.state(); }),
         field("pid", kWireOnly, [](auto& m) -> decltype(auto) { return m.pid(); }),

@@ -5,7 +5,7 @@
 # only, no DDS runtime), which the batch runner uses too.
 leanguard_library(leanguard_risk_estimator
   SOURCES risk_estimator_core.cpp risk_estimator_config.cpp risk_estimator_wire.cpp
-  PUBLIC_DEPS leanguard_risk leanguard_arbiter leanguard_fields leanguard_wire leanguard_config
+  PUBLIC_DEPS leanguard_risk leanguard_arbiter leanguard_tracking leanguard_fields leanguard_wire leanguard_config
     leanguard_idl)
 
 leanguard_executable(risk_estimator_node OUTPUT_NAME risk_estimator SOURCES risk_estimator_main.cpp

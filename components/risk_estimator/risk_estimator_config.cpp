@@ -116,6 +116,7 @@ RiskEstimatorNodeConfig read_risk_estimator_config(config::YamlMap& map,
     map.fail_at("front_brake_share", "applies to longitudinal_split: brake_distribution only");
   core.join_buffer_size = static_cast<std::size_t>(
       map.optional_int("join_buffer_size", static_cast<long long>(core.join_buffer_size), 1, 1024));
+  core.vehicles = tracking::read_vehicle_table_keys(map);
   // The warning levels' envelopes come from the arbiter's thresholds file, read by the same
   // loader, so that a level's reaction time and deceleration have one home.
   if (map.has("risk_thresholds_file")) {

@@ -13,6 +13,7 @@
 //   longitudinal_split: paper       # or brake_distribution (docs/model.md section 7 step 3)
 //   front_brake_share: 0.7          # brake_distribution only, [0, 1]
 //   join_buffer_size: 8             # unmatched states / positions kept per vehicle, [1, 1024]
+//   max_vehicles, vehicle_idle_expiry_s  # the vehicle table (tracking::VehicleTableConfig)
 //   risk_thresholds_file: ../risk.yaml  # the warning levels (the arbiter's file): their braking
 //                                       # envelopes; absent: the built-in defaults
 

@@ -39,6 +39,7 @@ Assessment invalid_assessment(const StateSample& state, HorizonStatus horizon_st
   Assessment a;
   a.vehicle_id = state.vehicle_id;
   a.seq = state.seq;
+  a.incarnation = state.incarnation;
   a.source_stamp = state.source_stamp;
   a.status = Status::kInvalidInput;
   a.horizon_status = horizon_status;
@@ -158,6 +159,7 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
   Assessment a;
   a.vehicle_id = state.vehicle_id;
   a.seq = state.seq;
+  a.incarnation = state.incarnation;
   a.source_stamp = state.source_stamp;
   a.status = to_status(r.now.status);
   a.horizon_status = window.status;
@@ -210,7 +212,8 @@ Assessment assess_joined(const risk::RiskVehicle& vehicle, const risk::Assessmen
   return a;
 }
 
-RiskEstimatorCore::RiskEstimatorCore(CoreConfig config) : config_(std::move(config)) {
+RiskEstimatorCore::RiskEstimatorCore(CoreConfig config)
+    : config_(std::move(config)), vehicles_(config_.vehicles) {
   const auto check_vehicle = [](const std::shared_ptr<const risk::RiskVehicle>& v,
                                 const std::string& what) {
     if (!v) throw std::invalid_argument(what + ": no vehicle");
@@ -239,14 +242,49 @@ const risk::RiskVehicle& RiskEstimatorCore::vehicle_for(std::uint32_t vehicle_id
   return it != config_.vehicle_overrides.end() ? *it->second : *config_.vehicle;
 }
 
-RiskEstimatorCore::Track* RiskEstimatorCore::track(std::uint32_t vehicle_id) {
-  auto it = vehicles_.find(vehicle_id);
-  if (it != vehicles_.end()) return &it->second;
-  if (vehicles_.size() >= config_.max_vehicles) {
-    ++drops_.too_many_vehicles;
-    return nullptr;
+RiskEstimatorCore::Track& RiskEstimatorCore::track(std::uint32_t vehicle_id, std::int64_t now_ns) {
+  return *vehicles_.use(vehicle_id, now_ns, [] { return Track{}; }).track;
+}
+
+bool RiskEstimatorCore::admit(Track& t, bool state_stream, std::uint64_t incarnation,
+                              std::uint64_t seq) {
+  tracking::SourceFreshness& stream = state_stream ? t.state_freshness : t.position_freshness;
+  const tracking::Freshness f = stream.judge(incarnation, seq);
+  switch (f) {
+    case tracking::Freshness::kRepeat:
+      ++drops_.duplicate;
+      return false;
+    case tracking::Freshness::kOlder:
+      ++drops_.unmatched_stale;
+      return false;
+    case tracking::Freshness::kImplausible:
+      ++drops_.implausible_seq;
+      return false;
+    default:
+      break;
   }
-  return &vehicles_[vehicle_id];
+  if (incarnation != t.incarnation) {
+    // What waits unmatched counts in the old incarnation's seqs: it can never be joined now.
+    drops_.unmatched_stale += t.states.size() + t.positions.size();
+    t.states.clear();
+    t.positions.clear();
+    t.last_joined_seq = 0;
+    t.incarnation = incarnation;
+    ++events_.join_restarts;
+  } else if (f == tracking::Freshness::kReanchored) {
+    // This stream's anchor was implausible, and so may be the seq joined last: what this stream
+    // left unmatched goes, the other stream's entries may still find their partners.
+    if (state_stream) {
+      drops_.unmatched_stale += t.states.size();
+      t.states.clear();
+    } else {
+      drops_.unmatched_stale += t.positions.size();
+      t.positions.clear();
+    }
+    t.last_joined_seq = 0;
+    ++events_.join_restarts;
+  }
+  return true;
 }
 
 template <class Map>
@@ -309,15 +347,15 @@ void RiskEstimatorCore::release_ready(std::uint32_t vehicle_id, Track& t,
   }
 }
 
-std::vector<Assessment> RiskEstimatorCore::on_state(const StateSample& state) {
+std::vector<Assessment> RiskEstimatorCore::on_state(const StateSample& state, std::int64_t now_ns) {
   std::vector<Assessment> out;
   if (const char* field = find_invalid_field(state)) {
     ++drops_.invalid_state;
     last_invalid_field_ = field;
     return out;
   }
-  Track* t = track(state.vehicle_id);
-  if (t == nullptr) return out;
+  Track* t = &track(state.vehicle_id, now_ns);
+  if (!admit(*t, true, state.incarnation, state.seq)) return out;
   if (state.seq <= t->last_joined_seq) {
     ++(state.seq == t->last_joined_seq ? drops_.duplicate : drops_.unmatched_stale);
     return out;
@@ -336,15 +374,16 @@ std::vector<Assessment> RiskEstimatorCore::on_state(const StateSample& state) {
   return out;
 }
 
-std::vector<Assessment> RiskEstimatorCore::on_position(const PositionSample& position) {
+std::vector<Assessment> RiskEstimatorCore::on_position(const PositionSample& position,
+                                                       std::int64_t now_ns) {
   std::vector<Assessment> out;
   if (const char* field = find_invalid_field(position)) {
     ++drops_.invalid_position;
     last_invalid_field_ = field;
     return out;
   }
-  Track* t = track(position.vehicle_id);
-  if (t == nullptr) return out;
+  Track* t = &track(position.vehicle_id, now_ns);
+  if (!admit(*t, false, position.incarnation, position.seq)) return out;
   if (position.seq <= t->last_joined_seq) {
     ++(position.seq == t->last_joined_seq ? drops_.duplicate : drops_.unmatched_stale);
     return out;
@@ -363,11 +402,11 @@ std::vector<Assessment> RiskEstimatorCore::on_position(const PositionSample& pos
   return out;
 }
 
-std::vector<Assessment> RiskEstimatorCore::on_horizon(const HorizonInput& horizon) {
+std::vector<Assessment> RiskEstimatorCore::on_horizon(const HorizonInput& horizon,
+                                                      std::int64_t now_ns) {
   std::vector<Assessment> out;
   const char* field = find_invalid_field(horizon);
-  Track* t = track(horizon.vehicle_id);
-  if (t == nullptr) return out;
+  Track* t = &track(horizon.vehicle_id, now_ns);
   if (field != nullptr) {
     ++drops_.invalid_horizon;
     last_invalid_field_ = field;

@@ -16,9 +16,10 @@
 #include <deque>
 #include <map>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
+#include "components/common/tracking/source_freshness.hpp"
+#include "components/common/tracking/vehicle_table.hpp"
 #include "components/fields/risk_assessment.hpp"
 #include "components/fields/road_horizon.hpp"
 #include "components/fields/road_position.hpp"
@@ -72,7 +73,7 @@ struct CoreConfig {
   std::size_t join_buffer_size = 8;
   // Horizons kept per vehicle, so that a late position still finds the one it names.
   std::size_t horizon_history = 4;
-  std::size_t max_vehicles = 1024;
+  tracking::VehicleTableConfig vehicles;  // capacity and idle expiry
 };
 
 // Why an input did not (or not yet) lead to an assessment. Each input sample counts once.
@@ -83,10 +84,12 @@ struct DropCounts {
   std::uint64_t unmatched_stale = 0;     // its partner can no longer come (a later seq joined)
   std::uint64_t unmatched_overflow = 0;  // the join buffer was full
   std::uint64_t duplicate = 0;           // same seq again on the same topic
-  std::uint64_t too_many_vehicles = 0;
+  // A seq beyond the bound of its writer incarnation (tracking::SourceFreshness): forged or
+  // corrupted, never joined.
+  std::uint64_t implausible_seq = 0;
   std::uint64_t total() const {
     return invalid_state + invalid_position + invalid_horizon + unmatched_stale +
-           unmatched_overflow + duplicate + too_many_vehicles;
+           unmatched_overflow + duplicate + implausible_seq;
   }
 };
 
@@ -97,6 +100,8 @@ struct CoreEvents {
   std::uint64_t horizon_wait_forced = 0;
   // Windows whose samples are outside the risk model's domain: preview reported as missing.
   std::uint64_t horizon_unusable = 0;
+  // A vehicle's join started over: its writer's new incarnation, or a stream re-anchored.
+  std::uint64_t join_restarts = 0;
 };
 
 // The horizon window one assessment previews: points of the horizon from the first at or
@@ -132,12 +137,21 @@ class RiskEstimatorCore {
   // Throws std::invalid_argument for a missing or invalid vehicle or a bad configuration.
   explicit RiskEstimatorCore(CoreConfig config);
 
-  // Each returns the assessments that became complete, in the order they were joined.
-  std::vector<Assessment> on_state(const StateSample& state);
-  std::vector<Assessment> on_position(const PositionSample& position);
-  std::vector<Assessment> on_horizon(const HorizonInput& horizon);
+  // Each returns the assessments that became complete, in the order they were joined. now_ns is
+  // CLOCK_MONOTONIC (only expire_idle compares it; 0 where tracks never expire). States and
+  // positions are judged per stream by writer incarnation and seq (tracking::SourceFreshness),
+  // and joined within one incarnation: a new one starts the vehicle's join over at once.
+  std::vector<Assessment> on_state(const StateSample& state, std::int64_t now_ns = 0);
+  std::vector<Assessment> on_position(const PositionSample& position, std::int64_t now_ns = 0);
+  std::vector<Assessment> on_horizon(const HorizonInput& horizon, std::int64_t now_ns = 0);
+
+  // Forgets the vehicles no input came for within the idle expiry; returns how many.
+  std::size_t expire_idle(std::int64_t now_ns) { return vehicles_.expire_idle(now_ns); }
 
   std::size_t vehicle_count() const { return vehicles_.size(); }
+  // Vehicles forgotten to make room for a newcomer, and for being idle.
+  std::uint64_t evictions() const { return vehicles_.evictions(); }
+  std::uint64_t expirations() const { return vehicles_.expirations(); }
   const DropCounts& drops() const { return drops_; }
   const CoreEvents& events() const { return events_; }
   // Name of the field that made the last dropped sample invalid (nullptr if none yet).
@@ -157,9 +171,16 @@ class RiskEstimatorCore {
     std::deque<HorizonInput> horizons;  // ascending horizon_seq, newest last
     std::uint64_t last_joined_seq = 0;
     std::uint64_t highest_horizon_seq_seen = 0;  // valid or not
+    tracking::SourceFreshness state_freshness;
+    tracking::SourceFreshness position_freshness;
+    std::uint64_t incarnation = 0;  // the writer incarnation the unmatched entries belong to
   };
 
-  Track* track(std::uint32_t vehicle_id);
+  Track& track(std::uint32_t vehicle_id, std::int64_t now_ns);
+  // Judges a state (state_stream) or a position for its stream; false (and counted) when it is
+  // not fresh. A fresh sample of another incarnation than the join's starts the join over; one
+  // that re-anchored its stream drops what that stream left unmatched.
+  bool admit(Track& t, bool state_stream, std::uint64_t incarnation, std::uint64_t seq);
   void joined(Track& t, const StateSample& state, const PositionSample& position,
               std::vector<Assessment>& out);
   void release_ready(std::uint32_t vehicle_id, Track& t, std::vector<Assessment>& out);
@@ -169,7 +190,7 @@ class RiskEstimatorCore {
   const HorizonInput* find_horizon(const Track& t, std::uint64_t horizon_seq) const;
 
   CoreConfig config_;
-  std::unordered_map<std::uint32_t, Track> vehicles_;
+  tracking::VehicleTable<Track> vehicles_;
   DropCounts drops_;
   CoreEvents events_;
   const char* last_invalid_field_ = nullptr;

@@ -93,32 +93,36 @@ int run(int argc, char** argv) {
         const re::DropCounts& d = core.drops();
         return fmt::format(
             "input samples (invalid state/position/horizon {}/{}/{}, unmatched stale {}, "
-            "overflow {}, duplicate {}, too many vehicles {}; last invalid field {})",
+            "overflow {}, duplicate {}, implausible seq {}; last invalid field {})",
             d.invalid_state, d.invalid_position, d.invalid_horizon, d.unmatched_stale,
-            d.unmatched_overflow, d.duplicate, d.too_many_vehicles,
+            d.unmatched_overflow, d.duplicate, d.implausible_seq,
             core.last_invalid_field() ? core.last_invalid_field() : "-");
       });
     };
 
     node.loop.on_data(states, [&] {
-      states.take_each(
-          [&](const msg::VehicleState& s, const auto&) { publish(core.on_state(to_sample(s))); });
+      states.take_each([&](const msg::VehicleState& s, const auto&) {
+        publish(core.on_state(to_sample(s), dds::monotonic_ns()));
+      });
       account();
     });
     node.loop.on_data(positions, [&] {
       positions.take_each([&](const msg::RoadPosition& p, const auto&) {
-        publish(core.on_position(to_sample(p)));
+        publish(core.on_position(to_sample(p), dds::monotonic_ns()));
       });
       account();
     });
     node.loop.on_data(horizons, [&] {
       horizons.take_each([&](const msg::RoadHorizon& h, const auto&) {
         to_input(h, horizon_input);
-        publish(core.on_horizon(horizon_input));
+        publish(core.on_horizon(horizon_input, dds::monotonic_ns()));
       });
       account();
     });
-    node.loop.on_wake([&] { drops.tick(); });
+    node.loop.on_wake([&] {
+      if (core.expire_idle(dds::monotonic_ns()) > 0) account();
+      drops.tick();
+    });
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions, horizons))
       spdlog::warn("no RoadPosition and RoadHorizon writers matched after 10 s; running anyway");
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
@@ -134,6 +138,10 @@ int run(int argc, char** argv) {
     if (e.horizon_wait_forced || e.horizon_unusable) {
       spdlog::warn("{} assessments without their named horizon, {} with an unusable horizon",
                    e.horizon_wait_forced, e.horizon_unusable);
+    }
+    if (e.join_restarts || core.evictions() || core.expirations()) {
+      spdlog::info("{} join restarts (new writer incarnations), {} vehicles evicted, {} expired",
+                   e.join_restarts, core.evictions(), core.expirations());
     }
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     return 0;

@@ -54,17 +54,18 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
       map.optional_double("horizon_ds_m", config.horizon.ds_m, config::Bounds::closed(0.01, 100.0));
   config.horizon.length_m =
       map.optional_double("horizon_length_m", config.horizon.length_m, config::Bounds::positive());
-  config.horizon.reach_reaction_time_s = map.optional_double(
-      "horizon_reach_reaction_time_s", config.horizon.reach_reaction_time_s,
-      config::Bounds::closed(0.0, 30.0));
-  config.horizon.reach_deceleration_mps2 = map.optional_double(
-      "horizon_reach_deceleration_mps2", config.horizon.reach_deceleration_mps2,
-      config::Bounds::closed(0.0, 15.0));
+  config.horizon.reach_reaction_time_s =
+      map.optional_double("horizon_reach_reaction_time_s", config.horizon.reach_reaction_time_s,
+                          config::Bounds::closed(0.0, 30.0));
+  config.horizon.reach_deceleration_mps2 =
+      map.optional_double("horizon_reach_deceleration_mps2", config.horizon.reach_deceleration_mps2,
+                          config::Bounds::closed(0.0, 15.0));
   try {
     road::validate(config.horizon);
   } catch (const std::invalid_argument& e) {
     map.fail_at("horizon_length_m", e.what());
   }
+  config.vehicles = tracking::read_vehicle_table_keys(map);
   return config;
 }
 

@@ -10,12 +10,14 @@
 //   horizon_ds_m: 1.0                       # horizon grid spacing
 //   horizon_length_m: 300.0                 # horizon length; floor(length / ds) + 1 samples
 //                                           # must fit the IDL bound HORIZON_MAX_SAMPLES
+//   max_vehicles, vehicle_idle_expiry_s     # the vehicle table (tracking::VehicleTableConfig)
 
 #include <cstddef>
 #include <memory>
 #include <string>
 
 #include "components/common/config/yaml_reader.hpp"
+#include "components/common/tracking/vehicle_table_config.hpp"
 #include "components/road/horizon.hpp"
 #include "components/road/opendrive.hpp"
 #include "components/road/road.hpp"
@@ -26,6 +28,7 @@ struct RoadMapNodeConfig {
   std::string road_file;  // resolved path, empty when neither config nor flag names one
   road::OpenDriveSelection selection;
   road::HorizonConfig horizon;
+  tracking::VehicleTableConfig vehicles;
 };
 
 // Reads the node keys from `map` (the common keys are read by the caller). `road_override`

@@ -14,8 +14,10 @@ const char* to_string(DropReason reason) {
       return "non-finite value";
     case DropReason::kOutOfRange:
       return "impossible value";
-    case DropReason::kTooManyVehicles:
-      return "too many vehicles";
+    case DropReason::kStaleSeq:
+      return "stale seq";
+    case DropReason::kImplausibleSeq:
+      return "implausible seq jump";
   }
   return "?";
 }
@@ -31,7 +33,7 @@ const char* find_invalid_field(const StateSample& state, DropReason* reason) {
 }
 
 RoadMapCore::RoadMapCore(std::shared_ptr<const road::Road> road, CoreConfig config)
-    : road_(std::move(road)), config_(config) {
+    : road_(std::move(road)), config_(config), vehicles_(config_.vehicles) {
   if (!road_) throw std::invalid_argument("RoadMapCore needs a road");
   road::validate(config_.horizon);
   // Constructing one matcher validates the match configuration now, not at the first sample.
@@ -40,7 +42,7 @@ RoadMapCore::RoadMapCore(std::shared_ptr<const road::Road> road, CoreConfig conf
 }
 
 bool RoadMapCore::horizon_due(const VehicleTrack& track, double s_m, double speed_mps) const {
-  if (track.horizon_seq == 0) return true;  // first match
+  if (track.horizon_owed) return true;  // first match in this writer incarnation
   // Not covered (the track was reacquired elsewhere, or s went back past the grid start).
   if (s_m < track.horizon_begin_m || s_m > track.horizon_end_m) return true;
   // A horizon cut at the road's end already holds everything there is ahead; resending a
@@ -52,26 +54,32 @@ bool RoadMapCore::horizon_due(const VehicleTrack& track, double s_m, double spee
   return track.horizon_end_m - s_m < road::required_reach_m(config_.horizon, speed_mps);
 }
 
-StepResult RoadMapCore::process(const StateSample& state) {
+StepResult RoadMapCore::process(const StateSample& state, std::int64_t now_ns) {
   StepResult result;
   result.invalid_field = find_invalid_field(state, &result.dropped);
   if (!result.accepted()) return result;
 
-  auto it = vehicles_.find(state.vehicle_id);
-  if (it == vehicles_.end()) {
-    if (vehicles_.size() >= config_.max_vehicles) {
-      result.dropped = DropReason::kTooManyVehicles;
-      result.invalid_field = "vehicle_id";
-      return result;
-    }
-    it = vehicles_.emplace(state.vehicle_id, VehicleTrack(road::MapMatcher(road_, config_.match)))
-             .first;
+  const auto make_track = [&] { return VehicleTrack(road::MapMatcher(road_, config_.match)); };
+  VehicleTrack& track = *vehicles_.use(state.vehicle_id, now_ns, make_track).track;
+  const tracking::Freshness freshness = track.freshness.judge(state.incarnation, state.seq);
+  if (!tracking::accepted(freshness)) {
+    result.dropped = freshness == tracking::Freshness::kImplausible ? DropReason::kImplausibleSeq
+                                                                    : DropReason::kStaleSeq;
+    result.invalid_field = "source_seq";
+    return result;
   }
-  VehicleTrack& track = it->second;
+  if (tracking::restarted(freshness)) {
+    // A restarted writer may put the vehicle anywhere: match afresh, and give the new
+    // incarnation a horizon of its own (horizon_seq keeps counting, so no consumer mistakes it
+    // for an old one).
+    track.matcher = road::MapMatcher(road_, config_.match);
+    track.horizon_owed = true;
+  }
 
   PositionResult& position = result.position;
   position.vehicle_id = state.vehicle_id;
   position.seq = state.seq;
+  position.incarnation = state.incarnation;
   position.source_stamp = state.source_stamp;
 
   const road::MatchResult match = track.matcher.update({state.x_m, state.y_m, state.yaw_rad});
@@ -86,6 +94,7 @@ StepResult RoadMapCore::process(const StateSample& state) {
     HorizonResult horizon;
     horizon.vehicle_id = state.vehicle_id;
     horizon.seq = state.seq;
+    track.horizon_owed = false;
     horizon.sim_time_s = state.source_stamp.sim_time_s;
     horizon.horizon_seq = ++track.horizon_seq;
     horizon.road_length_m = road_->length_m();

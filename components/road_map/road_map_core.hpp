@@ -9,8 +9,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <unordered_map>
 
+#include "components/common/tracking/source_freshness.hpp"
+#include "components/common/tracking/vehicle_table.hpp"
 #include "components/fields/road_position.hpp"
 #include "components/fields/vehicle_state.hpp"
 #include "components/road/horizon.hpp"
@@ -25,9 +26,10 @@ using StateSample = fields::VehicleState;
 
 enum class DropReason {
   kNone,
-  kNonFinite,        // NaN or infinity in a field
-  kOutOfRange,       // a physically impossible magnitude
-  kTooManyVehicles,  // a new vehicle beyond max_vehicles (bounded memory)
+  kNonFinite,       // NaN or infinity in a field
+  kOutOfRange,      // a physically impossible magnitude
+  kStaleSeq,        // the vehicle's newest seq again, or an older one (tracking::Freshness)
+  kImplausibleSeq,  // a seq jump beyond the bound within one writer incarnation
 };
 
 const char* to_string(DropReason reason);
@@ -40,7 +42,7 @@ const char* find_invalid_field(const StateSample& state, DropReason* reason = nu
 struct CoreConfig {
   road::HorizonConfig horizon;  // ds, length and the wire bound (max_samples)
   road::MatchConfig match;
-  std::size_t max_vehicles = 1024;  // the QoS profiles' max_instances
+  tracking::VehicleTableConfig vehicles;  // capacity and idle expiry
 };
 
 // The answer to one state: the RoadPosition message's content (the field table's struct, zero
@@ -74,9 +76,18 @@ class RoadMapCore {
   // Throws std::invalid_argument for a null road or an invalid horizon/match configuration.
   RoadMapCore(std::shared_ptr<const road::Road> road, CoreConfig config = {});
 
-  StepResult process(const StateSample& state);
+  // One state taken at now_ns (CLOCK_MONOTONIC; only expire_idle compares it). A state is
+  // answered when it is fresh for its vehicle (tracking::SourceFreshness); a new writer
+  // incarnation restarts the vehicle's map matching and sends it a horizon of its own.
+  StepResult process(const StateSample& state, std::int64_t now_ns = 0);
+
+  // Forgets the vehicles whose last state is older than the idle expiry; returns how many.
+  std::size_t expire_idle(std::int64_t now_ns) { return vehicles_.expire_idle(now_ns); }
 
   std::size_t vehicle_count() const { return vehicles_.size(); }
+  // Vehicles forgotten to make room for a newcomer, and for being idle.
+  std::uint64_t evictions() const { return vehicles_.evictions(); }
+  std::uint64_t expirations() const { return vehicles_.expirations(); }
   // Stops tracking a vehicle (its instance was disposed); its horizon count restarts.
   void forget(std::uint32_t vehicle_id) { vehicles_.erase(vehicle_id); }
   const road::Road& road() const { return *road_; }
@@ -86,6 +97,8 @@ class RoadMapCore {
   struct VehicleTrack {
     explicit VehicleTrack(road::MapMatcher m) : matcher(std::move(m)) {}
     road::MapMatcher matcher;
+    tracking::SourceFreshness freshness;
+    bool horizon_owed = true;       // none sent yet in the writer's present incarnation
     std::uint64_t horizon_seq = 0;  // 0: no horizon sent yet
     double horizon_begin_m = 0.0;
     double horizon_end_m = 0.0;
@@ -96,7 +109,7 @@ class RoadMapCore {
 
   std::shared_ptr<const road::Road> road_;
   CoreConfig config_;
-  std::unordered_map<std::uint32_t, VehicleTrack> vehicles_;
+  tracking::VehicleTable<VehicleTrack> vehicles_;
 };
 
 }  // namespace leanguard::road_map

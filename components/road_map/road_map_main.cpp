@@ -50,6 +50,7 @@ int run(int argc, char** argv) {
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     road_map::CoreConfig core_config;
     core_config.horizon = node_config.horizon;
+    core_config.vehicles = node_config.vehicles;
     road_map::RoadMapCore core(road, core_config);
 
     dds::Reader<msg::VehicleState> states(node.participant, &node.counters);
@@ -61,16 +62,18 @@ int run(int argc, char** argv) {
     const std::string running_detail = "road '" + road->name() + "' (" +
                                        std::to_string(static_cast<long>(road->length_m())) + " m)";
     std::uint64_t write_failures = 0;
-    dds::DropCounter drops(node.counters, "dropping invalid VehicleState samples", running_detail);
+    dds::DropCounter drops(node.counters, "dropping invalid or stale VehicleState samples",
+                           running_detail);
 
     node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {
-        const road_map::StepResult step = core.process(to_sample(state));
+        const road_map::StepResult step = core.process(to_sample(state), dds::monotonic_ns());
         if (!step.accepted()) {
           drops.drop([&] {
-            return fmt::format("state vehicle {} seq {}: {} in {}", state.vehicle_id(),
-                               state.header().source_seq(), road_map::to_string(step.dropped),
-                               step.invalid_field);
+            return fmt::format("state vehicle {} seq {} (incarnation {:#x}): {} in {}",
+                               state.vehicle_id(), state.header().source_seq(),
+                               state.header().source_incarnation(),
+                               road_map::to_string(step.dropped), step.invalid_field);
           });
           return;
         }
@@ -88,7 +91,11 @@ int run(int argc, char** argv) {
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
     });
-    node.loop.on_wake([&] { drops.tick(); });
+    node.loop.on_wake([&] {
+      if (core.expire_idle(dds::monotonic_ns()) > 0)
+        node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
+      drops.tick();
+    });
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
     spdlog::info("serving {} with horizon ds {} m, length {} m", running_detail,
                  node_config.horizon.ds_m, node_config.horizon.length_m);

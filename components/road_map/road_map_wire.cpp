@@ -5,10 +5,12 @@
 namespace leanguard::road_map {
 namespace {
 
-// Provenance of every answer: the state's sequence number, its publication stamp as our
-// source stamp (with the simulation time the state itself carries), our own sim time alike.
+// Provenance of every answer: the state's sequence number and writer incarnation, its publication
+// stamp as our source stamp (with the simulation time the state itself carries), our own sim time
+// alike.
 void fill_header(const msg::VehicleState& state, msg::SampleHeader& header) {
   header.source_seq(state.header().source_seq());
+  header.source_incarnation(state.header().source_incarnation());
   header.source_stamp(state.header().publish_stamp());
   header.source_stamp().sim_time_s(state.header().source_stamp().sim_time_s());
   header.publish_stamp().sim_time_s(state.header().source_stamp().sim_time_s());

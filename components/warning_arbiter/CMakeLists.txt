@@ -7,7 +7,7 @@ leanguard_header_library(leanguard_warning_arbiter_wire
 # the node main and the batch deployment publish alike.
 leanguard_library(leanguard_warning_arbiter
   SOURCES warning_arbiter_core.cpp
-  PUBLIC_DEPS leanguard_arbiter leanguard_warning_arbiter_wire leanguard_idl)
+  PUBLIC_DEPS leanguard_arbiter leanguard_warning_arbiter_wire leanguard_tracking leanguard_idl)
 # warning_arbiter: the DDS recipe around leanguard_warning_arbiter.
 leanguard_executable(warning_arbiter_node OUTPUT_NAME warning_arbiter
   SOURCES warning_arbiter_main.cpp latency_log.cpp DEPS leanguard_warning_arbiter leanguard_dds)

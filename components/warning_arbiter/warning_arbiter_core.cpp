@@ -16,6 +16,13 @@ double seconds_of(std::int64_t ns) {
 
 }  // namespace
 
+NodeConfig read_node_config(config::YamlMap& map) {
+  NodeConfig c;
+  c.vehicles = tracking::read_vehicle_table_keys(map);
+  c.arbiter = arbiter::read_arbiter_node_config(map);
+  return c;
+}
+
 CoreConfig core_config(const arbiter::ArbiterNodeConfig& node_config, bool lockstep) {
   CoreConfig c;
   c.arbiter = node_config.arbiter;
@@ -24,8 +31,14 @@ CoreConfig core_config(const arbiter::ArbiterNodeConfig& node_config, bool locks
   return c;
 }
 
+CoreConfig core_config(const NodeConfig& node_config, bool lockstep) {
+  CoreConfig c = core_config(node_config.arbiter, lockstep);
+  c.vehicles = node_config.vehicles;
+  return c;
+}
+
 WarningArbiterCore::WarningArbiterCore(CoreConfig config)
-    : config_(std::move(config)), arbiter_(config_.arbiter) {
+    : config_(std::move(config)), arbiter_(config_.arbiter), out_(config_.vehicles) {
   if (!std::isfinite(config_.heartbeat_period_s) || config_.heartbeat_period_s <= 0.0) {
     throw std::invalid_argument("heartbeat_period_s must be positive and finite, not " +
                                 std::to_string(config_.heartbeat_period_s));
@@ -41,10 +54,15 @@ std::chrono::nanoseconds WarningArbiterCore::tick_period() const {
 
 void WarningArbiterCore::publish(PublicationKind kind, const arbiter::Warning& w,
                                  std::int64_t now_ns, std::vector<Publication>& out) {
-  VehicleOut& o = out_[w.vehicle_id];
+  VehicleOut* followed = out_.find(w.vehicle_id);
+  if (followed == nullptr) return;  // the arbiter and the table forget vehicles together
+  VehicleOut& o = *followed;
   Publication& p = out.emplace_back();
   p.kind = kind;
   p.warning = w;
+  // The arbiter counts fresh assessments in seq; the warning names the assessment's own.
+  p.warning.seq = o.source.source_seq();
+  p.warning.incarnation = o.source.source_incarnation();
   arbiter_wire::to_rider_warning(w, kind == PublicationKind::kHeartbeat, p.message);
   p.message.header(o.source);
   p.message.header().publish_stamp().sim_time_s(w.source_stamp.sim_time_s);
@@ -78,25 +96,71 @@ void WarningArbiterCore::on_assessment(const msg::RiskAssessment& in, std::int64
     return;
   }
 
-  const double arbiter_now_s = config_.lockstep ? converted->source_stamp.sim_time_s : seconds_of(now_ns);
-  VehicleOut& o = out_[in.vehicle_id()];
+  const double arbiter_now_s =
+      config_.lockstep ? converted->source_stamp.sim_time_s : seconds_of(now_ns);
+  evicted_.clear();
+  VehicleOut& o = *out_.use(
+                           in.vehicle_id(), now_ns, [] { return VehicleOut{}; },
+                           [&](std::uint32_t id, VehicleOut&) { evict(id, now_ns, evicted_); })
+                       .track;
+  const tracking::Freshness freshness =
+      o.freshness.judge(in.header().source_incarnation(), in.header().source_seq());
+  if (freshness == tracking::Freshness::kImplausible) {
+    out.invalid_field = "source_seq";
+    out.invalid_reason = tracking::to_string(freshness);
+    out.publications = std::move(evicted_);
+    evicted_.clear();
+    return;
+  }
+  if (tracking::accepted(freshness)) ++o.fresh_count;
   o.source = in.header();
-  out.decision = arbiter_.decide(*converted, arbiter_now_s);
+  arbiter::Assessment supervised = *converted;
+  supervised.seq = o.fresh_count;
+  out.decision = arbiter_.decide(supervised, arbiter_now_s);
+  out.decision.seq = converted->seq;
+  out.decision.incarnation = converted->incarnation;
   if (config_.lockstep || !o.ever_sent || !arbiter::same_message(out.decision, o.sent)) {
     publish(PublicationKind::kDecision, out.decision, now_ns, out.publications);
   }
+  for (Publication& p : evicted_) out.publications.push_back(std::move(p));
   if (config_.lockstep) {
     newest_sim_s_ = std::max(newest_sim_s_, converted->source_stamp.sim_time_s);
     publish_changes(newest_sim_s_, now_ns, out.publications);
   }
 }
 
+void WarningArbiterCore::evict(std::uint32_t vehicle_id, std::int64_t now_ns,
+                               std::vector<Publication>& out) {
+  if (const arbiter::Warning* current = arbiter_.current(vehicle_id);
+      current != nullptr && current->level != arbiter::Level::kUnavailable) {
+    // What supervision tells a vehicle whose assessments stopped: nothing of the last decision
+    // (its advice included) may stay in force once nobody follows the vehicle.
+    arbiter::Warning w;
+    w.vehicle_id = vehicle_id;
+    w.seq = current->seq;
+    w.source_stamp = current->source_stamp;
+    w.level = arbiter::Level::kUnavailable;
+    w.reason = arbiter::UnavailableReason::kRiskMissing;
+    w.level_since_s = current->source_stamp.sim_time_s;
+    w.level_changes = current->level_changes + 1;
+    publish(PublicationKind::kChange, w, now_ns, out);
+  }
+  arbiter_.forget(vehicle_id);
+}
+
 void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& out) {
   out.clear();
-  if (!config_.lockstep) publish_changes(seconds_of(now_ns), now_ns, out);
+  // Heartbeats stop for a vehicle nothing came for within the expiry: its warning has been
+  // UNAVAILABLE since the risk deadline, and a table of phantom ids must not cost heartbeats.
+  // Lockstep ticks neither supervise nor expire: a stalled simulation is the plant's to report.
+  if (!config_.lockstep) {
+    out_.expire_idle(now_ns, [&](std::uint32_t id, VehicleOut&) { arbiter_.forget(id); });
+    publish_changes(seconds_of(now_ns), now_ns, out);
+  }
   arbiter_.for_each_warning([&](const arbiter::Warning& w) {
-    const VehicleOut& o = out_[w.vehicle_id];
-    if (now_ns - o.sent_ns >= heartbeat_ns_) publish(PublicationKind::kHeartbeat, w, now_ns, out);
+    const VehicleOut* o = out_.find(w.vehicle_id);
+    if (o != nullptr && now_ns - o->sent_ns >= heartbeat_ns_)
+      publish(PublicationKind::kHeartbeat, w, now_ns, out);
   });
 }
 

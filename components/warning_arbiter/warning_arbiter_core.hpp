@@ -18,6 +18,9 @@
 
 #include "components/arbiter/arbiter.hpp"
 #include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/yaml_reader.hpp"
+#include "components/common/tracking/source_freshness.hpp"
+#include "components/common/tracking/vehicle_table.hpp"
 #include "leanguard_idl/RiderWarning.h"
 #include "leanguard_idl/RiskAssessment.h"
 
@@ -35,9 +38,25 @@ struct CoreConfig {
   // rider's seconds) and publish a decision only when it tells the rider something new
   // (arbiter::same_message).
   bool lockstep = false;
+  // Capacity and idle expiry of the vehicles followed. An expired vehicle (silent for
+  // idle_expiry_s, long UNAVAILABLE by then) gets no more heartbeats; one evicted to make room
+  // for a newcomer is told UNAVAILABLE (risk_missing: its assessments are no longer followed)
+  // unless it was already.
+  tracking::VehicleTableConfig vehicles;
 };
 
+// The node's config file: the arbiter's keys (arbiter::read_arbiter_node_config) and the
+// vehicle table's (max_vehicles, vehicle_idle_expiry_s).
+struct NodeConfig {
+  arbiter::ArbiterNodeConfig arbiter;
+  tracking::VehicleTableConfig vehicles;
+};
+// Reads the node keys from `map` (the common keys are read by the caller); throws
+// config::ConfigError located at the offending key.
+NodeConfig read_node_config(config::YamlMap& map);
+
 // The node's parameters from its config file.
+CoreConfig core_config(const NodeConfig& node_config, bool lockstep);
 CoreConfig core_config(const arbiter::ArbiterNodeConfig& node_config, bool lockstep);
 
 enum class PublicationKind {
@@ -78,11 +97,14 @@ class WarningArbiterCore {
   explicit WarningArbiterCore(CoreConfig config);
 
   // One assessment taken from the bus at now_ns (CLOCK_MONOTONIC). Fills `out` (its storage is
-  // reused between calls).
+  // reused between calls). Its freshness is judged by writer incarnation and seq
+  // (tracking::SourceFreshness): an implausible seq is dropped; the arbiter's supervision sees
+  // the vehicle's source advance exactly when a fresh assessment came, whatever the seqs'
+  // values, so a restarted plant or a forged seq never reads as a stopped state.
   void on_assessment(const msg::RiskAssessment& in, std::int64_t now_ns, AssessmentOutcome& out);
 
-  // The node's periodic work at now_ns: realtime supervision's changes, then the heartbeats
-  // due. Fills `out` (cleared first).
+  // The node's periodic work at now_ns: vehicles idle beyond the expiry forgotten, realtime
+  // supervision's changes, then the heartbeats due. Fills `out` (cleared first).
   void on_tick(std::int64_t now_ns, std::vector<Publication>& out);
 
   // How often on_tick must run so that a supervision deadline or a heartbeat is late by at most
@@ -90,6 +112,8 @@ class WarningArbiterCore {
   std::chrono::nanoseconds tick_period() const;
 
   std::size_t vehicle_count() const { return arbiter_.vehicle_count(); }
+  std::uint64_t evictions() const { return out_.evictions(); }
+  std::uint64_t expirations() const { return out_.expirations(); }
   const CoreConfig& config() const { return config_; }
 
  private:
@@ -99,18 +123,23 @@ class WarningArbiterCore {
     arbiter::Warning sent;
     bool ever_sent = false;
     std::int64_t sent_ns = 0;
+    tracking::SourceFreshness freshness;
+    std::uint64_t fresh_count = 0;  // fresh assessments: the seq the arbiter supervises
   };
 
   // Appends the publication of `w` and records it as sent at now_ns.
   void publish(PublicationKind kind, const arbiter::Warning& w, std::int64_t now_ns,
                std::vector<Publication>& out);
   void publish_changes(double arbiter_now_s, std::int64_t now_ns, std::vector<Publication>& out);
+  // A vehicle leaves the table to make room: UNAVAILABLE unless it is already, then forgotten.
+  void evict(std::uint32_t vehicle_id, std::int64_t now_ns, std::vector<Publication>& out);
 
   CoreConfig config_;
   arbiter::Arbiter arbiter_;
   std::int64_t heartbeat_ns_ = 0;
-  std::map<std::uint32_t, VehicleOut> out_;
-  double newest_sim_s_ = 0.0;  // lockstep: the simulation clock, from the assessments
+  tracking::VehicleTable<VehicleOut> out_;
+  std::vector<Publication> evicted_;  // reused
+  double newest_sim_s_ = 0.0;         // lockstep: the simulation clock, from the assessments
 };
 
 }  // namespace leanguard::warning_arbiter

@@ -30,7 +30,7 @@ namespace leanguard {
 namespace {
 
 int run(int argc, char** argv) {
-  arbiter::ArbiterNodeConfig node_config;
+  warning_arbiter::NodeConfig node_config;
   std::string latency_log_file;
   std::size_t latency_log_capacity = 1u << 20;  // 87 min at 200 Hz, 32 MiB
 
@@ -63,7 +63,7 @@ int run(int argc, char** argv) {
         ->capture_default_str();
   };
   spec.read_config = [&](config::YamlMap& map) {
-    node_config = arbiter::read_arbiter_node_config(map);
+    node_config = warning_arbiter::read_node_config(map);
   };
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
@@ -88,7 +88,8 @@ int run(int argc, char** argv) {
       if (!warnings.write(p.message)) ++write_failures;
     };
 
-    dds::DropCounter drops(node.counters, "dropping invalid RiskAssessment samples", "deciding");
+    dds::DropCounter drops(node.counters, "dropping invalid or implausible RiskAssessment samples",
+                           "deciding");
 
     warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {
@@ -96,10 +97,12 @@ int run(int argc, char** argv) {
         core.on_assessment(in, dds::monotonic_ns(), outcome);
         if (outcome.dropped()) {
           drops.drop([&] {
-            return fmt::format("assessment vehicle {} seq {}: {} in {}", in.vehicle_id(),
-                               in.header().source_seq(), outcome.invalid_reason,
+            return fmt::format("assessment vehicle {} seq {} (incarnation {:#x}): {} in {}",
+                               in.vehicle_id(), in.header().source_seq(),
+                               in.header().source_incarnation(), outcome.invalid_reason,
                                outcome.invalid_field);
           });
+          for (warning_arbiter::Publication& p : outcome.publications) write(p);
           return;
         }
         for (warning_arbiter::Publication& p : outcome.publications) write(p);
@@ -124,6 +127,7 @@ int run(int argc, char** argv) {
     node.loop.on_wake([&] {
       core.on_tick(dds::monotonic_ns(), periodic);
       for (warning_arbiter::Publication& p : periodic) write(p);
+      node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
       drops.tick();
     });
 
@@ -138,13 +142,16 @@ int run(int argc, char** argv) {
     spdlog::info(
         "thresholds {} (LOW {}; MEDIUM {}; STRONG {}), "
         "hold {} s, min on {} s, heartbeat {} s, deadlines risk {} s state {} s",
-        node_config.thresholds_file.empty() ? "built-in" : node_config.thresholds_file,
-        level_text(node_config.arbiter.thresholds.low),
-        level_text(node_config.arbiter.thresholds.medium),
-        level_text(node_config.arbiter.thresholds.strong), node_config.arbiter.thresholds.hold_s,
-        node_config.arbiter.thresholds.min_on_time_s, node_config.heartbeat_period_s,
-        node_config.arbiter.supervision.risk_deadline_s,
-        node_config.arbiter.supervision.state_deadline_s);
+        node_config.arbiter.thresholds_file.empty() ? "built-in"
+                                                    : node_config.arbiter.thresholds_file,
+        level_text(node_config.arbiter.arbiter.thresholds.low),
+        level_text(node_config.arbiter.arbiter.thresholds.medium),
+        level_text(node_config.arbiter.arbiter.thresholds.strong),
+        node_config.arbiter.arbiter.thresholds.hold_s,
+        node_config.arbiter.arbiter.thresholds.min_on_time_s,
+        node_config.arbiter.heartbeat_period_s,
+        node_config.arbiter.arbiter.supervision.risk_deadline_s,
+        node_config.arbiter.arbiter.supervision.state_deadline_s);
     node.loop.run(core.tick_period());
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     if (latency_log && !latency_log->write()) return 1;

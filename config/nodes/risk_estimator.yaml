@@ -23,3 +23,8 @@ longitudinal_split: paper
 # front_brake_share: 0.7   # brake_distribution only
 # Unmatched VehicleStates / RoadPositions kept per vehicle while their partner is on its way.
 join_buffer_size: 8
+# The vehicle table (docs/system.md, "Vehicle tables"): at most max_vehicles tracked, [1, 1024]
+# (the QoS profiles' max_instances); a newcomer to a full table takes the least recently used
+# track's place. A vehicle nothing came for within vehicle_idle_expiry_s (0, 3600] is forgotten.
+max_vehicles: 1024
+vehicle_idle_expiry_s: 5.0

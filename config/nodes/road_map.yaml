@@ -13,3 +13,8 @@ horizon_length_m: 300.0
 # envelope (config/risk.yaml: low.reaction_time_s, low.deceleration_mps2) must fit inside it.
 horizon_reach_reaction_time_s: 4.0
 horizon_reach_deceleration_mps2: 2.5
+# The vehicle table (docs/system.md, "Vehicle tables"): at most max_vehicles tracked, [1, 1024]
+# (the QoS profiles' max_instances); a newcomer to a full table takes the least recently used
+# track's place. A vehicle nothing came for within vehicle_idle_expiry_s (0, 3600] is forgotten.
+max_vehicles: 1024
+vehicle_idle_expiry_s: 5.0

@@ -6,8 +6,16 @@ risk_thresholds_file: ../risk.yaml
 # the "warning" QoS profile's 0.5 s deadline.
 heartbeat_period_s: 0.1
 # Input supervision: a vehicle's warning turns UNAVAILABLE when its newest RiskAssessment is
-# older than risk_deadline_s (reason risk_missing), or when assessments keep coming but their
-# source_seq has not advanced for state_deadline_s (reason state_missing). Realtime mode: on
+# older than risk_deadline_s (reason risk_missing), or when assessments keep coming but none of
+# them was fresh (a newer seq of its writer incarnation, docs/system.md "Freshness") for
+# state_deadline_s (reason state_missing). Realtime mode: on
 # CLOCK_MONOTONIC; lockstep mode: on simulation time.
 risk_deadline_s: 0.1
 state_deadline_s: 0.2
+# The vehicle table (docs/system.md, "Vehicle tables"), here at its defaults: at most
+# max_vehicles followed, [1, 1024] (the QoS profiles' max_instances); a newcomer to a full table
+# takes the least recently used vehicle's place (that one is told UNAVAILABLE). A vehicle
+# nothing came for within vehicle_idle_expiry_s (0, 3600] is forgotten: no more heartbeats for
+# it (UNAVAILABLE since risk_deadline_s by then).
+# max_vehicles: 1024
+# vehicle_idle_expiry_s: 5.0

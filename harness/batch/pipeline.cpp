@@ -65,9 +65,9 @@ PipelineResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
       read_node_file(config.risk_config, [&](config::YamlMap& map) {
         return risk_estimator::read_risk_estimator_config(map, sc.vehicle_file, sc.vehicle_file);
       });
-  const arbiter::ArbiterNodeConfig arbiter_config =
+  const warning_arbiter::NodeConfig arbiter_config =
       read_node_file(config.arbiter_config,
-                     [&](config::YamlMap& map) { return arbiter::read_arbiter_node_config(map); });
+                     [&](config::YamlMap& map) { return warning_arbiter::read_node_config(map); });
 
   road_map::CoreConfig road_core_config;
   road_core_config.horizon = road_config.horizon;

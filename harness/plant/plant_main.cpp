@@ -84,9 +84,9 @@ int run(int argc, char** argv) {
     }
     if (auto code = io.wait_to_start(*config, lockstep)) return *code;
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
-    spdlog::info("scenario '{}': {} vehicle(s), {} s at {} Hz, {} mode", sc->name,
-                 config->vehicle_ids.size(), sc->duration_s, sc->output_rate_hz,
-                 lockstep ? "lockstep" : "realtime");
+    spdlog::info("scenario '{}': {} vehicle(s), {} s at {} Hz, {} mode, incarnation {:#x}",
+                 sc->name, config->vehicle_ids.size(), sc->duration_s, sc->output_rate_hz,
+                 lockstep ? "lockstep" : "realtime", io.incarnation());
     const auto wall_start = std::chrono::steady_clock::now();
     const plant::RunEnd end =
         lockstep ? runner.run_lockstep(config->lockstep_timeout_s) : runner.run_realtime();

@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <random>
 #include <thread>
 
 #include "components/common/dds/clock.hpp"
@@ -17,6 +18,19 @@
 namespace leanguard::plant {
 
 using std::chrono::milliseconds;
+
+namespace {
+
+// A nonzero random number per run: consumers tell this run's seqs from a previous run's by it
+// (docs/system.md, "Freshness"), so it must differ between runs, not be secret.
+std::uint64_t draw_incarnation() {
+  std::random_device device;
+  std::uint64_t x = 0;
+  while (x == 0) x = (static_cast<std::uint64_t>(device()) << 32) ^ device();
+  return x;
+}
+
+}  // namespace
 
 std::string setup_realtime(const PlantNodeConfig& config) {
   std::string report;
@@ -48,6 +62,7 @@ PlantNodeIo::PlantNodeIo(dds::NodeContext& node)
       truths_(node.participant, &node.counters),
       warnings_(node.participant, &node.counters),
       commands_(node.participant, &node.counters),
+      incarnation_(draw_incarnation()),
       drops_(node.counters) {
   waitset_.attach_condition(warnings_.data_condition());
   waitset_.attach_condition(commands_.data_condition());
@@ -58,6 +73,8 @@ std::uint64_t PlantNodeIo::publish(std::uint32_t vehicle_id, const scenario::Sce
   const msg::Stamp stamp = dds::stamp_now(s.time_s());
   to_state_message(s, vehicle_id, stamp, state_);
   to_truth_message(s, vehicle_id, stamp, truth_);
+  state_.header().source_incarnation(incarnation_);
+  truth_.header().source_incarnation(incarnation_);
   if (!states_.write(state_)) ++write_failures_;
   if (!truths_.write(truth_)) ++write_failures_;
   return state_.header().source_seq();

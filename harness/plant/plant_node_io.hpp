@@ -46,6 +46,8 @@ class PlantNodeIo final : public PlantIo {
   // Waits (at most 1 s) until reliable readers acknowledged every sample written.
   void flush();
   std::uint64_t write_failures() const { return write_failures_; }
+  // This run's writer incarnation (header.source_incarnation of every state and truth).
+  std::uint64_t incarnation() const { return incarnation_; }
 
  private:
   dds::NodeContext& node_;
@@ -56,6 +58,7 @@ class PlantNodeIo final : public PlantIo {
   eprosima::fastdds::dds::WaitSet waitset_;
   msg::VehicleState state_;
   msg::PlantTruth truth_;
+  std::uint64_t incarnation_;
   std::uint64_t write_failures_ = 0;
   // Invalid warnings and commands: counted and logged, without a DEGRADED latch
   // (docs/plant.md).

@@ -8,3 +8,6 @@ leanguard_executable(recorded_states_check SOURCES recorded_states_check_main.cp
 leanguard_library(leanguard_driver_support SOURCES driver_support.cpp
   PUBLIC_DEPS leanguard_dds leanguard_road leanguard_wire
   PRIVATE_DEPS leanguard_road_map)
+# The fault tests' display and forger (incarnation_recovery.sh).
+leanguard_executable(warning_watch SOURCES warning_watch_main.cpp DEPS leanguard_dds)
+leanguard_executable(state_forger SOURCES state_forger_main.cpp DEPS leanguard_dds)

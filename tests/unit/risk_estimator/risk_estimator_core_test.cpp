@@ -155,8 +155,8 @@ TEST(RiskEstimatorCore, OutputEqualsTheRiskLibraryBitForBit) {
     // length, or at speed LOW's stopping distance u t_r + u^2 / (2 a).
     const double u = st.speed_mps;
     const double window_m =
-        std::max(c.preview_length_m, u * c.advice.low.reaction_time_s +
-                                         u * u / (2.0 * c.advice.low.deceleration_mps2));
+        std::max(c.preview_length_m,
+                 u * c.advice.low.reaction_time_s + u * u / (2.0 * c.advice.low.deceleration_mps2));
     std::vector<risk::HorizonPoint> window;
     for (std::size_t i = 0; i < h.samples.size(); ++i) {
       const double si = static_cast<double>(h.first_index + static_cast<std::int64_t>(i)) * 1.0;
@@ -493,6 +493,110 @@ TEST(RiskEstimatorCore, AWaitThatCannotEndIsForcedNotEndless) {
   }
   EXPECT_EQ(released, 3u);  // 5 joined, 2 still waiting
   EXPECT_EQ(core.on_horizon(horizon(1, 3, 0, 301)).size(), 2u);
+}
+
+constexpr std::uint64_t kPlant = 0x5eed;
+constexpr std::uint64_t kRestartedPlant = 0x7e57a27;
+constexpr std::uint64_t kForgedSeq = 1'000'000'000;
+
+StateSample state_of(std::uint64_t incarnation, std::uint32_t id, std::uint64_t seq) {
+  StateSample s = state(id, seq);
+  s.incarnation = incarnation;
+  return s;
+}
+PositionSample position_of(std::uint64_t incarnation, std::uint32_t id, std::uint64_t seq) {
+  PositionSample p = position(id, seq, 10.0 + 0.1 * static_cast<double>(seq % 1000));
+  p.incarnation = incarnation;
+  return p;
+}
+// One state and its position; the assessments that came out.
+std::vector<Assessment> pair(RiskEstimatorCore& core, std::uint64_t incarnation, std::uint32_t id,
+                             std::uint64_t seq, std::int64_t now_ns = 0) {
+  std::vector<Assessment> out = core.on_state(state_of(incarnation, id, seq), now_ns);
+  for (Assessment& a : core.on_position(position_of(incarnation, id, seq), now_ns))
+    out.push_back(a);
+  return out;
+}
+
+TEST(RiskEstimatorCore, AForgedHighSeqFromTheSameWriterIsRejectedAndGoodOnesKeepFlowing) {
+  RiskEstimatorCore core(config());
+  core.on_horizon(horizon(1, 1, 0, 301));
+  for (std::uint64_t k = 1; k <= 20; ++k) ASSERT_EQ(pair(core, kPlant, 1, k).size(), 1u);
+  // road_map refuses it too, but a forger can write a position as well.
+  EXPECT_TRUE(pair(core, kPlant, 1, kForgedSeq).empty());
+  EXPECT_EQ(core.drops().implausible_seq, 2u);
+  for (std::uint64_t k = 21; k <= 40; ++k) {
+    const auto out = pair(core, kPlant, 1, k);
+    ASSERT_EQ(out.size(), 1u) << k;
+    EXPECT_EQ(out[0].seq, k);
+    EXPECT_EQ(out[0].incarnation, kPlant);
+  }
+  EXPECT_EQ(core.drops().total(), 2u);
+}
+
+TEST(RiskEstimatorCore, AfterAForgedHighSeqANewWriterIsAssessedAtOnce) {
+  RiskEstimatorCore core(config());
+  core.on_horizon(horizon(1, 1, 0, 301));
+  for (std::uint64_t k = 1; k <= 5000; ++k) ASSERT_EQ(pair(core, kPlant, 1, k).size(), 1u);
+  EXPECT_TRUE(pair(core, kPlant, 1, kForgedSeq).empty());
+  // The plant restarted: seq 1 again, and the very first pair is assessed.
+  core.on_state(state_of(kPlant, 1, 5001));  // the old plant's last state, partner lost
+  const auto first = pair(core, kRestartedPlant, 1, 1);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].seq, 1u);
+  EXPECT_EQ(first[0].incarnation, kRestartedPlant);
+  for (std::uint64_t k = 2; k <= 50; ++k) ASSERT_EQ(pair(core, kRestartedPlant, 1, k).size(), 1u);
+  EXPECT_EQ(core.events().join_restarts, 2u);  // the first plant's first pair, and the restart
+}
+
+TEST(RiskEstimatorCore, AForgedAnchorCostsOneGoodPairAtMost) {
+  // The first samples this estimator ever sees of vehicle 1 are forged, with the real
+  // incarnation: the real pairs are assessed from the second on.
+  RiskEstimatorCore core(config());
+  core.on_horizon(horizon(1, 1, 0, 301));
+  EXPECT_EQ(pair(core, kPlant, 1, kForgedSeq).size(), 1u);  // indistinguishable from a real one
+  std::size_t assessed = 0;
+  for (std::uint64_t k = 700; k < 720; ++k) {
+    const auto out = pair(core, kPlant, 1, k);
+    if (k > 700) {
+      ASSERT_EQ(out.size(), 1u) << k;
+    }
+    assessed += out.size();
+  }
+  EXPECT_GE(assessed, 19u);
+  // A forger of another incarnation is a writer too: the real one is assessed at its next pair.
+  EXPECT_EQ(pair(core, 0, 1, kForgedSeq).size(), 1u);
+  const auto back = pair(core, kPlant, 1, 720);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].seq, 720u);
+}
+
+TEST(RiskEstimatorCore, AFloodOfVehicleIdsNeverRefusesARealVehicle) {
+  RiskEstimatorCore core(config());  // the default table: 1024 vehicles
+  for (std::uint32_t v = 1; v <= 1100; ++v) core.on_state(state_of(0x0bad, 100000 + v, 1));
+  EXPECT_EQ(core.vehicle_count(), 1024u);
+  core.on_horizon(horizon(7, 1, 0, 301));
+  const auto out = pair(core, kPlant, 7, 1);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].vehicle_id, 7u);
+  EXPECT_EQ(out[0].horizon_status, HorizonStatus::kOk);  // its horizon was kept
+  EXPECT_EQ(core.vehicle_count(), 1024u);
+  EXPECT_EQ(core.evictions(), 1101u - 1024u);
+  EXPECT_EQ(pair(core, kPlant, 7, 2).size(), 1u);
+}
+
+TEST(RiskEstimatorCore, IdleVehiclesExpire) {
+  CoreConfig c = config();
+  c.vehicles.idle_expiry_s = 1.0;
+  RiskEstimatorCore core(c);
+  constexpr std::int64_t kS = 1'000'000'000;
+  core.on_state(state_of(kPlant, 1, 1), 0);
+  core.on_state(state_of(kPlant, 2, 1), kS / 2);
+  EXPECT_EQ(core.expire_idle(kS + kS / 4), 1u);
+  EXPECT_EQ(core.vehicle_count(), 1u);
+  EXPECT_EQ(core.expirations(), 1u);
+  // Vehicle 1's unmatched state went with it: its position waits for a partner again.
+  EXPECT_TRUE(core.on_position(position_of(kPlant, 1, 1), 2 * kS).empty());
 }
 
 TEST(RiskEstimatorCore, VehiclesAreIndependent) {

@@ -41,6 +41,11 @@ TEST(RoadMapConfig, ShippedConfigLoadsItsRoad) {
   EXPECT_EQ(config.horizon.ds_m, 1.0);
   EXPECT_EQ(config.horizon.length_m, 300.0);
   EXPECT_EQ(config.horizon.max_samples, 1024u);
+  EXPECT_EQ(config.vehicles.max_vehicles, 1024u);
+  EXPECT_EQ(config.vehicles.idle_expiry_s, 5.0);
+  EXPECT_EQ(
+      read("road_file: ../roads/tight_circle_r40.yaml\nmax_vehicles: 3\n").vehicles.max_vehicles,
+      3u);
   const auto road = load_configured_road(config);
   EXPECT_EQ(road->name(), "mountain_pass");
 }
@@ -86,6 +91,10 @@ TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
       {"road_file: ../../tests/data/opendrive/curves.xodr\nlane_id: 0\n", 2, "lane_id"},
       {"road_file: ../../tests/data/opendrive/curves.xodr\nroad_ids: 1\n", 2, "road_ids"},
       {"road_file: [a, b]\n", 1, "road_file"},
+      {"road_file: ../roads/tight_circle_r40.yaml\nmax_vehicles: 0\n", 2, "max_vehicles"},
+      {"road_file: ../roads/tight_circle_r40.yaml\nmax_vehicles: 1025\n", 2, "max_vehicles"},
+      {"road_file: ../roads/tight_circle_r40.yaml\nvehicle_idle_expiry_s: 0\n", 2,
+       "vehicle_idle_expiry_s"},
   };
   for (const Case& c : cases) {
     const config::ConfigError e = error_of(c.text);

@@ -365,16 +365,91 @@ TEST(RoadMapCore, VehiclesAreIndependent) {
   EXPECT_EQ(together.vehicle_count(), 2u);
 }
 
-TEST(RoadMapCore, VehicleCountIsBounded) {
+constexpr std::uint64_t kPlant = 0x5eed;
+constexpr std::uint64_t kRestartedPlant = 0x7e57a27;
+constexpr std::uint64_t kForgedSeq = 1'000'000'000;
+
+StateSample state_of(std::uint64_t incarnation, std::uint32_t vehicle, std::uint64_t seq,
+                     double s_m) {
+  StateSample s = state_at(*mountain(), vehicle, seq, s_m);
+  s.incarnation = incarnation;
+  return s;
+}
+
+TEST(RoadMapCore, AForgedHighSeqFromTheSameWriterIsDroppedAndTheRideGoesOn) {
+  RoadMapCore core(mountain());
+  std::uint64_t seq = 0;
+  double s = 30.0;
+  for (; seq < 50; s += 0.2) ASSERT_TRUE(core.process(state_of(kPlant, 1, ++seq, s)).accepted());
+  const StepResult forged = core.process(state_of(kPlant, 1, kForgedSeq, s));
+  EXPECT_EQ(forged.dropped, DropReason::kImplausibleSeq);
+  EXPECT_STREQ(forged.invalid_field, "source_seq");
+  // Every later state of the real writer is answered with its own seq and incarnation, and the
+  // forged one started nothing over (no horizon beyond the half-use trigger).
+  for (; seq < 100; s += 0.2) {
+    const StepResult r = core.process(state_of(kPlant, 1, ++seq, s));
+    ASSERT_TRUE(r.accepted()) << seq;
+    EXPECT_EQ(r.position.seq, seq);
+    EXPECT_EQ(r.position.incarnation, kPlant);
+    EXPECT_FALSE(r.horizon.has_value());
+  }
+  // A repeat and an older seq are stale, not answered twice.
+  EXPECT_EQ(core.process(state_of(kPlant, 1, seq, s)).dropped, DropReason::kStaleSeq);
+  EXPECT_EQ(core.process(state_of(kPlant, 1, seq - 3, s)).dropped, DropReason::kStaleSeq);
+}
+
+TEST(RoadMapCore, ARestartedPlantIsServedAtOnceWithAHorizonOfItsOwn) {
+  RoadMapCore core(mountain());
+  std::uint64_t seq = 0;
+  std::uint64_t horizons = 0;
+  for (double s = 30.0; seq < 400; s += 0.5) {
+    const StepResult r = core.process(state_of(kPlant, 1, ++seq, s));
+    if (r.horizon) horizons = r.horizon->horizon_seq;
+  }
+  // The forged sample first, then the new plant from seq 1 at the road's start.
+  EXPECT_FALSE(core.process(state_of(kPlant, 1, kForgedSeq, 230.0)).accepted());
+  const StepResult first = core.process(state_of(kRestartedPlant, 1, 1, 5.0));
+  ASSERT_TRUE(first.accepted());
+  EXPECT_EQ(first.position.seq, 1u);
+  EXPECT_EQ(first.position.incarnation, kRestartedPlant);
+  EXPECT_NEAR(first.position.s_m, 5.0, 1e-3);
+  ASSERT_TRUE(first.horizon.has_value());
+  EXPECT_EQ(first.horizon->horizon_seq, horizons + 1);  // counting on: never an old one's number
+  EXPECT_EQ(first.position.horizon_seq, horizons + 1);
+  EXPECT_TRUE(core.process(state_of(kRestartedPlant, 1, 2, 5.1)).accepted());
+}
+
+TEST(RoadMapCore, AFloodOfVehicleIdsNeverRefusesARealVehicle) {
+  RoadMapCore core(mountain());  // the default table: 1024 vehicles
+  for (std::uint32_t v = 1; v <= 1100; ++v)
+    ASSERT_TRUE(core.process(state_of(0x0bad, 100000 + v, 1, 30.0)).accepted());
+  EXPECT_EQ(core.vehicle_count(), 1024u);
+  const StepResult real = core.process(state_of(kPlant, 7, 1, 40.0));
+  ASSERT_TRUE(real.accepted());
+  EXPECT_TRUE(real.position.on_map());
+  EXPECT_TRUE(real.horizon.has_value());
+  EXPECT_EQ(core.vehicle_count(), 1024u);
+  EXPECT_EQ(core.evictions(), 1101u - 1024u);
+  // Served on: the flood evicted the oldest phantoms, not the newest vehicle.
+  const StepResult next = core.process(state_of(kPlant, 7, 2, 40.1));
+  ASSERT_TRUE(next.accepted());
+  EXPECT_FALSE(next.horizon.has_value());
+}
+
+TEST(RoadMapCore, IdleVehiclesExpire) {
   CoreConfig config;
-  config.max_vehicles = 3;
+  config.vehicles.idle_expiry_s = 1.0;
   RoadMapCore core(mountain(), config);
-  for (std::uint32_t v = 1; v <= 3; ++v)
-    EXPECT_TRUE(core.process(state_at(*mountain(), v, 1, 30.0)).accepted());
-  const StepResult fourth = core.process(state_at(*mountain(), 4, 1, 30.0));
-  EXPECT_EQ(fourth.dropped, DropReason::kTooManyVehicles);
-  EXPECT_TRUE(core.process(state_at(*mountain(), 2, 2, 31.0)).accepted());
-  EXPECT_EQ(core.vehicle_count(), 3u);
+  constexpr std::int64_t kS = 1'000'000'000;
+  core.process(state_of(kPlant, 1, 1, 30.0), 0);
+  core.process(state_of(kPlant, 2, 1, 30.0), kS / 2);
+  EXPECT_EQ(core.expire_idle(kS + kS / 4), 1u);
+  EXPECT_EQ(core.vehicle_count(), 1u);
+  // Vehicle 1 is new again: its horizons count from 1.
+  const StepResult back = core.process(state_of(kPlant, 1, 2, 30.2), 2 * kS);
+  ASSERT_TRUE(back.horizon.has_value());
+  EXPECT_EQ(back.horizon->horizon_seq, 1u);
+  EXPECT_EQ(core.expirations(), 1u);
 }
 
 TEST(RoadMapCore, RejectsBadConstruction) {

@@ -255,6 +255,126 @@ TEST(WarningArbiterCore, InvalidSamplesAreDroppedNamingTheField) {
   EXPECT_EQ(core.vehicle_count(), 1u);
 }
 
+constexpr std::uint64_t kPlant = 0x5eed;
+constexpr std::uint64_t kRestartedPlant = 0x7e57a27;
+constexpr std::uint64_t kForgedSeq = 1'000'000'000;
+
+msg::RiskAssessment wire_of(std::uint64_t incarnation, arbiter::Assessment a) {
+  a.incarnation = incarnation;
+  return wire(a);
+}
+
+// Feeds vehicle 1's assessments seq first..last at 100 Hz from now_ns on, ticking at every
+// one; returns the number of UNAVAILABLE warnings published (decisions and changes).
+int ride(WarningArbiterCore& core, std::uint64_t incarnation, std::uint64_t first,
+         std::uint64_t last, std::int64_t& now_ns) {
+  AssessmentOutcome out;
+  std::vector<Publication> periodic;
+  int unavailable = 0;
+  for (std::uint64_t k = first; k <= last; ++k, now_ns += kPeriodNs) {
+    core.on_assessment(wire_of(incarnation, calm(k)), now_ns, out);
+    EXPECT_FALSE(out.dropped()) << k;
+    EXPECT_NE(out.decision.level, arbiter::Level::kUnavailable) << k;
+    core.on_tick(now_ns + kPeriodNs / 2, periodic);
+    for (const Publication& p : periodic)
+      unavailable += p.message.level() == msg::WARNING_UNAVAILABLE;
+  }
+  return unavailable;
+}
+
+TEST(WarningArbiterCore, AForgedHighSeqFromTheSameWriterIsDroppedAndBlindsNothing) {
+  WarningArbiterCore core(config(false));  // state deadline 0.2 s
+  std::int64_t now_ns = 1'000 * kMs;
+  EXPECT_EQ(ride(core, kPlant, 1, 50, now_ns), 0);
+  AssessmentOutcome out;
+  const msg::RiskAssessment forged = wire_of(kPlant, calm(kForgedSeq));
+  core.on_assessment(forged, now_ns, out);
+  ASSERT_TRUE(out.dropped());
+  EXPECT_STREQ(out.invalid_field, "source_seq");
+  // Seqs 51.. are behind the forged one; 2 s of them (ten state deadlines) stay available.
+  EXPECT_EQ(ride(core, kPlant, 51, 250, now_ns), 0);
+}
+
+TEST(WarningArbiterCore, ARestartedPlantIsAvailableAgainAtItsFirstAssessment) {
+  WarningArbiterCore core(config(false));
+  std::int64_t now_ns = 1'000 * kMs;
+  EXPECT_EQ(ride(core, kPlant, 1, 5000, now_ns), 0);
+  AssessmentOutcome out;
+  core.on_assessment(wire_of(kPlant, calm(kForgedSeq)), now_ns, out);
+  EXPECT_TRUE(out.dropped());
+  // The plant dies: UNAVAILABLE after the risk deadline.
+  std::vector<Publication> periodic;
+  now_ns += 300 * kMs;
+  core.on_tick(now_ns, periodic);
+  ASSERT_EQ(periodic.size(), 1u);
+  EXPECT_EQ(periodic[0].message.level(), msg::WARNING_UNAVAILABLE);
+  // Its successor counts from 1: the first decision is available, published at once, with its
+  // header, and no state deadline passes unnoticed as "not advancing".
+  const msg::RiskAssessment first = wire_of(kRestartedPlant, calm(1));
+  core.on_assessment(first, now_ns, out);
+  ASSERT_TRUE(out.decision_published());
+  EXPECT_EQ(out.publications.front().message.level(), msg::WARNING_NONE);
+  EXPECT_EQ(out.publications.front().message.header().source_incarnation(), kRestartedPlant);
+  expect_header_of(out.publications.front().message, first);
+  now_ns += kPeriodNs;
+  EXPECT_EQ(ride(core, kRestartedPlant, 2, 200, now_ns), 0);
+  // A forger of another incarnation is a writer too, and takes nothing from the real one.
+  core.on_assessment(wire_of(0, calm(kForgedSeq)), now_ns, out);
+  EXPECT_FALSE(out.dropped());
+  now_ns += kPeriodNs;
+  EXPECT_EQ(ride(core, kRestartedPlant, 201, 400, now_ns), 0);
+}
+
+TEST(WarningArbiterCore, AFloodOfVehicleIdsNeverSilencesARealVehicle) {
+  WarningArbiterCore core(config(false));  // the default table: 1024 vehicles
+  AssessmentOutcome out;
+  const std::int64_t now_ns = 1'000 * kMs;
+  int told_unavailable = 0;
+  for (std::uint32_t v = 1; v <= 1100; ++v) {
+    core.on_assessment(wire(calm(1, 100000 + v)), now_ns, out);
+    ASSERT_TRUE(out.decision_published());
+    for (const Publication& p : out.publications)
+      if (p.kind == PublicationKind::kChange) {
+        EXPECT_EQ(p.message.level(), msg::WARNING_UNAVAILABLE);
+        EXPECT_EQ(p.message.unavailable_reason(), msg::REASON_RISK_MISSING);
+        ++told_unavailable;
+      }
+  }
+  // Each phantom that made room was told so, never left with its last decision in force.
+  EXPECT_EQ(told_unavailable, 1100 - 1024);
+  core.on_assessment(wire(calm(1, 7)), now_ns, out);
+  ASSERT_TRUE(out.decision_published());
+  EXPECT_EQ(out.publications.front().message.vehicle_id(), 7u);
+  EXPECT_EQ(out.publications.front().message.level(), msg::WARNING_NONE);
+  EXPECT_EQ(core.vehicle_count(), 1024u);
+  EXPECT_EQ(core.evictions(), 1101u - 1024u);
+}
+
+TEST(WarningArbiterCore, HeartbeatsStopForExpiredVehicles) {
+  CoreConfig c = config(false);
+  c.vehicles.idle_expiry_s = 1.0;
+  WarningArbiterCore core(c);
+  AssessmentOutcome out;
+  std::vector<Publication> periodic;
+  const std::int64_t t0_ns = 1'000 * kMs;
+  core.on_assessment(wire(calm(1, 1)), t0_ns, out);
+  std::set<std::uint32_t> heard_after_expiry;
+  for (std::int64_t now_ns = t0_ns; now_ns <= t0_ns + 3'000 * kMs; now_ns += 25 * kMs) {
+    core.on_assessment(wire(calm(static_cast<std::uint64_t>(now_ns / kMs), 2)), now_ns, out);
+    core.on_tick(now_ns, periodic);
+    for (const Publication& p : periodic) {
+      if (now_ns > t0_ns + 1'000 * kMs) heard_after_expiry.insert(p.message.vehicle_id());
+      // Silent past the risk deadline: UNAVAILABLE until it expires.
+      if (p.message.vehicle_id() == 1 && now_ns > t0_ns + 150 * kMs) {
+        EXPECT_EQ(p.message.level(), msg::WARNING_UNAVAILABLE);
+      }
+    }
+  }
+  EXPECT_EQ(heard_after_expiry, std::set<std::uint32_t>{2});
+  EXPECT_EQ(core.vehicle_count(), 1u);
+  EXPECT_EQ(core.expirations(), 1u);
+}
+
 TEST(WarningArbiterCore, RejectsAHeartbeatPeriodThatIsNotPositive) {
   for (double period_s : {0.0, -0.1, std::numeric_limits<double>::infinity(),
                           std::numeric_limits<double>::quiet_NaN()}) {

@@ -1,0 +1,69 @@
+// warning_watch: what a display of one vehicle sees, with when it saw it. Prints one line per
+// RiderWarning of --vehicle, and one per VehicleState that starts a new writer incarnation,
+// each with this host's CLOCK_MONOTONIC at reception, until SIGTERM:
+//   state <recv_ns> <incarnation> <seq> <publish_ns>
+//   warning <recv_ns> <level> <reason> <incarnation> <seq> <heartbeat 0|1> <source_ns>
+// (publish_ns: the state's publish stamp; source_ns: the warning's source stamp, the
+// publication of the state it was decided on; CLOCK_MONOTONIC, one host)
+// (level and reason as the IDL's enumerator numbers, the incarnation in hex as the plant logs
+// it). For the fault tests
+// (tests/integration/incarnation_recovery.sh).
+#include <cinttypes>
+#include <cstdio>
+
+#include "components/common/dds/clock.hpp"
+#include "components/common/dds/endpoints.hpp"
+#include "components/common/dds/node.hpp"
+#include "leanguard_idl/RiderWarning.h"
+#include "leanguard_idl/VehicleState.h"
+
+namespace leanguard {
+namespace {
+
+int run(int argc, char** argv) {
+  std::uint32_t vehicle = 1;
+  dds::NodeSpec spec{"warning_watch", "test tool: prints one vehicle's warnings as received"};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--vehicle", vehicle, "the vehicle id to watch");
+  };
+  return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
+    dds::Reader<msg::RiderWarning> warnings(node.participant, &node.counters);
+    dds::Reader<msg::VehicleState> states(node.participant, &node.counters);
+    bool any_state = false;
+    std::uint64_t incarnation = 0;
+    node.loop.on_condition(states.data_condition(), [&] {
+      states.take_each([&](const msg::VehicleState& s, const auto&) {
+        if (s.vehicle_id() != vehicle) return;
+        if (any_state && s.header().source_incarnation() == incarnation) return;
+        any_state = true;
+        incarnation = s.header().source_incarnation();
+        std::printf("state %" PRId64 " %#" PRIx64 " %" PRIu64 " %" PRId64 "\n", dds::monotonic_ns(),
+                    incarnation, static_cast<std::uint64_t>(s.header().source_seq()),
+                    static_cast<std::int64_t>(s.header().publish_stamp().monotonic_ns()));
+        std::fflush(stdout);
+      });
+    });
+    node.loop.on_condition(warnings.data_condition(), [&] {
+      warnings.take_each([&](const msg::RiderWarning& w, const auto&) {
+        if (w.vehicle_id() != vehicle) return;
+        std::printf("warning %" PRId64 " %d %d %#" PRIx64 " %" PRIu64 " %d %" PRId64 "\n",
+                    dds::monotonic_ns(), static_cast<int>(w.level()),
+                    static_cast<int>(w.unavailable_reason()),
+                    static_cast<std::uint64_t>(w.header().source_incarnation()),
+                    static_cast<std::uint64_t>(w.header().source_seq()), w.heartbeat() ? 1 : 0,
+                    static_cast<std::int64_t>(w.header().source_stamp().monotonic_ns()));
+        std::fflush(stdout);
+      });
+    });
+    node.counters.set_state(health::ProcessState::kRunning);
+    node.loop.run();
+    return 0;
+  });
+}
+
+}  // namespace
+}  // namespace leanguard
+
+int main(int argc, char** argv) {
+  return leanguard::run(argc, argv);
+}
