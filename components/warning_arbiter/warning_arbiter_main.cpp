@@ -139,19 +139,17 @@ int run(int argc, char** argv) {
                          l.exceedance_time_s, l.reaction_time_s, l.deceleration_mps2,
                          l.hazard_utilization);
     };
+    const arbiter::ArbiterNodeConfig& a = node_config.arbiter;
     spdlog::info(
         "thresholds {} (LOW {}; MEDIUM {}; STRONG {}), "
-        "hold {} s, min on {} s, heartbeat {} s, deadlines risk {} s state {} s",
-        node_config.arbiter.thresholds_file.empty() ? "built-in"
-                                                    : node_config.arbiter.thresholds_file,
-        level_text(node_config.arbiter.arbiter.thresholds.low),
-        level_text(node_config.arbiter.arbiter.thresholds.medium),
-        level_text(node_config.arbiter.arbiter.thresholds.strong),
-        node_config.arbiter.arbiter.thresholds.hold_s,
-        node_config.arbiter.arbiter.thresholds.min_on_time_s,
-        node_config.arbiter.heartbeat_period_s,
-        node_config.arbiter.arbiter.supervision.risk_deadline_s,
-        node_config.arbiter.arbiter.supervision.state_deadline_s);
+        "hold {} s, min on {} s, heartbeat {} s, deadlines risk {} s state {} s, "
+        "{} vehicles at most, idle expiry {} s",
+        a.thresholds_file.empty() ? "built-in" : a.thresholds_file,
+        level_text(a.arbiter.thresholds.low), level_text(a.arbiter.thresholds.medium),
+        level_text(a.arbiter.thresholds.strong), a.arbiter.thresholds.hold_s,
+        a.arbiter.thresholds.min_on_time_s, a.heartbeat_period_s,
+        a.arbiter.supervision.risk_deadline_s, a.arbiter.supervision.state_deadline_s,
+        node_config.vehicles.max_vehicles, node_config.vehicles.idle_expiry_s);
     node.loop.run(core.tick_period());
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     if (latency_log && !latency_log->write()) return 1;

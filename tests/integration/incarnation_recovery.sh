@@ -56,11 +56,13 @@ wait_for_line 'incarnation 0x' "$LG_LOG_DIR/plant1.log" 10 && inc1=$(plant_incar
 lg_check "the first plant logs its incarnation ($inc1)" test -n "$inc1"
 lg_pause 1.5
 
-# forge NAME ARGS...: one forged sample; sets FORGED_NS (the forger's CLOCK_MONOTONIC at write).
+# forge NAME ARGS...: ten copies of one forged sample over 0.9 s (a reader that discovers the
+# forger late still gets some); sets FORGED_NS (the forger's CLOCK_MONOTONIC at the first).
 forge() {
   local name="$1"
   shift
-  lg_start "$name" "$LG_BIN/state_forger" "${common[@]}" --vehicle 1 --readers 3 "$@"
+  lg_start "$name" "$LG_BIN/state_forger" "${common[@]}" --vehicle 1 --readers 3 --count 10 \
+    --interval 0.1 "$@"
   local rc=0
   lg_wait "$name" 30 || rc=$?
   lg_check "$name: wrote its sample (exit $rc)" test "$rc" -eq 0
@@ -125,20 +127,28 @@ lg_stop plant2 || true
 # deadlines): the restart's instant, from the first warning of the new incarnation itself.
 period_ns=$(awk -v hz="${info[output_rate_hz]}" 'BEGIN { printf "%d", 1e9 / hz }')
 verdict=$(awk -v inc="$inc2" -v unavailable="$kUnavailable" -v period="$period_ns" '
-  $1 == "state" && $3 == inc && !first_seen { first_seen = $4 }
+  $1 == "state" && $3 == inc && !first_seen { first_seen = $4; seen_ns = $2 }
   $1 == "warning" && $5 == inc && !any { any = 1; gap = (last_before == unavailable) }
   $1 == "warning" && !any { last_before = $3 }
   $1 == "warning" && $5 == inc && $3 != unavailable && !t1 {
     t1 = $2; seq = $6; t0 = $8 - (seq - 1) * period
   }
-  END { printf "%d %d %d %d %d\n", t0, t1, gap, seq, first_seen }' "$watch_log")
-read -r t0 t1 gap_unavailable seq first_seen <<< "$verdict"
+  END { printf "%.0f %.0f %d %d %d %.0f\n", t0, t1, gap, seq, first_seen, seen_ns }' "$watch_log")
+read -r t0 t1 gap_unavailable seq first_seen seen_ns <<< "$verdict"
 recovery_us=$(( t1 > 0 ? (t1 - t0) / 1000 : -1 ))
 recovery_ms=$(awk -v us="$recovery_us" 'BEGIN { printf "%.1f", us / 1000 }')
 echo "    restart: the new plant's first available warning decided on its seq $seq," \
      "$recovery_ms ms after its first state's publication (the display's first state of it: seq $first_seen)"
 lg_check "UNAVAILABLE while no plant runs (the last warning before the new plant's)" \
   test "$gap_unavailable" -eq 1
-lg_check "warnings available again within 1 s of the new plant's first state ($recovery_ms ms)" \
-  test "$t1" -gt 0 -a "$recovery_us" -ge 0 -a "$recovery_us" -lt 1000000
+# From the publication on, the time includes DDS discovery of the new writer by the readers
+# (best-effort samples before it are lost to every reader, the display's too: its first state
+# of the new plant says how long that took). The pipeline's part is bounded from the display's
+# first state: within 1 s (a plant whose seqs read as stale took 10 s); from the publication,
+# within 3 s whatever discovery takes.
+after_seen_us=$(( t1 > 0 && seen_ns > 0 ? (t1 - seen_ns) / 1000 : 9999999 ))
+lg_check "warnings available again within 1 s of the new plant's first state at a reader" \
+  test "$t1" -gt 0 -a "$after_seen_us" -lt 1000000
+lg_check "warnings available again within 3 s of the new plant's first publication ($recovery_ms ms)" \
+  test "$t1" -gt 0 -a "$recovery_us" -ge 0 -a "$recovery_us" -lt 3000000
 lg_finish

@@ -2,12 +2,13 @@
 // waits for the real writer's next state of --vehicle, copies it (so that every field is
 // plausible and on the map), gives it --seq and, with --incarnation, another writer
 // incarnation (default: the real writer's own, the hardest case for a consumer), and writes it
-// --count times to every VehicleState reader. For the fault tests
+// --count times, --interval apart, to every VehicleState reader. For the fault tests
 // (tests/integration/incarnation_recovery.sh).
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <optional>
+#include <thread>
 
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
@@ -22,6 +23,7 @@ int run(int argc, char** argv) {
   std::uint64_t seq = 1'000'000'000;
   std::optional<std::uint64_t> incarnation;
   int count = 1;
+  double interval_s = 0.1;
   int readers = 2;
   dds::NodeSpec spec{"state_forger", "test tool: injects a forged VehicleState"};
   spec.add_options = [&](CLI::App& app) {
@@ -30,6 +32,8 @@ int run(int argc, char** argv) {
     app.add_option("--incarnation", incarnation,
                    "the forged writer incarnation (default: the real one's)");
     app.add_option("--count", count, "copies to write")->check(CLI::Range(1, 1000));
+    app.add_option("--interval", interval_s, "seconds between copies")
+        ->check(CLI::Range(0.0, 10.0));
     app.add_option("--readers", readers, "VehicleState readers to wait for")
         ->check(CLI::Range(1, 100));
   };
@@ -64,7 +68,11 @@ int run(int argc, char** argv) {
     if (incarnation) forged.header().source_incarnation(*incarnation);
     int written = 0;
     const std::int64_t at_ns = dds::monotonic_ns();
-    for (int i = 0; i < count; ++i) written += writer.write(forged) ? 1 : 0;
+    // Copies spaced by --interval: a reader that matched this writer late still gets one.
+    for (int i = 0; i < count; ++i) {
+      if (i > 0) std::this_thread::sleep_for(std::chrono::duration<double>(interval_s));
+      written += writer.write(forged) ? 1 : 0;
+    }
     std::printf("state_forger: wrote %d x vehicle %u seq %" PRIu64 " incarnation %#" PRIx64
                 " after the real seq %" PRIu64 " at %" PRId64 "\n",
                 written, vehicle, seq,

@@ -127,12 +127,13 @@ TEST(FieldTables, ParsedTheIdl) {
     ASSERT_TRUE(idl_structs().count(type)) << type;
   }
   EXPECT_EQ(idl_structs().at("Stamp").size(), 3u);
-  EXPECT_EQ(idl_structs().at("SampleHeader").size(), 3u);
+  EXPECT_EQ(idl_structs().at("SampleHeader").size(), 4u);
   EXPECT_EQ(flat_names("SampleHeader").front(), "source_seq");
-  // VehicleState by hand from its IDL file: the key, the header's 7 cells, 13 quantities.
-  EXPECT_EQ(flat_names("VehicleState").size(), 21u);
-  EXPECT_EQ(flat_names("VehicleState")[2], "source_sim_time_s");
-  EXPECT_EQ(flat_names("PlantTruth")[8], "front_vertical_load_n");
+  // VehicleState by hand from its IDL file: the key, the header's 8 cells, 13 quantities.
+  EXPECT_EQ(flat_names("VehicleState").size(), 22u);
+  EXPECT_EQ(flat_names("VehicleState")[2], "source_incarnation");
+  EXPECT_EQ(flat_names("VehicleState")[3], "source_sim_time_s");
+  EXPECT_EQ(flat_names("PlantTruth")[9], "front_vertical_load_n");
 }
 
 TEST(FieldTables, CoverEveryIdlFieldInOrder) {
