@@ -9,7 +9,7 @@ endforeach()
 add_subdirectory(integration)
 
 # What `ctest -L unit` runs, and nothing else: the sanitizer build (launch_scripts/sanitize.sh)
-# builds only this. road_tool serves the road's bad-input test.
+# builds only this. road_tool and road_map_node serve the road's bad-input test.
 get_property(unit_test_targets GLOBAL PROPERTY LEANGUARD_UNIT_TEST_TARGETS)
 add_custom_target(unit_tests DEPENDS ${unit_test_targets} road_tool road_map_node)
 
