@@ -9,6 +9,10 @@
   transports (UDPv4 on every interface plus multicast), and the localhost profiles must keep every
   locator on 127.0.0.1 or shared memory (components/common/dds/profile_policy.cpp).
   Deployments tune QoS by editing a copy of this file and passing it with dash-dash-dds-profiles.
+  The secure deployment (DDS Security, docs/security.md) is any of these participant profiles,
+  localhost by default, plus dash-dash-secure DIR (or LEANGUARD_SECURITY_DIR): each process adds
+  the security properties for its own credentials in DIR (launch_scripts/make_certs.sh) to the
+  profile's QoS, which keeps its transports, so the same policy holds.
   Deadlines assume the default 100 Hz state rate (3 periods = 30 ms); a 1 kHz deployment uses its
   own copy with tighter deadlines.
 -->

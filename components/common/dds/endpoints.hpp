@@ -97,7 +97,7 @@ class Writer {
     if (writer_ == nullptr) {
       throw SetupError(participant.config().profiles_file + ": cannot create a writer for " +
                        std::string(TopicTraits<T>::topic_name) + " from data_writer profile '" +
-                       profile + "'");
+                       profile + "'" + participant.refusal_hint());
     }
   }
   ~Writer() { participant_.publisher().delete_datawriter(writer_); }
@@ -158,7 +158,7 @@ class Reader {
     if (reader_ == nullptr) {
       throw SetupError(participant.config().profiles_file + ": cannot create a reader for " +
                        std::string(TopicTraits<T>::topic_name) + " from data_reader profile '" +
-                       profile + "'");
+                       profile + "'" + participant.refusal_hint());
     }
     reader_->get_statuscondition().set_enabled_statuses(
         eprosima::fastdds::dds::StatusMask::data_available());

@@ -41,8 +41,11 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     HealthPublisher health(
         participant, spec.name, counters,
         std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
-    spdlog::info("joined domain {} with profile '{}' ({}), mode {}", options.domain_id,
-                 options.dds_profile, options.dds_profiles_file, to_string(options.mode));
+    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, {}", options.domain_id,
+                 options.dds_profile, options.dds_profiles_file, to_string(options.mode),
+                 options.security_dir.empty()
+                     ? std::string("no DDS Security")
+                     : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");
     NodeContext context{options, participant, counters, loop};
     exit_code = body(context);
     counters.set_state(health::ProcessState::kStopping);

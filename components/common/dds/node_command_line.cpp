@@ -58,6 +58,13 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
   app_.add_option("--mode", mode_text_, "timing mode, picks the per-sample QoS profiles")
       ->check(CLI::IsMember({"realtime", "lockstep"}))
       ->capture_default_str();
+  // The folder is checked here, its files (the program's own) when the participant is made.
+  app_.add_option("--secure", options_.security_dir,
+                  "DDS Security: join with the credentials in DIR/" + options_.program +
+                      " (launch_scripts/make_certs.sh; env LEANGUARD_SECURITY_DIR)")
+      ->envname("LEANGUARD_SECURITY_DIR")
+      ->check(CLI::ExistingDirectory)
+      ->type_name("DIR");
   app_.add_option("--log-level", options_.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();

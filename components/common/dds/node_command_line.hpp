@@ -1,7 +1,7 @@
 #pragma once
 // The flags every LeanGuard process shares (docs/system.md "Operations"), parsed with CLI11:
 //   --help  --config FILE  --domain N  --dds-profiles FILE  --dds-profile NAME
-//   --mode realtime|lockstep  --log-level LEVEL
+//   --mode realtime|lockstep  --log-level LEVEL  --secure DIR
 // Nodes add their own options to app() before parse(). Bad flags print one clear message
 // naming the flag and make the process exit 2.
 
@@ -21,10 +21,14 @@ struct NodeOptions {
   std::string dds_profile = "localhost";
   TimingMode mode = TimingMode::kRealtime;
   std::string log_level = "info";
-  std::string program;  // the process's name, which names its participant
+  std::string program;       // the process's name, which names its participant
+  std::string security_dir;  // DDS Security credentials (make_certs.sh); empty: none
 
+  // The program's name is also its DDS Security identity: its credentials are
+  // security_dir/<program>/.
   ParticipantConfig participant_config() const {
-    return {domain_id, dds_profiles_file, dds_profile, mode, "leanguard/" + program};
+    return {domain_id, dds_profiles_file, dds_profile, mode, "leanguard/" + program, security_dir,
+            program};
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include "components/common/config/config_file.hpp"
 #include "components/common/dds/profile_policy.hpp"
+#include "components/common/dds/security.hpp"
 
 namespace leanguard::dds {
 namespace {
@@ -65,18 +66,35 @@ Participant::Participant(const ParticipantConfig& config,
     throw SetupError(text);
   }
   if (!config.participant_name.empty()) qos.name(config.participant_name);
+  // After the policy check, which it cannot weaken: security adds properties, no transport.
+  if (!config.security_dir.empty()) {
+    enable_security(qos, security_files(config.security_dir, config.identity));
+  }
   participant_ = factory->create_participant(
       static_cast<eprosima::fastdds::dds::DomainId_t>(config.domain_id), qos, listener);
   if (participant_ == nullptr) {
-    throw SetupError(config.profiles_file +
-                     ": Fast DDS could not create a participant from profile '" +
-                     config.profile_name + "' on domain " + std::to_string(config.domain_id));
+    std::string text = config.profiles_file +
+                       ": Fast DDS could not create a participant from profile '" +
+                       config.profile_name + "' on domain " + std::to_string(config.domain_id);
+    if (!config.security_dir.empty()) {
+      text += " with the DDS Security credentials of '" + config.identity + "' in " +
+              config.security_dir +
+              " (Fast DDS's reason is on stdout: a certificate or signature that does not "
+              "verify, or a permissions file without a grant for the certificate's subject)";
+    }
+    throw SetupError(text);
   }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw SetupError("Fast DDS could not create the publisher or subscriber");
   }
+}
+
+std::string Participant::refusal_hint() const {
+  if (config_.security_dir.empty()) return "";
+  return " (DDS Security: is it granted to '" + config_.identity + "' by " +
+         security_files(config_.security_dir, config_.identity).permissions + "?)";
 }
 
 Participant::~Participant() {

@@ -26,6 +26,11 @@ struct ParticipantConfig {
   // The participant's name as discovery shows it to other participants and tools; empty: the
   // profile's <name>. Nodes use "leanguard/<program>" so that tools can tell them apart.
   std::string participant_name;
+  // DDS Security (security.hpp): a credentials folder made by launch_scripts/make_certs.sh, and
+  // the identity whose certificate, key and permissions in it this participant uses (a program
+  // name). Empty folder: a plain participant.
+  std::string security_dir;
+  std::string identity;
 };
 
 // Loads the profiles file into Fast DDS, after checking that it exists and is well-formed XML
@@ -45,6 +50,9 @@ class Participant {
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   const ParticipantConfig& config() const { return config_; }
+  // For an endpoint Fast DDS refused: under DDS Security, the permissions file that must grant
+  // it (the usual cause); empty for a plain participant.
+  std::string refusal_hint() const;
 
   template <class T>
   eprosima::fastdds::dds::Topic& topic() {

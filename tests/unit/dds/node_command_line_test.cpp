@@ -58,3 +58,27 @@ TEST(NodeCommandLine, HelpExitsZero) {
   NodeCommandLine line("node_help", "test");
   EXPECT_EQ(parse(line, {"--help"}), std::optional<int>(0));
 }
+
+// --secure names the credentials folder (or LEANGUARD_SECURITY_DIR does); the participant uses
+// the program's own identity in it. A folder that does not exist is a bad flag.
+TEST(NodeCommandLine, SecureNamesTheCredentialsAndTheProgramsIdentity) {
+  ::unsetenv("LEANGUARD_SECURITY_DIR");
+  const std::string dir = ::testing::TempDir();
+  NodeCommandLine plain("node_plain", "test");
+  ASSERT_FALSE(parse(plain, {}).has_value());
+  EXPECT_EQ(plain.options().participant_config().security_dir, "");
+
+  NodeCommandLine secure("node_secure", "test");
+  ASSERT_FALSE(parse(secure, {"--secure", dir}).has_value());
+  EXPECT_EQ(secure.options().participant_config().security_dir, dir);
+  EXPECT_EQ(secure.options().participant_config().identity, "node_secure");
+
+  ::setenv("LEANGUARD_SECURITY_DIR", dir.c_str(), 1);
+  NodeCommandLine from_env("node_env", "test");
+  ASSERT_FALSE(parse(from_env, {}).has_value());
+  EXPECT_EQ(from_env.options().security_dir, dir);
+  ::unsetenv("LEANGUARD_SECURITY_DIR");
+
+  NodeCommandLine missing("node_missing", "test");
+  EXPECT_EQ(parse(missing, {"--secure", "/nonexistent/credentials"}), std::optional<int>(2));
+}
