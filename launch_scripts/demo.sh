@@ -7,12 +7,15 @@
 # batch, warnings computed but never shown to the rider), which ends in a loss of control.
 # Prints both summaries; trace.csv, plots and logs in DIR, the unassisted ride in DIR/unassisted.
 #   ./launch_scripts/demo.sh [--out DIR] [--mode lockstep|realtime] [--seconds N] [--scenario FILE]
+#                            [--secure]
 # --seconds N: how long to show the deployment's health before the ride (default 0; CI passes 2).
+# --secure: the ride and the health display under DDS Security (run_scenario.sh --secure).
 # Exit code: run_scenario.sh's (0 all processes exited 0 and the trace was written), else the
 # batch runner's.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=0
+secure=0
 mode=lockstep
 out="$repo/out/demo"
 scenario="$repo/config/scenarios/hairpin_too_fast.yaml"
@@ -22,7 +25,8 @@ while [ $# -gt 0 ]; do
     --out) [ $# -ge 2 ] || { echo "demo.sh: --out needs a value" >&2; exit 2; }; out="$2"; shift 2 ;;
     --mode) [ $# -ge 2 ] || { echo "demo.sh: --mode needs a value" >&2; exit 2; }; mode="$2"; shift 2 ;;
     --scenario) [ $# -ge 2 ] || { echo "demo.sh: --scenario needs a value" >&2; exit 2; }; scenario="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --secure) secure=1; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -36,7 +40,15 @@ done
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
 export SKIP_DEFAULT_XML_FILE=1
 [ -f "$scenario" ] || { echo "demo.sh: --scenario: no such file '$scenario'" >&2; exit 2; }
-echo "LeanGuard demo: $(basename "$scenario" .yaml), $mode, domain $LEANGUARD_DOMAIN, profile localhost (loopback and shared memory only)"
+secure_args=() security=""
+if [ "$secure" = 1 ]; then
+  # Before the health display starts: it needs the credentials too.
+  source "$repo/launch_scripts/lib/security.sh"
+  lg_secure_credentials "$repo" "$build_dir" || exit 1
+  secure_args=(--secure)
+  security=", DDS Security (credentials in $LEANGUARD_SECURITY_DIR)"
+fi
+echo "LeanGuard demo: $(basename "$scenario" .yaml), $mode, domain $LEANGUARD_DOMAIN, profile localhost (loopback and shared memory only)$security"
 
 if [ "$seconds" -gt 0 ]; then
   # The health of whatever runs on the domain while the ride starts (health_monitor --follow).
@@ -46,7 +58,7 @@ if [ "$seconds" -gt 0 ]; then
   trap 'kill -TERM "$monitor_pid" 2> /dev/null || true' EXIT
 fi
 status=0
-"$repo/launch_scripts/run_scenario.sh" "$scenario" --mode "$mode" --out "$out" || status=$?
+"$repo/launch_scripts/run_scenario.sh" "$scenario" --mode "$mode" --out "$out" "${secure_args[@]}" || status=$?
 if [ "$seconds" -gt 0 ]; then
   kill -TERM "$monitor_pid" 2> /dev/null || true
   wait "$monitor_pid" 2> /dev/null || true

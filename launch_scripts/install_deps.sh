@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-14-dev llvm                                        # sanitizers, libFuzzer, symbolizer
   gnuplot-nox                                                          # plots
   tcpdump iproute2 procps                                              # traffic checks, netns, ps
+  openssl                                                              # make_certs.sh (DDS Security)
 )
 
 missing=()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots] [--no-recorder]
-#                 [--arbiter-latency-log FILE]
+#                 [--arbiter-latency-log FILE] [--secure]
 # Runs one scenario through the four processes plus a recorder (docs/operations.md): the
 # scenario is read with scenario_info (the plant's loader); road_map (--road: the scenario's
 # road), risk_estimator (--vehicle: the scenario's vehicle), warning_arbiter and the recorder
@@ -15,20 +15,24 @@
 # latency from the VehicleState's publication, CSV, written when the arbiter stops; docs/latency.md).
 # --no-recorder: the four processes only (another stack records, or a latency measurement):
 # no DIR/recorded, trace, summary or plots.
+# --secure: every process joins with DDS Security (docs/security.md), with the credentials in
+# LEANGUARD_SECURITY_DIR or else BUILD_DIR/security (made by launch_scripts/make_certs.sh when
+# missing). LEANGUARD_SECURITY_DIR set without --secure secures the run too.
 # Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments or scenario file;
 # 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
-scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log=""
+scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --mode) [ $# -ge 2 ] || die2 "--mode needs a value"; mode="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-plots) plots=0; shift ;;
     --no-recorder) recorder=0; plots=0; shift ;;
+    --secure) secure=1; shift ;;
     --arbiter-latency-log) [ $# -ge 2 ] || die2 "--arbiter-latency-log needs a value"; latency_log="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     -*) die2 "unknown option '$1' (try --help)" ;;
@@ -76,6 +80,12 @@ export SKIP_DEFAULT_XML_FILE=1
 rm -rf "$out/recorded" "$out/logs"
 export LG_LOG_DIR="$out/logs"
 source "$repo/launch_scripts/lib/processes.sh"
+if [ "$secure" = 1 ]; then
+  source "$repo/launch_scripts/lib/security.sh"
+  lg_secure_credentials "$repo" "$build_dir" || exit 1
+fi
+security="off"
+[ -z "${LEANGUARD_SECURITY_DIR:-}" ] || security="DDS Security, credentials in $LEANGUARD_SECURITY_DIR"
 
 # The recorder keeps every sample it receives: the shipped reader profiles of the per-sample
 # realtime topics and of the warning keep the last sample per vehicle (what a consumer needs),
@@ -90,7 +100,7 @@ if [ "$recorder" = 1 ]; then
     --max-samples 102400000 --max-samples-per-instance 100000 || exit $?
 fi
 
-echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, output $out"
+echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, security $security, output $out"
 started_ms=$(lg_now_ms)
 common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
 nodes=(road_map risk_estimator warning_arbiter)
