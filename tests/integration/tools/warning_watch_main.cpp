@@ -3,11 +3,14 @@
 // each with this host's CLOCK_MONOTONIC at reception, until SIGTERM:
 //   state <recv_ns> <incarnation> <seq> <publish_ns>
 //   warning <recv_ns> <level> <reason> <incarnation> <seq> <heartbeat 0|1> <source_ns>
+// and, when it stops, what it took of every vehicle and how many writers it matched:
+//   end <states taken> <warnings taken> <vehicle_state writers> <warning writers>
 // (publish_ns: the state's publish stamp; source_ns: the warning's source stamp, the
 // publication of the state it was decided on; CLOCK_MONOTONIC, one host)
 // (level and reason as the IDL's enumerator numbers, the incarnation in hex as the plant logs
 // it). For the fault tests
-// (tests/integration/incarnation_recovery.sh).
+// (tests/integration/incarnation_recovery.sh) and the DDS Security test, where a display without
+// credentials must take and match nothing (tests/integration/security.sh).
 #include <cinttypes>
 #include <cstdio>
 
@@ -31,8 +34,10 @@ int run(int argc, char** argv) {
     dds::Reader<msg::VehicleState> states(node.participant, &node.counters);
     bool any_state = false;
     std::uint64_t incarnation = 0;
+    std::uint64_t states_taken = 0;
+    std::uint64_t warnings_taken = 0;
     node.loop.on_condition(states.data_condition(), [&] {
-      states.take_each([&](const msg::VehicleState& s, const auto&) {
+      states_taken += states.take_each([&](const msg::VehicleState& s, const auto&) {
         if (s.vehicle_id() != vehicle) return;
         if (any_state && s.header().source_incarnation() == incarnation) return;
         any_state = true;
@@ -44,7 +49,7 @@ int run(int argc, char** argv) {
       });
     });
     node.loop.on_condition(warnings.data_condition(), [&] {
-      warnings.take_each([&](const msg::RiderWarning& w, const auto&) {
+      warnings_taken += warnings.take_each([&](const msg::RiderWarning& w, const auto&) {
         if (w.vehicle_id() != vehicle) return;
         std::printf("warning %" PRId64 " %d %d %#" PRIx64 " %" PRIu64 " %d %" PRId64 "\n",
                     dds::monotonic_ns(), static_cast<int>(w.level()),
@@ -57,6 +62,8 @@ int run(int argc, char** argv) {
     });
     node.counters.set_state(health::ProcessState::kRunning);
     node.loop.run();
+    std::printf("end %" PRIu64 " %" PRIu64 " %d %d\n", states_taken, warnings_taken,
+                states.matched_writers(), warnings.matched_writers());
     return 0;
   });
 }
