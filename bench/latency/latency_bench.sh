@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # latency_bench.sh [--seconds S] [--reps N] [--rate HZ] [--out DIR] [--no-hops] [--with-recorder]
-#                  [--bare-topology pipeline|chain]
+#                  [--bare-topology pipeline|chain] [--secure]
 # End-to-end latency: the plant's publication of a VehicleState to the
 # warning_arbiter's decision for it, LeanGuard's four processes run the way users run them
 # (launch_scripts/run_scenario.sh --mode realtime --arbiter-latency-log --no-recorder, the
@@ -14,16 +14,18 @@
 # run, and LeanGuard's per-hop split (--no-hops skips it): state -> risk -> decision from the
 # arbiter's log, or with --with-recorder (the recorder runs beside the four, as run_scenario.sh
 # runs it by default; the bare side has no such observer) state -> position -> risk -> decision
-# from the recorder's publish stamps. Benchmarks never assert times. Defaults: --seconds 60
+# from the recorder's publish stamps. --secure: the LeanGuard side runs under DDS Security
+# (run_scenario.sh --secure; the bare side stays plain), for the cost of security against a run
+# without it (docs/security.md). Benchmarks never assert times. Defaults: --seconds 60
 # --reps 2 --rate 200, --out build/bench/latency. Domain: LEANGUARD_DOMAIN, else 200 + PID % 32
 # (the tests use 20-199). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin (default
 # build/bin). Exit 2 bad arguments, 1 a run failed, 0 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-usage() { sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "latency_bench.sh: $*" >&2; exit 2; }
 
-seconds=60 reps=2 rate=200 out="" hops=1 recorder=0 topology=pipeline
+seconds=60 reps=2 rate=200 out="" hops=1 recorder=0 topology=pipeline secure=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) [ $# -ge 2 ] || die2 "--seconds needs a value"; seconds="$2"; shift 2 ;;
@@ -32,6 +34,7 @@ while [ $# -gt 0 ]; do
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-hops) hops=0; shift ;;
     --with-recorder) recorder=1; shift ;;
+    --secure) secure=(--secure); shift ;;
     --bare-topology) [ $# -ge 2 ] || die2 "--bare-topology needs a value"; topology="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) die2 "unknown argument '$1' (try --help)" ;;
@@ -172,7 +175,8 @@ run_leanguard() {
   local observer=(--no-recorder)
   [ "$recorder" = 1 ] && observer=()
   "$repo/launch_scripts/run_scenario.sh" "$scenario" --mode realtime --out "$dir" --no-plots \
-    "${observer[@]}" --arbiter-latency-log "$dir/arbiter_latency.csv" > "$dir/console.log" 2>&1 || rc=$?
+    "${observer[@]}" "${secure[@]}" --arbiter-latency-log "$dir/arbiter_latency.csv" \
+    > "$dir/console.log" 2>&1 || rc=$?
   kill "$poller" 2>/dev/null; wait "$poller" 2>/dev/null || true
   local busy
   busy=$(busy_percent "$j0" "$(cpu_jiffies)")
@@ -242,7 +246,7 @@ hop_split() {
 
 declare -a hop_lines=()
 echo "latency_bench: $seconds s at $rate Hz ($count states per run), $reps pair(s), domain $LEANGUARD_DOMAIN, output $out"
-echo "  bare topology: $topology; LeanGuard side: the four processes$([ "$recorder" = 1 ] && echo " and the recorder (the bare side has no observer)")"
+echo "  bare topology: $topology; LeanGuard side: the four processes$([ "$recorder" = 1 ] && echo " and the recorder (the bare side has no observer)")$([ "${#secure[@]}" -gt 0 ] && echo ", under DDS Security")"
 echo "  machine: $(nproc) cores, $(uptime | sed 's/.*load average/load average/')"
 order=""
 for (( p = 1; p <= reps; p++ )); do
