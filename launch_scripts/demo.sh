@@ -40,15 +40,16 @@ done
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
 export SKIP_DEFAULT_XML_FILE=1
 [ -f "$scenario" ] || { echo "demo.sh: --scenario: no such file '$scenario'" >&2; exit 2; }
-secure_args=() security=""
+secure_args=() security="" profile="profile localhost (loopback and shared memory only)"
 if [ "$secure" = 1 ]; then
   # Before the health display starts: it needs the credentials too.
   source "$repo/launch_scripts/lib/security.sh"
   lg_secure_credentials "$repo" "$build_dir" || exit 1
   secure_args=(--secure)
   security=", DDS Security (credentials in $LEANGUARD_SECURITY_DIR)"
+  profile="profile $LEANGUARD_DDS_PROFILE (loopback only)"
 fi
-echo "LeanGuard demo: $(basename "$scenario" .yaml), $mode, domain $LEANGUARD_DOMAIN, profile localhost (loopback and shared memory only)$security"
+echo "LeanGuard demo: $(basename "$scenario" .yaml), $mode, domain $LEANGUARD_DOMAIN, $profile$security"
 
 if [ "$seconds" -gt 0 ]; then
   # The health of whatever runs on the domain while the ride starts (health_monitor --follow).

@@ -32,29 +32,30 @@ command -v openssl > /dev/null || { echo "make_certs.sh: openssl is not installe
 # rider needs an identity of its own.
 all_topics="vehicle_state road_position road_horizon risk warning health plant_truth rider_command"
 declare -A publish=() subscribe=()
-identities=(plant road_map risk_estimator warning_arbiter recorder health_monitor leanguard_echo
-            warning_watch state_forger)
-publish[plant]="vehicle_state plant_truth health"          # harness/plant/plant_node_io.hpp
-subscribe[plant]="warning rider_command"
-publish[road_map]="road_position road_horizon health"      # components/road_map/road_map_main.cpp
-subscribe[road_map]="vehicle_state"
-publish[risk_estimator]="risk health"                      # components/risk_estimator/risk_estimator_main.cpp
-subscribe[risk_estimator]="vehicle_state road_position road_horizon"
-publish[warning_arbiter]="warning health"                  # components/warning_arbiter/warning_arbiter_main.cpp
-subscribe[warning_arbiter]="risk"
-publish[recorder]="health"                                 # components/recorder/recorder_main.cpp
-subscribe[recorder]="$all_topics"
-publish[leanguard_echo]="health"                           # components/recorder/echo_main.cpp
-subscribe[leanguard_echo]="$all_topics"
-publish[health_monitor]="health"                           # components/tools/health_monitor_main.cpp
-subscribe[health_monitor]="health"
-# Test tools (tests/integration/tools): a display, and a forger that is certified but not
+identities=()
+# identity | publishes | subscribes  (where its writers and readers are created)
+while IFS='|' read -r name publishes subscribes; do
+  name="${name// /}"
+  identities+=("$name")
+  publish[$name]="$publishes"
+  subscribe[$name]="${subscribes//ALL/$all_topics}"
+done <<'EOF_TABLE'
+plant           | vehicle_state plant_truth health | warning rider_command
+road_map        | road_position road_horizon health | vehicle_state
+risk_estimator  | risk health | vehicle_state road_position road_horizon
+warning_arbiter | warning health | risk
+recorder        | health | ALL
+leanguard_echo  | health | ALL
+health_monitor  | health | health
+warning_watch   | health | warning vehicle_state
+state_forger    | health | vehicle_state
+EOF_TABLE
+# Where: harness/plant/plant_node_io.hpp; components/road_map/road_map_main.cpp,
+# risk_estimator/risk_estimator_main.cpp, warning_arbiter/warning_arbiter_main.cpp,
+# recorder/recorder_main.cpp and echo_main.cpp, tools/health_monitor_main.cpp. The last two are
+# test tools (tests/integration/tools): a display, and a forger that is certified but not
 # granted vehicle_state, which tests/integration/security.sh uses to check that the grant is
 # enforced.
-publish[warning_watch]="health"
-subscribe[warning_watch]="warning vehicle_state"
-publish[state_forger]="health"
-subscribe[state_forger]="vehicle_state"
 
 # Wide validity windows: test machines' clocks are not to be trusted either way.
 start_asn1=20000101000000Z end_asn1=20991231235959Z

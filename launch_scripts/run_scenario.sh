@@ -17,12 +17,13 @@
 # no DIR/recorded, trace, summary or plots.
 # --secure: every process joins with DDS Security (docs/security.md), with the credentials in
 # LEANGUARD_SECURITY_DIR or else BUILD_DIR/security (made by launch_scripts/make_certs.sh when
-# missing). LEANGUARD_SECURITY_DIR set without --secure secures the run too.
+# missing), on the localhost_udp profile unless LEANGUARD_DDS_PROFILE names another.
+# LEANGUARD_SECURITY_DIR set without --secure secures the run too.
 # Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments or scenario file;
 # 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
 scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
@@ -85,7 +86,8 @@ if [ "$secure" = 1 ]; then
   lg_secure_credentials "$repo" "$build_dir" || exit 1
 fi
 security="off"
-[ -z "${LEANGUARD_SECURITY_DIR:-}" ] || security="DDS Security, credentials in $LEANGUARD_SECURITY_DIR"
+[ -z "${LEANGUARD_SECURITY_DIR:-}" ] ||
+  security="DDS Security, credentials in $LEANGUARD_SECURITY_DIR, profile ${LEANGUARD_DDS_PROFILE:-localhost}"
 
 # The recorder keeps every sample it receives: the shipped reader profiles of the per-sample
 # realtime topics and of the warning keep the last sample per vehicle (what a consumer needs),

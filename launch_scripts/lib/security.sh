@@ -3,7 +3,8 @@
 #   lg_secure_credentials REPO BUILD_DIR  makes sure the credentials exist, in
 #       $LEANGUARD_SECURITY_DIR or else BUILD_DIR/security (launch_scripts/make_certs.sh when a
 #       file is missing), and exports LEANGUARD_SECURITY_DIR, which every LeanGuard process
-#       reads like its --secure flag. Returns make_certs.sh's exit code on failure.
+#       reads like its --secure flag; and, unless LEANGUARD_DDS_PROFILE names one, the
+#       participant profile localhost_udp (below). Returns make_certs.sh's exit code on failure.
 lg_secure_credentials() {
   local repo="$1" dir="${LEANGUARD_SECURITY_DIR:-$2/security}" name missing=0
   for name in identity_ca.pem permissions_ca.pem governance.p7s; do
@@ -17,5 +18,10 @@ lg_secure_credentials() {
     "$repo/launch_scripts/make_certs.sh" --out "$dir" || return $?
   fi
   LEANGUARD_SECURITY_DIR="$(cd "$dir" && pwd)"
-  export LEANGUARD_SECURITY_DIR
+  # Discovery over UDP on 127.0.0.1, data over shared memory. With the shared-memory-only
+  # localhost profile, secured start-ups on this machine left one pair of participants
+  # unmatched for good in about half the runs of a scenario (docs/security.md, "Known
+  # problem"); with localhost_udp none did.
+  LEANGUARD_DDS_PROFILE="${LEANGUARD_DDS_PROFILE:-localhost_udp}"
+  export LEANGUARD_SECURITY_DIR LEANGUARD_DDS_PROFILE
 }

@@ -25,6 +25,15 @@ lg_require_executables() {
     [ -x "$exe" ] || { echo "missing $exe (build its CMake target first)" >&2; exit 1; }
   done
 }
+# wait_for_line PATTERN FILE SECONDS: until a line of FILE matches (grep -E); false after SECONDS.
+wait_for_line() {
+  local i
+  for (( i = 0; i < $3 * 20; i++ )); do
+    grep -Eq "$1" "$2" 2> /dev/null && return 0
+    lg_pause 0.05
+  done
+  return 1
+}
 # Prints the closing line ctest-independent tools read, and exits non-zero on any failure.
 lg_finish() {
   lg_stop_all || true

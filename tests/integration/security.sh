@@ -24,15 +24,6 @@ lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warn
   "$LG_BIN/warning_watch" "$LG_BIN/state_forger" "$LG_BIN/batch_runner"
 command -v openssl > /dev/null || { echo "openssl is not installed: skipped"; exit 77; }
 
-# wait_for_line PATTERN FILE SECONDS: until a line of FILE matches (grep -E).
-wait_for_line() {
-  local i
-  for (( i = 0; i < $3 * 20; i++ )); do
-    grep -Eq "$1" "$2" 2> /dev/null && return 0
-    lg_pause 0.05
-  done
-  return 1
-}
 # Every credential file with its checksum (the CA databases and openssl's log aside).
 credential_sums() { (cd "$1" && find . -type f -not -path './private/*' | sort | xargs md5sum); }
 
@@ -63,8 +54,13 @@ rc=0
 lg_check "a folder that does not exist: exit 2 (got $rc), naming it" \
   bash -c "[ $rc -eq 2 ] && grep -q 'nonexistent' '$LG_LOG_DIR/no_folder.log'"
 
-# 2. Lockstep under security against the batch runner.
+# 2. Lockstep under security against the batch runner. The secure deployment as the launch
+# scripts set it up (launch_scripts/lib/security.sh: these credentials, its profile), for this
+# script's own processes too.
 export LEANGUARD_SECURITY_DIR="$certs"
+unset LEANGUARD_DDS_PROFILE
+source "$LG_REPO/launch_scripts/lib/security.sh"
+lg_secure_credentials "$LG_REPO" "$LG_LOG_DIR"
 scenario="$LG_REPO/config/scenarios/too_fast_bend.yaml"
 batch_rc=0
 "$LG_REPO/launch_scripts/run_batch.sh" "$scenario" --out "$WORK/batch" > "$LG_LOG_DIR/batch.log" 2>&1 || batch_rc=$?
