@@ -141,6 +141,12 @@ write_if_changed() {
   printf '%s\n' "$text" > "$file"
 }
 
+# Every domain LeanGuard may use (0-232, Fast DDS's range), indented by $1.
+domains_xml() {
+  printf '%s<domains>\n%s  <id_range>\n%s    <min>0</min>\n%s    <max>232</max>\n%s  </id_range>\n%s</domains>\n' \
+    "$1" "$1" "$1" "$1" "$1" "$1"
+}
+
 topic_list() {
   local topic
   for topic in $1; do printf '            <topic>leanguard/%s</topic>\n' "$topic"; done
@@ -158,12 +164,7 @@ write_if_changed "$out/governance.xml" <<EOF
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-Security/20170801/omg_shared_ca_governance.xsd">
   <domain_access_rules>
     <domain_rule>
-      <domains>
-        <id_range>
-          <min>0</min>
-          <max>232</max>
-        </id_range>
-      </domains>
+$(domains_xml "      ")
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
@@ -213,12 +214,7 @@ for name in "${identities[@]}"; do
         <not_after>$end_xml</not_after>
       </validity>
       <allow_rule>
-        <domains>
-          <id_range>
-            <min>0</min>
-            <max>232</max>
-          </id_range>
-        </domains>
+$(domains_xml "        ")
         <publish>
           <topics>
 $(topic_list "${publish[$name]}")

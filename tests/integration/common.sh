@@ -34,6 +34,19 @@ wait_for_line() {
   done
   return 1
 }
+# lg_start_nodes ROAD VEHICLE ARGS...: starts road_map (--road ROAD), risk_estimator (--vehicle
+# VEHICLE) and warning_arbiter, each with ARGS; sets LG_EXPECT to their name@pid list for
+# health_monitor --expect.
+lg_start_nodes() {
+  local road="$1" vehicle="$2"
+  shift 2
+  lg_start road_map "$LG_BIN/road_map" "$@" --road "$road"
+  LG_EXPECT="road_map@$LG_LAST_PID"
+  lg_start risk_estimator "$LG_BIN/risk_estimator" "$@" --vehicle "$vehicle"
+  LG_EXPECT="$LG_EXPECT,risk_estimator@$LG_LAST_PID"
+  lg_start warning_arbiter "$LG_BIN/warning_arbiter" "$@"
+  LG_EXPECT="$LG_EXPECT,warning_arbiter@$LG_LAST_PID"
+}
 # Prints the closing line ctest-independent tools read, and exits non-zero on any failure.
 lg_finish() {
   lg_stop_all || true

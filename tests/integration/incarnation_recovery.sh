@@ -24,12 +24,8 @@ watch_log="$LG_LOG_DIR/watch.log"
 kUnavailable=4  # WARNING_UNAVAILABLE
 kStateMissing=2 # REASON_STATE_MISSING
 
-lg_start road_map "$LG_BIN/road_map" "${common[@]}" --road "${info[road_file]}"
-expect="road_map@$LG_LAST_PID"
-lg_start risk_estimator "$LG_BIN/risk_estimator" "${common[@]}" --vehicle "${info[vehicle_file]}"
-expect="$expect,risk_estimator@$LG_LAST_PID"
-lg_start warning_arbiter "$LG_BIN/warning_arbiter" "${common[@]}"
-expect="$expect,warning_arbiter@$LG_LAST_PID"
+lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
+expect="$LG_EXPECT"
 lg_start watch "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
 if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn \
     > "$LG_LOG_DIR/health_monitor.log" 2>&1; then

@@ -88,12 +88,8 @@ while IFS='=' read -r key value; do info[$key]="$value"; done \
   < <("$LG_BIN/scenario_info" "$scenario" --field vehicle_file --field road_file)
 common=(--mode realtime --log-level info)
 plain=(env -u LEANGUARD_SECURITY_DIR)
-lg_start road_map "$LG_BIN/road_map" "${common[@]}" --road "${info[road_file]}"
-expect="road_map@$LG_LAST_PID"
-lg_start risk_estimator "$LG_BIN/risk_estimator" "${common[@]}" --vehicle "${info[vehicle_file]}"
-expect="$expect,risk_estimator@$LG_LAST_PID"
-lg_start warning_arbiter "$LG_BIN/warning_arbiter" "${common[@]}"
-expect="$expect,warning_arbiter@$LG_LAST_PID"
+lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
+expect="$LG_EXPECT"
 lg_start watch "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
 lg_start intruder_watch "${plain[@]}" "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
 if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn \
