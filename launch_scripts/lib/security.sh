@@ -18,7 +18,7 @@ lg_secure_credentials() {
     "$repo/launch_scripts/make_certs.sh" --out "$dir" || return $?
   fi
   LEANGUARD_SECURITY_DIR="$(cd "$dir" && pwd)"
-  # Discovery over UDP on 127.0.0.1, data over shared memory. With the shared-memory-only
+  # Shared memory plus UDP on 127.0.0.1, discovery over UDP. With the shared-memory-only
   # localhost profile, secured start-ups on this machine left one pair of participants
   # unmatched for good in about half the runs of a scenario (docs/security.md, "Known
   # problem"); with localhost_udp none did.
