@@ -5,7 +5,10 @@
 #     the states with %.17g): the recorded states equal trace.csv byte for byte on the shared
 #     columns, for the default ride (12001 states) and a ride that ends at its first
 #     loss-of-control event; invalid bus samples dropped and counted in health.
-#  2. realtime: 200 Hz for 3 s: every state arrives at 200/s, jitter reported in health.
+#  2. realtime: 200 Hz for 3 s: the states arrive at 200/s, none lost once the driver's reader
+#     has matched (a KEEP_ALL copy of its reader profile, so that the driver's own scheduling on
+#     a loaded machine cannot overwrite a sample), that within one announcement period (0.5 s,
+#     the profile's leaseAnnouncement) of the plant's start; jitter reported in health.
 #  3. lockstep timeout (a warning writer that never answers): exit 1 naming the seq; no
 #     warning writer at all: exit 1 naming it.
 #  4. bad flags, config and scenarios: exit 2, located message, nothing started.
@@ -68,17 +71,27 @@ lg_check "too_fast: the ride ends at a loss-of-control event" \
   grep -q "first event: " "$LG_LOG_DIR/batch_too_fast.log"
 
 # 2. Realtime at 200 Hz for 3 s.
+"$LG_BIN/keep_all_profiles" --profiles "$LG_REPO/config/dds/leanguard_profiles.xml" \
+  --out "$WORK/driver_profiles.xml" --reader vehicle_state.realtime --reader plant_truth.realtime \
+  --max-samples 10240000 --max-samples-per-instance 10000 > "$LG_LOG_DIR/keep_all.log" 2>&1
+lg_check "realtime: KEEP_ALL driver profiles written" test $? -eq 0
 lg_start plant_rt "$PLANT" --scenario "$WORK/short.yaml" --rt-priority 10 --mlockall
 rt_rc=0
-"$DRIVER" --expect-jitter --timeout 30 > "$LG_LOG_DIR/driver_rt.log" 2>&1 || rt_rc=$?
+"$DRIVER" --expect-jitter --timeout 30 --dds-profiles "$WORK/driver_profiles.xml" \
+  > "$LG_LOG_DIR/driver_rt.log" 2>&1 || rt_rc=$?
 grep -v '\[info\]' "$LG_LOG_DIR/driver_rt.log" | sed 's/^/    /'
 plant_rc=0
 lg_wait plant_rt 30 || plant_rc=$?
 grep -E 'jitter|realtime:|steps/s' "$LG_LOG_DIR/plant_rt.log" | sed 's/^/    /'
 lg_check "realtime: driver checks pass (exit $rt_rc)" test "$rt_rc" -eq 0
 lg_check "realtime: plant exit 0 (got $plant_rc)" test "$plant_rc" -eq 0
-states=$(sed -n 's/.*vehicle 1: \([0-9]*\) states.*/\1/p' "$LG_LOG_DIR/driver_rt.log")
-lg_check "realtime: at least 594 of 601 states arrived (got ${states:-0})" test "${states:-0}" -ge 594
+read -r first_seq last_seq missing < <(sed -n \
+  's/.*vehicle 1: [0-9]* states (seq \([0-9]*\) to \([0-9]*\), \([0-9]*\) missing between.*/\1 \2 \3/p' \
+  "$LG_LOG_DIR/driver_rt.log") || true
+lg_check "realtime: all 601 states sent (last seq ${last_seq:-none})" test "${last_seq:-0}" -eq 601
+lg_check "realtime: the driver's reader matched within 0.5 s (first seq ${first_seq:-none} <= 101)" \
+  test "${first_seq:-0}" -ge 1 -a "${first_seq:-999}" -le 101
+lg_check "realtime: no state lost once matched (got ${missing:-none} missing)" test "${missing:-1}" -eq 0
 rate=$(sed -n 's/.*; \([0-9]*\) states\/s over.*/\1/p' "$LG_LOG_DIR/driver_rt.log")
 lg_check "realtime: paced at 200 Hz (got ${rate:-0} states/s)" \
   test "${rate:-0}" -ge 195 -a "${rate:-0}" -le 205

@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -40,7 +41,8 @@ namespace {
 struct PerVehicle {
   std::uint64_t last_seq = 0;
   std::uint64_t states = 0;
-  std::uint64_t gaps = 0;  // missing seqs
+  std::uint64_t first_seq = 0;
+  std::uint64_t gaps = 0;  // missing seqs after the first one received
   double last_t_s = -1.0;
   std::map<std::uint64_t, double> state_times;  // seq -> sim time, of states and truths alike
   std::map<std::uint64_t, double> truth_times;
@@ -224,7 +226,12 @@ int run(int argc, char** argv) {
     msg::RiderWarning answer;
     answer.level(static_cast<msg::WarningLevel>(answer_level));
 
-    while (!stopping && !node.loop.stop_requested()) {
+    // Topics are not ordered with each other: the last states may arrive after the STOPPING
+    // health. Once it is seen, go on reading until the plant's writer goes away (it exits after
+    // its last word) or a second has passed.
+    std::optional<steady_clock::time_point> drain_until;
+    while (!node.loop.stop_requested()) {
+      if (drain_until && steady_clock::now() > *drain_until) break;
       if (steady_clock::now() > give_up) {
         fail("no STOPPING health from the plant within " + std::to_string(timeout_s) + " s");
         break;
@@ -241,6 +248,11 @@ int run(int argc, char** argv) {
         if (seq <= v.last_seq) {
           fail("vehicle " + std::to_string(s.vehicle_id()) + ": seq " + std::to_string(seq) +
                " after " + std::to_string(v.last_seq));
+        } else if (v.first_seq == 0) {
+          // Seqs before the first one received were sent before this reader had matched the
+          // writer (discovery runs one way at a time), not lost on the way.
+          v.first_seq = seq;
+          if (lockstep && seq != 1) fail("lockstep: first seq " + std::to_string(seq));
         } else if (seq != v.last_seq + 1) {
           v.gaps += seq - v.last_seq - 1;
           if (lockstep)
@@ -295,13 +307,17 @@ int run(int argc, char** argv) {
         if (std::string(h.component_name().c_str()) != "plant") return;
         last_health = h;
         health_seen = true;
-        if (h.state() == msg::HEALTH_STOPPING) stopping = true;
+        if (h.state() == msg::HEALTH_STOPPING && !stopping) {
+          stopping = true;
+          drain_until = steady_clock::now() + seconds(1);
+        }
       });
-      // The plant gone without a last word still ends the run (a crash shows as its exit code).
       const int matched = states.matched_writers();
       if (matched > 0) plant_matched = true;
-      if (plant_matched && matched == 0 && !stopping) {
-        std::fprintf(stderr, "plant_driver: the plant's writer went away\n");
+      if (plant_matched && matched == 0) {
+        // The plant gone without a last word still ends the run (a crash shows as its exit
+        // code); after its last word, its going is the end of the drain.
+        if (!stopping) std::fprintf(stderr, "plant_driver: the plant's writer went away\n");
         break;
       }
     }
@@ -333,11 +349,14 @@ int run(int argc, char** argv) {
              " states, expected " + std::to_string(expect_states));
       const auto loc = v.last_truth.first_event();
       std::printf(
-          "plant_driver: vehicle %u: %llu states (seq up to %llu, %llu missing = %.3f %%), %llu "
-          "truths, last t %.3f s, first event %d at %.4f s; %.0f states/s over %.3f s\n",
+          "plant_driver: vehicle %u: %llu states (seq %llu to %llu, %llu missing between = %.3f "
+          "%%), %llu truths, last t %.3f s, first event %d at %.4f s; %.0f states/s over %.3f s\n",
           id, static_cast<unsigned long long>(v.states),
+          static_cast<unsigned long long>(v.first_seq),
           static_cast<unsigned long long>(v.last_seq), static_cast<unsigned long long>(v.gaps),
-          v.last_seq ? 100.0 * static_cast<double>(v.gaps) / static_cast<double>(v.last_seq) : 0.0,
+          v.last_seq > v.first_seq ? 100.0 * static_cast<double>(v.gaps) /
+                                         static_cast<double>(v.last_seq - v.first_seq + 1)
+                                   : 0.0,
           static_cast<unsigned long long>(v.truths), v.last_t_s, static_cast<int>(loc),
           v.last_truth.first_event_time_s(),
           span_s > 0 ? static_cast<double>(v.states) / span_s : 0.0, span_s);
