@@ -3,6 +3,9 @@
 // deployment is up, instead of sleeping and hoping).
 //   health_monitor --expect plant,road_map@12345 --timeout 10     exit 0 once all are RUNNING
 //   health_monitor --follow                                        print until SIGINT/SIGTERM
+// A process whose health writer is gone is printed once more: ENDED when its last word was
+// STOPPING, LOST otherwise (killed, or silent beyond the health topic's liveliness lease), so
+// that a dead process's last RUNNING sample is never taken for a live one.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -54,6 +57,22 @@ const char* state_name(msg::HealthState state) {
   return "?";
 }
 
+// The last sample heard from one health writer (one process).
+struct LastHeard {
+  msg::ComponentHealth health;
+  std::chrono::steady_clock::time_point at;
+};
+
+void print_gone(const LastHeard& last) {
+  const msg::ComponentHealth& h = last.health;
+  const double silent_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last.at).count();
+  std::printf("%-16s pid %-7u %-9s silent for %.1f s; last state %s\n", h.component_name().c_str(),
+              h.pid(), h.state() == msg::HEALTH_STOPPING ? "ENDED" : "LOST", silent_s,
+              state_name(h.state()));
+  std::fflush(stdout);
+}
+
 void print(const msg::ComponentHealth& h) {
   std::printf(
       "%-16s pid %-7u %-9s up %7.1f s  vehicles %u  in %llu  out %llu  dropped %llu  deadline "
@@ -82,6 +101,9 @@ int run(int argc, char** argv) {
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     auto expected = parse_expectations(expect_text);
     dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
+    const bool printing = follow || expect_text.empty();
+    std::map<eprosima::fastdds::dds::InstanceHandle_t, LastHeard> heard;  // by writer
+    if (printing) health.watch_writer_liveliness();
     const auto start = std::chrono::steady_clock::now();
     const auto all_running = [&] {
       for (const auto& e : expected) {
@@ -90,8 +112,11 @@ int run(int argc, char** argv) {
       return true;
     };
     node.loop.on_condition(health.data_condition(), [&] {
-      health.take_each([&](const msg::ComponentHealth& h, const auto&) {
-        if (follow || expect_text.empty()) print(h);
+      health.take_each([&](const msg::ComponentHealth& h, const auto& info) {
+        if (printing) {
+          heard[info.publication_handle] = {h, std::chrono::steady_clock::now()};
+          print(h);
+        }
         for (auto& e : expected) {
           if (e.running || e.component != h.component_name() || (e.pid != 0 && e.pid != h.pid()))
             continue;
@@ -104,6 +129,12 @@ int run(int argc, char** argv) {
       if (!expected.empty() && !follow && all_running()) node.loop.request_stop();
     });
     node.loop.on_wake([&] {
+      for (const auto& writer : health.take_gone_writers()) {
+        const auto it = heard.find(writer);
+        if (it == heard.end()) continue;  // never heard from, or already reported
+        print_gone(it->second);
+        heard.erase(it);
+      }
       if (follow || expected.empty()) return;
       if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
         node.loop.request_stop();

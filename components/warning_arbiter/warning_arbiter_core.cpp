@@ -164,4 +164,22 @@ void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& 
   });
 }
 
+std::string WarningArbiterCore::unavailable_summary() const {
+  std::size_t unavailable = 0;
+  const VehicleOut* first = nullptr;
+  std::uint32_t first_id = 0;
+  out_.for_each([&](std::uint32_t id, const VehicleOut& v) {
+    if (!v.ever_sent || v.sent.level != arbiter::Level::kUnavailable) return;
+    ++unavailable;
+    if (!first || id < first_id) {
+      first = &v;
+      first_id = id;
+    }
+  });
+  if (unavailable == 0) return {};
+  return "UNAVAILABLE for " + std::to_string(unavailable) + " of " + std::to_string(out_.size()) +
+         " vehicles; vehicle " + std::to_string(first_id) + ": " +
+         arbiter::to_string(first->sent.reason);
+}
+
 }  // namespace leanguard::warning_arbiter

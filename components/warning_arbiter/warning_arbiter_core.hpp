@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "components/arbiter/arbiter.hpp"
@@ -112,6 +113,10 @@ class WarningArbiterCore {
   std::chrono::nanoseconds tick_period() const;
 
   std::size_t vehicle_count() const { return arbiter_.vehicle_count(); }
+  // What the node's health says of the warnings it publishes: empty while every vehicle's last
+  // published warning is available; otherwise how many are UNAVAILABLE and why, naming the
+  // lowest vehicle id ("UNAVAILABLE for 2 of 5 vehicles; vehicle 3: risk_missing").
+  std::string unavailable_summary() const;
   std::uint64_t evictions() const { return out_.evictions(); }
   std::uint64_t expirations() const { return out_.expirations(); }
   const CoreConfig& config() const { return config_; }

@@ -123,12 +123,27 @@ int run(int argc, char** argv) {
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
     });
 
+    // The node's health tells what its warnings tell: DEGRADED while any vehicle's is
+    // UNAVAILABLE (a latch of dropped samples, when one is on, speaks first).
+    bool degraded_by_unavailable = false;
+    const auto report_unavailable = [&] {
+      if (drops.degraded()) return;
+      const std::string unavailable = core.unavailable_summary();
+      if (!unavailable.empty()) {
+        node.counters.set_state(health::ProcessState::kDegraded, unavailable);
+        degraded_by_unavailable = true;
+      } else if (degraded_by_unavailable) {
+        node.counters.set_state(health::ProcessState::kRunning, "deciding");
+        degraded_by_unavailable = false;
+      }
+    };
     std::vector<warning_arbiter::Publication> periodic;
     node.loop.on_wake([&] {
       core.on_tick(dds::monotonic_ns(), periodic);
       for (warning_arbiter::Publication& p : periodic) write(p);
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
       drops.tick();
+      report_unavailable();
     });
 
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))

@@ -16,7 +16,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/participant.hpp"
@@ -39,6 +42,8 @@ class WriterDeadlineCounter : public eprosima::fastdds::dds::DataWriterListener 
 
  private:
   health::HealthCounters* counters_;
+  std::mutex gone_mutex_;
+  std::vector<eprosima::fastdds::dds::InstanceHandle_t> gone_writers_;  // guarded by gone_mutex_
 };
 
 // Counts deadline misses and, once a data handler is set, calls it on new data (in the Fast
@@ -55,10 +60,27 @@ class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
     if (on_data) on_data();
   }
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+    // A writer lost its liveliness, or went away while alive (a clean delete): it is gone.
+    // (A writer removed after it had lost liveliness was reported when it lost it.)
+    const bool gone = status.not_alive_count_change > 0 ||
+                      (status.alive_count_change < 0 && status.not_alive_count_change == 0);
+    if (!gone) return;
+    std::lock_guard<std::mutex> lock(gone_mutex_);
+    gone_writers_.push_back(status.last_publication_handle);
+  }
+  std::vector<eprosima::fastdds::dds::InstanceHandle_t> take_gone_writers() {
+    std::lock_guard<std::mutex> lock(gone_mutex_);
+    return std::exchange(gone_writers_, {});
+  }
   std::function<void()> on_data;  // set once, before Fast DDS may call on_data_available
 
  private:
   health::HealthCounters* counters_;
+  std::mutex gone_mutex_;
+  std::vector<eprosima::fastdds::dds::InstanceHandle_t> gone_writers_;  // guarded by gone_mutex_
 };
 
 // Blocks on a status condition until `done()` holds or the timeout passes.
@@ -174,9 +196,8 @@ class Reader {
   // which wraps it in the node lock.
   void set_data_handler(std::function<void()> handler) {
     listener_.on_data = std::move(handler);
-    auto mask = eprosima::fastdds::dds::StatusMask::requested_deadline_missed();
-    mask << eprosima::fastdds::dds::StatusMask::data_available();
-    reader_->set_listener(&listener_, mask);
+    listener_mask_ << eprosima::fastdds::dds::StatusMask::data_available();
+    reader_->set_listener(&listener_, listener_mask_);
   }
 
   // Triggers while samples wait to be taken; attach it to an EventLoop.
@@ -224,6 +245,17 @@ class Reader {
     return ok;
   }
 
+  // From now on, remember each matched writer that loses its liveliness or goes away while
+  // alive; take_gone_writers() hands them over (their handles: SampleInfo::publication_handle
+  // of their samples). Thread-safe.
+  void watch_writer_liveliness() {
+    listener_mask_ << eprosima::fastdds::dds::StatusMask::liveliness_changed();
+    reader_->set_listener(&listener_, listener_mask_);
+  }
+  std::vector<eprosima::fastdds::dds::InstanceHandle_t> take_gone_writers() {
+    return listener_.take_gone_writers();
+  }
+
   // Samples dropped because their bytes did not decode, since the reader was created.
   std::uint64_t undecodable() const { return undecodable_; }
 
@@ -236,6 +268,10 @@ class Reader {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   T sample_;
   std::uint64_t undecodable_ = 0;
+  // What listener_ is called for (deadline misses from the start; set_data_handler and
+  // watch_writer_liveliness add theirs).
+  eprosima::fastdds::dds::StatusMask listener_mask_ =
+      eprosima::fastdds::dds::StatusMask::requested_deadline_missed();
 };
 
 }  // namespace leanguard::dds

@@ -94,6 +94,12 @@ class VehicleTable {
     return expire_idle(now_ns, [](std::uint32_t, Track&) {});
   }
 
+  // Calls visit(id, track) for every track, in no particular order.
+  template <class Visit>
+  void for_each(Visit&& visit) const {
+    for (const auto& [id, entry] : entries_) visit(id, entry.track);
+  }
+
   void erase(std::uint32_t vehicle_id) { entries_.erase(vehicle_id); }
   std::size_t size() const { return entries_.size(); }
   std::uint64_t evictions() const { return evictions_; }

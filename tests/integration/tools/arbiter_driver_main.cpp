@@ -263,6 +263,21 @@ int realtime_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config)
     return 1;
   }
   Pump pump(warnings, node.loop);
+  // The arbiter's own health as it goes: it must say DEGRADED while it tells a vehicle
+  // UNAVAILABLE, and RUNNING again once every vehicle is available.
+  dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
+  struct HealthHeard {
+    std::int64_t received_ns;
+    msg::HealthState state;
+    std::string detail;
+  };
+  std::vector<HealthHeard> arbiter_health;
+  const auto take_health = [&] {
+    health.take_each([&](const msg::ComponentHealth& h, const auto&) {
+      if (std::string(h.component_name().c_str()) == "warning_arbiter")
+        arbiter_health.push_back({dds::monotonic_ns(), h.state(), h.detail().c_str()});
+    });
+  };
   msg::RiskAssessment wire;
   const double risk_deadline_s = config.supervision.risk_deadline_s;
   const double state_deadline_s = config.supervision.state_deadline_s;
@@ -291,6 +306,7 @@ int realtime_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config)
       }
       next_ns += period_ns;
       pump.sleep_until(next_ns);
+      take_health();
     }
   };
   const auto always = [](std::uint32_t) { return true; };
@@ -356,6 +372,27 @@ int realtime_phase(dds::NodeContext& node, const arbiter::ArbiterConfig& config)
   if (first(1, v1_back_ns, available) < 0)
     fail("vehicle 1 did not recover when its states advanced again");
   const std::int64_t end_ns = dds::monotonic_ns();
+
+  // The arbiter's health while vehicle 2 was silent, and at the end.
+  const auto degraded_for_vehicle_2 =
+      std::find_if(arbiter_health.begin(), arbiter_health.end(), [&](const HealthHeard& h) {
+        return h.received_ns >= v2_stop_ns && h.received_ns < stall_ns &&
+               h.state == msg::HEALTH_DEGRADED &&
+               h.detail == "UNAVAILABLE for 1 of 2 vehicles; vehicle 2: risk_missing";
+      });
+  if (degraded_for_vehicle_2 == arbiter_health.end()) {
+    fail(
+        "the arbiter's health never said DEGRADED 'UNAVAILABLE for 1 of 2 vehicles; vehicle 2: "
+        "risk_missing' while it told vehicle 2 UNAVAILABLE");
+  } else {
+    std::printf(
+        "arbiter_driver: arbiter health DEGRADED '%s' %.3f s after vehicle 2's last "
+        "assessment\n",
+        degraded_for_vehicle_2->detail.c_str(),
+        static_cast<double>(degraded_for_vehicle_2->received_ns - v2_stop_ns) * 1e-9);
+  }
+  if (arbiter_health.empty() || arbiter_health.back().state != msg::HEALTH_RUNNING)
+    fail("the arbiter's health is not RUNNING once both vehicles are available again");
 
   // Vehicle 1 stayed available while vehicle 2 was silent.
   for (const Received& r : pump.log()) {

@@ -352,8 +352,8 @@ int run(int argc, char** argv) {
           "plant_driver: vehicle %u: %llu states (seq %llu to %llu, %llu missing between = %.3f "
           "%%), %llu truths, last t %.3f s, first event %d at %.4f s; %.0f states/s over %.3f s\n",
           id, static_cast<unsigned long long>(v.states),
-          static_cast<unsigned long long>(v.first_seq),
-          static_cast<unsigned long long>(v.last_seq), static_cast<unsigned long long>(v.gaps),
+          static_cast<unsigned long long>(v.first_seq), static_cast<unsigned long long>(v.last_seq),
+          static_cast<unsigned long long>(v.gaps),
           v.last_seq > v.first_seq ? 100.0 * static_cast<double>(v.gaps) /
                                          static_cast<double>(v.last_seq - v.first_seq + 1)
                                    : 0.0,

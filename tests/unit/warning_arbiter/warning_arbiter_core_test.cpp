@@ -234,6 +234,37 @@ TEST(WarningArbiterCore, StaleInputTurnsUnavailableAfterTheRiskDeadlineAndRecove
   EXPECT_EQ(out.publications.front().message.unavailable_reason(), msg::REASON_NONE);
 }
 
+TEST(WarningArbiterCore, ItsHealthSummaryCountsTheVehiclesItToldUnavailable) {
+  WarningArbiterCore core(config(false));  // risk deadline 0.1 s
+  AssessmentOutcome out;
+  const std::int64_t t0_ns = 1'000 * kMs;
+  EXPECT_EQ(core.unavailable_summary(), "");  // no vehicle yet
+  arbiter::Assessment a = calm(7), b = calm(7), c = calm(7);
+  a.vehicle_id = 4;
+  b.vehicle_id = 9;
+  c.vehicle_id = 2;
+  core.on_assessment(wire(a), t0_ns, out);
+  core.on_assessment(wire(b), t0_ns, out);
+  core.on_assessment(wire(c), t0_ns + 90 * kMs, out);
+  std::vector<Publication> periodic;
+  core.on_tick(t0_ns + 50 * kMs, periodic);
+  EXPECT_EQ(core.unavailable_summary(), "");  // all three within their deadline
+  // Past the deadline of 4 and 9, not of 2: two of three UNAVAILABLE, 4 the lowest of those.
+  core.on_tick(t0_ns + 150 * kMs, periodic);
+  std::size_t told_unavailable = 0;
+  for (const Publication& p : periodic)
+    told_unavailable += p.message.level() == msg::WARNING_UNAVAILABLE;
+  ASSERT_EQ(told_unavailable, 2u);
+  EXPECT_EQ(core.unavailable_summary(), "UNAVAILABLE for 2 of 3 vehicles; vehicle 4: risk_missing");
+  // Vehicle 4 is back: only 9 is left.
+  a.seq = 8;
+  core.on_assessment(wire(a), t0_ns + 160 * kMs, out);
+  EXPECT_EQ(core.unavailable_summary(), "UNAVAILABLE for 1 of 3 vehicles; vehicle 9: risk_missing");
+  b.seq = 8;
+  core.on_assessment(wire(b), t0_ns + 170 * kMs, out);
+  EXPECT_EQ(core.unavailable_summary(), "");
+}
+
 TEST(WarningArbiterCore, InvalidSamplesAreDroppedNamingTheField) {
   WarningArbiterCore core(config(false));
   AssessmentOutcome out;
