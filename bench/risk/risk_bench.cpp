@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,103 @@ double scan_assessment(const lr::RiskVehicle& v, const lr::OperatingPoint& now,
   return sink;
 }
 
+// A ride for the incremental assessment: bends of this shape repeated along 3 km (R 80 m and
+// R 50 m, clothoids between), sampled at 200 Hz like the state topic. The speed follows a
+// slow braking/acceleration cycle and the chest lean sways, as they do on the plant's rides, so
+// that no input repeats exactly from one sample to the next.
+struct Ride {
+  std::vector<lr::HorizonPoint> road;  // 1 m grid from s = 0
+  std::vector<lr::OperatingPoint> points;
+  std::vector<double> s_m;
+};
+
+Ride ride() {
+  Ride r;
+  for (int k = 0; k < 3000; ++k) {
+    lr::HorizonPoint p;
+    p.s_m = k;
+    const int cycle = k / 300;
+    const double s = k % 300, kappa = (cycle % 2 == 0 ? 1.0 : -1.6) / 80.0;
+    if (s >= 60.0 && s < 120.0) {
+      p.curvature_1pm = kappa * (s - 60.0) / 60.0;
+      p.dcurvature_ds_1pm2 = kappa / 60.0;
+    } else if (s >= 120.0 && s < 220.0) {
+      p.curvature_1pm = kappa;
+    } else if (s >= 220.0 && s < 280.0) {
+      p.curvature_1pm = kappa * (280.0 - s) / 60.0;
+      p.dcurvature_ds_1pm2 = -kappa / 60.0;
+    }
+    p.bank_rad = -0.02;
+    p.mu_x = p.mu_y = 0.7;
+    r.road.push_back(p);
+  }
+  const double dt = 0.005;
+  double s = 0.0, u = 22.0;
+  for (int i = 0; i < 4000; ++i) {
+    const double t = i * dt;
+    lr::OperatingPoint p;
+    p.longitudinal_acceleration_mps2 = 0.8 * std::sin(0.4 * t);
+    p.speed_mps = u;
+    const lr::HorizonPoint& here = r.road[static_cast<std::size_t>(s)];
+    p.curvature_1pm = here.curvature_1pm;
+    p.dcurvature_ds_1pm2 = here.dcurvature_ds_1pm2;
+    p.chest_lean_rad = 0.03 * std::sin(1.3 * t);
+    p.chest_lean_rate_radps = 0.039 * std::cos(1.3 * t);
+    p.bank_rad = here.bank_rad;
+    p.mu_x_max = p.mu_y_max = 0.7;
+    p.measured_roll_rad = -std::atan(p.curvature_1pm * u * u / 9.81);
+    r.points.push_back(p);
+    r.s_m.push_back(s);
+    s += u * dt;
+    u += p.longitudinal_acceleration_mps2 * dt;
+  }
+  return r;
+}
+
+// The 300 grid points at or ahead of s (a window cut from the absolute grid, as the node does).
+std::span<const lr::HorizonPoint> window(const Ride& r, double s_m) {
+  const auto first = static_cast<std::size_t>(std::ceil(s_m));
+  return std::span<const lr::HorizonPoint>(r.road).subspan(first, 300);
+}
+
+struct RideTimes {
+  std::vector<double> fresh_us, memory_us;
+  double worst_envelope_mps = 0.0, worst_safe_mps = 0.0;
+};
+
+// The ride assessed from scratch and with a SafeSpeedMemory, in alternating rounds so that the
+// machine's load falls on both alike; the two answers are compared at every sample.
+RideTimes time_ride(const lr::RiskVehicle& v, const Ride& r, volatile double& sink) {
+  RideTimes out;
+  std::vector<lr::RiskAssessment> fresh(r.points.size());
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const auto t0 = Clock::now();
+      fresh[i] = lr::assess(v, r.points[i], r.s_m[i], window(r, r.s_m[i]));
+      const auto t1 = Clock::now();
+      out.fresh_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    lr::SafeSpeedMemory memory;
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const auto t0 = Clock::now();
+      const lr::RiskAssessment a =
+          lr::assess(v, r.points[i], r.s_m[i], window(r, r.s_m[i]), {}, {}, memory);
+      const auto t1 = Clock::now();
+      out.memory_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      sink = sink + a.advice.envelope_medium_mps;
+      const lr::AdviceResult& x = a.advice;
+      const lr::AdviceResult& y = fresh[i].advice;
+      out.worst_envelope_mps =
+          std::max({out.worst_envelope_mps, std::abs(x.envelope_low_mps - y.envelope_low_mps),
+                    std::abs(x.envelope_medium_mps - y.envelope_medium_mps),
+                    std::abs(x.envelope_strong_mps - y.envelope_strong_mps)});
+      out.worst_safe_mps =
+          std::max(out.worst_safe_mps, std::abs(x.hazard.v_safe_mps - y.hazard.v_safe_mps));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,5 +274,15 @@ int main(int argc, char** argv) {
       a.now.phi_equ_rad / kDeg, a.now.phi_min_rad / kDeg, a.now.phi_max_rad / kDeg,
       a.ahead.peak_utilization, a.ahead.peak_s_m, a.ahead.safe_speed_mps * 3.6,
       a.ahead.required_deceleration_mps2, a.ahead.points_assessed);
+  const RideTimes ride_times = time_ride(v, ride(), sink);
+  const Stats rf = stats(ride_times.fresh_us), rm = stats(ride_times.memory_us);
+  std::printf(
+      "ride (4000 samples at 200 Hz, 300-point window, 3 rounds): from scratch median %.1f us, "
+      "p99 %.1f us; with SafeSpeedMemory median %.1f us, p99 %.1f us; ratio %.2fx (median)\n",
+      rf.median_us, rf.p99_us, rm.median_us, rm.p99_us, rf.median_us / rm.median_us);
+  std::printf(
+      "ride: incremental against from scratch, worst |envelope difference| %.1e m/s, worst "
+      "|hazard v_safe difference| %.1e m/s\n",
+      ride_times.worst_envelope_mps, ride_times.worst_safe_mps);
   return sink == 12345.678 ? 1 : 0;
 }

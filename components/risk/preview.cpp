@@ -1,6 +1,8 @@
 // docs/model.md section 8: section 7 along the horizon at the speed predicted with ax held.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "components/risk/balance.hpp"
@@ -135,6 +137,49 @@ double safe_speed_mps(const RiskVehicle& vehicle, const HorizonPoint& point, dou
                                    point.bank_rad, chest_lean_rad);
   return brent(f, lo, hi, f_lo, f_hi, 1e-7);
 }
+
+namespace {
+
+// safe_speed_mps started next to its answer: the crossing is bracketed by hint -/+ a width
+// (1e-7 relative, about Brent's tolerance: between consecutive samples a safe speed moves by
+// less than that or little more, measured on the bench's ride; widened 16-fold while the
+// utilization keeps one sign across it) and solved by Brent to the same tolerance. The bracket stays within [1, guess], where the full search
+// looks for the crossing below the present speed; when it does not form, the full search.
+struct HintedSearch {
+  SafeSpeedMemory::Hint found;
+  bool bracketed_at_hint = false;  // false: the full search answered
+};
+
+HintedSearch safe_speed_from_hint(const RiskVehicle& vehicle, const HorizonPoint& point,
+                                  double chest_lean_rad, double target, double guess_mps,
+                                  const SafeSpeedMemory::Hint& hint,
+                                  const AssessmentOptions& options) {
+  SteadyProbe probe(vehicle, point, chest_lean_rad, options);
+  probe.phi = hint.roll_rad;
+  probe.rate = hint.roll_rate_radps;
+  const double hint_mps = hint.safe_speed_mps;
+  auto f = [&](double speed) { return probe.utilization_at(speed) - target; };
+  double width = 1e-7 * hint_mps;
+  for (int widening = 0; widening < 6; ++widening, width *= 16.0) {
+    const double lo = hint_mps - width, hi = std::min(hint_mps + width, guess_mps);
+    if (!(lo >= 1.0 && hi > lo)) break;
+    const double f_lo = f(lo);
+    if (f_lo > 0.0) continue;
+    const double f_hi = f(hi);
+    if (f_hi <= 0.0) continue;
+    const double found = brent(f, lo, hi, f_lo, f_hi, 1e-7);
+    return {{found, probe.phi, probe.rate}, true};
+  }
+  const double found = safe_speed_mps(vehicle, point, chest_lean_rad, target, guess_mps, options);
+  // The full search's last roll is not at hand: the next start is the point mass's.
+  return {{found,
+           detail::initial_roll(vehicle.constants(), point.curvature_1pm * found * found,
+                                point.bank_rad, chest_lean_rad),
+           0.0},
+          false};
+}
+
+}  // namespace
 
 PreviewResult preview(const RiskVehicle& vehicle, const PreviewState& state,
                       std::span<const HorizonPoint> horizon, const AssessmentOptions& options) {
@@ -333,9 +378,11 @@ struct Stretch {
 
 }  // namespace
 
-AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                    const AdviceOptions& advice) {
+namespace {
+
+AdviceResult advise_with(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                         std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                         const AdviceOptions& advice, SafeSpeedMemory* memory) {
   AdviceResult out;
   if (!vehicle.valid() || !detail::is_valid(point) || !std::isfinite(s_m) ||
       !detail::is_valid(options) || !valid_advice(advice)) {
@@ -401,7 +448,16 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
           speeds.v[i] = speeds.v[i - 1];
         } else {
           ++out.root_finds;
-          speeds.v[i] = safe_speed_mps(vehicle, h, point.chest_lean_rad, target, u, options);
+          if (memory) {
+            // No hint (0): the full search, through the same fallback.
+            const HintedSearch search = safe_speed_from_hint(
+                vehicle, h, point.chest_lean_rad, target, u, memory->hint(h, target), options);
+            speeds.v[i] = search.found.safe_speed_mps;
+            if (search.bracketed_at_hint) ++out.hinted_root_finds;
+            memory->remember(h, target, search.found);
+          } else {
+            speeds.v[i] = safe_speed_mps(vehicle, h, point.chest_lean_rad, target, u, options);
+          }
         }
         speeds.binds[i] = speeds.v[i] < u;
       }
@@ -454,9 +510,102 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
   return out;
 }
 
-RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                      const AdviceOptions& advice) {
+// The slot of a point: its s alone (the road is compared on lookup), so that a point keeps its
+// slot while the window slides over it.
+std::size_t hash_s(double s_m) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &s_m, sizeof bits);
+  bits ^= bits >> 33;
+  bits *= 0xff51afd7ed558ccdULL;
+  bits ^= bits >> 33;
+  return static_cast<std::size_t>(bits);
+}
+
+bool same_point(const HorizonPoint& a, const HorizonPoint& b) {
+  return a.s_m == b.s_m && same_road(a, b);
+}
+
+int level_of(const double (&targets)[3], double target) {
+  for (int i = 0; i < 3; ++i) {
+    if (targets[i] == target) return i;
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::size_t SafeSpeedMemory::slot(const HorizonPoint& point) {
+  return hash_s(point.s_m) % kCapacity;
+}
+
+SafeSpeedMemory::Hint SafeSpeedMemory::hint(const HorizonPoint& point, double target) const {
+  const Entry& e = entries_[slot(point)];
+  if (!e.used || !same_point(e.point, point)) return {};
+  const int i = level_of(e.target, target);
+  return i < 0 ? Hint{} : e.found[i];
+}
+
+void SafeSpeedMemory::remember(const HorizonPoint& point, double target, const Hint& found) {
+  Entry& e = entries_[slot(point)];
+  if (!e.used || !same_point(e.point, point)) e = Entry{true, point, {}, {}};
+  int i = level_of(e.target, target);
+  if (i < 0) i = level_of(e.target, 0.0);
+  if (i < 0) return;  // three levels at most
+  e.target[i] = target;
+  // Hints are finite speeds in the search's range only: +inf (no crossing) or 0 (even a crawl
+  // exceeds the target) give no bracket to start from.
+  const bool usable = std::isfinite(found.safe_speed_mps) && found.safe_speed_mps >= 1.0 &&
+                      std::isfinite(found.roll_rad) && std::isfinite(found.roll_rate_radps);
+  e.found[i] = usable ? found : Hint{};
+}
+
+void SafeSpeedMemory::bind(const RiskVehicle& vehicle, const AssessmentOptions& options,
+                           const AdviceOptions& advice) {
+  const auto same_level = [](const EnvelopeLevel& a, const EnvelopeLevel& b) {
+    return a.hazard_utilization == b.hazard_utilization;
+  };
+  const bool same = vehicle_ == &vehicle && options_.split == options.split &&
+                    options_.front_brake_share == options.front_brake_share &&
+                    options_.wheel_spin == options.wheel_spin &&
+                    options_.utilization_target == options.utilization_target &&
+                    same_level(advice_.low, advice.low) &&
+                    same_level(advice_.medium, advice.medium) &&
+                    same_level(advice_.strong, advice.strong);
+  if (same) return;
+  clear();
+  vehicle_ = &vehicle;
+  options_ = options;
+  advice_ = advice;
+}
+
+void SafeSpeedMemory::clear() {
+  entries_.fill(Entry{});
+  vehicle_ = nullptr;
+}
+
+std::size_t SafeSpeedMemory::size() const {
+  return static_cast<std::size_t>(
+      std::count_if(entries_.begin(), entries_.end(), [](const Entry& e) { return e.used; }));
+}
+
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                    const AdviceOptions& advice) {
+  return advise_with(vehicle, point, s_m, horizon, options, advice, nullptr);
+}
+
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                    const AdviceOptions& advice, SafeSpeedMemory& memory) {
+  memory.bind(vehicle, options, advice);
+  return advise_with(vehicle, point, s_m, horizon, options, advice, &memory);
+}
+
+namespace {
+
+RiskAssessment assess_with(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                           std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                           const AdviceOptions& advice, SafeSpeedMemory* memory) {
   RiskAssessment a;
   a.now = assess_roll(vehicle, point, options);
   if (a.now.status == RiskStatus::kInvalidInput) return a;
@@ -466,8 +615,23 @@ RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, d
   state.longitudinal_acceleration_mps2 = point.longitudinal_acceleration_mps2;
   state.chest_lean_rad = point.chest_lean_rad;
   a.ahead = preview(vehicle, state, horizon, options);
-  a.advice = advise(vehicle, point, s_m, horizon, options, advice);
+  a.advice = memory ? advise(vehicle, point, s_m, horizon, options, advice, *memory)
+                   : advise(vehicle, point, s_m, horizon, options, advice);
   return a;
+}
+
+}  // namespace
+
+RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                      const AdviceOptions& advice) {
+  return assess_with(vehicle, point, s_m, horizon, options, advice, nullptr);
+}
+
+RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                      const AdviceOptions& advice, SafeSpeedMemory& memory) {
+  return assess_with(vehicle, point, s_m, horizon, options, advice, &memory);
 }
 
 }  // namespace leanguard::risk

@@ -9,6 +9,7 @@
 //                 longitudinal acceleration held (section 8).
 //   assess:       both, the unit the risk_estimator node publishes.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -268,6 +269,7 @@ struct AdviceResult {
   std::size_t points_assessed = 0;                // samples at or ahead of the vehicle
   std::size_t hazard_points = 0;                  // of which with v_safe below the speed
   std::size_t root_finds = 0;                     // v_safe solves (the rest passed the pre-check)
+  std::size_t hinted_root_finds = 0;  // of which bracketed at a SafeSpeedMemory hint
   std::size_t hazard_count = 0;                   // stretches
   bool hazard_ahead = false;
   // The hazard whose stretch binds the MEDIUM envelope (the one a nominal rider must act on
@@ -292,6 +294,56 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
                     std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
                     const AdviceOptions& advice = {});
 
+// What the advice of one vehicle found at each horizon point, kept from one assessment to the
+// next: consecutive samples share almost all of their horizon on the absolute s grid, and a
+// point's safe speeds move little between them (the chest lean and the present speed, which
+// seeds the search, change slowly). The next search at that point starts next to the previous
+// answer instead of stepping down from the present speed.
+//
+// Only a start, never an answer: every safe speed is bracketed and solved anew from the present
+// inputs, with the same acceptance as a fresh search, so a memory of another vehicle, chest lean,
+// road or s grid costs time at most (a hint whose bracket does not form falls back to the full
+// search). A point is matched by its s and its road; the memory starts over when the vehicle or
+// the options change. Fixed size: a point takes the slot its s hashes to.
+class SafeSpeedMemory {
+ public:
+  static constexpr std::size_t kCapacity = 1024;
+
+  // The previous safe speed at this point for this utilization target (0 when none is kept)
+  // and the balancing roll and roll rate the search ended on, its warm start.
+  struct Hint {
+    double safe_speed_mps = 0.0;
+    double roll_rad = 0.0;
+    double roll_rate_radps = 0.0;
+  };
+  Hint hint(const HorizonPoint& point, double target) const;
+  void remember(const HorizonPoint& point, double target, const Hint& found);
+  // Starts over when the vehicle or the options are not those of the hints kept.
+  void bind(const RiskVehicle& vehicle, const AssessmentOptions& options,
+            const AdviceOptions& advice);
+  void clear();
+  std::size_t size() const;  // points kept
+
+ private:
+  struct Entry {
+    bool used = false;
+    HorizonPoint point;
+    double target[3] = {0.0, 0.0, 0.0};
+    Hint found[3];
+  };
+  static std::size_t slot(const HorizonPoint& point);
+  const RiskVehicle* vehicle_ = nullptr;
+  AssessmentOptions options_;
+  AdviceOptions advice_;
+  std::array<Entry, kCapacity> entries_{};
+};
+
+// advise with the hints of `memory` (bound to vehicle, options and advice first); the result
+// equals the fresh advise's within the safe-speed search's tolerance (1e-7 m/s).
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                    const AdviceOptions& advice, SafeSpeedMemory& memory);
+
 struct RiskAssessment {
   RollAssessment now;
   PreviewResult ahead;
@@ -303,5 +355,10 @@ struct RiskAssessment {
 RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
                       std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
                       const AdviceOptions& advice = {});
+
+// assess for consecutive samples of one vehicle: the advice reuses `memory` (see SafeSpeedMemory).
+RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                      const AdviceOptions& advice, SafeSpeedMemory& memory);
 
 }  // namespace leanguard::risk
