@@ -141,9 +141,9 @@ double safe_speed_mps(const RiskVehicle& vehicle, const HorizonPoint& point, dou
 namespace {
 
 // safe_speed_mps started next to its answer: the crossing is bracketed by hint -/+ a width
-// (1e-7 relative, about Brent's tolerance: between consecutive samples a safe speed moves by
-// less than that or little more, measured on the bench's ride; widened 16-fold while the
-// utilization keeps one sign across it) and solved by Brent to the same tolerance. The bracket stays within [1, guess], where the full search
+// (1e-8 relative, a few times Brent's tolerance: the hint's secant in the chest lean usually
+// lands that close on the bench's ride; widened 16-fold while the utilization keeps one sign
+// across it) and solved by Brent to the same tolerance. The bracket stays within [1, guess], where the full search
 // looks for the crossing below the present speed; when it does not form, the full search.
 struct HintedSearch {
   SafeSpeedMemory::Hint found;
@@ -159,7 +159,7 @@ HintedSearch safe_speed_from_hint(const RiskVehicle& vehicle, const HorizonPoint
   probe.rate = hint.roll_rate_radps;
   const double hint_mps = hint.safe_speed_mps;
   auto f = [&](double speed) { return probe.utilization_at(speed) - target; };
-  double width = 1e-7 * hint_mps;
+  double width = 1e-8 * hint_mps;
   for (int widening = 0; widening < 6; ++widening, width *= 16.0) {
     const double lo = hint_mps - width, hi = std::min(hint_mps + width, guess_mps);
     if (!(lo >= 1.0 && hi > lo)) break;
@@ -168,14 +168,14 @@ HintedSearch safe_speed_from_hint(const RiskVehicle& vehicle, const HorizonPoint
     const double f_hi = f(hi);
     if (f_hi <= 0.0) continue;
     const double found = brent(f, lo, hi, f_lo, f_hi, 1e-7);
-    return {{found, probe.phi, probe.rate}, true};
+    return {{found, probe.phi, probe.rate, chest_lean_rad}, true};
   }
   const double found = safe_speed_mps(vehicle, point, chest_lean_rad, target, guess_mps, options);
   // The full search's last roll is not at hand: the next start is the point mass's.
   return {{found,
            detail::initial_roll(vehicle.constants(), point.curvature_1pm * found * found,
                                 point.bank_rad, chest_lean_rad),
-           0.0},
+           0.0, chest_lean_rad},
           false};
 }
 
@@ -451,7 +451,8 @@ AdviceResult advise_with(const RiskVehicle& vehicle, const OperatingPoint& point
           if (memory) {
             // No hint (0): the full search, through the same fallback.
             const HintedSearch search = safe_speed_from_hint(
-                vehicle, h, point.chest_lean_rad, target, u, memory->hint(h, target), options);
+                vehicle, h, point.chest_lean_rad, target, u,
+                memory->hint(h, target, point.chest_lean_rad), options);
             speeds.v[i] = search.found.safe_speed_mps;
             if (search.bracketed_at_hint) ++out.hinted_root_finds;
             memory->remember(h, target, search.found);
@@ -538,16 +539,29 @@ std::size_t SafeSpeedMemory::slot(const HorizonPoint& point) {
   return hash_s(point.s_m) % kCapacity;
 }
 
-SafeSpeedMemory::Hint SafeSpeedMemory::hint(const HorizonPoint& point, double target) const {
+SafeSpeedMemory::Hint SafeSpeedMemory::hint(const HorizonPoint& point, double target,
+                                            double chest_lean_rad) const {
   const Entry& e = entries_[slot(point)];
   if (!e.used || !same_point(e.point, point)) return {};
   const int i = level_of(e.target, target);
-  return i < 0 ? Hint{} : e.found[i];
+  if (i < 0) return {};
+  Hint h = e.last[i];
+  const Hint& b = e.before[i];
+  const double step = h.chest_lean_rad - b.chest_lean_rad, ahead = chest_lean_rad - h.chest_lean_rad;
+  // Only between close samples (a secant over a few sample steps, not an extrapolation far out).
+  if (h.safe_speed_mps > 0.0 && b.safe_speed_mps > 0.0 && step != 0.0 &&
+      std::abs(ahead) <= 4.0 * std::abs(step)) {
+    const double w = ahead / step;
+    h.safe_speed_mps += w * (h.safe_speed_mps - b.safe_speed_mps);
+    h.roll_rad += w * (h.roll_rad - b.roll_rad);
+    h.roll_rate_radps += w * (h.roll_rate_radps - b.roll_rate_radps);
+  }
+  return h;
 }
 
 void SafeSpeedMemory::remember(const HorizonPoint& point, double target, const Hint& found) {
   Entry& e = entries_[slot(point)];
-  if (!e.used || !same_point(e.point, point)) e = Entry{true, point, {}, {}};
+  if (!e.used || !same_point(e.point, point)) e = Entry{true, point, {}, {}, {}};
   int i = level_of(e.target, target);
   if (i < 0) i = level_of(e.target, 0.0);
   if (i < 0) return;  // three levels at most
@@ -556,7 +570,8 @@ void SafeSpeedMemory::remember(const HorizonPoint& point, double target, const H
   // exceeds the target) give no bracket to start from.
   const bool usable = std::isfinite(found.safe_speed_mps) && found.safe_speed_mps >= 1.0 &&
                       std::isfinite(found.roll_rad) && std::isfinite(found.roll_rate_radps);
-  e.found[i] = usable ? found : Hint{};
+  e.before[i] = usable ? e.last[i] : Hint{};
+  e.last[i] = usable ? found : Hint{};
 }
 
 void SafeSpeedMemory::bind(const RiskVehicle& vehicle, const AssessmentOptions& options,

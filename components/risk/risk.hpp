@@ -309,14 +309,17 @@ class SafeSpeedMemory {
  public:
   static constexpr std::size_t kCapacity = 1024;
 
-  // The previous safe speed at this point for this utilization target (0 when none is kept)
-  // and the balancing roll and roll rate the search ended on, its warm start.
+  // A safe speed found at a point for a utilization target and chest lean (0: none kept), and
+  // the balancing roll and roll rate the search ended on, the next one's warm start.
   struct Hint {
     double safe_speed_mps = 0.0;
     double roll_rad = 0.0;
     double roll_rate_radps = 0.0;
+    double chest_lean_rad = 0.0;
   };
-  Hint hint(const HorizonPoint& point, double target) const;
+  // The start for this chest lean: the last answer moved along the secant through the last two
+  // answers in the chest lean (the input that moves a point's safe speed between samples).
+  Hint hint(const HorizonPoint& point, double target, double chest_lean_rad) const;
   void remember(const HorizonPoint& point, double target, const Hint& found);
   // Starts over when the vehicle or the options are not those of the hints kept.
   void bind(const RiskVehicle& vehicle, const AssessmentOptions& options,
@@ -329,7 +332,7 @@ class SafeSpeedMemory {
     bool used = false;
     HorizonPoint point;
     double target[3] = {0.0, 0.0, 0.0};
-    Hint found[3];
+    Hint last[3], before[3];
   };
   static std::size_t slot(const HorizonPoint& point);
   const RiskVehicle* vehicle_ = nullptr;
