@@ -1,6 +1,7 @@
 #pragma once
 // The risk function of docs/model.md sections 7 and 8 (DIP paper sections III-IV) as a pure
-// library: value types in, value types out, no state, no DDS, no exceptions for any input.
+// library: value types in, value types out, no state of its own (a SafeSpeedMemory is the
+// caller's), no DDS, no exceptions for any input.
 // docs/risk.md has the derivation as implemented.
 //
 //   assess_roll:  admissible roll interval [phi_min, phi_max], equilibrium roll phi_equ and
