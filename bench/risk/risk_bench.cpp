@@ -21,28 +21,30 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// Straight, clothoid entry, 80 m arc, clothoid exit: a country-road bend, ds = 1 m.
+// One sample of a country-road bend 300 m long at s_in_bend: straight, clothoid entry, arc of
+// curvature kappa, clothoid exit, straight; bank -0.02 rad, mu 0.7.
+lr::HorizonPoint bend_sample(double s_m, double s_in_bend, double kappa) {
+  lr::HorizonPoint p;
+  p.s_m = s_m;
+  const double s = s_in_bend;
+  if (s >= 60.0 && s < 120.0) {
+    p.curvature_1pm = kappa * (s - 60.0) / 60.0;
+    p.dcurvature_ds_1pm2 = kappa / 60.0;
+  } else if (s >= 120.0 && s < 220.0) {
+    p.curvature_1pm = kappa;
+  } else if (s >= 220.0 && s < 280.0) {
+    p.curvature_1pm = kappa * (280.0 - s) / 60.0;
+    p.dcurvature_ds_1pm2 = -kappa / 60.0;
+  }
+  p.bank_rad = -0.02;
+  p.mu_x = p.mu_y = 0.7;
+  return p;
+}
+
+// The 80 m bend on a 1 m grid.
 std::vector<lr::HorizonPoint> bend() {
   std::vector<lr::HorizonPoint> h;
-  for (int k = 0; k < 300; ++k) {
-    lr::HorizonPoint p;
-    p.s_m = k;
-    const double s = k, kappa = 1.0 / 80.0;
-    if (s < 60.0) {
-      p.curvature_1pm = 0.0;
-    } else if (s < 120.0) {
-      p.curvature_1pm = kappa * (s - 60.0) / 60.0;
-      p.dcurvature_ds_1pm2 = kappa / 60.0;
-    } else if (s < 220.0) {
-      p.curvature_1pm = kappa;
-    } else if (s < 280.0) {
-      p.curvature_1pm = kappa * (280.0 - s) / 60.0;
-      p.dcurvature_ds_1pm2 = -kappa / 60.0;
-    }
-    p.bank_rad = -0.02;
-    p.mu_x = p.mu_y = 0.7;
-    h.push_back(p);
-  }
+  for (int k = 0; k < 300; ++k) h.push_back(bend_sample(k, k, 1.0 / 80.0));
   return h;
 }
 
@@ -115,22 +117,8 @@ struct Ride {
 Ride ride() {
   Ride r;
   for (int k = 0; k < 3000; ++k) {
-    lr::HorizonPoint p;
-    p.s_m = k;
-    const int cycle = k / 300;
-    const double s = k % 300, kappa = (cycle % 2 == 0 ? 1.0 : -1.6) / 80.0;
-    if (s >= 60.0 && s < 120.0) {
-      p.curvature_1pm = kappa * (s - 60.0) / 60.0;
-      p.dcurvature_ds_1pm2 = kappa / 60.0;
-    } else if (s >= 120.0 && s < 220.0) {
-      p.curvature_1pm = kappa;
-    } else if (s >= 220.0 && s < 280.0) {
-      p.curvature_1pm = kappa * (280.0 - s) / 60.0;
-      p.dcurvature_ds_1pm2 = -kappa / 60.0;
-    }
-    p.bank_rad = -0.02;
-    p.mu_x = p.mu_y = 0.7;
-    r.road.push_back(p);
+    const double kappa = ((k / 300) % 2 == 0 ? 1.0 : -1.6) / 80.0;  // left R 80, right R 50
+    r.road.push_back(bend_sample(k, k % 300, kappa));
   }
   const double dt = 0.005;
   double s = 0.0, u = 22.0;
@@ -182,7 +170,7 @@ RideTimes time_ride(const lr::RiskVehicle& v, const Ride& r, volatile double& si
     for (std::size_t i = 0; i < r.points.size(); ++i) {
       const auto t0 = Clock::now();
       const lr::RiskAssessment a =
-          lr::assess(v, r.points[i], r.s_m[i], window(r, r.s_m[i]), {}, {}, memory);
+          lr::assess(v, r.points[i], r.s_m[i], window(r, r.s_m[i]), {}, {}, &memory);
       const auto t1 = Clock::now();
       out.memory_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
       sink = sink + a.advice.envelope_medium_mps;

@@ -378,11 +378,9 @@ struct Stretch {
 
 }  // namespace
 
-namespace {
-
-AdviceResult advise_with(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                         std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                         const AdviceOptions& advice, SafeSpeedMemory* memory) {
+AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                    const AdviceOptions& advice, SafeSpeedMemory* memory) {
   AdviceResult out;
   if (!vehicle.valid() || !detail::is_valid(point) || !std::isfinite(s_m) ||
       !detail::is_valid(options) || !valid_advice(advice)) {
@@ -392,6 +390,7 @@ AdviceResult advise_with(const RiskVehicle& vehicle, const OperatingPoint& point
     if (!detail::is_valid(h)) return out;
   }
   out.status = RiskStatus::kOk;
+  if (memory) memory->bind(vehicle, options, advice);
   const double u = point.speed_mps;
   // Lateral utilization of the present state (point mass: kappa u^2 against g mu_y).
   const double lateral_now = std::abs(point.curvature_1pm) * u * u / (detail::kG * point.mu_y_max);
@@ -511,6 +510,8 @@ AdviceResult advise_with(const RiskVehicle& vehicle, const OperatingPoint& point
   return out;
 }
 
+namespace {
+
 // The slot of a point: its s alone (the road is compared on lookup), so that a point keeps its
 // slot while the window slides over it.
 std::size_t hash_s(double s_m) {
@@ -603,24 +604,9 @@ std::size_t SafeSpeedMemory::size() const {
       std::count_if(entries_.begin(), entries_.end(), [](const Entry& e) { return e.used; }));
 }
 
-AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                    const AdviceOptions& advice) {
-  return advise_with(vehicle, point, s_m, horizon, options, advice, nullptr);
-}
-
-AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                    const AdviceOptions& advice, SafeSpeedMemory& memory) {
-  memory.bind(vehicle, options, advice);
-  return advise_with(vehicle, point, s_m, horizon, options, advice, &memory);
-}
-
-namespace {
-
-RiskAssessment assess_with(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                           std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                           const AdviceOptions& advice, SafeSpeedMemory* memory) {
+RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
+                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
+                      const AdviceOptions& advice, SafeSpeedMemory* memory) {
   RiskAssessment a;
   a.now = assess_roll(vehicle, point, options);
   if (a.now.status == RiskStatus::kInvalidInput) return a;
@@ -630,23 +616,8 @@ RiskAssessment assess_with(const RiskVehicle& vehicle, const OperatingPoint& poi
   state.longitudinal_acceleration_mps2 = point.longitudinal_acceleration_mps2;
   state.chest_lean_rad = point.chest_lean_rad;
   a.ahead = preview(vehicle, state, horizon, options);
-  a.advice = memory ? advise(vehicle, point, s_m, horizon, options, advice, *memory)
-                   : advise(vehicle, point, s_m, horizon, options, advice);
+  a.advice = advise(vehicle, point, s_m, horizon, options, advice, memory);
   return a;
-}
-
-}  // namespace
-
-RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                      const AdviceOptions& advice) {
-  return assess_with(vehicle, point, s_m, horizon, options, advice, nullptr);
-}
-
-RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                      const AdviceOptions& advice, SafeSpeedMemory& memory) {
-  return assess_with(vehicle, point, s_m, horizon, options, advice, &memory);
 }
 
 }  // namespace leanguard::risk

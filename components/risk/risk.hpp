@@ -289,12 +289,6 @@ struct AdviceResult {
   double required_deceleration_mps2 = 0.0;
 };
 
-// point: the present state (speed, chest lean; curvature, mu_x and mu_y for the braking it
-// allows); its longitudinal acceleration and measured roll are not read.
-AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
-                    const AdviceOptions& advice = {});
-
 // What the advice of one vehicle found at each horizon point, kept from one assessment to the
 // next: consecutive samples share almost all of their horizon on the absolute s grid, and a
 // point's safe speeds move little between them (the chest lean and the present speed, which
@@ -342,11 +336,14 @@ class SafeSpeedMemory {
   std::array<Entry, kCapacity> entries_{};
 };
 
-// advise with the hints of `memory` (bound to vehicle, options and advice first); the result
-// equals the fresh advise's within the safe-speed search's tolerance (1e-7 m/s).
+// point: the present state (speed, chest lean; curvature, mu_x and mu_y for the braking it
+// allows); its longitudinal acceleration and measured roll are not read.
+// memory: the vehicle's SafeSpeedMemory for consecutive samples (bound to vehicle, options and
+// advice first), or none; with one the result equals the fresh advice's within the safe-speed
+// search's tolerance (1e-7 m/s per search), not bit for bit.
 AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                    const AdviceOptions& advice, SafeSpeedMemory& memory);
+                    std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
+                    const AdviceOptions& advice = {}, SafeSpeedMemory* memory = nullptr);
 
 struct RiskAssessment {
   RollAssessment now;
@@ -356,13 +353,9 @@ struct RiskAssessment {
 
 // Section 7 now plus section 8 ahead (the horizon's mu is used ahead; the point's mu now): the
 // current-acceleration preview and the hazard-anchored advice.
+// memory: as for advise (section 7 now and the preview do not use it).
 RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
                       std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
-                      const AdviceOptions& advice = {});
-
-// assess for consecutive samples of one vehicle: the advice reuses `memory` (see SafeSpeedMemory).
-RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
-                      std::span<const HorizonPoint> horizon, const AssessmentOptions& options,
-                      const AdviceOptions& advice, SafeSpeedMemory& memory);
+                      const AdviceOptions& advice = {}, SafeSpeedMemory* memory = nullptr);
 
 }  // namespace leanguard::risk

@@ -120,7 +120,7 @@ TEST(RiskSafeSpeedMemory, RideEqualsFreshAdviceSampleBySample) {
     const lr::OperatingPoint p = state(u, 0.04 * std::sin(1.7 * t));
     const auto window = ahead_of(road, s, 200);
     const lr::AdviceResult fresh = lr::advise(v, p, s, window, {}, advice);
-    const lr::AdviceResult hinted = lr::advise(v, p, s, window, {}, advice, memory);
+    const lr::AdviceResult hinted = lr::advise(v, p, s, window, {}, advice, &memory);
     expect_same_advice(fresh, hinted, ("sample " + std::to_string(i)).c_str());
     EXPECT_EQ(fresh.hinted_root_finds, 0u);
     root_finds += hinted.root_finds;
@@ -193,7 +193,7 @@ TEST(RiskSafeSpeedMemory, WrongHintsStillGiveTheFreshAnswer) {
     const auto window = ahead_of(c.road, c.s_m, 300);
     const lr::AdviceResult fresh = lr::advise(*c.vehicle, p, c.s_m, window, {}, *c.advice);
     const lr::AdviceResult hinted =
-        lr::advise(*c.vehicle, p, c.s_m, window, {}, *c.advice, memory);
+        lr::advise(*c.vehicle, p, c.s_m, window, {}, *c.advice, &memory);
     expect_same_advice(fresh, hinted, c.name);
     if (fresh.hazard_ahead) ++with_hazard;
   }
@@ -212,7 +212,7 @@ TEST(RiskSafeSpeedMemory, AssessWithMemoryKeepsNowAndPreviewBitForBit) {
     p.measured_roll_rad = -0.05;
     const auto window = ahead_of(road, s, 300);
     const lr::RiskAssessment fresh = lr::assess(v, p, s, window, {}, {});
-    const lr::RiskAssessment hinted = lr::assess(v, p, s, window, {}, {}, memory);
+    const lr::RiskAssessment hinted = lr::assess(v, p, s, window, {}, {}, &memory);
     EXPECT_EQ(fresh.now.phi_equ_rad, hinted.now.phi_equ_rad);
     EXPECT_EQ(fresh.now.phi_min_rad, hinted.now.phi_min_rad);
     EXPECT_EQ(fresh.now.phi_max_rad, hinted.now.phi_max_rad);
@@ -236,7 +236,7 @@ TEST(RiskSafeSpeedMemory, StaysWithinItsCapacity) {
   for (int pass = 0; pass < 2; ++pass) {
     const lr::OperatingPoint p = state(26.0 - pass, 0.0);
     const lr::AdviceResult fresh = lr::advise(v, p, 0.0, road, {}, {});
-    const lr::AdviceResult hinted = lr::advise(v, p, 0.0, road, {}, {}, memory);
+    const lr::AdviceResult hinted = lr::advise(v, p, 0.0, road, {}, {}, &memory);
     expect_same_advice(fresh, hinted, pass == 0 ? "first pass" : "second pass");
     EXPECT_LE(memory.size(), lr::SafeSpeedMemory::kCapacity);
   }
