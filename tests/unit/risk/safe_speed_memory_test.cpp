@@ -22,25 +22,21 @@ namespace {
 // by.
 constexpr double kSpeedTol_mps = 1e-6;
 
-// A bend on a 1 m grid from s0: straight, clothoid, arc of radius r_m, clothoid, straight.
+// A bend on a 1 m grid from s0: the curvature linear between the knots (distance into the bend,
+// share of 1 / r_m): straight, clothoid, arc, clothoid, straight.
 std::vector<lr::HorizonPoint> bend(double s0, double r_m, double mu, int n = 400) {
-  std::vector<lr::HorizonPoint> h;
-  for (int k = 0; k < n; ++k) {
-    lr::HorizonPoint p;
-    p.s_m = s0 + k;
-    const double s = k, kappa = 1.0 / r_m;
-    if (s >= 60.0 && s < 120.0) {
-      p.curvature_1pm = kappa * (s - 60.0) / 60.0;
-      p.dcurvature_ds_1pm2 = kappa / 60.0;
-    } else if (s >= 120.0 && s < 220.0) {
-      p.curvature_1pm = kappa;
-    } else if (s >= 220.0 && s < 280.0) {
-      p.curvature_1pm = kappa * (280.0 - s) / 60.0;
-      p.dcurvature_ds_1pm2 = -kappa / 60.0;
-    }
-    p.bank_rad = -0.02;
-    p.mu_x = p.mu_y = mu;
-    h.push_back(p);
+  constexpr double kKnots[][2] = {{0, 0}, {60, 0}, {120, 1}, {220, 1}, {280, 0}, {1e9, 0}};
+  std::vector<lr::HorizonPoint> h(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const double x = static_cast<double>(k);
+    std::size_t j = 0;
+    while (kKnots[j + 1][0] <= x) ++j;
+    const double slope = (kKnots[j + 1][1] - kKnots[j][1]) / (kKnots[j + 1][0] - kKnots[j][0]);
+    h[k].s_m = s0 + x;
+    h[k].curvature_1pm = (kKnots[j][1] + slope * (x - kKnots[j][0])) / r_m;
+    h[k].dcurvature_ds_1pm2 = slope / r_m;
+    h[k].bank_rad = -0.02;
+    h[k].mu_x = h[k].mu_y = mu;
   }
   return h;
 }
