@@ -143,8 +143,9 @@ namespace {
 // safe_speed_mps started next to its answer: the crossing is bracketed by hint -/+ a width
 // (1e-8 relative, a few times Brent's tolerance: the hint's secant in the chest lean usually
 // lands that close on the bench's ride; widened 16-fold while the utilization keeps one sign
-// across it) and solved by Brent to the same tolerance. The bracket stays within [1, guess], where the full search
-// looks for the crossing below the present speed; when it does not form, the full search.
+// across it) and solved by Brent to the same tolerance. The bracket stays within [1, guess],
+// where the full search looks for the crossing below the present speed; when it does not form,
+// the full search answers.
 struct HintedSearch {
   SafeSpeedMemory::Hint found;
   bool bracketed_at_hint = false;  // false: the full search answered
@@ -449,9 +450,9 @@ AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, dou
           ++out.root_finds;
           if (memory) {
             // No hint (0): the full search, through the same fallback.
-            const HintedSearch search = safe_speed_from_hint(
-                vehicle, h, point.chest_lean_rad, target, u,
-                memory->hint(h, target, point.chest_lean_rad), options);
+            const HintedSearch search =
+                safe_speed_from_hint(vehicle, h, point.chest_lean_rad, target, u,
+                                     memory->hint(h, target, point.chest_lean_rad), options);
             speeds.v[i] = search.found.safe_speed_mps;
             if (search.bracketed_at_hint) ++out.hinted_root_finds;
             memory->remember(h, target, search.found);
@@ -548,7 +549,8 @@ SafeSpeedMemory::Hint SafeSpeedMemory::hint(const HorizonPoint& point, double ta
   if (i < 0) return {};
   Hint h = e.last[i];
   const Hint& b = e.before[i];
-  const double step = h.chest_lean_rad - b.chest_lean_rad, ahead = chest_lean_rad - h.chest_lean_rad;
+  const double step = h.chest_lean_rad - b.chest_lean_rad,
+               ahead = chest_lean_rad - h.chest_lean_rad;
   // Only between close samples (a secant over a few sample steps, not an extrapolation far out).
   if (h.safe_speed_mps > 0.0 && b.safe_speed_mps > 0.0 && step != 0.0 &&
       std::abs(ahead) <= 4.0 * std::abs(step)) {
@@ -595,7 +597,7 @@ void SafeSpeedMemory::bind(const RiskVehicle& vehicle, const AssessmentOptions& 
 }
 
 void SafeSpeedMemory::clear() {
-  entries_.fill(Entry{});
+  std::fill(entries_.begin(), entries_.end(), Entry{});
   vehicle_ = nullptr;
 }
 

@@ -10,10 +10,10 @@
 //                 longitudinal acceleration held (section 8).
 //   assess:       both, the unit the risk_estimator node publishes.
 
-#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "components/vehicle/vehicle_parameters.hpp"
 #include "components/vehicle/vehicle_physics.hpp"
@@ -270,7 +270,7 @@ struct AdviceResult {
   std::size_t points_assessed = 0;                // samples at or ahead of the vehicle
   std::size_t hazard_points = 0;                  // of which with v_safe below the speed
   std::size_t root_finds = 0;                     // v_safe solves (the rest passed the pre-check)
-  std::size_t hinted_root_finds = 0;  // of which bracketed at a SafeSpeedMemory hint
+  std::size_t hinted_root_finds = 0;              // of which bracketed at a SafeSpeedMemory hint
   std::size_t hazard_count = 0;                   // stretches
   bool hazard_ahead = false;
   // The hazard whose stretch binds the MEDIUM envelope (the one a nominal rider must act on
@@ -298,11 +298,13 @@ struct AdviceResult {
 // Only a start, never an answer: every safe speed is bracketed and solved anew from the present
 // inputs, with the same acceptance as a fresh search, so a memory of another vehicle, chest lean,
 // road or s grid costs time at most (a hint whose bracket does not form falls back to the full
-// search). A point is matched by its s and its road; the memory starts over when the vehicle or
-// the options change. Fixed size: a point takes the slot its s hashes to.
+// search). A point is matched by its s and its road; the memory starts over when the vehicle (by
+// identity: a vehicle built anew at the same address costs time only) or the options change.
+// Fixed size, allocated once (about 290 KB): a point takes the slot its s hashes to.
 class SafeSpeedMemory {
  public:
   static constexpr std::size_t kCapacity = 1024;
+  SafeSpeedMemory() : entries_(kCapacity) {}
 
   // A safe speed found at a point for a utilization target and chest lean (0: none kept), and
   // the balancing roll and roll rate the search ended on, the next one's warm start.
@@ -333,7 +335,7 @@ class SafeSpeedMemory {
   const RiskVehicle* vehicle_ = nullptr;
   AssessmentOptions options_;
   AdviceOptions advice_;
-  std::array<Entry, kCapacity> entries_{};
+  std::vector<Entry> entries_;  // kCapacity, never resized
 };
 
 // point: the present state (speed, chest lean; curvature, mu_x and mu_y for the braking it
