@@ -1,6 +1,7 @@
 #pragma once
 // The risk function of docs/model.md sections 7 and 8 (DIP paper sections III-IV) as a pure
-// library: value types in, value types out, no state, no DDS, no exceptions for any input.
+// library: value types in, value types out, no state of its own (a SafeSpeedMemory is the
+// caller's), no DDS, no exceptions for any input.
 // docs/risk.md has the derivation as implemented.
 //
 //   assess_roll:  admissible roll interval [phi_min, phi_max], equilibrium roll phi_equ and
@@ -12,6 +13,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "components/vehicle/vehicle_parameters.hpp"
 #include "components/vehicle/vehicle_physics.hpp"
@@ -268,6 +270,7 @@ struct AdviceResult {
   std::size_t points_assessed = 0;                // samples at or ahead of the vehicle
   std::size_t hazard_points = 0;                  // of which with v_safe below the speed
   std::size_t root_finds = 0;                     // v_safe solves (the rest passed the pre-check)
+  std::size_t hinted_root_finds = 0;              // of which bracketed at a SafeSpeedMemory hint
   std::size_t hazard_count = 0;                   // stretches
   bool hazard_ahead = false;
   // The hazard whose stretch binds the MEDIUM envelope (the one a nominal rider must act on
@@ -286,11 +289,63 @@ struct AdviceResult {
   double required_deceleration_mps2 = 0.0;
 };
 
+// What the advice of one vehicle found at each horizon point, kept from one assessment to the
+// next: consecutive samples share almost all of their horizon on the absolute s grid, and a
+// point's safe speeds move little between them (the chest lean and the present speed, which
+// seeds the search, change slowly). The next search at that point starts next to the previous
+// answer instead of stepping down from the present speed.
+//
+// Only a start, never an answer: every safe speed is bracketed and solved anew from the present
+// inputs, with the same acceptance as a fresh search, so a memory of another vehicle, chest lean,
+// road or s grid costs time at most (a hint whose bracket does not form falls back to the full
+// search). A point is matched by its s and its road; the memory starts over when the vehicle (by
+// identity: a vehicle built anew at the same address costs time only) or the options change.
+// Fixed size, allocated once (about 290 KB): a point takes the slot its s hashes to.
+class SafeSpeedMemory {
+ public:
+  static constexpr std::size_t kCapacity = 1024;
+  SafeSpeedMemory() : entries_(kCapacity) {}
+
+  // A safe speed found at a point for a utilization target and chest lean (0: none kept), and
+  // the balancing roll and roll rate the search ended on, the next one's warm start.
+  struct Hint {
+    double safe_speed_mps = 0.0;
+    double roll_rad = 0.0;
+    double roll_rate_radps = 0.0;
+    double chest_lean_rad = 0.0;
+  };
+  // The start for this chest lean: the last answer moved along the secant through the last two
+  // answers in the chest lean (the input that moves a point's safe speed between samples).
+  Hint hint(const HorizonPoint& point, double target, double chest_lean_rad) const;
+  void remember(const HorizonPoint& point, double target, const Hint& found);
+  // Starts over when the vehicle or the options are not those of the hints kept.
+  void bind(const RiskVehicle& vehicle, const AssessmentOptions& options,
+            const AdviceOptions& advice);
+  void clear();
+  std::size_t size() const;  // points kept
+
+ private:
+  struct Entry {
+    bool used = false;
+    HorizonPoint point;
+    double target[3] = {0.0, 0.0, 0.0};
+    Hint last[3], before[3];
+  };
+  static std::size_t slot(const HorizonPoint& point);
+  const RiskVehicle* vehicle_ = nullptr;
+  AssessmentOptions options_;
+  AdviceOptions advice_;
+  std::vector<Entry> entries_;  // kCapacity, never resized
+};
+
 // point: the present state (speed, chest lean; curvature, mu_x and mu_y for the braking it
 // allows); its longitudinal acceleration and measured roll are not read.
+// memory: the vehicle's SafeSpeedMemory for consecutive samples (bound to vehicle, options and
+// advice first), or none; with one the result equals the fresh advice's within the safe-speed
+// search's tolerance (1e-7 m/s per search), not bit for bit.
 AdviceResult advise(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
                     std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
-                    const AdviceOptions& advice = {});
+                    const AdviceOptions& advice = {}, SafeSpeedMemory* memory = nullptr);
 
 struct RiskAssessment {
   RollAssessment now;
@@ -300,8 +355,9 @@ struct RiskAssessment {
 
 // Section 7 now plus section 8 ahead (the horizon's mu is used ahead; the point's mu now): the
 // current-acceleration preview and the hazard-anchored advice.
+// memory: as for advise (section 7 now and the preview do not use it).
 RiskAssessment assess(const RiskVehicle& vehicle, const OperatingPoint& point, double s_m,
                       std::span<const HorizonPoint> horizon, const AssessmentOptions& options = {},
-                      const AdviceOptions& advice = {});
+                      const AdviceOptions& advice = {}, SafeSpeedMemory* memory = nullptr);
 
 }  // namespace leanguard::risk
