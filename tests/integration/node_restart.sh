@@ -60,15 +60,6 @@ fi
 # VehicleState readers: road_map, risk_estimator and the display.
 lg_start plant "$LG_BIN/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
 
-# wait_for_line PATTERN FILE SECONDS: until a line of FILE matches (grep -E).
-wait_for_line() {
-  local i
-  for (( i = 0; i < $3 * 20; i++ )); do
-    grep -Eq "$1" "$2" 2> /dev/null && return 0
-    lg_pause 0.05
-  done
-  return 1
-}
 lg_check "warnings reach the display" wait_for_line '^warning ' "$watch_log" 20
 lg_pause 1.0
 
