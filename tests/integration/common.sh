@@ -47,6 +47,15 @@ lg_start_nodes() {
   lg_start warning_arbiter "$LG_BIN/warning_arbiter" "$@"
   LG_EXPECT="$LG_EXPECT,warning_arbiter@$LG_LAST_PID"
 }
+# lg_await_running EXPECT: health_monitor --expect EXPECT (name@pid,...) within 30 s, or the
+# test fails and ends here.
+lg_await_running() {
+  if ! "$LG_BIN/health_monitor" --expect "$1" --timeout 30 --log-level warn \
+      > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
+    lg_fail "the nodes became RUNNING within 30 s"
+    lg_finish
+  fi
+}
 # Prints the closing line ctest-independent tools read, and exits non-zero on any failure.
 lg_finish() {
   lg_stop_all || true

@@ -27,11 +27,7 @@ kStateMissing=2 # REASON_STATE_MISSING
 lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
 expect="$LG_EXPECT"
 lg_start watch "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
-if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn \
-    > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
-  lg_fail "the nodes became RUNNING within 30 s"
-  lg_finish
-fi
+lg_await_running "$expect"
 # VehicleState readers: road_map, risk_estimator and the display.
 lg_start plant1 "$LG_BIN/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
 

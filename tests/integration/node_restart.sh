@@ -45,18 +45,9 @@ start_node() {  # start_node NODE NAME
   # shellcheck disable=SC2086
   lg_start "$2" "$LG_BIN/$1" "${common[@]}" ${args[$1]}
 }
-start_node road_map road_map
-expect="road_map@$LG_LAST_PID"
-start_node risk_estimator risk_estimator
-expect="$expect,risk_estimator@$LG_LAST_PID"
-start_node warning_arbiter warning_arbiter
-expect="$expect,warning_arbiter@$LG_LAST_PID"
+lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
 lg_start watch "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
-if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn \
-    > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
-  lg_fail "the nodes became RUNNING within 30 s"
-  lg_finish
-fi
+lg_await_running "$LG_EXPECT"
 # VehicleState readers: road_map, risk_estimator and the display.
 lg_start plant "$LG_BIN/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
 
