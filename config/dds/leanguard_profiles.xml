@@ -9,8 +9,8 @@
   transports (UDPv4 on every interface plus multicast), and the localhost profiles must keep every
   locator on 127.0.0.1 or shared memory (components/common/dds/profile_policy.cpp).
   Deployments tune QoS by editing a copy of this file and passing it with dash-dash-dds-profiles.
-  The secure deployment (DDS Security, docs/security.md) is any of these participant profiles,
-  localhost by default, plus dash-dash-secure DIR (or LEANGUARD_SECURITY_DIR): each process adds
+  The secure deployment (DDS Security, docs/security.md) is any of these participant profiles
+  (the launch scripts use localhost_udp) plus dash-dash-secure DIR (or LEANGUARD_SECURITY_DIR): each process adds
   the security properties for its own credentials in DIR (launch_scripts/make_certs.sh) to the
   profile's QoS, which keeps its transports, so the same policy holds.
   Deadlines assume the default 100 Hz state rate (3 periods = 30 ms); a 1 kHz deployment uses its
@@ -34,10 +34,19 @@
         <type>UDPv4</type>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
+      <!-- healthy_check_timeout_ms: how long a process opening a shared-memory port waits for
+           the port's listener to answer before it takes the port for one a killed process left
+           (Fast DDS's default 1000 ms). A node restarted after kill -9 reopens its
+           predecessor's ports. Measured with tests/integration/node_restart.sh, time to serve
+           again: at 1000 ms, 0.7-1.9 s or not within 2 s for each node; at 100 ms, over 9
+           restarts each, warning_arbiter 52-267 ms, risk_estimator 67-549 ms (once 1.9 s),
+           road_map 0.47-1.36 s. A live listener answers within microseconds; the whole suite,
+           and its DDS tests beside two busy loops, passed at 100 ms. -->
       <transport_descriptor>
         <transport_id>shm</transport_id>
         <type>SHM</type>
         <segment_size>2097152</segment_size>
+        <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
     <!-- Default: one host, shared memory only, for discovery and data alike: the process opens

@@ -7,9 +7,10 @@ leanguard_script_test(incarnation_recovery ${CMAKE_CURRENT_SOURCE_DIR}/incarnati
 # kill -9 of road_map, risk_estimator and warning_arbiter in turn, each followed by a new
 # process: the display knows within 3 deadlines, available again within 1 s of the restart,
 # the others unharmed (node_restart.sh). Disabled while it fails: on the shipped localhost
-# profile (shared memory and UDP) a restarted road_map took 1.2-1.9 s to serve again, or did
-# not within 2 s, and a restarted risk_estimator 0.7-1.7 s or never; on localhost_udp road_map
-# took about 0.1 s. ctest lists it as not run (Disabled); run the script itself to measure.
+# profile (shared memory only) a restarted road_map serves again after 0.47-1.36 s and a
+# restarted risk_estimator once took 1.9 s (the figures in config/dds/leanguard_profiles.xml,
+# at the shared-memory transport). ctest lists it as not run (Disabled); run the script itself
+# to measure.
 leanguard_script_test(node_restart ${CMAKE_CURRENT_SOURCE_DIR}/node_restart.sh
   TIMEOUT 180 LABELS fault)
 set_tests_properties(node_restart PROPERTIES DISABLED TRUE)
