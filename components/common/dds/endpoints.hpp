@@ -42,8 +42,6 @@ class WriterDeadlineCounter : public eprosima::fastdds::dds::DataWriterListener 
 
  private:
   health::HealthCounters* counters_;
-  std::mutex gone_mutex_;
-  std::vector<eprosima::fastdds::dds::InstanceHandle_t> gone_writers_;  // guarded by gone_mutex_
 };
 
 // Counts deadline misses and, once a data handler is set, calls it on new data (in the Fast
