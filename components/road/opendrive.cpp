@@ -728,9 +728,11 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
   const double major = reader.required(header, "revMajor", "header");
   const double minor = reader.required(header, "revMinor", "header");
   if (major != 1.0 || minor < 4.0 || minor > 8.0) {
+    // As written (a revision far outside int's range must not be converted to one).
+    std::ostringstream revision;
+    revision << major << "." << minor;
     reader.fail(header, "header@revMinor",
-                "OpenDRIVE " + std::to_string(static_cast<int>(major)) + "." +
-                    std::to_string(static_cast<int>(minor)) + " is not supported (1.4 to 1.8)");
+                "OpenDRIVE " + revision.str() + " is not supported (1.4 to 1.8)");
   }
   if (selection.lane_id == 0) {
     throw ConfigError(file_name, 0, 0, "lane_id",

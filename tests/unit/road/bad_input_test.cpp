@@ -86,6 +86,8 @@ TEST(BadInput, MalformedOpenDriveIsLocated) {
       {{"bad_number.xodr", 6, "geometry@x", "expected a finite number, found 'abc'"}, {}},
       {{"wrong_root.xodr", 2, "OpenROAD", "root element must be <OpenDRIVE>"}, {}},
       {{"unsupported_version.xodr", 3, "header@revMinor", "1.3 is not supported"}, {}},
+      // A revision beyond int's range (found by the opendrive fuzz target) is named as written.
+      {{"huge_revision.xodr", 3, "header@revMinor", "is not supported (1.4 to 1.8)"}, {}},
       {{"missing_lane.xodr", 11, "laneSection", "no lane with id -1"}, {}},
       {{"missing_width.xodr", 13, "lane[-1]", "no <width>"}, {}},
       {{"bad_prange.xodr", 7, "paramPoly3@pRange", "'meters'"}, {}},
