@@ -6,7 +6,10 @@
 # road), risk_estimator (--vehicle: the scenario's vehicle), warning_arbiter and the recorder
 # (DIR/recorded, on a KEEP_ALL copy of the reader profiles: keep_all_profiles) are started and
 # awaited RUNNING (health_monitor), then the plant; when the plant has finished the others are
-# stopped by PID with SIGTERM (PIDs in DIR/pids.txt). Writes DIR/trace.csv (trace_merge: the
+# stopped by PID with SIGTERM (PIDs in DIR/pids.txt). A process that ends while the plant rides
+# is reported at once, with its exit code or signal, and ends the run (the trace and summary of
+# what was recorded are still written); shared memory that killed processes leave is removed
+# (lg_clean_shm, launch_scripts/lib/processes.sh). Writes DIR/trace.csv (trace_merge: the
 # batch runner's columns), DIR/summary.txt (printed too) and PNG plots (gnuplot, columns by
 # name), logs in DIR/logs.
 # Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
@@ -23,7 +26,7 @@
 # 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
 scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
@@ -139,23 +142,41 @@ plant_timeout=600
 if [ "$mode" = realtime ] && [ -n "$duration" ]; then
   plant_timeout=$(awk -v d="$duration" 'BEGIN { printf "%d", d + 60 }')
 fi
+# While the plant rides, every other process is watched: one that ends is reported at once
+# (lg_watch), the plant is stopped, and the run still ends with the summary of what was recorded.
 plant_rc=0
-lg_wait plant "$plant_timeout" || plant_rc=$?
-echo "plant: exit $plant_rc ($(grep -Eo '[0-9]+ steps in [^,]*|[0-9.]+ steps/s' "$LG_LOG_DIR/plant.log" | tr '\n' ' '))"
-[ "$plant_rc" -eq 0 ] || { status=1; grep -iE 'error|warn' "$LG_LOG_DIR/plant.log" | tail -n 5 | sed 's/^/    /' >&2; }
+lg_watch plant "$plant_timeout" || plant_rc=$?
+if [ "$plant_rc" -eq 3 ]; then
+  status=1
+  echo "run_scenario: $LG_ENDED ended before the plant finished; stopping the run" >&2
+  tail -n 5 "$LG_LOG_DIR/$LG_ENDED.log" | sed 's/^/    /' >&2
+  plant_rc=0
+  lg_stop plant || plant_rc=$?
+  echo "plant: $(lg_exit_text "$plant_rc") after SIGTERM (${LG_STOP_MS[plant]} ms), the run cut short"
+else
+  echo "plant: $(lg_exit_text "$plant_rc") ($(grep -Eo '[0-9]+ steps in [^,]*|[0-9.]+ steps/s' "$LG_LOG_DIR/plant.log" | tr '\n' ' ' || true))"
+fi
+[ "$plant_rc" -eq 0 ] || { status=1; { grep -iE 'error|warn' "$LG_LOG_DIR/plant.log" || true; } | tail -n 5 | sed 's/^/    /' >&2; }
 
 # Let the last samples reach the recorder, then stop the others, the recorder last.
-sleep 0.5
+lg_pause 0.5
 for node in "${nodes[@]}"; do
   rc=0
   lg_stop "$node" || rc=$?
-  echo "$node: exit $rc after SIGTERM (${LG_STOP_MS[$node]} ms)"
+  if [ -n "${LG_ENDED_RC[$node]:-}" ]; then
+    echo "$node: $(lg_exit_text "$rc") during the run"
+  else
+    echo "$node: $(lg_exit_text "$rc") after SIGTERM (${LG_STOP_MS[$node]} ms)"
+  fi
   if [ "$rc" -ne 0 ]; then
     status=1
     tail -n 5 "$LG_LOG_DIR/$node.log" | sed 's/^/    /' >&2
   fi
 done
 run_ms=$(( $(lg_now_ms) - started_ms ))
+# A process killed (or crashed) leaves its Fast DDS shared-memory files behind.
+lg_clean_shm "$LEANGUARD_DOMAIN"
+[ "$LG_SHM_REMOVED" -eq 0 ] || echo "shared memory: removed $LG_SHM_REMOVED file(s) that ended processes left in /dev/shm"
 
 merge_rc=0
 if [ "$recorder" = 1 ]; then

@@ -5,6 +5,10 @@
 #   lg_stop NAME           SIGTERM, wait up to LG_STOP_TIMEOUT_S (default 2) s, then SIGKILL; returns its exit code
 #   lg_stop_all            stop every process still running, last started first
 #   lg_wait NAME [S]       wait for a process to end by itself (timeout S, default 600); returns its exit code
+#   lg_watch NAME [S]      lg_wait, and meanwhile watch every other process started here: the first
+#                          to end is reported at once on stderr and lg_watch returns 3 (LG_ENDED names it)
+#   lg_exit_text RC        "exit 3", or "killed by SIGKILL (exit 137)"
+#   lg_clean_shm DOMAIN    remove the Fast DDS shared-memory files that killed processes left
 
 LG_LOG_DIR_OWNED=0
 if [ -z "${LG_LOG_DIR:-}" ]; then
@@ -15,6 +19,9 @@ mkdir -p "$LG_LOG_DIR"
 declare -gA LG_PID=()
 declare -ga LG_ORDER=()
 declare -gA LG_STOP_MS=()
+# Processes found ended before lg_stop (by lg_watch, or by lg_stop itself): NAME -> exit code.
+declare -gA LG_ENDED_RC=()
+LG_ENDED=""
 LG_LAST_PID=""
 # Waiting loops use builtins only (kill -0, read -t, EPOCHREALTIME): a fork and exec of sleep or
 # date per poll cost milliseconds of CPU on these VMs, and polling every 20 ms that way was
@@ -39,9 +46,19 @@ lg_now_ms() { lg_now_us; echo $(( LG_NOW_US / 1000 )); }
 
 lg_stop() {
   local name="$1" pid="${LG_PID[$1]:-}" rc=0
-  [ -n "$pid" ] || return 0
+  if [ -z "$pid" ]; then
+    LG_STOP_MS[$name]=0
+    return "${LG_ENDED_RC[$name]:-0}"
+  fi
   lg_now_us
   local start=$LG_NOW_US
+  if ! kill -0 "$pid" 2>/dev/null; then   # ended already: its own exit code, no SIGTERM sent
+    wait "$pid" 2>/dev/null || rc=$?
+    LG_ENDED_RC[$name]=$rc
+    LG_STOP_MS[$name]=0
+    unset "LG_PID[$name]"
+    return $rc
+  fi
   kill -TERM "$pid" 2>/dev/null || true
   local deadline=$(( start + ${LG_STOP_TIMEOUT_S:-2} * 1000000 ))
   while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do lg_pause 0.01; done
@@ -69,6 +86,94 @@ lg_wait() {
   wait "$pid" 2>/dev/null || rc=$?
   unset "LG_PID[$name]"
   return $rc
+}
+
+lg_exit_text() {
+  local rc="$1"
+  if [ "$rc" -gt 128 ] && [ "$rc" -lt 160 ]; then
+    echo "killed by SIG$(kill -l $(( rc - 128 )) 2>/dev/null || echo $(( rc - 128 ))) (exit $rc)"
+  else
+    echo "exit $rc"
+  fi
+}
+
+lg_watch() {
+  local name="$1" timeout_s="${2:-600}" pid="${LG_PID[$1]}" rc=0 other
+  lg_now_us
+  local deadline=$(( LG_NOW_US + timeout_s * 1000000 ))
+  LG_ENDED=""
+  while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do
+    for other in "${!LG_PID[@]}"; do
+      [ "$other" = "$name" ] && continue
+      kill -0 "${LG_PID[$other]}" 2>/dev/null && continue
+      rc=0
+      wait "${LG_PID[$other]}" 2>/dev/null || rc=$?
+      LG_ENDED_RC[$other]=$rc
+      echo "$other (pid ${LG_PID[$other]}) ended during the run: $(lg_exit_text "$rc")" >&2
+      unset "LG_PID[$other]"
+      LG_ENDED="$other"
+      return 3
+    done
+    lg_pause 0.05
+  done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "lg_watch: $name (pid $pid) still running after $timeout_s s" >&2
+    lg_stop "$name" || true
+    return 124
+  fi
+  wait "$pid" 2>/dev/null || rc=$?
+  unset "LG_PID[$name]"
+  return $rc
+}
+
+# Fast DDS shared memory (/dev/shm) after a SIGKILL or a crash: the dead process's segment
+# (fastrtps_<id>, with its lock file fastrtps_<id>_el) is left, and so is every port file
+# (fastrtps_port<N>, sem.fastrtps_port<N>_mutex) it had open, because a port counts its users
+# inside itself and a killed user never signs off. `fastdds shm clean` (Fast DDS's own tool)
+# removes the segments whose lock no live process holds, but leaves such ports. The ports of
+# one domain are 7400 + 250 * DOMAIN ... + 249 (Fast DDS's well-known ports): of those, the ones
+# that no live process maps are removed here. Only DOMAIN's: another run, on a domain of its
+# own, may be opening its ports right now. Sets LG_SHM_REMOVED (files removed).
+lg_clean_shm() {
+  local domain="$1" first last port file mapped report
+  LG_SHM_REMOVED=0
+  first=$(( 7400 + 250 * domain ))
+  last=$(( first + 249 ))
+  if command -v fastdds > /dev/null; then
+    # "N zombie ports cleaned", "N zombie segments cleaned": two files each (and a mutex per port)
+    report="$(fastdds shm clean 2>/dev/null || true)"
+    LG_SHM_REMOVED=$(awk '/zombie segments cleaned/ { n += 2 * $1 } /zombie ports cleaned/ { n += 3 * $1 }
+                          END { print n + 0 }' <<< "$report")
+  fi
+  mapped=" $(cat /proc/[0-9]*/maps 2>/dev/null | grep -o '/dev/shm/fastrtps_port[0-9]*' | sort -u |
+             sed 's|.*port||' | tr '\n' ' ' || true) "
+  for file in /dev/shm/fastrtps_port*; do
+    [ -e "$file" ] || continue
+    port="${file##*fastrtps_port}"
+    port="${port%_el}"
+    case "$port" in ''|*[!0-9]*) continue ;; esac
+    [ "$port" -ge "$first" ] && [ "$port" -le "$last" ] || continue
+    case "$mapped" in *" $port "*) continue ;; esac
+    for file in "/dev/shm/fastrtps_port$port" "/dev/shm/fastrtps_port${port}_el" \
+                "/dev/shm/sem.fastrtps_port${port}_mutex"; do
+      [ -e "$file" ] && rm -f "$file" && LG_SHM_REMOVED=$(( LG_SHM_REMOVED + 1 ))
+    done
+  done
+  return 0
+}
+
+# The Fast DDS shared-memory files of DOMAIN's ports, and the segments that no live process
+# holds, one per line (what lg_clean_shm would remove, and what it leaves).
+lg_shm_files() {
+  local first=$(( 7400 + 250 * $1 )) file port
+  for file in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
+    [ -e "$file" ] || continue
+    port="${file##*fastrtps_port}"
+    port="${port%%_*}"
+    case "$port" in ''|*[!0-9]*) continue ;; esac
+    [ "$port" -ge "$first" ] && [ "$port" -le $(( first + 249 )) ] && echo "$file"
+  done
+  return 0
 }
 
 lg_stop_all() {

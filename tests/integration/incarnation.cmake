@@ -14,3 +14,9 @@ leanguard_script_test(incarnation_recovery ${CMAKE_CURRENT_SOURCE_DIR}/incarnati
 leanguard_script_test(node_restart ${CMAKE_CURRENT_SOURCE_DIR}/node_restart.sh
   TIMEOUT 180 LABELS fault)
 set_tests_properties(node_restart PROPERTIES DISABLED TRUE)
+
+# launch_scripts/run_scenario.sh when road_map, then the plant, is killed mid-run: the death
+# reported at once with its signal, the run stopped, the summary still written, no process and
+# no shared-memory file of its domain left (run_scenario_faults.sh).
+leanguard_script_test(run_scenario_faults ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario_faults.sh
+  TIMEOUT 120 LABELS fault)

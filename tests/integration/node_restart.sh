@@ -8,7 +8,8 @@
 #     nothing comes, within 3 of that deadline from the kill;
 #   - a new process of the node 0.5 s later: an available warning again within 1 s of its
 #     start;
-#   - every other process is still running, and, at the end, each stops on SIGTERM with exit 0.
+#   - every other process is still running, and, at the end, each stops on SIGTERM with exit 0;
+#   - after lg_clean_shm, no Fast DDS shared-memory file of the test's domain is left.
 # The deadlines are the shipped ones: the arbiter's risk_deadline_s (0.1 s,
 # config/nodes/warning_arbiter.yaml) and the warning topic's QoS deadline (0.5 s,
 # config/dds/leanguard_profiles.xml).
@@ -99,4 +100,11 @@ for name in watch warning_arbiter risk_estimator road_map plant; do
   rc=0; lg_stop "$name" || rc=$?
   lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
 done
+# The three killed processes left their shared memory behind; run_scenario.sh's clean-up
+# (lg_clean_shm) must leave none of this domain's.
+lg_clean_shm "$LEANGUARD_DOMAIN"
+echo "    shared memory: $LG_SHM_REMOVED file(s) removed after the kills"
+leftover="$(lg_shm_files "$LEANGUARD_DOMAIN")"
+lg_check "no Fast DDS shared-memory file of domain $LEANGUARD_DOMAIN is left (${leftover:-none})" \
+  test -z "$leftover"
 lg_finish
