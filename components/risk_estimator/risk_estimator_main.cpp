@@ -71,7 +71,7 @@ int run(int argc, char** argv) {
         "vehicle " + node_config->core.vehicle->parameters().name + ", preview " +
         std::to_string(static_cast<long>(node_config->core.preview_length_m)) + " m";
     std::uint64_t write_failures = 0;
-    dds::DropCounter drops(node.counters, "dropping input samples", running_detail);
+    dds::DropCounter drops(node.counters, "dropping input samples");
 
     const auto publish = [&](const std::vector<re::Assessment>& out) {
       for (const re::Assessment& a : out) {

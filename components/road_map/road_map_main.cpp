@@ -62,8 +62,7 @@ int run(int argc, char** argv) {
     const std::string running_detail = "road '" + road->name() + "' (" +
                                        std::to_string(static_cast<long>(road->length_m())) + " m)";
     std::uint64_t write_failures = 0;
-    dds::DropCounter drops(node.counters, "dropping invalid or stale VehicleState samples",
-                           running_detail);
+    dds::DropCounter drops(node.counters, "dropping invalid or stale VehicleState samples");
 
     node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {

@@ -10,13 +10,13 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/common/dds/peer_health.hpp"
 
 namespace leanguard {
 namespace {
@@ -43,33 +43,12 @@ std::vector<Expectation> parse_expectations(const std::string& text) {
   return expected;
 }
 
-const char* state_name(msg::HealthState state) {
-  switch (state) {
-    case msg::HEALTH_STARTING:
-      return "STARTING";
-    case msg::HEALTH_RUNNING:
-      return "RUNNING";
-    case msg::HEALTH_DEGRADED:
-      return "DEGRADED";
-    case msg::HEALTH_STOPPING:
-      return "STOPPING";
-  }
-  return "?";
-}
+using dds::state_name;
 
-// The last sample heard from one health writer (one process).
-struct LastHeard {
-  msg::ComponentHealth health;
-  std::chrono::steady_clock::time_point at;
-};
-
-void print_gone(const LastHeard& last) {
-  const msg::ComponentHealth& h = last.health;
-  const double silent_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - last.at).count();
+void print_gone(const dds::PeerHealth::Gone& gone) {
+  const msg::ComponentHealth& h = gone.last;
   std::printf("%-16s pid %-7u %-9s silent for %.1f s; last state %s\n", h.component_name().c_str(),
-              h.pid(), h.state() == msg::HEALTH_STOPPING ? "ENDED" : "LOST", silent_s,
-              state_name(h.state()));
+              h.pid(), gone.lost ? "LOST" : "ENDED", gone.silent_s, state_name(h.state()));
   std::fflush(stdout);
 }
 
@@ -100,10 +79,8 @@ int run(int argc, char** argv) {
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     auto expected = parse_expectations(expect_text);
-    dds::Reader<msg::ComponentHealth> health(node.participant, &node.counters);
+    dds::PeerHealth peers(node.participant, &node.counters);
     const bool printing = follow || expect_text.empty();
-    std::map<eprosima::fastdds::dds::InstanceHandle_t, LastHeard> heard;  // by writer
-    if (printing) health.watch_writer_liveliness();
     const auto start = std::chrono::steady_clock::now();
     const auto all_running = [&] {
       for (const auto& e : expected) {
@@ -111,12 +88,9 @@ int run(int argc, char** argv) {
       }
       return true;
     };
-    node.loop.on_condition(health.data_condition(), [&] {
-      health.take_each([&](const msg::ComponentHealth& h, const auto& info) {
-        if (printing) {
-          heard[info.publication_handle] = {h, std::chrono::steady_clock::now()};
-          print(h);
-        }
+    node.loop.on_condition(peers.reader().data_condition(), [&] {
+      peers.take([&](const msg::ComponentHealth& h) {
+        if (printing) print(h);
         for (auto& e : expected) {
           if (e.running || e.component != h.component_name() || (e.pid != 0 && e.pid != h.pid()))
             continue;
@@ -129,11 +103,8 @@ int run(int argc, char** argv) {
       if (!expected.empty() && !follow && all_running()) node.loop.request_stop();
     });
     node.loop.on_wake([&] {
-      for (const auto& writer : health.take_gone_writers()) {
-        const auto it = heard.find(writer);
-        if (it == heard.end()) continue;  // never heard from, or already reported
-        print_gone(it->second);
-        heard.erase(it);
+      for (const auto& gone : peers.take_gone()) {
+        if (printing) print_gone(gone);
       }
       if (follow || expected.empty()) return;
       if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {

@@ -20,6 +20,8 @@ NodeConfig read_node_config(config::YamlMap& map) {
   NodeConfig c;
   c.vehicles = tracking::read_vehicle_table_keys(map);
   c.arbiter = arbiter::read_arbiter_node_config(map);
+  if (map.has("supervised_components"))
+    c.supervised_components = map.optional_string_list("supervised_components");
   return c;
 }
 

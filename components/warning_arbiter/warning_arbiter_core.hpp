@@ -51,6 +51,10 @@ struct CoreConfig {
 struct NodeConfig {
   arbiter::ArbiterNodeConfig arbiter;
   tracking::VehicleTableConfig vehicles;
+  // The processes upstream of the warnings, by their health topic component names: one that is
+  // LOST (killed, hung, cut off) with no other process of its name serving makes this node
+  // DEGRADED, naming it, until one of that name is heard again.
+  std::vector<std::string> supervised_components = {"road_map", "risk_estimator"};
 };
 // Reads the node keys from `map` (the common keys are read by the caller); throws
 // config::ConfigError located at the offending key.

@@ -10,6 +10,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/common/dds/peer_health.hpp"
 #include "components/warning_arbiter/latency_log.hpp"
 #include "components/warning_arbiter/warning_arbiter_core.hpp"
 
@@ -88,8 +90,7 @@ int run(int argc, char** argv) {
       if (!warnings.write(p.message)) ++write_failures;
     };
 
-    dds::DropCounter drops(node.counters, "dropping invalid or implausible RiskAssessment samples",
-                           "deciding");
+    dds::DropCounter drops(node.counters, "dropping invalid or implausible RiskAssessment samples");
 
     warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {
@@ -124,17 +125,50 @@ int run(int argc, char** argv) {
     });
 
     // The node's health tells what its warnings tell: DEGRADED while any vehicle's is
-    // UNAVAILABLE (a latch of dropped samples, when one is on, speaks first).
-    bool degraded_by_unavailable = false;
+    // UNAVAILABLE, naming them (one cause of health's; dropped samples and lost peers are
+    // others).
+    const std::string kUnavailableCause = "vehicles unavailable";
     const auto report_unavailable = [&] {
-      if (drops.degraded()) return;
       const std::string unavailable = core.unavailable_summary();
       if (!unavailable.empty()) {
-        node.counters.set_state(health::ProcessState::kDegraded, unavailable);
-        degraded_by_unavailable = true;
-      } else if (degraded_by_unavailable) {
-        node.counters.set_state(health::ProcessState::kRunning, "deciding");
-        degraded_by_unavailable = false;
+        node.counters.set_degraded_cause(kUnavailableCause, unavailable);
+      } else {
+        node.counters.clear_degraded_cause(kUnavailableCause);
+      }
+    };
+
+    // Supervision of the processes upstream, on the health topic's liveliness: a LOST one with
+    // none of its name serving in its place is a cause of DEGRADED until one is heard again.
+    dds::PeerHealth peers(node.participant, &node.counters);
+    const auto supervised = [&](const std::string& component) {
+      const auto& names = node_config.supervised_components;
+      return std::find(names.begin(), names.end(), component) != names.end();
+    };
+    const auto lost_cause = [](const std::string& component) { return "lost " + component; };
+    node.loop.on_condition(peers.reader().data_condition(), [&] {
+      peers.take([&](const msg::ComponentHealth& h) {
+        const std::string component = h.component_name().to_string();
+        if (!supervised(component) || h.state() == msg::HEALTH_STOPPING) return;
+        const std::string cause = lost_cause(component);
+        if (!node.counters.has_degraded_cause(cause)) return;
+        node.counters.clear_degraded_cause(cause);
+        spdlog::info("{} (pid {}) serves again", component, h.pid());
+      });
+    });
+    const auto supervise_peers = [&] {
+      for (const dds::PeerHealth::Gone& gone : peers.take_gone()) {
+        const msg::ComponentHealth& h = gone.last;
+        const std::string component = h.component_name().to_string();
+        if (!gone.lost || !supervised(component)) continue;
+        if (peers.serving(component, h.pid())) {
+          spdlog::info("{} (pid {}) LOST after {:.1f} s of silence; another serves in its place",
+                       component, h.pid(), gone.silent_s);
+          continue;
+        }
+        const std::string text = fmt::format("{} (pid {}) LOST: silent for {:.1f} s", component,
+                                             h.pid(), gone.silent_s);
+        spdlog::warn("{}", text);
+        node.counters.set_degraded_cause(lost_cause(component), text);
       }
     };
     std::vector<warning_arbiter::Publication> periodic;
@@ -144,6 +178,7 @@ int run(int argc, char** argv) {
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
       drops.tick();
       report_unavailable();
+      supervise_peers();
     });
 
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))

@@ -12,6 +12,11 @@ heartbeat_period_s: 0.1
 # CLOCK_MONOTONIC; lockstep mode: on simulation time.
 risk_deadline_s: 0.1
 state_deadline_s: 0.2
+# Process supervision (docs/arbiter.md): the health topic's components upstream of the warnings.
+# One of them LOST (its health writer's liveliness gone without a STOPPING word: killed, hung,
+# cut off) with no other process of its name serving makes this node DEGRADED, naming it, until
+# one of that name is heard again. The plant stands for the vehicle's VehicleState source.
+supervised_components: [plant, road_map, risk_estimator]
 # The vehicle table (docs/system.md, "Vehicle tables"), here at its defaults: at most
 # max_vehicles followed, [1, 1024] (the QoS profiles' max_instances); a newcomer to a full table
 # takes the least recently used vehicle's place (that one is told UNAVAILABLE). A vehicle

@@ -9,6 +9,8 @@
 #   - a new process of the node 0.5 s later: an available warning again within 1 s of its
 #     start;
 #   - every other process is still running, and, at the end, each stops on SIGTERM with exit 0;
+#   - road_map killed once more and not restarted: the arbiter's health (health_monitor
+#     --follow) turns DEGRADED, naming it LOST, within 4.5 s;
 #   - after lg_clean_shm, no Fast DDS shared-memory file of the test's domain is left.
 # The deadlines are the shipped ones: the arbiter's risk_deadline_s (0.1 s,
 # config/nodes/warning_arbiter.yaml) and the warning topic's QoS deadline (0.5 s,
@@ -48,6 +50,7 @@ start_node() {  # start_node NODE NAME
 }
 lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
 lg_start watch "$LG_BIN/warning_watch" "${common[@]}" --vehicle 1
+lg_start follower "$LG_BIN/health_monitor" --follow --log-level warn
 lg_await_running "$LG_EXPECT"
 # VehicleState readers: road_map, risk_estimator and the display.
 lg_start plant "$LG_BIN/plant" "${common[@]}" --scenario "$scenario" --state-readers 3
@@ -90,13 +93,32 @@ for node in road_map risk_estimator warning_arbiter; do
     test -n "$lost_ns" -a "${lost_ms/none/99999}" -le $((3 * deadline_ms))
   lg_check "$node: warnings available again within 1 s of the restart ($back_ms ms)" \
     test -n "$back_ns" -a "${back_ms/none/99999}" -le 1000
-  for other in road_map risk_estimator warning_arbiter plant watch; do
+  for other in road_map risk_estimator warning_arbiter plant watch follower; do
     [ "$other" = "$node" ] && continue
     lg_check "$node: $other still running" lg_running "$other"
   done
 done
 
-for name in watch warning_arbiter risk_estimator road_map plant; do
+# The arbiter's supervision: road_map killed once more, not restarted this time. Its health
+# writer's liveliness runs out (2 s, or the participant's lease, 3 s), and the arbiter's own
+# health turns DEGRADED naming it, within 4.5 s of the kill (1.5 s of slack for a loaded
+# machine); earlier, each restart came before the lease, so a new road_map was serving.
+arbiter_pid="${LG_PID[warning_arbiter]}"
+lost_pid="${LG_PID[road_map]}"
+kill -KILL "$lost_pid"
+wait "$lost_pid" 2> /dev/null
+unset "LG_PID[road_map]"
+lg_now_us
+kill_us=$LG_NOW_US
+named=0
+wait_for_line "^warning_arbiter +pid $arbiter_pid +DEGRADED .*road_map \\(pid $lost_pid\\) LOST" \
+  "$LG_LOG_DIR/follower.log" 5 && named=1
+lg_now_us
+named_ms=$(( (LG_NOW_US - kill_us) / 1000 ))
+lg_check "warning_arbiter's health names road_map@$lost_pid LOST within 4.5 s of its kill ($named_ms ms)" \
+  test "$named" = 1 -a "$named_ms" -le 4500
+
+for name in follower watch warning_arbiter risk_estimator plant; do
   rc=0; lg_stop "$name" || rc=$?
   lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
 done

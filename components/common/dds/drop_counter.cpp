@@ -5,6 +5,9 @@
 #include <utility>
 
 namespace leanguard::dds {
+namespace {
+const std::string kCauseKey = "dropped input samples";
+}  // namespace
 
 DropCounter::DropCounter(health::HealthCounters& counters, Options options)
     : counters_(counters), options_(std::move(options)) {
@@ -13,12 +16,10 @@ DropCounter::DropCounter(health::HealthCounters& counters, Options options)
   }
 }
 
-DropCounter::DropCounter(health::HealthCounters& counters, std::string degraded_detail,
-                         std::string running_detail)
+DropCounter::DropCounter(health::HealthCounters& counters, std::string degraded_detail)
     : DropCounter(counters, [&] {
         Options o;
         o.degraded_detail = std::move(degraded_detail);
-        o.running_detail = std::move(running_detail);
         return o;
       }()) {}
 
@@ -38,7 +39,7 @@ bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& descr
   last_drop_ = now;
   if (!degraded_ && !options_.degraded_detail.empty()) {
     degraded_ = true;
-    counters_.set_state(health::ProcessState::kDegraded, options_.degraded_detail);
+    counters_.set_degraded_cause(kCauseKey, options_.degraded_detail);
   }
   // The first drops one line each; then a line once the interval has passed since the last.
   const bool log = total_ - n < options_.logged_each || now - last_log_ >= options_.log_interval;
@@ -58,7 +59,7 @@ bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& descr
 void DropCounter::tick() {
   if (degraded_ && options_.clock() - last_drop_ > options_.hold) {
     degraded_ = false;
-    counters_.set_state(health::ProcessState::kRunning, options_.running_detail);
+    counters_.clear_degraded_cause(kCauseKey);
   }
 }
 

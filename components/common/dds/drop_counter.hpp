@@ -2,8 +2,9 @@
 // Dropped input samples, one account for every node (docs/system.md, "Bad input"): each drop
 // counts in health's samples_dropped; the first few are logged one line each, later ones at
 // most one line per log interval (naming how many went unlogged since the line before), so a
-// flood of bad samples cannot flood the log; and, when the node asks for it, the node reports
-// DEGRADED from a drop until `hold` passes without one, then RUNNING again.
+// flood of bad samples cannot flood the log; and, when the node asks for it, a DEGRADED cause of
+// the node's health (HealthCounters::set_degraded_cause) from a drop until `hold` passes
+// without one.
 //
 // The clock is injected (steady_clock by default) so that the latch and the throttling are
 // testable; the log line goes to spdlog's warn unless a sink is given.
@@ -24,7 +25,6 @@ class DropCounter {
   struct Options {
     // Empty: no DEGRADED latch (the drops are counted and logged only).
     std::string degraded_detail;
-    std::string running_detail;  // the RUNNING detail once the hold has passed
     std::chrono::nanoseconds hold = std::chrono::seconds(2);
     std::uint64_t logged_each = 10;  // drops logged one line each
     std::chrono::nanoseconds log_interval = std::chrono::seconds(1);
@@ -33,9 +33,8 @@ class DropCounter {
   };
 
   DropCounter(health::HealthCounters& counters, Options options);
-  // Latched: DEGRADED with `degraded_detail` from a drop, RUNNING with `running_detail` after.
-  DropCounter(health::HealthCounters& counters, std::string degraded_detail,
-              std::string running_detail);
+  // Latched: the cause `degraded_detail` from a drop until the hold has passed.
+  DropCounter(health::HealthCounters& counters, std::string degraded_detail);
   // Counted and logged only.
   explicit DropCounter(health::HealthCounters& counters) : DropCounter(counters, Options{}) {}
 
@@ -45,7 +44,7 @@ class DropCounter {
   // For a node whose core counts its own drops: the core's total so far; the difference since
   // the last call counts as that many drops (described once). Returns whether it was logged.
   bool count_total(std::uint64_t total, const std::function<std::string()>& describe);
-  // The node's periodic work: RUNNING again once `hold` passed since the last drop.
+  // The node's periodic work: the cause clears once `hold` passed since the last drop.
   void tick();
 
   std::uint64_t total() const { return total_; }

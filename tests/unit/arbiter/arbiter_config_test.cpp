@@ -125,6 +125,7 @@ TEST(ArbiterConfig, ShippedNodeConfigLoadsTheThresholds) {
   auto map = config::YamlMap::load_file(kSource + "/config/nodes/warning_arbiter.yaml");
   (void)config::read_common_node_keys(map);  // the common keys, read by run_node
   const ArbiterNodeConfig c = read_arbiter_node_config(map);
+  (void)map.optional_string_list("supervised_components");  // the node's own (warning_arbiter)
   map.finish();
   EXPECT_EQ(c.thresholds_file, kSource + "/config/risk.yaml");
   EXPECT_EQ(c.heartbeat_period_s, 0.1);

@@ -23,7 +23,6 @@ struct Rig {
   DropCounter::Options options(std::string degraded_detail = "dropping bad samples") {
     DropCounter::Options o;
     o.degraded_detail = std::move(degraded_detail);
-    o.running_detail = "serving";
     o.clock = [this] { return now; };
     o.log = [this](const std::string& line) { lines.push_back(line); };
     return o;
@@ -106,8 +105,9 @@ TEST(DropCounter, WithoutALatchTheStateNeverChanges) {
 TEST(DropCounter, ACoreTotalCountsItsIncrease) {
   Rig rig;
   DropCounter drops(rig.counters, rig.options());
+  rig.counters.set_state(health::ProcessState::kRunning, "serving");
   EXPECT_FALSE(drops.count_total(0, [] { return std::string("none"); }));  // nothing new
-  EXPECT_EQ(rig.counters.state(), health::ProcessState::kStarting);
+  EXPECT_EQ(rig.counters.state(), health::ProcessState::kRunning);
   EXPECT_TRUE(drops.count_total(3, [] { return std::string("input samples"); }));
   EXPECT_EQ(drops.total(), 3u);
   EXPECT_EQ(rig.counters.samples_dropped.load(), 3u);
