@@ -43,7 +43,7 @@ done <<'EOF_TABLE'
 plant           | vehicle_state plant_truth health | warning rider_command
 road_map        | road_position road_horizon health | vehicle_state
 risk_estimator  | risk health | vehicle_state road_position road_horizon
-warning_arbiter | warning health | risk
+warning_arbiter | warning health | risk health
 recorder        | health | ALL
 leanguard_echo  | health | ALL
 health_monitor  | health | health

@@ -1,8 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   LeanGuard DDS profiles (Fast DDS 2.9 XML). Chosen by name, never hard-coded:
-    participant profiles: localhost (default: shared memory only), localhost_udp, lan,
-                          discovery_client, discovery_server
+    participant profiles: localhost (default: UDP on 127.0.0.1 only), localhost_shm (shared
+                          memory only), localhost_udp (both), lan, discovery_client,
+                          discovery_server
     endpoint profiles:    <topic>.<mode> for the per-sample topics (mode = realtime | lockstep),
                           <topic> for the others. Data writer and data reader profiles share names.
   A node refuses to start when its participant profile would fall back to Fast DDS's built-in
@@ -49,13 +50,67 @@
         <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
-    <!-- Default: one host, shared memory only, for discovery and data alike: the process opens
-         no IP socket, so no packet can leave 127.0.0.1 (there is none at all) and there is no
-         multicast anywhere. Every Fast DDS process of the host finds every other one.
-         Why not shared memory plus UDP on 127.0.0.1 (localhost_udp below): with both transports
-         Fast DDS 2.9.1 sends every user sample to a same-host peer twice, once over each, and
-         the receiver parses and drops the second copy; measured in docs/latency.md. -->
+    <!-- Default: one host, UDP on 127.0.0.1 only, for discovery and data alike: every socket
+         is bound to 127.0.0.1, discovery goes to the initial peers on 127.0.0.1 (unicast: no
+         multicast anywhere), so no packet can leave the host. Chosen over shared memory
+         (localhost_shm) because a node killed and restarted is served again within 1 s, every
+         time (tests/integration/node_restart.sh): on shared memory a killed process blocks
+         discovery of the ones started after it (measured in localhost_shm's comment). The
+         decision latency of the four processes is about the same on both (docs/latency.md).
+         Also the profile another vendor's process on this host (Cyclone DDS) can talk to. -->
     <participant profile_name="localhost" is_default_profile="true">
+      <rtps>
+        <name>leanguard</name>
+        <userTransports>
+          <transport_id>udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+            <initialAnnouncements>
+              <count>5</count>
+              <period>
+                <sec>0</sec>
+                <nanosec>100000000</nanosec>
+              </period>
+            </initialAnnouncements>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- One host, shared memory only, for discovery and data alike: the process opens no IP
+         socket at all, and there is no multicast anywhere. The lowest transport latency (bare
+         Fast DDS hops, docs/latency.md), but not the default: a process killed with SIGKILL
+         (or crashed) stays a listener of the domain's shared discovery port, and until Fast
+         DDS notices, processes started after it are found late or not at all. Measured with a
+         display restarted every 1.9 s after a kill -9, 12 times in a row: its first warning
+         came 0.24 s after its start at first and 1.37 s by the tenth; with a 1 s participant
+         lease, never from the third on (UDP, the default below: 0.06-0.60 s, every time).
+         Why not shared memory plus UDP (localhost_udp below): with both transports Fast DDS
+         2.9.1 sends every user sample to a same-host peer twice, once over each, and the
+         receiver parses and drops the second copy; measured in docs/latency.md. -->
+    <participant profile_name="localhost_shm">
       <rtps>
         <name>leanguard</name>
         <userTransports>

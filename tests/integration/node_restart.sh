@@ -10,8 +10,7 @@
 #     start;
 #   - every other process is still running, and, at the end, each stops on SIGTERM with exit 0;
 #   - road_map killed once more and not restarted: the arbiter's health (health_monitor
-#     --follow) turns DEGRADED, naming it LOST, within 4.5 s;
-#   - after lg_clean_shm, no Fast DDS shared-memory file of the test's domain is left.
+#     --follow) turns DEGRADED, naming it LOST, within 4.5 s.
 # The deadlines are the shipped ones: the arbiter's risk_deadline_s (0.1 s,
 # config/nodes/warning_arbiter.yaml) and the warning topic's QoS deadline (0.5 s,
 # config/dds/leanguard_profiles.xml).
@@ -122,11 +121,4 @@ for name in follower watch warning_arbiter risk_estimator plant; do
   rc=0; lg_stop "$name" || rc=$?
   lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
 done
-# The three killed processes left their shared memory behind; run_scenario.sh's clean-up
-# (lg_clean_shm) must leave none of this domain's.
-lg_clean_shm "$LEANGUARD_DOMAIN"
-echo "    shared memory: $LG_SHM_REMOVED file(s) removed after the kills"
-leftover="$(lg_shm_files "$LEANGUARD_DOMAIN")"
-lg_check "no Fast DDS shared-memory file of domain $LEANGUARD_DOMAIN is left (${leftover:-none})" \
-  test -z "$leftover"
 lg_finish

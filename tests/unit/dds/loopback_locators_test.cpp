@@ -1,8 +1,9 @@
 // What a participant on a localhost profile actually announces to its peers, read through Fast
 // DDS's discovery API from a second participant: on the default profile every locator
-// (discovery and user data, participant and endpoints) is shared memory; on localhost_udp every
-// unicast locator is 127.0.0.1 or shared memory; neither has an IP multicast locator. This is
-// what other processes would be told to send to, so it is the contract.
+// (discovery and user data, participant and endpoints) is UDP on 127.0.0.1; on localhost_shm
+// every one is shared memory; on localhost_udp every unicast locator is 127.0.0.1 or shared
+// memory; none has an IP multicast locator. This is what other processes would be told to send
+// to, so it is the contract.
 #include <gtest/gtest.h>
 
 #include <fastrtps/utils/IPLocator.h>
@@ -82,8 +83,20 @@ Announced announced_on(const std::string& profile) {
   return recorder.announced;
 }
 
-TEST(LoopbackLocators, DefaultProfileAnnouncesOnlySharedMemory) {
+TEST(LoopbackLocators, DefaultProfileAnnouncesOnlyLoopbackUdp) {
   const Announced announced = announced_on("localhost");
+  ASSERT_FALSE(announced.unicast.empty());
+  for (const auto& locator : announced.unicast) {
+    ASSERT_EQ(locator.kind, LOCATOR_KIND_UDPv4) << IPLocator::ip_to_string(locator);
+    EXPECT_EQ(IPLocator::toIPv4string(locator), "127.0.0.1");
+  }
+  for (const auto& locator : announced.multicast) {
+    ADD_FAILURE() << "multicast locator announced: " << IPLocator::ip_to_string(locator);
+  }
+}
+
+TEST(LoopbackLocators, SharedMemoryProfileAnnouncesOnlySharedMemory) {
+  const Announced announced = announced_on("localhost_shm");
   ASSERT_FALSE(announced.unicast.empty());
   for (const auto& locator : announced.unicast)
     EXPECT_EQ(locator.kind, LOCATOR_KIND_SHM) << IPLocator::ip_to_string(locator);

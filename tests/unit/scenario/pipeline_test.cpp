@@ -212,6 +212,7 @@ TEST(Pipeline, WarningCellsAreTheArbiterOnTheAssessmentSequence) {
   config::YamlMap map = config::YamlMap::load_file(shipped().arbiter_config);
   (void)config::read_common_node_keys(map);
   const arbiter::ArbiterNodeConfig node_config = arbiter::read_arbiter_node_config(map);
+  (void)map.optional_string_list("supervised_components");  // the node's own (no decision)
   map.finish();
   arbiter::Arbiter arb(node_config.arbiter);
   int advised = 0;
