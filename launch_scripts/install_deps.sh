@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools libssl-dev   # Fast DDS 2.9 + codegen + CLI
   default-jre-headless                                                 # fastddsgen runs on Java
+  cyclonedds-dev cyclonedds-tools                                      # 2nd DDS vendor (interop test; idlc)
   libeigen3-dev libyaml-cpp-dev libsundials-dev libtinyxml2-dev        # maths, config, ODEs, XML
   libcli11-dev libspdlog-dev libfmt-dev                                # flags, logging
   googletest libgtest-dev                                              # tests
