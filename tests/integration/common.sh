@@ -47,10 +47,12 @@ lg_start_nodes() {
   lg_start warning_arbiter "$LG_BIN/warning_arbiter" "$@"
   LG_EXPECT="$LG_EXPECT,warning_arbiter@$LG_LAST_PID"
 }
-# lg_await_running EXPECT: health_monitor --expect EXPECT (name@pid,...) within 30 s, or the
-# test fails and ends here.
+# lg_await_running EXPECT [ARGS...]: health_monitor --expect EXPECT (name@pid,...) within 30 s,
+# or the test fails and ends here. ARGS go to health_monitor (a --dds-profile the nodes share).
 lg_await_running() {
-  if ! "$LG_BIN/health_monitor" --expect "$1" --timeout 30 --log-level warn \
+  local expect="$1"
+  shift
+  if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn "$@" \
       > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
     lg_fail "the nodes became RUNNING within 30 s"
     lg_finish
