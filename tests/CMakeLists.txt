@@ -7,6 +7,8 @@ foreach(dir ${unit_dirs})
   endif()
 endforeach()
 add_subdirectory(integration)
+# tests/interop: LeanGuard's bus with a second DDS vendor (docs/interop.md).
+add_subdirectory(interop/cyclone)
 
 # What `ctest -L unit` runs, and nothing else: the sanitizer build (launch_scripts/sanitize.sh)
 # builds only this. road_tool and road_map_node serve the road's bad-input test.
