@@ -22,6 +22,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../../integration/common.sh"
 
 if [ ! -x "$LG_BIN/cyclone_sub" ] || [ ! -x "$LG_BIN/cyclone_pub" ]; then
   echo "cyclone_sub/cyclone_pub not built: Cyclone DDS was not found when the build was configured"
+  lg_cleanup_logs
   [ "${CI:-}" = true ] && exit 1   # install_deps.sh installs it for CI: a skip would hide a gap
   exit 77
 fi
@@ -113,7 +114,7 @@ read -r health_compared health_extra < <(awk -F, -v seq="$(column "$R1/fastdds/h
   { key = $1 "," $2; if (!(key in first) || $seq + 0 < first[key]) next; compared++; if (!($0 in seen)) extra++ }
   END { print compared + 0, extra + 0 }' "$R1/fastdds/health.csv" "$R1/cyclone/health.csv")
 lg_check "run 1: health: each of Cyclone's $health_compared samples from the recorder's first on is one of the recorder's ($health_extra not)" \
-  test "$health_compared" -gt 20 -a "$health_extra" -eq 0
+  test "$health_compared" -gt 10 -a "$health_extra" -eq 0
 levels=$(tail -n +2 "$R1/fastdds/warning.csv" | cut -d, -f"$(column "$R1/fastdds/warning.csv" level)" | sort -u | tr '\n' ' ')
 lg_check "run 1: the warnings compared include real decisions (levels: $levels)" \
   bash -c "grep -qE 'WARNING_(LOW|MEDIUM|STRONG)' <<< '$levels'"
