@@ -91,7 +91,8 @@ plant_rc=0
 lg_wait plant 120 || plant_rc=$?
 lg_check "run 1: plant ends by itself with exit 0 (got $plant_rc)" test "$plant_rc" -eq 0
 sleep 0.5   # the last samples reach every reader
-stop_all_of cyclone_rider cyclone_sub warning_arbiter risk_estimator road_map recorder
+# The nodes first, while both readers still listen: the arbiter sends heartbeats until it stops.
+stop_all_of warning_arbiter risk_estimator road_map cyclone_rider cyclone_sub recorder
 for log in plant road_map risk_estimator warning_arbiter recorder; do
   mv "$LG_LOG_DIR/$log.log" "$LG_LOG_DIR/run1_$log.log"
 done
