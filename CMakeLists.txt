@@ -39,7 +39,25 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# Where nodes find config/ when no path is given: the source tree's config folder.
+# The shipped configs (config/) are installed as share/leanguard, and a binary finds them from
+# its own folder (components/common/config/config_dir.hpp): LEANGUARD_CONFIG_DIR_FROM_BIN is that
+# folder relative to bin/, "../share/leanguard" by default. The build tree gets the same layout
+# through a link <build>/share/leanguard -> config/, which is how (and the only way) a binary
+# running from a build reads the source tree.
+include(GNUInstallDirs)
+set(LEANGUARD_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/leanguard)
+file(RELATIVE_PATH LEANGUARD_CONFIG_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/leanguard)
+cmake_path(APPEND CMAKE_RUNTIME_OUTPUT_DIRECTORY ${LEANGUARD_CONFIG_DIR_FROM_BIN}
+           OUTPUT_VARIABLE build_config_link)
+cmake_path(NORMAL_PATH build_config_link)
+if(NOT IS_SYMLINK ${build_config_link})
+  get_filename_component(parent ${build_config_link} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/config ${build_config_link} SYMBOLIC)
+endif()
+# The tests name the source tree's configs explicitly (LEANGUARD_CONFIG_DIR in their
+# environment, cmake/LeanGuardTargets.cmake).
 set(LEANGUARD_CONFIG_DIR ${CMAKE_SOURCE_DIR}/config)
 
 add_subdirectory(idl)

@@ -1,8 +1,12 @@
 # leanguard_config: schema-checked YAML reading and located errors (no DDS).
 leanguard_library(leanguard_config
   SOURCES config/config_error.cpp config/config_file.cpp config/yaml_reader.cpp
-          config/node_config.cpp
+          config/node_config.cpp config/config_dir.cpp
   PUBLIC_DEPS yaml-cpp)
+# The shipped configs relative to the executable's folder (top CMakeLists.txt): the same for an
+# installed binary and one in the build tree, so no absolute path is compiled in.
+target_compile_definitions(leanguard_config PRIVATE
+  LEANGUARD_CONFIG_DIR_FROM_BIN="${LEANGUARD_CONFIG_DIR_FROM_BIN}")
 
 # leanguard_health: what a process counts about itself (no DDS).
 leanguard_library(leanguard_health

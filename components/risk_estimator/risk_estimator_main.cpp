@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "components/common/config/config_dir.hpp"
 #include "components/common/dds/clock.hpp"
 #include "components/common/dds/drop_counter.hpp"
 #include "components/common/dds/endpoints.hpp"
@@ -33,7 +34,7 @@ using re::to_message;
 using re::to_sample;
 
 int run(int argc, char** argv) {
-  const std::string default_vehicle = dds::config_dir() + "/vehicles/sport_tourer.yaml";
+  const std::string default_vehicle = config::config_dir() + "/vehicles/sport_tourer.yaml";
   std::optional<re::RiskEstimatorNodeConfig> node_config;
   std::string vehicle_override;
 

@@ -6,8 +6,6 @@ leanguard_library(leanguard_batch
   SOURCES batch_run.cpp pipeline.cpp
   PUBLIC_DEPS leanguard_scenario leanguard_plant leanguard_road_map leanguard_risk_estimator
     leanguard_arbiter leanguard_warning_arbiter leanguard_wire leanguard_idl)
-target_compile_definitions(leanguard_batch PRIVATE
-  LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")
 leanguard_executable(batch_runner
   SOURCES batch_runner_main.cpp
   DEPS leanguard_batch CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include <exception>
 #include <iostream>
 
+#include "components/common/config/config_dir.hpp"
 #include "components/common/config/config_error.hpp"
 #include "harness/batch/batch_run.hpp"
 #include "harness/batch/pipeline.hpp"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   bool rk4 = false;
   bool open_loop = false;
   leanguard::scenario::PipelineConfig pipeline =
-      leanguard::scenario::default_pipeline_config(leanguard::scenario::default_config_dir());
+      leanguard::scenario::default_pipeline_config(leanguard::config::config_dir());
   app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required();
   app.add_option("--out", out_dir, "output directory for trace.csv")->required();
   app.add_flag("--rk4", rk4, "fixed-step RK4 baseline instead of CVODE (no events)");

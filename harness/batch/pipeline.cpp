@@ -41,11 +41,6 @@ auto read_node_file(const std::string& file, Read&& read) {
 
 }  // namespace
 
-std::string default_config_dir() {
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) return dir;
-  return LEANGUARD_SOURCE_CONFIG_DIR;
-}
-
 PipelineConfig default_pipeline_config(const std::string& config_dir) {
   PipelineConfig c;
   c.road_map_config = config_dir + "/nodes/road_map.yaml";

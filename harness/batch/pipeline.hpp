@@ -37,10 +37,8 @@ struct PipelineConfig {
   bool feed_warnings = true;
 };
 
-// The shipped node configs under `config_dir` (config/).
+// The shipped node configs under `config_dir` (config::config_dir(), as the nodes find theirs).
 PipelineConfig default_pipeline_config(const std::string& config_dir);
-// LEANGUARD_CONFIG_DIR when set, else the source tree's config/ (as the nodes find theirs).
-std::string default_config_dir();
 
 struct PipelineResult {
   RunResult run;  // the plant's rows, as run_scenario gives them

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "components/common/config/config_dir.hpp"
 #include "components/common/dds/node.hpp"
 #include "harness/plant/plant_config.hpp"
 #include "harness/plant/plant_node_io.hpp"
@@ -68,7 +69,7 @@ int run(int argc, char** argv) {
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     if (!config) {  // --config "" : no node config file
-      config = plant::default_plant_config(flags, dds::config_dir());
+      config = plant::default_plant_config(flags, config::config_dir());
       sc = plant::load_configured_scenario(*config);
     }
     const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/config_dir.hpp"
 #include "components/common/config/config_error.hpp"
 #include "harness/batch/pipeline.hpp"
 #include "harness/score/metrics.hpp"
@@ -98,7 +99,7 @@ score::RunMetrics run_one(const score::RideSpec& spec, const fs::path& ride_dir,
 
 int main(int argc, char** argv) {
   CLI::App app{"LeanGuard effectiveness score: generated rides, open and closed loop"};
-  const std::string config_dir = scenario::default_config_dir();
+  const std::string config_dir = config::config_dir();
   std::string suite_path = config_dir + "/score/full.yaml";
   std::string out_dir = "out/score";
   std::string floors_path;

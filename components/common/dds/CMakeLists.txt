@@ -6,5 +6,3 @@ leanguard_library(leanguard_dds
           health_publisher.cpp node_command_line.cpp node.cpp drop_counter.cpp security.cpp
   PUBLIC_DEPS leanguard_idl leanguard_health leanguard_config CLI11::CLI11 spdlog::spdlog fastrtps
   PRIVATE_DEPS tinyxml2::tinyxml2)
-target_compile_definitions(leanguard_dds PRIVATE
-  LEANGUARD_SOURCE_CONFIG_DIR="${LEANGUARD_CONFIG_DIR}")

@@ -8,20 +8,13 @@
 #include <filesystem>
 #include <iostream>
 
-#ifndef LEANGUARD_SOURCE_CONFIG_DIR
-#error "LEANGUARD_SOURCE_CONFIG_DIR must be defined by the build"
-#endif
+#include "components/common/config/config_dir.hpp"
 
 namespace leanguard::dds {
 
-std::string config_dir() {
-  if (const char* dir = std::getenv("LEANGUARD_CONFIG_DIR"); dir && *dir) return dir;
-  return LEANGUARD_SOURCE_CONFIG_DIR;
-}
-
 std::string default_profiles_file() {
   if (const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); file && *file) return file;
-  return config_dir() + "/dds/leanguard_profiles.xml";
+  return config::config_dir() + "/dds/leanguard_profiles.xml";
 }
 
 NodeCommandLine::NodeCommandLine(std::string program, std::string description,
@@ -42,13 +35,13 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
                      ->check(CLI::ExistingFile);
   if (!default_config.empty()) {
     // The shipped node config applies without --config: read and checked like a given one.
-    options_.config_file = config_dir() + "/" + default_config;
+    options_.config_file = config::config_dir() + "/" + default_config;
     config->capture_default_str();
   }
   options_.dds_profiles_file = default_profiles_file();
   app_.add_option("--dds-profiles", options_.dds_profiles_file,
-                  "Fast DDS XML profiles file (default: FASTRTPS_DEFAULT_PROFILES_FILE or "
-                  "config/dds/leanguard_profiles.xml)")
+                  "Fast DDS XML profiles file (default: FASTRTPS_DEFAULT_PROFILES_FILE, else "
+                  "dds/leanguard_profiles.xml of the shipped configs)")
       ->capture_default_str();
   app_.add_option(
           "--dds-profile", options_.dds_profile,

@@ -32,18 +32,13 @@ struct NodeOptions {
   }
 };
 
-// LeanGuard's config/ folder: $LEANGUARD_CONFIG_DIR (an installed deployment), else the
-// config/ folder of the source tree this binary was built from.
-std::string config_dir();
-
 // Where the profiles file is looked for when --dds-profiles is not given:
-// FASTRTPS_DEFAULT_PROFILES_FILE, then $LEANGUARD_CONFIG_DIR/dds/leanguard_profiles.xml, then
-// the config/ folder of the source tree this binary was built from.
+// FASTRTPS_DEFAULT_PROFILES_FILE, else dds/leanguard_profiles.xml in config::config_dir().
 std::string default_profiles_file();
 
 class NodeCommandLine {
  public:
-  // default_config: a node config file relative to config_dir() that --config defaults to
+  // default_config: a node config file relative to config::config_dir() that --config defaults to
   // (empty: no default, the node runs on built-in defaults without --config).
   NodeCommandLine(std::string program, std::string description, std::string default_config = "");
 
