@@ -64,6 +64,7 @@ add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(sim)
 add_subdirectory(harness)
+include(LeanGuardInstall)
 
 if(LEANGUARD_BUILD_TESTS)
   enable_testing()

@@ -36,7 +36,10 @@ function(leanguard_expose target scope)
       file(CREATE_LINK ${dir} ${root}/${rel} SYMBOLIC)
     endif()
   endforeach()
-  target_include_directories(${target} ${scope} ${root})
+  # The links exist in the build tree only; an installed library's headers are under
+  # include/ at the same repo-relative paths (leanguard_install_library).
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>)
+  set_property(TARGET ${target} PROPERTY LEANGUARD_SOURCE_DIRS ${dirs})
 endfunction()
 
 # A library of the project: C++20, warnings, its own source folder(s) as its include root.
@@ -55,6 +58,25 @@ function(leanguard_header_library name)
   add_library(${name} INTERFACE)
   leanguard_expose(${name} INTERFACE)
   target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+endfunction()
+
+# Installs a library for find_package(LeanGuard) (cmake/LeanGuardInstall.cmake): the archive
+# into lib/, exported as LeanGuard::<export_name>, and the headers of its source folders under
+# include/ at their repo-relative paths, so that a consumer's
+# #include "components/road/road.hpp" reads as it does inside the project.
+function(leanguard_install_library target export_name)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  install(TARGETS ${target} EXPORT LeanGuardTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  get_target_property(dirs ${target} LEANGUARD_SOURCE_DIRS)
+  foreach(dir ${dirs})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
+    file(GLOB_RECURSE headers RELATIVE ${dir} ${dir}/*.hpp ${dir}/*.h)
+    foreach(header ${headers})
+      get_filename_component(sub ${header} DIRECTORY)
+      install(FILES ${dir}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${rel}/${sub})
+    endforeach()
+  endforeach()
 endfunction()
 
 function(leanguard_executable name)

@@ -23,6 +23,9 @@ add_custom_command(
 add_library(leanguard_idl STATIC ${gen_sources})
 # Generated code is not ours to fix: no project warnings; its headers are system headers so
 # that our -Werror does not trip over them either.
-target_include_directories(leanguard_idl SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/gen)
+target_include_directories(leanguard_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/gen>)
 target_link_libraries(leanguard_idl PUBLIC fastcdr fastrtps)
 set_target_properties(leanguard_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed as LeanGuard::idl (cmake/LeanGuardInstall.cmake): the generated headers keep their
+# leanguard_idl/ folder under include/.
+set(LEANGUARD_IDL_HEADERS ${gen_headers} PARENT_SCOPE)
