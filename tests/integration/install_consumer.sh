@@ -7,7 +7,7 @@
 #     find_package(LeanGuard) against that prefix only, builds, and its checks against the
 #     shipped files' own numbers pass (road curvature 1/R, safe speed sqrt(mu g R), ...);
 #  3. an installed node finds its configs from the prefix: --help shows the prefix's
-#     share/leanguard and no source path; LEANGUARD_CONFIG_DIR, when set, comes first; started
+#     share/leanguard, and no installed program's --help names the source tree; LEANGUARD_CONFIG_DIR, when set, comes first; started
 #     with LEANGUARD_CONFIG_DIR unset, road_map reads its shipped config and profiles from the
 #     prefix and joins the domain;
 #  4. `cpack -G DEB` makes one .deb whose contents hold bin/, share/leanguard and the package
@@ -75,6 +75,12 @@ lg_check "road_map --help: the default --config is the prefix's share/leanguard"
 lg_check "road_map --help: the default profiles are the prefix's share/leanguard" \
   grep -qF "$share/dds/leanguard_profiles.xml" <<< "$help"
 lg_check "road_map --help: no source-tree path" bash -c '! grep -qF "$1" <<< "$2"' _ "$repo" "$help"
+# Every installed program: --help works from the prefix and names no source-tree path.
+for exe in "$prefix"/bin/*; do
+  out="$(env -u LEANGUARD_CONFIG_DIR "$exe" --help 2>&1)" && rc=0 || rc=$?
+  lg_check "${exe##*/} --help: exit 0 (got $rc), no source-tree path" \
+    bash -c '[ "$1" -eq 0 ] && ! grep -qF "$2" <<< "$3"' _ "$rc" "$repo" "$out"
+done
 help_env="$(LEANGUARD_CONFIG_DIR="$scratch/elsewhere" "$prefix/bin/road_map" --help 2>&1)"
 lg_check "road_map --help: LEANGUARD_CONFIG_DIR comes before the prefix" \
   grep -qF "$scratch/elsewhere/nodes/road_map.yaml" <<< "$help_env"
