@@ -49,6 +49,10 @@ install(FILES ${PROJECT_BINARY_DIR}/LeanGuardConfig.cmake
 # `cpack -G DEB` in the build folder: one package with all of the above under /usr. Runtime
 # dependencies come from dpkg-shlibdeps; the -dev packages that LeanGuardConfig.cmake finds are
 # only recommended, since running the nodes does not need them.
+# `cmake --install` and cpack package the build as it is, and never rebuild it first (cpack's
+# preinstall step would otherwise build every target: behind a test, a rebuild of the tree
+# under the other tests' feet).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME leanguard)
 set(CPACK_PACKAGE_VENDOR LeanGuard)

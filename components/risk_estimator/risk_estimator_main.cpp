@@ -73,6 +73,10 @@ int run(int argc, char** argv) {
         std::to_string(static_cast<long>(node_config->core.preview_length_m)) + " m";
     std::uint64_t write_failures = 0;
     dds::DropCounter drops(node.counters, "dropping input samples");
+    drops.watch_refused([&] { return states.undecodable(); }, "undecodable VehicleState samples");
+    drops.watch_refused([&] { return positions.undecodable(); },
+                        "undecodable RoadPosition samples");
+    drops.watch_refused([&] { return horizons.undecodable(); }, "undecodable RoadHorizon samples");
 
     const auto publish = [&](const std::vector<re::Assessment>& out) {
       for (const re::Assessment& a : out) {

@@ -63,6 +63,7 @@ int run(int argc, char** argv) {
                                        std::to_string(static_cast<long>(road->length_m())) + " m)";
     std::uint64_t write_failures = 0;
     dds::DropCounter drops(node.counters, "dropping invalid or stale VehicleState samples");
+    drops.watch_refused([&] { return states.undecodable(); }, "undecodable VehicleState samples");
 
     node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {

@@ -91,6 +91,8 @@ int run(int argc, char** argv) {
     };
 
     dds::DropCounter drops(node.counters, "dropping invalid or implausible RiskAssessment samples");
+    drops.watch_refused([&] { return assessments.undecodable(); },
+                        "undecodable RiskAssessment samples");
 
     warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   LeanGuard DDS profiles (Fast DDS 2.9 XML). Chosen by name, never hard-coded:
-    participant profiles: localhost (default: UDP on 127.0.0.1 only), localhost_shm (shared
-                          memory only), localhost_udp (both), lan, discovery_client,
+    participant profiles: localhost (default: shared memory only), loopback_udp (UDP on
+                          127.0.0.1 only), localhost_udp (both), lan, discovery_client,
                           discovery_server
     endpoint profiles:    <topic>.<mode> for the per-sample topics (mode = realtime | lockstep),
                           <topic> for the others. Data writer and data reader profiles share names.
@@ -50,15 +50,58 @@
         <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
-    <!-- Default: one host, UDP on 127.0.0.1 only, for discovery and data alike: every socket
-         is bound to 127.0.0.1, discovery goes to the initial peers on 127.0.0.1 (unicast: no
-         multicast anywhere), so no packet can leave the host. Chosen over shared memory
-         (localhost_shm) because a node killed and restarted is served again within 1 s, every
-         time (tests/integration/node_restart.sh): on shared memory a killed process blocks
-         discovery of the ones started after it (measured in localhost_shm's comment). The
-         decision latency of the four processes is about the same on both (docs/latency.md).
-         Also the profile another vendor's process on this host (Cyclone DDS) can talk to. -->
+    <!-- Default: one host, shared memory only, for discovery and data alike: the process opens
+         no IP socket, so no packet can leave 127.0.0.1 (there is none at all) and there is no
+         multicast anywhere. Every Fast DDS process of the host finds every other one.
+         Why not shared memory plus UDP on 127.0.0.1 (localhost_udp below): with both transports
+         Fast DDS 2.9.1 sends every user sample to a same-host peer twice, once over each, and
+         the receiver parses and drops the second copy; measured in docs/latency.md.
+         After a crash: a process killed with SIGKILL stays a listener of the domain's shared
+         discovery port, and until Fast DDS notices, processes started after it are found late
+         or not at all. Measured with a display restarted every 1.9 s after a kill -9, 12 times
+         in a row: its first warning came 0.24 s after its start at first and 1.37 s by the
+         tenth; with a 1 s participant lease, never from the third on (SIGTERM instead: 0.08-0.60
+         s; kills 3.8 s apart: 0.13-0.50 s; loopback_udp below: 0.06-0.60 s every time). A
+         deployment whose nodes are restarted after crashes uses loopback_udp. -->
     <participant profile_name="localhost" is_default_profile="true">
+      <rtps>
+        <name>leanguard</name>
+        <userTransports>
+          <transport_id>shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+            <initialAnnouncements>
+              <count>5</count>
+              <period>
+                <sec>0</sec>
+                <nanosec>100000000</nanosec>
+              </period>
+            </initialAnnouncements>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- One host, UDP on 127.0.0.1 only, for discovery and data alike: every socket is bound to
+         127.0.0.1, discovery goes to the initial peers on 127.0.0.1 (unicast: no multicast
+         anywhere), so no packet can leave the host. For deployments whose nodes are restarted
+         after a crash: a node killed with SIGKILL and restarted serves again within 1 s, every
+         time (tests/integration/node_restart.sh: 15 restarts, 0.05-0.62 s), where shared memory
+         delays or blocks the discovery of the processes started after a killed one (the
+         default's comment). Not the default: in lockstep, a reader that falls behind under load
+         can lose a RiderWarning to a dropped datagram (the warning writer keeps the newest one
+         per vehicle, so there is nothing to resend: a recorder missed 92 of 4001 once in a
+         loaded ctest run); shared memory drops nothing there. The four processes' decision
+         latency is about the same on both (docs/latency.md). -->
+    <participant profile_name="loopback_udp">
       <rtps>
         <name>leanguard</name>
         <userTransports>
@@ -96,44 +139,6 @@
               </udpv4>
             </locator>
           </initialPeersList>
-        </builtin>
-      </rtps>
-    </participant>
-    <!-- One host, shared memory only, for discovery and data alike: the process opens no IP
-         socket at all, and there is no multicast anywhere. The lowest transport latency (bare
-         Fast DDS hops, docs/latency.md), but not the default: a process killed with SIGKILL
-         (or crashed) stays a listener of the domain's shared discovery port, and until Fast
-         DDS notices, processes started after it are found late or not at all. Measured with a
-         display restarted every 1.9 s after a kill -9, 12 times in a row: its first warning
-         came 0.24 s after its start at first and 1.37 s by the tenth; with a 1 s participant
-         lease, never from the third on (UDP, the default below: 0.06-0.60 s, every time).
-         Why not shared memory plus UDP (localhost_udp below): with both transports Fast DDS
-         2.9.1 sends every user sample to a same-host peer twice, once over each, and the
-         receiver parses and drops the second copy; measured in docs/latency.md. -->
-    <participant profile_name="localhost_shm">
-      <rtps>
-        <name>leanguard</name>
-        <userTransports>
-          <transport_id>shm</transport_id>
-        </userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
-          <discovery_config>
-            <leaseDuration>
-              <sec>3</sec>
-            </leaseDuration>
-            <leaseAnnouncement>
-              <sec>0</sec>
-              <nanosec>500000000</nanosec>
-            </leaseAnnouncement>
-            <initialAnnouncements>
-              <count>5</count>
-              <period>
-                <sec>0</sec>
-                <nanosec>100000000</nanosec>
-              </period>
-            </initialAnnouncements>
-          </discovery_config>
         </builtin>
       </rtps>
     </participant>

@@ -8,9 +8,9 @@
 #   - the script ends within 5 s of the kill (it does not ride on for the other 55 s), exit 1;
 #   - the summary and the trace of what was recorded before the kill are still written;
 #   - every process it started has ended, and each of the others says "exit 0";
-#   - nothing of the domain's Fast DDS shared memory is left in /dev/shm: the runs use the
-#     localhost_shm profile (shared memory only), whose killed processes leave their segments
-#     and ports behind (seen in use before the kill; the default profile uses none).
+#   - nothing of the domain's Fast DDS shared memory is left in /dev/shm (the default profile
+#     is shared memory only: its files are seen in use before the kill, and a killed process
+#     leaves its segment and ports behind).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warning_arbiter" \
   "$LG_BIN/plant" "$LG_BIN/recorder" "$LG_BIN/trace_merge" "$LG_BIN/health_monitor"
@@ -25,8 +25,7 @@ sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^road: roads/|road: $LG_REPO/config/sc
 for victim in road_map plant; do
   out="$work/$victim"
   log="$work/$victim.log"
-  LEANGUARD_DDS_PROFILE=localhost_shm LEANGUARD_BIN_DIR="$LG_BIN" \
-    "$LG_REPO/launch_scripts/run_scenario.sh" "$scenario" \
+  LEANGUARD_BIN_DIR="$LG_BIN" "$LG_REPO/launch_scripts/run_scenario.sh" "$scenario" \
     --mode realtime --out "$out" --no-plots > "$log" 2>&1 &
   script_pid=$!
   # The plant's line in pids.txt comes once the others are RUNNING; then 2 s of riding.

@@ -28,14 +28,17 @@ bool DropCounter::drop(const std::function<std::string()>& describe) {
 }
 
 bool DropCounter::count_total(std::uint64_t total, const std::function<std::string()>& describe) {
-  if (total <= total_) return false;
-  return add(total - total_, describe);
+  if (total <= core_total_) return false;
+  const std::uint64_t n = total - core_total_;
+  core_total_ = total;
+  return add(n, describe);
 }
 
-bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& describe) {
+bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& describe,
+                      bool count_in_health) {
   const auto now = options_.clock();
   total_ += n;
-  counters_.samples_dropped += n;
+  if (count_in_health) counters_.samples_dropped += n;
   last_drop_ = now;
   if (!degraded_ && !options_.degraded_detail.empty()) {
     degraded_ = true;
@@ -56,7 +59,20 @@ bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& descr
   return true;
 }
 
+void DropCounter::watch_refused(std::function<std::uint64_t()> total, std::string what) {
+  RefusedSource source{std::move(total), std::move(what)};
+  source.seen = source.total();
+  refused_.push_back(std::move(source));
+}
+
 void DropCounter::tick() {
+  for (RefusedSource& source : refused_) {
+    const std::uint64_t total = source.total();
+    if (total <= source.seen) continue;
+    const std::uint64_t n = total - source.seen;
+    source.seen = total;
+    add(n, [&] { return std::to_string(n) + " " + source.what; }, false);
+  }
   if (degraded_ && options_.clock() - last_drop_ > options_.hold) {
     degraded_ = false;
     counters_.clear_degraded_cause(kCauseKey);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "components/common/health/health_counters.hpp"
 
@@ -44,18 +45,33 @@ class DropCounter {
   // For a node whose core counts its own drops: the core's total so far; the difference since
   // the last call counts as that many drops (described once). Returns whether it was logged.
   bool count_total(std::uint64_t total, const std::function<std::string()>& describe);
-  // The node's periodic work: the cause clears once `hold` passed since the last drop.
+  // Samples refused below the node (a reader's undecodable payloads, Reader::undecodable(),
+  // already counted in samples_dropped by the reader): each tick() takes the increase of
+  // `total` as drops of `what` ("undecodable VehicleState samples"), logged and latched like
+  // the others, without counting them twice.
+  void watch_refused(std::function<std::uint64_t()> total, std::string what);
+  // The node's periodic work: the refused samples above, then the cause clears once `hold`
+  // passed since the last drop.
   void tick();
 
   std::uint64_t total() const { return total_; }
   bool degraded() const { return degraded_; }
 
  private:
-  bool add(std::uint64_t n, const std::function<std::string()>& describe);
+  bool add(std::uint64_t n, const std::function<std::string()>& describe,
+           bool count_in_health = true);
+
+  struct RefusedSource {
+    std::function<std::uint64_t()> total;
+    std::string what;
+    std::uint64_t seen = 0;
+  };
+  std::vector<RefusedSource> refused_;
 
   health::HealthCounters& counters_;
   Options options_;
   std::uint64_t total_ = 0;
+  std::uint64_t core_total_ = 0;  // count_total's last total
   std::uint64_t unlogged_ = 0;  // drops since the last line that no line named
   std::chrono::steady_clock::time_point last_log_{};  // the epoch: long before any drop
   std::chrono::steady_clock::time_point last_drop_{};

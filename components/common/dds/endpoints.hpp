@@ -12,6 +12,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -255,7 +256,7 @@ class Reader {
   }
 
   // Samples dropped because their bytes did not decode, since the reader was created.
-  std::uint64_t undecodable() const { return undecodable_; }
+  std::uint64_t undecodable() const { return undecodable_.load(std::memory_order_relaxed); }
 
   eprosima::fastdds::dds::DataReader& get() { return *reader_; }
 
@@ -265,7 +266,7 @@ class Reader {
   health::HealthCounters* counters_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   T sample_;
-  std::uint64_t undecodable_ = 0;
+  std::atomic<std::uint64_t> undecodable_{0};  // taken in Fast DDS's thread, read in the node's
   // What listener_ is called for (deadline misses from the start; set_data_handler and
   // watch_writer_liveliness add theirs).
   eprosima::fastdds::dds::StatusMask listener_mask_ =

@@ -126,5 +126,32 @@ TEST(DropCounter, ACoreTotalCountsItsIncrease) {
   EXPECT_EQ(rig.counters.state(), health::ProcessState::kDegraded);
 }
 
+TEST(DropCounter, RefusedBelowTheNodeLatchesAndLogsWithoutCountingTwice) {
+  Rig rig;
+  rig.counters.set_state(health::ProcessState::kRunning, "serving");
+  DropCounter drops(rig.counters, rig.options());
+  std::uint64_t refused = 4;  // refused before the watch began: not this node's news
+  drops.watch_refused([&] { return refused; }, "undecodable VehicleState samples");
+  drops.tick();
+  EXPECT_EQ(rig.counters.state(), health::ProcessState::kRunning);
+  EXPECT_TRUE(rig.lines.empty());
+  // The reader refuses 3 more, counting them in health itself (as Reader::take_each does).
+  refused += 3;
+  rig.counters.samples_dropped += 3;
+  drops.tick();
+  EXPECT_EQ(rig.counters.samples_dropped.load(), 3u);  // not counted a second time
+  EXPECT_EQ(drops.total(), 3u);
+  EXPECT_EQ(rig.counters.state(), health::ProcessState::kDegraded);
+  ASSERT_EQ(rig.lines.size(), 1u);
+  EXPECT_EQ(rig.lines[0], "dropped 3 undecodable VehicleState samples (3 dropped so far)");
+  // A core's own total is still counted by its increase.
+  EXPECT_TRUE(drops.count_total(2, [] { return std::string("input samples"); }));
+  EXPECT_EQ(drops.total(), 5u);
+  EXPECT_EQ(rig.counters.samples_dropped.load(), 5u);
+  rig.now += 2001ms;
+  drops.tick();
+  EXPECT_EQ(rig.counters.state(), health::ProcessState::kRunning);
+}
+
 }  // namespace
 }  // namespace leanguard::dds
