@@ -73,20 +73,7 @@ lg_stop() {
   return $rc
 }
 
-lg_wait() {
-  local name="$1" timeout_s="${2:-600}" pid="${LG_PID[$1]}" rc=0
-  lg_now_us
-  local deadline=$(( LG_NOW_US + timeout_s * 1000000 ))
-  while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do lg_pause 0.05; done
-  if kill -0 "$pid" 2>/dev/null; then
-    echo "lg_wait: $name (pid $pid) still running after $timeout_s s" >&2
-    lg_stop "$name" || true
-    return 124
-  fi
-  wait "$pid" 2>/dev/null || rc=$?
-  unset "LG_PID[$name]"
-  return $rc
-}
+lg_wait() { lg_wait_watching "$1" "${2:-600}" 0; }
 
 lg_exit_text() {
   local rc="$1"
@@ -97,27 +84,32 @@ lg_exit_text() {
   fi
 }
 
-lg_watch() {
-  local name="$1" timeout_s="${2:-600}" pid="${LG_PID[$1]}" rc=0 other
+lg_watch() { lg_wait_watching "$1" "${2:-600}" 1; }
+
+# lg_wait_watching NAME TIMEOUT_S WATCH: lg_wait (WATCH 0) and lg_watch (WATCH 1).
+lg_wait_watching() {
+  local name="$1" timeout_s="$2" watch="$3" pid="${LG_PID[$1]}" rc=0 other
   lg_now_us
   local deadline=$(( LG_NOW_US + timeout_s * 1000000 ))
   LG_ENDED=""
   while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do
-    for other in "${!LG_PID[@]}"; do
-      [ "$other" = "$name" ] && continue
-      kill -0 "${LG_PID[$other]}" 2>/dev/null && continue
-      rc=0
-      wait "${LG_PID[$other]}" 2>/dev/null || rc=$?
-      LG_ENDED_RC[$other]=$rc
-      echo "$other (pid ${LG_PID[$other]}) ended during the run: $(lg_exit_text "$rc")" >&2
-      unset "LG_PID[$other]"
-      LG_ENDED="$other"
-      return 3
-    done
+    if [ "$watch" = 1 ]; then
+      for other in "${!LG_PID[@]}"; do
+        [ "$other" = "$name" ] && continue
+        kill -0 "${LG_PID[$other]}" 2>/dev/null && continue
+        rc=0
+        wait "${LG_PID[$other]}" 2>/dev/null || rc=$?
+        LG_ENDED_RC[$other]=$rc
+        echo "$other (pid ${LG_PID[$other]}) ended during the run: $(lg_exit_text "$rc")" >&2
+        unset "LG_PID[$other]"
+        LG_ENDED="$other"
+        return 3
+      done
+    fi
     lg_pause 0.05
   done
   if kill -0 "$pid" 2>/dev/null; then
-    echo "lg_watch: $name (pid $pid) still running after $timeout_s s" >&2
+    echo "lg_wait: $name (pid $pid) still running after $timeout_s s" >&2
     lg_stop "$name" || true
     return 124
   fi
@@ -128,8 +120,8 @@ lg_watch() {
 
 # Fast DDS shared memory (/dev/shm) after a SIGKILL or a crash: the dead process's segment
 # (fastrtps_<id>, with its lock file fastrtps_<id>_el) is left, and so is every port file
-# (fastrtps_port<N>, sem.fastrtps_port<N>_mutex) it had open, because a port counts its users
-# inside itself and a killed user never signs off. `fastdds shm clean` (Fast DDS's own tool)
+# (fastrtps_port<N>, its lock files _el and _sl, sem.fastrtps_port<N>_mutex) it had open,
+# because a port counts its users inside itself and a killed user never signs off. `fastdds shm clean` (Fast DDS's own tool)
 # removes the segments whose lock no live process holds, but leaves such ports. The ports of
 # one domain are 7400 + 250 * DOMAIN ... + 249 (Fast DDS's well-known ports): of those, the ones
 # that no live process maps are removed here. Only DOMAIN's: another run, on a domain of its
@@ -150,12 +142,12 @@ lg_clean_shm() {
   for file in /dev/shm/fastrtps_port*; do
     [ -e "$file" ] || continue
     port="${file##*fastrtps_port}"
-    port="${port%_el}"
+    port="${port%%_*}"
     case "$port" in ''|*[!0-9]*) continue ;; esac
     [ "$port" -ge "$first" ] && [ "$port" -le "$last" ] || continue
     case "$mapped" in *" $port "*) continue ;; esac
     for file in "/dev/shm/fastrtps_port$port" "/dev/shm/fastrtps_port${port}_el" \
-                "/dev/shm/sem.fastrtps_port${port}_mutex"; do
+                "/dev/shm/fastrtps_port${port}_sl" "/dev/shm/sem.fastrtps_port${port}_mutex"; do
       [ -e "$file" ] && rm -f "$file" && LG_SHM_REMOVED=$(( LG_SHM_REMOVED + 1 ))
     done
   done

@@ -34,6 +34,14 @@ wait_for_line() {
   done
   return 1
 }
+# lg_long_circle FILE: the shipped steady circle (config/scenarios/steady_circle_r60.yaml) lasting
+# 60 s, written to FILE with its paths made absolute (they resolve against the file's folder):
+# long enough for the fault tests to kill and restart nodes while the plant rides.
+lg_long_circle() {
+  sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^road: roads/|road: $LG_REPO/config/scenarios/roads/|" \
+    -e "s|^duration_s:.*|duration_s: 60.0|" "$LG_REPO/config/scenarios/steady_circle_r60.yaml" \
+    > "$1"
+}
 # lg_start_nodes ROAD VEHICLE ARGS...: starts road_map (--road ROAD), risk_estimator (--vehicle
 # VEHICLE) and warning_arbiter, each with ARGS; sets LG_EXPECT to their name@pid list for
 # health_monitor --expect.

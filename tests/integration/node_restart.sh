@@ -26,12 +26,8 @@ risk_deadline_ms=100
 warning_deadline_ms=500
 work="$LG_LOG_DIR/work"
 mkdir -p "$work"
-# The steady circle, long enough for three kills (paths made absolute: they resolve against
-# the file's folder).
 scenario="$work/steady_circle_long.yaml"
-sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^road: roads/|road: $LG_REPO/config/scenarios/roads/|" \
-  -e "s|^duration_s:.*|duration_s: 60.0|" "$LG_REPO/config/scenarios/steady_circle_r60.yaml" \
-  > "$scenario"
+lg_long_circle "$scenario"
 declare -A info=()
 info_text="$("$LG_BIN/scenario_info" "$scenario" --field vehicle_file --field road_file)" || {
   lg_fail "scenario_info read $scenario"

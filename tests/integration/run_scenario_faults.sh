@@ -18,9 +18,7 @@ lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warn
 work="$LG_LOG_DIR/work"
 mkdir -p "$work"
 scenario="$work/steady_circle_long.yaml"
-sed -e "s|\.\./|$LG_REPO/config/|g" -e "s|^road: roads/|road: $LG_REPO/config/scenarios/roads/|" \
-  -e "s|^duration_s:.*|duration_s: 60.0|" "$LG_REPO/config/scenarios/steady_circle_r60.yaml" \
-  > "$scenario"
+lg_long_circle "$scenario"
 
 for victim in road_map plant; do
   out="$work/$victim"
