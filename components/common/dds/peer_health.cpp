@@ -1,5 +1,7 @@
 #include "components/common/dds/peer_health.hpp"
 
+#include <utility>
+
 namespace leanguard::dds {
 
 const char* state_name(msg::HealthState state) {
@@ -46,8 +48,9 @@ std::vector<PeerHealth::Gone> PeerHealth::take_gone() {
 
 bool PeerHealth::serving(const std::string& component, std::uint32_t other_than_pid) const {
   for (const auto& [writer, heard] : heard_) {
-    if (heard.health.component_name().to_string() == component && heard.health.pid() != other_than_pid &&
-        heard.health.state() != msg::HEALTH_STOPPING)
+    const msg::ComponentHealth& h = heard.health;
+    if (h.component_name().to_string() == component && h.pid() != other_than_pid &&
+        h.state() != msg::HEALTH_STOPPING)
       return true;
   }
   return false;
