@@ -99,8 +99,8 @@
          default's comment). Not the default: in lockstep, a reader that falls behind under load
          can lose a RiderWarning to a dropped datagram (the warning writer keeps the newest one
          per vehicle, so there is nothing to resend: a recorder missed 92 of 4001 once in a
-         loaded ctest run); shared memory drops nothing there. The four processes' decision
-         latency is about the same on both (docs/latency.md). -->
+         loaded ctest run); no such loss showed in the suite's runs on shared memory. The four
+         processes' decision latency is about the same on both (docs/latency.md). -->
     <participant profile_name="loopback_udp">
       <rtps>
         <name>leanguard</name>
