@@ -53,10 +53,8 @@ lg_stop() {
   lg_now_us
   local start=$LG_NOW_US
   if ! kill -0 "$pid" 2>/dev/null; then   # ended already: its own exit code, no SIGTERM sent
-    wait "$pid" 2>/dev/null || rc=$?
-    LG_ENDED_RC[$name]=$rc
     LG_STOP_MS[$name]=0
-    unset "LG_PID[$name]"
+    lg_reap "$name" || rc=$?
     return $rc
   fi
   kill -TERM "$pid" 2>/dev/null || true
@@ -70,6 +68,16 @@ lg_stop() {
   lg_now_us
   LG_STOP_MS[$name]=$(( (LG_NOW_US - start) / 1000 ))
   unset "LG_PID[$name]"
+  return $rc
+}
+
+# lg_reap NAME: a process that has ended: its exit code (returned, and kept in LG_ENDED_RC), and
+# it is forgotten.
+lg_reap() {
+  local rc=0
+  wait "${LG_PID[$1]}" 2>/dev/null || rc=$?
+  LG_ENDED_RC[$1]=$rc
+  unset "LG_PID[$1]"
   return $rc
 }
 
@@ -97,11 +105,10 @@ lg_wait_watching() {
       for other in "${!LG_PID[@]}"; do
         [ "$other" = "$name" ] && continue
         kill -0 "${LG_PID[$other]}" 2>/dev/null && continue
+        local other_pid="${LG_PID[$other]}"
         rc=0
-        wait "${LG_PID[$other]}" 2>/dev/null || rc=$?
-        LG_ENDED_RC[$other]=$rc
-        echo "$other (pid ${LG_PID[$other]}) ended during the run: $(lg_exit_text "$rc")" >&2
-        unset "LG_PID[$other]"
+        lg_reap "$other" || rc=$?
+        echo "$other (pid $other_pid) ended during the run: $(lg_exit_text "$rc")" >&2
         LG_ENDED="$other"
         return 3
       done
@@ -121,16 +128,14 @@ lg_wait_watching() {
 # Fast DDS shared memory (/dev/shm) after a SIGKILL or a crash: the dead process's segment
 # (fastrtps_<id>, with its lock file fastrtps_<id>_el) is left, and so is every port file
 # (fastrtps_port<N>, its lock files _el and _sl, sem.fastrtps_port<N>_mutex) it had open,
-# because a port counts its users inside itself and a killed user never signs off. `fastdds shm clean` (Fast DDS's own tool)
-# removes the segments whose lock no live process holds, but leaves such ports. The ports of
-# one domain are 7400 + 250 * DOMAIN ... + 249 (Fast DDS's well-known ports): of those, the ones
-# that no live process maps are removed here. Only DOMAIN's: another run, on a domain of its
-# own, may be opening its ports right now. Sets LG_SHM_REMOVED (files removed).
+# because a port counts its users inside itself and a killed user never signs off.
+# `fastdds shm clean` (Fast DDS's own tool) removes the segments whose lock no live process
+# holds, but leaves such ports. Of DOMAIN's port files (lg_shm_files), those of the ports that no
+# live process maps are removed here. Only DOMAIN's: another run, on a domain of its own, may be
+# opening its ports right now. Sets LG_SHM_REMOVED (files removed).
 lg_clean_shm() {
-  local domain="$1" first last port file mapped report
+  local file port mapped report
   LG_SHM_REMOVED=0
-  first=$(( 7400 + 250 * domain ))
-  last=$(( first + 249 ))
   if command -v fastdds > /dev/null; then
     # "N zombie ports cleaned", "N zombie segments cleaned": two files each (and a mutex per port)
     report="$(fastdds shm clean 2>/dev/null || true)"
@@ -139,23 +144,18 @@ lg_clean_shm() {
   fi
   mapped=" $(cat /proc/[0-9]*/maps 2>/dev/null | grep -o '/dev/shm/fastrtps_port[0-9]*' | sort -u |
              sed 's|.*port||' | tr '\n' ' ' || true) "
-  for file in /dev/shm/fastrtps_port*; do
-    [ -e "$file" ] || continue
+  while read -r file; do
+    [ -n "$file" ] || continue
     port="${file##*fastrtps_port}"
     port="${port%%_*}"
-    case "$port" in ''|*[!0-9]*) continue ;; esac
-    [ "$port" -ge "$first" ] && [ "$port" -le "$last" ] || continue
     case "$mapped" in *" $port "*) continue ;; esac
-    for file in "/dev/shm/fastrtps_port$port" "/dev/shm/fastrtps_port${port}_el" \
-                "/dev/shm/fastrtps_port${port}_sl" "/dev/shm/sem.fastrtps_port${port}_mutex"; do
-      [ -e "$file" ] && rm -f "$file" && LG_SHM_REMOVED=$(( LG_SHM_REMOVED + 1 ))
-    done
-  done
+    rm -f "$file" && LG_SHM_REMOVED=$(( LG_SHM_REMOVED + 1 ))
+  done < <(lg_shm_files "$1")
   return 0
 }
 
-# The Fast DDS shared-memory files of DOMAIN's ports, and the segments that no live process
-# holds, one per line (what lg_clean_shm would remove, and what it leaves).
+# The Fast DDS shared-memory files of DOMAIN's ports (port files, their lock files and
+# mutexes), in use or not, one per line: what lg_clean_shm removes of those nobody maps.
 lg_shm_files() {
   local first=$(( 7400 + 250 * $1 )) file port
   for file in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
