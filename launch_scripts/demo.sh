@@ -40,7 +40,7 @@ done
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-0}"
 export SKIP_DEFAULT_XML_FILE=1
 [ -f "$scenario" ] || { echo "demo.sh: --scenario: no such file '$scenario'" >&2; exit 2; }
-secure_args=() security="" profile="profile localhost (loopback and shared memory only)"
+secure_args=() security="" profile="profile localhost (UDP on 127.0.0.1 only)"
 if [ "$secure" = 1 ]; then
   # Before the health display starts: it needs the credentials too.
   source "$repo/launch_scripts/lib/security.sh"

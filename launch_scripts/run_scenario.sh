@@ -101,7 +101,7 @@ if [ "$recorder" = 1 ]; then
   profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
   "$bin/keep_all_profiles" --profiles "$profiles" --out "$out/recorder_profiles.xml" \
     --reader vehicle_state.realtime --reader road_position.realtime --reader risk.realtime \
-    --reader plant_truth.realtime --reader warning \
+    --reader plant_truth.realtime --reader warning.realtime \
     --max-samples 102400000 --max-samples-per-instance 100000 || exit $?
 fi
 

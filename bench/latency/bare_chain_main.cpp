@@ -66,6 +66,7 @@ std::int64_t now_ns() {
 struct Options {
   std::string stage;
   std::string profiles;
+  std::string participant_profile = "localhost";  // $LEANGUARD_DDS_PROFILE
   int domain = 0;
   double rate_hz = 200.0;
   long count = 12000;
@@ -91,6 +92,9 @@ bool either(const std::string& key, const std::string& value, const char* first,
 Options parse(int argc, char** argv) {
   Options o;
   if (const char* d = std::getenv("LEANGUARD_DOMAIN")) o.domain = std::atoi(d);
+  // The participant profile LeanGuard's nodes read from the same variable: both sides alike.
+  if (const char* p = std::getenv("LEANGUARD_DDS_PROFILE"); p != nullptr && *p != '\0')
+    o.participant_profile = p;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
@@ -137,7 +141,7 @@ struct Dds {
   Dds(const Options& o) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     factory->load_XML_profiles_file(o.profiles);
-    participant = factory->create_participant_with_profile(o.domain, "localhost");
+    participant = factory->create_participant_with_profile(o.domain, o.participant_profile);
     if (!participant) std::exit(1);
     publisher = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -323,7 +327,7 @@ int main(int argc, char** argv) {
   if (o.stage == "arbiter") {
     return relay<msg::RiskAssessment, msg::RiderWarning, msg::RiskAssessmentPubSubType,
                  msg::RiderWarningPubSubType>(o, o.topic("risk"), o.topic("warning"),
-                                              "risk.realtime", "warning", true);
+                                              "risk.realtime", "warning.realtime", true);
   }
   std::fprintf(stderr, "bare_chain: --stage must be source, map, risk or arbiter\n");
   return 2;

@@ -56,7 +56,7 @@ out="$(cd "$out" && pwd)"
 export LEANGUARD_BIN_DIR="$bin"
 export LEANGUARD_DOMAIN="${LEANGUARD_DOMAIN:-$(( 200 + $$ % 32 ))}"
 export SKIP_DEFAULT_XML_FILE=1
-profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"   # both sides; participant profile localhost
+profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"   # both sides; participant profile $LEANGUARD_DDS_PROFILE, else localhost
 export LG_LOG_DIR="$out/bench_logs"
 source "$repo/launch_scripts/lib/processes.sh"
 

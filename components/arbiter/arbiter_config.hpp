@@ -24,7 +24,7 @@
 //
 // Node config:
 //   risk_thresholds_file: ../risk.yaml  # relative to this file's folder, or absolute
-//   heartbeat_period_s: 0.1             # < 0.5 s, the "warning" QoS profile's deadline
+//   heartbeat_period_s: 0.1             # < 0.5 s, the "warning.realtime" QoS deadline
 //   risk_deadline_s: 0.1                # supervision: assessment age -> UNAVAILABLE
 //   state_deadline_s: 0.2               # supervision: source_seq not advancing -> UNAVAILABLE
 
@@ -35,7 +35,7 @@
 
 namespace leanguard::arbiter {
 
-// The "warning" QoS profile's deadline (config/dds/leanguard_profiles.xml): heartbeats must
+// The "warning.realtime" QoS profile's deadline (config/dds/leanguard_profiles.xml): heartbeats must
 // come faster, or a healthy arbiter would miss its own deadline.
 inline constexpr double kWarningDeadline_s = 0.5;
 

@@ -4,8 +4,8 @@
   (docs/interop.md): CYCLONEDDS_URI=file://<this file>. Like LeanGuard's localhost profiles, every
   packet stays on 127.0.0.1 and nothing goes to a multicast group: the loopback interface only,
   no multicast, and discovery by unicast to 127.0.0.1's participant ports. LeanGuard's side must
-  run a profile with UDP on loopback (localhost_udp): Cyclone DDS cannot use Fast DDS's shared
-  memory, and the default profile (localhost) has no other transport.
+  run a profile with UDP on loopback (the default localhost, or localhost_udp): Cyclone DDS
+  cannot use Fast DDS's shared memory, and localhost_shm has no other transport.
   ParticipantIndex auto: each participant takes the first free index, and so the same unicast
   ports as Fast DDS participant ids (7410 + 250 domain + 2 index); MaxAutoParticipantIndex 31
   bounds both the indices taken and the ports probed, like maxInitialPeersRange 32 in

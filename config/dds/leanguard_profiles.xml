@@ -1,11 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   LeanGuard DDS profiles (Fast DDS 2.9 XML). Chosen by name, never hard-coded:
-    participant profiles: localhost (default: shared memory only), loopback_udp (UDP on
-                          127.0.0.1 only), localhost_udp (both), lan, discovery_client,
+    participant profiles: localhost (default: UDP on 127.0.0.1 only), localhost_shm (shared
+                          memory only), localhost_udp (both), lan, discovery_client,
                           discovery_server
-    endpoint profiles:    <topic>.<mode> for the per-sample topics (mode = realtime | lockstep),
-                          <topic> for the others. Data writer and data reader profiles share names.
+    endpoint profiles:    <topic>.<mode> for the per-sample topics and the warning (mode =
+                          realtime | lockstep), <topic> for the others. Data writer and data reader profiles share names.
   A node refuses to start when its participant profile would fall back to Fast DDS's built-in
   transports (UDPv4 on every interface plus multicast), and the localhost profiles must keep every
   locator on 127.0.0.1 or shared memory (components/common/dds/profile_policy.cpp).
@@ -50,58 +50,19 @@
         <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
     </transport_descriptors>
-    <!-- Default: one host, shared memory only, for discovery and data alike: the process opens
-         no IP socket, so no packet can leave 127.0.0.1 (there is none at all) and there is no
-         multicast anywhere. Every Fast DDS process of the host finds every other one.
-         Why not shared memory plus UDP on 127.0.0.1 (localhost_udp below): with both transports
-         Fast DDS 2.9.1 sends every user sample to a same-host peer twice, once over each, and
-         the receiver parses and drops the second copy; measured in docs/latency.md.
-         After a crash: a process killed with SIGKILL stays a listener of the domain's shared
-         discovery port, and until Fast DDS notices, processes started after it are found late
-         or not at all. Measured with a display restarted every 1.9 s after a kill -9, 12 times
-         in a row: its first warning came 0.24 s after its start at first and 1.37 s by the
-         tenth; with a 1 s participant lease, never from the third on (SIGTERM instead: 0.08-0.60
-         s; kills 3.8 s apart: 0.13-0.50 s; loopback_udp below: 0.06-0.60 s every time). A
-         deployment whose nodes are restarted after crashes uses loopback_udp. -->
+    <!-- Default: one host, UDP on 127.0.0.1 only, for discovery and data alike: every socket is
+         bound to 127.0.0.1 and discovery goes to the initial peers on 127.0.0.1 (unicast: no
+         multicast anywhere), so no packet can leave the host. Other vendors on the host (Cyclone
+         DDS, docs/interop.md) reach it as they are.
+         Why not shared memory (localhost_shm below): a process killed with SIGKILL stays a
+         listener of the domain's shared discovery port, and until Fast DDS notices, processes
+         started after it are found late or not at all. Measured with a display restarted every
+         1.9 s after a kill -9, 12 times in a row: on shared memory its first warning came 0.24 s
+         after its start at first and 1.37 s by the tenth, and with a 1 s participant lease never
+         from the third on; here 0.06-0.60 s every time. A node killed and restarted serves again
+         within 1 s (tests/integration/node_restart.sh). The four processes' decision latency is
+         about the same on both (docs/latency.md). -->
     <participant profile_name="localhost" is_default_profile="true">
-      <rtps>
-        <name>leanguard</name>
-        <userTransports>
-          <transport_id>shm</transport_id>
-        </userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
-          <discovery_config>
-            <leaseDuration>
-              <sec>3</sec>
-            </leaseDuration>
-            <leaseAnnouncement>
-              <sec>0</sec>
-              <nanosec>500000000</nanosec>
-            </leaseAnnouncement>
-            <initialAnnouncements>
-              <count>5</count>
-              <period>
-                <sec>0</sec>
-                <nanosec>100000000</nanosec>
-              </period>
-            </initialAnnouncements>
-          </discovery_config>
-        </builtin>
-      </rtps>
-    </participant>
-    <!-- One host, UDP on 127.0.0.1 only, for discovery and data alike: every socket is bound to
-         127.0.0.1, discovery goes to the initial peers on 127.0.0.1 (unicast: no multicast
-         anywhere), so no packet can leave the host. For deployments whose nodes are restarted
-         after a crash: a node killed with SIGKILL and restarted serves again within 1 s, every
-         time (tests/integration/node_restart.sh: 15 restarts, 0.05-0.62 s), where shared memory
-         delays or blocks the discovery of the processes started after a killed one (the
-         default's comment). Not the default: in lockstep, a reader that falls behind under load
-         can lose a RiderWarning to a dropped datagram (the warning writer keeps the newest one
-         per vehicle, so there is nothing to resend: a recorder missed 92 of 4001 once in a
-         loaded ctest run); no such loss showed in the suite's runs on shared memory. The four
-         processes' decision latency is about the same on both (docs/latency.md). -->
-    <participant profile_name="loopback_udp">
       <rtps>
         <name>leanguard</name>
         <userTransports>
@@ -139,6 +100,37 @@
               </udpv4>
             </locator>
           </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- One host, shared memory only, for discovery and data alike: the process opens no IP
+         socket, so no packet can leave 127.0.0.1 (there is none at all). Fast DDS peers only.
+         After a kill -9 a restarted process can be found late or not at all (the default's
+         comment): for runs whose processes are never killed. -->
+    <participant profile_name="localhost_shm">
+      <rtps>
+        <name>leanguard</name>
+        <userTransports>
+          <transport_id>shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+            <initialAnnouncements>
+              <count>5</count>
+              <period>
+                <sec>0</sec>
+                <nanosec>100000000</nanosec>
+              </period>
+            </initialAnnouncements>
+          </discovery_config>
         </builtin>
       </rtps>
     </participant>
@@ -958,8 +950,9 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- warning: decisions on change plus a heartbeat; the deadline catches a silent arbiter -->
-    <data_writer profile_name="warning">
+    <!-- warning, realtime: decisions on change plus a heartbeat; the deadline catches a silent
+         arbiter. The newest decision per vehicle is what a rider needs. -->
+    <data_writer profile_name="warning.realtime">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
@@ -1000,7 +993,7 @@
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
-    <data_reader profile_name="warning">
+    <data_reader profile_name="warning.realtime">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
@@ -1030,6 +1023,71 @@
             <nanosec>500000000</nanosec>
           </period>
         </deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- warning, lockstep: one decision per assessment, each kept until every reader has it: a
+         reader that falls behind must not lose a decision to a newer one (with KEEP_LAST 1 a
+         datagram lost on UDP cannot be resent once the next decision replaced it). No deadline:
+         lockstep time is simulated. Transient local, as in realtime, so that the two differ only
+         in history and deadline. -->
+    <data_writer profile_name="warning.lockstep">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>262144</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>5</sec>
+            <nanosec>0</nanosec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <!-- Heartbeats every 50 ms: a writer whose history fills waits for acknowledgements,
+           which readers send on heartbeats (default period 3 s). -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="warning.lockstep">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>262144</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>5</sec>
+            <nanosec>0</nanosec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

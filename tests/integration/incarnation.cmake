@@ -7,9 +7,7 @@ leanguard_script_test(incarnation_recovery ${CMAKE_CURRENT_SOURCE_DIR}/incarnati
 # kill -9 of road_map, risk_estimator and warning_arbiter in turn, each followed by a new
 # process: the display knows within 3 deadlines, available again within 1 s of the restart,
 # the others unharmed, and the arbiter's supervision names a node killed for good
-# (node_restart.sh). On loopback_udp (UDP on 127.0.0.1), the profile for deployments whose
-# nodes are restarted: on the default, shared memory, a killed process holds up the discovery
-# of its successor (config/dds/leanguard_profiles.xml).
+# (node_restart.sh), on the default profile.
 leanguard_script_test(node_restart ${CMAKE_CURRENT_SOURCE_DIR}/node_restart.sh
   TIMEOUT 180 LABELS fault)
 

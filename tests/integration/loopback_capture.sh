@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # No packet of a LeanGuard deployment leaves 127.0.0.1. The four nodes, a health monitor and a
-# data round trip on the default profile (shared memory only) send no IP packet at all: tcpdump
-# on every interface sees none on their domain's DDS ports. A second round trip, on the
-# localhost_udp profile in the next domain, sends its discovery and data over UDP: its packets
-# are seen on lo (the positive control, so an empty capture means something) and never off
-# loopback. A third, on the discovery_client profile in the domain after, finds its peers
+# data round trip on the default profile (UDP on 127.0.0.1 only) send their discovery and data
+# over UDP: their packets are seen on lo (the positive control, so an empty capture means
+# something) and never off loopback. A second round trip, on the localhost_shm profile (shared
+# memory only) in the next domain, sends no IP packet at all: tcpdump on every interface sees
+# none on that domain's DDS ports. A third, on the discovery_client profile in the domain after, finds its peers
 # through a Discovery Server (fast-discovery-server, the program `fastdds discovery` runs, on the
 # shipped discovery_server profile): its traffic to the server's port 11811 is seen on lo and
 # never off it. Nothing anywhere goes to a multicast group.
@@ -17,20 +17,20 @@ if ! command -v tcpdump > /dev/null || ! tcpdump -D > /dev/null 2>&1; then
 fi
 
 # RTPS ports of domain d: 7400 + 250 d + offsets (< 250).
-udp_domain=$((LEANGUARD_DOMAIN + 1))
+shm_domain=$((LEANGUARD_DOMAIN + 1))
 ds_domain=$((LEANGUARD_DOMAIN + 2))
 ds_port=11811
 first_port=$((7400 + 250 * LEANGUARD_DOMAIN))
 last_port=$((first_port + 249))
-udp_first=$((7400 + 250 * udp_domain))
-udp_last=$((udp_first + 249))
+shm_first=$((7400 + 250 * shm_domain))
+shm_last=$((shm_first + 249))
 ds_last=$((7400 + 250 * ds_domain + 249))
 off_loopback="(dst net 224.0.0.0/4 or (udp and (portrange $first_port-$ds_last or port $ds_port))) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
 lg_start capture_any tcpdump -i any -n -U -w "$LG_LOG_DIR/any.pcap" "$off_loopback"
-lg_start capture_default tcpdump -i any -n -U -w "$LG_LOG_DIR/default.pcap" "portrange $first_port-$last_port"
-lg_start capture_lo tcpdump -i lo -n -U -w "$LG_LOG_DIR/lo.pcap" "udp and portrange $udp_first-$udp_last"
+lg_start capture_default tcpdump -i lo -n -U -w "$LG_LOG_DIR/default.pcap" "udp and portrange $first_port-$last_port"
+lg_start capture_shm tcpdump -i any -n -U -w "$LG_LOG_DIR/shm.pcap" "portrange $shm_first-$shm_last"
 lg_start capture_ds tcpdump -i lo -n -U -w "$LG_LOG_DIR/ds.pcap" "udp and port $ds_port"
-for capture in capture_any capture_default capture_lo capture_ds; do
+for capture in capture_any capture_default capture_shm capture_ds; do
   for _ in $(seq 100); do grep -q "listening on" "$LG_LOG_DIR/$capture.log" && break; sleep 0.05; done
 done
 
@@ -51,7 +51,7 @@ round_trip() {
   lg_check "${label#_}${label:+ }round trip received" lg_wait "receiver$label" 60
 }
 round_trip ""
-round_trip _localhost_udp --dds-profile localhost_udp --domain "$udp_domain"
+round_trip _localhost_shm --dds-profile localhost_shm --domain "$shm_domain"
 lg_start discovery_server fast-discovery-server -x "discovery_server@$LG_REPO/config/dds/leanguard_profiles.xml"
 round_trip _discovery_client --dds-profile discovery_client --domain "$ds_domain"
 # The server has no SIGTERM handler: it ends by the signal (143).
@@ -63,7 +63,7 @@ for node in plant road_map risk_estimator warning_arbiter; do lg_check "$node st
 sleep 0.3
 lg_stop capture_any || true
 lg_stop capture_default || true
-lg_stop capture_lo || true
+lg_stop capture_shm || true
 lg_stop capture_ds || true
 
 packets() { tcpdump -r "$LG_LOG_DIR/$1.pcap" -n 2>/dev/null; }
@@ -75,9 +75,9 @@ expect_none() {
   [ "$count" -eq 0 ] || packets "$1" | head -20 >&2
 }
 expect_none any "no packet off loopback or to multicast"
-expect_none default "default profile: no IP packet at all on its domain's ports"
-lo_count=$(packets lo | wc -l)
-lg_check "control: localhost_udp traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
+expect_none shm "localhost_shm profile: no IP packet at all on its domain's ports"
+lo_count=$(packets default | wc -l)
+lg_check "control: default profile's traffic seen on lo (saw $lo_count packets)" test "$lo_count" -gt 0
 ds_count=$(packets ds | wc -l)
 lg_check "control: Discovery Server traffic seen on lo (saw $ds_count packets)" test "$ds_count" -gt 0
 lg_finish

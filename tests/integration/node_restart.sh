@@ -15,10 +15,8 @@
 # config/nodes/warning_arbiter.yaml) and the warning topic's QoS deadline (0.5 s,
 # config/dds/leanguard_profiles.xml).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-# Every process on loopback_udp, the profile for deployments whose nodes are restarted after a
-# crash (on the default, shared memory, a killed process holds up the discovery of its
-# successor: config/dds/leanguard_profiles.xml). Every LeanGuard program reads it.
-export LEANGUARD_DDS_PROFILE=loopback_udp
+# Every process on the default profile (UDP on 127.0.0.1): on shared memory a killed process
+# holds up the discovery of its successor (config/dds/leanguard_profiles.xml).
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warning_arbiter" \
   "$LG_BIN/plant" "$LG_BIN/health_monitor" "$LG_BIN/scenario_info" "$LG_BIN/warning_watch"
 

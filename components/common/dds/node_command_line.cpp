@@ -45,7 +45,8 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
       ->capture_default_str();
   app_.add_option(
           "--dds-profile", options_.dds_profile,
-          "participant profile in that file: localhost, localhost_udp, lan, discovery_client, ...")
+          "participant profile in that file: localhost, localhost_shm, localhost_udp, lan, "
+          "discovery_client, ...")
       ->envname("LEANGUARD_DDS_PROFILE")
       ->capture_default_str();
   app_.add_option("--mode", mode_text_, "timing mode, picks the per-sample QoS profiles")

@@ -33,7 +33,7 @@ void require_loopback(const List& locators, const std::string& list_name,
 }  // namespace
 
 NetworkScope required_scope(const std::string& profile_name) {
-  return profile_name == "localhost" || profile_name == "loopback_udp" ||
+  return profile_name == "localhost" || profile_name == "localhost_shm" ||
                  profile_name == "localhost_udp" ||
                  profile_name == "discovery_client" || profile_name == "discovery_server"
              ? NetworkScope::kLoopbackOnly

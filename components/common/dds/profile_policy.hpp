@@ -17,8 +17,8 @@ enum class NetworkScope {
   kAny            // multi-host profiles (lan, or a copy of discovery_client naming another host)
 };
 
-// The scope a profile must honour: "localhost", "localhost_udp", "discovery_client" and
-// "discovery_server" are loopback-only by contract (docs/system.md).
+// The scope a profile must honour: "localhost", "localhost_shm", "localhost_udp",
+// "discovery_client" and "discovery_server" are loopback-only by contract (docs/system.md).
 NetworkScope required_scope(const std::string& profile_name);
 
 // Every way `qos` breaks the policy, one human-readable line each; empty when it complies.

@@ -1,8 +1,8 @@
 #pragma once
 // The topic table of docs/system.md, in one place: for each wire type its topic name, its
 // generated PubSubType and the name of its QoS profile in config/dds/leanguard_profiles.xml.
-// Per-sample topics have one profile per timing mode ("vehicle_state.realtime",
-// "vehicle_state.lockstep"); the others have one profile.
+// Topics whose QoS depends on the timing mode (the per-sample ones and the warning) have one
+// profile per mode ("vehicle_state.realtime", "vehicle_state.lockstep"); the others have one.
 
 #include <string>
 #include <string_view>
@@ -73,7 +73,7 @@ LEANGUARD_TOPIC(VehicleState, "vehicle_state", "vehicle_state", true);
 LEANGUARD_TOPIC(RoadPosition, "road_position", "road_position", true);
 LEANGUARD_TOPIC(RoadHorizon, "road_horizon", "road_horizon", false);
 LEANGUARD_TOPIC(RiskAssessment, "risk", "risk", true);
-LEANGUARD_TOPIC(RiderWarning, "warning", "warning", false);
+LEANGUARD_TOPIC(RiderWarning, "warning", "warning", true);
 LEANGUARD_TOPIC(ComponentHealth, "health", "health", false);
 LEANGUARD_TOPIC(PlantTruth, "plant_truth", "plant_truth", true);
 LEANGUARD_TOPIC(RiderCommand, "rider_command", "rider_command", true);

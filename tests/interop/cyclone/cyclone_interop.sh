@@ -30,7 +30,7 @@ lg_require_executables "$LG_BIN/plant" "$LG_BIN/road_map" "$LG_BIN/risk_estimato
   "$LG_BIN/warning_arbiter" "$LG_BIN/recorder" "$LG_BIN/health_monitor" "$LG_BIN/scenario_info" \
   "$LG_BIN/keep_all_profiles" "$LG_BIN/cyclone_sub" "$LG_BIN/cyclone_pub"
 export CYCLONEDDS_URI="file://$LG_REPO/config/dds/cyclonedds_loopback.xml"
-PROFILE=localhost_udp
+PROFILE=localhost   # the default: UDP on 127.0.0.1
 SCENARIO="$LG_REPO/config/scenarios/too_fast_bend.yaml"
 ACCEL=-1.37 FROM=0.5 UNTIL=1.5 VALID=0.25
 WORK="$LG_LOG_DIR/work"
@@ -44,7 +44,7 @@ ROAD="${info[road_file]}" VEHICLE="${info[vehicle_file]}"
 
 # The recorder keeps every sample of the keep-last topics too (as run_scenario.sh's does).
 "$LG_BIN/keep_all_profiles" --profiles "$LG_REPO/config/dds/leanguard_profiles.xml" \
-  --out "$WORK/recorder_profiles.xml" --reader warning --reader road_horizon --reader health \
+  --out "$WORK/recorder_profiles.xml" --reader warning.realtime --reader road_horizon --reader health \
   --max-samples 102400000 --max-samples-per-instance 100000 > "$LG_LOG_DIR/keep_all.log" 2>&1 ||
   { lg_fail "keep_all_profiles"; lg_finish; }
 

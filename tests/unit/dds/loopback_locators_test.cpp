@@ -1,7 +1,7 @@
 // What a participant on a localhost profile actually announces to its peers, read through Fast
 // DDS's discovery API from a second participant: on the default profile every locator
-// (discovery and user data, participant and endpoints) is shared memory; on loopback_udp every
-// one is UDP on 127.0.0.1; on localhost_udp every unicast locator is 127.0.0.1 or shared
+// (discovery and user data, participant and endpoints) is UDP on 127.0.0.1; on localhost_shm
+// every one is shared memory; on localhost_udp every unicast locator is 127.0.0.1 or shared
 // memory; none has an IP multicast locator. This is what other processes would be told to send
 // to, so it is the contract.
 #include <gtest/gtest.h>
@@ -83,8 +83,8 @@ Announced announced_on(const std::string& profile) {
   return recorder.announced;
 }
 
-TEST(LoopbackLocators, LoopbackUdpProfileAnnouncesOnlyLoopbackUdp) {
-  const Announced announced = announced_on("loopback_udp");
+TEST(LoopbackLocators, DefaultProfileAnnouncesOnlyLoopbackUdp) {
+  const Announced announced = announced_on("localhost");
   ASSERT_FALSE(announced.unicast.empty());
   for (const auto& locator : announced.unicast) {
     ASSERT_EQ(locator.kind, LOCATOR_KIND_UDPv4) << IPLocator::ip_to_string(locator);
@@ -95,8 +95,8 @@ TEST(LoopbackLocators, LoopbackUdpProfileAnnouncesOnlyLoopbackUdp) {
   }
 }
 
-TEST(LoopbackLocators, DefaultProfileAnnouncesOnlySharedMemory) {
-  const Announced announced = announced_on("localhost");
+TEST(LoopbackLocators, ShmProfileAnnouncesOnlySharedMemory) {
+  const Announced announced = announced_on("localhost_shm");
   ASSERT_FALSE(announced.unicast.empty());
   for (const auto& locator : announced.unicast)
     EXPECT_EQ(locator.kind, LOCATOR_KIND_SHM) << IPLocator::ip_to_string(locator);

@@ -56,7 +56,8 @@ const std::string kUnicastMeta =
 }  // namespace
 
 TEST(ProfilePolicy, ShippedLocalhostProfilesAreLoopbackOnly) {
-  for (const char* profile : {"localhost", "localhost_udp", "discovery_client", "discovery_server"}) {
+  for (const char* profile : {"localhost", "localhost_shm", "localhost_udp", "discovery_client",
+                              "discovery_server"}) {
     EXPECT_EQ(leanguard::dds::required_scope(profile), NetworkScope::kLoopbackOnly) << profile;
     const auto problems = check_participant_qos(qos_of(profile), NetworkScope::kLoopbackOnly);
     EXPECT_TRUE(problems.empty()) << profile << ": " << problems.front();

@@ -36,8 +36,12 @@ std::vector<Expected> system_md_table() {
   }
   table.push_back({"road_horizon", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, false});
-  table.push_back({"warning", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
+  // warning: "reliable, transient local; realtime: keep last 1 per vehicle, deadline 500 ms;
+  // lockstep: keep all, no deadline".
+  table.push_back({"warning.realtime", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, true});
+  table.push_back({"warning.lockstep", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
+                   KEEP_ALL_HISTORY_QOS, false});
   table.push_back({"health", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, false, true});
   return table;
