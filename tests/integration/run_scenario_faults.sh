@@ -8,10 +8,12 @@
 #   - the script ends within 5 s of the kill (it does not ride on for the other 55 s), exit 1;
 #   - the summary and the trace of what was recorded before the kill are still written;
 #   - every process it started has ended, and each of the others says "exit 0";
-#   - nothing of the domain's Fast DDS shared memory is left in /dev/shm (the default profile
-#     is shared memory only: its files are seen in use before the kill, and a killed process
-#     leaves its segment and ports behind).
+#   - nothing of the domain's Fast DDS shared memory is left in /dev/shm. The runs are on
+#     localhost_shm (shared memory only), so that there is some: its files are seen in use
+#     before the kill, and a killed process leaves its segment and ports behind (on the
+#     default profile, UDP on 127.0.0.1, there is none to leave).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+export LEANGUARD_DDS_PROFILE=localhost_shm   # every LeanGuard program reads it
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warning_arbiter" \
   "$LG_BIN/plant" "$LG_BIN/recorder" "$LG_BIN/trace_merge" "$LG_BIN/health_monitor"
 
