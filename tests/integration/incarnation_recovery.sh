@@ -7,8 +7,10 @@
 #      the plant's advancing seqs;
 #   2. the same from another incarnation: a writer too, and it blinds nothing either;
 #   3. kill -9 of the plant, then a new plant (seq from 1 again, a new incarnation): the warnings
-#      turn UNAVAILABLE while it is gone, and are available again within 1 s of the new
-#      plant's first state (the display's reception times, one clock).
+#      turn UNAVAILABLE within 3 of the arbiter's risk deadlines (0.1 s,
+#      config/nodes/warning_arbiter.yaml: no state, no assessment) of the kill, and are
+#      available again within 1 s of the new plant's first publication (the display's
+#      reception times, one clock).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warning_arbiter" \
   "$LG_BIN/plant" "$LG_BIN/health_monitor" "$LG_BIN/scenario_info" "$LG_BIN/warning_watch" \
@@ -23,6 +25,7 @@ common=(--mode realtime --log-level info)
 watch_log="$LG_LOG_DIR/watch.log"
 kUnavailable=4  # WARNING_UNAVAILABLE
 kStateMissing=2 # REASON_STATE_MISSING
+risk_deadline_ms=100
 
 lg_start_nodes "${info[road_file]}" "${info[vehicle_file]}" "${common[@]}"
 expect="$LG_EXPECT"
@@ -94,6 +97,7 @@ blinds_nothing "other incarnation" "$forged2" "${now2:-0}"
 
 # 3. The plant dies and another one starts.
 lg_check "the first plant is still running" lg_running plant1
+kill_ns=$(date +%s%N)   # CLOCK_REALTIME, as the display's last column
 kill -KILL "${LG_PID[plant1]}"
 wait "${LG_PID[plant1]}" 2> /dev/null
 unset "LG_PID[plant1]"
@@ -124,14 +128,20 @@ echo "    restart: the new plant's first available warning decided on its seq $s
      "$recovery_ms ms after its first state's publication (the display's first state of it: seq $first_seen)"
 lg_check "UNAVAILABLE while no plant runs (the last warning before the new plant's)" \
   test "$gap_unavailable" -eq 1
+lost_ns=$(awk -v from="$kill_ns" -v unavailable="$kUnavailable" '
+  $1 == "warning" && $9 > from && $3 == unavailable { print $9; exit }
+  $1 == "silence" && $4 > from { print $4; exit }' "$watch_log")
+lost_ms=$([ -n "$lost_ns" ] && echo $(( (lost_ns - kill_ns) / 1000000 )) || echo none)
+lg_check "the display is told nothing is known within 3 deadlines of the kill ($lost_ms ms <= $((3 * risk_deadline_ms)))" \
+  test -n "$lost_ns" -a "$lost_ms" != none -a "${lost_ms:-9999}" -le $((3 * risk_deadline_ms))
 # From the publication on, the time includes DDS discovery of the new writer by the readers
 # (best-effort samples before it are lost to every reader, the display's too: its first state
-# of the new plant says how long that took). The pipeline's part is bounded from the display's
-# first state: within 1 s (a plant whose seqs read as stale took 10 s); from the publication,
-# within 3 s whatever discovery takes.
+# of the new plant says how long that took). Both within 1 s: from the display's first state
+# (the pipeline's part; a plant whose seqs read as stale took 10 s) and from the publication
+# (discovery included).
 after_seen_us=$(( t1 > 0 && seen_ns > 0 ? (t1 - seen_ns) / 1000 : 9999999 ))
 lg_check "warnings available again within 1 s of the new plant's first state at a reader" \
   test "$t1" -gt 0 -a "$after_seen_us" -lt 1000000
-lg_check "warnings available again within 3 s of the new plant's first publication ($recovery_ms ms)" \
-  test "$t1" -gt 0 -a "$recovery_us" -ge 0 -a "$recovery_us" -lt 3000000
+lg_check "warnings available again within 1 s of the new plant's first publication ($recovery_ms ms)" \
+  test "$t1" -gt 0 -a "$recovery_us" -ge 0 -a "$recovery_us" -lt 1000000
 lg_finish

@@ -11,6 +11,7 @@
 #   - every other process is still running, and, at the end, each stops on SIGTERM with exit 0;
 #   - road_map killed once more and not restarted: the arbiter's health (health_monitor
 #     --follow) turns DEGRADED, naming it LOST, within 4.5 s.
+#   - at the end, nothing of the domain is left in /dev/shm (Fast DDS's segments and ports).
 # The deadlines are the shipped ones: the arbiter's risk_deadline_s (0.1 s,
 # config/nodes/warning_arbiter.yaml) and the warning topic's QoS deadline (0.5 s,
 # config/dds/leanguard_profiles.xml).
@@ -119,4 +120,6 @@ for name in follower watch warning_arbiter risk_estimator plant; do
   rc=0; lg_stop "$name" || rc=$?
   lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
 done
+left="$(lg_shm_files "$LEANGUARD_DOMAIN" | wc -l)"
+lg_check "no shared-memory file of the domain left ($left)" test "$left" -eq 0
 lg_finish
