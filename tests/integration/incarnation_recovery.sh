@@ -10,7 +10,8 @@
 #      turn UNAVAILABLE within 3 of the arbiter's risk deadlines (0.1 s,
 #      config/nodes/warning_arbiter.yaml: no state, no assessment) of the kill, and are
 #      available again within 1 s of the new plant's first publication (the display's
-#      reception times, one clock).
+#      reception times, one clock); the other processes ride through it and stop cleanly, and
+#      nothing of the domain is left in /dev/shm.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warning_arbiter" \
   "$LG_BIN/plant" "$LG_BIN/health_monitor" "$LG_BIN/scenario_info" "$LG_BIN/warning_watch" \
@@ -22,6 +23,7 @@ while IFS='=' read -r key value; do info[$key]="$value"; done \
   < <("$LG_BIN/scenario_info" "$scenario" --field vehicle_file --field road_file \
          --field output_rate_hz)
 common=(--mode realtime --log-level info)
+shm_before="$(lg_shm_files "$LEANGUARD_DOMAIN")"   # what earlier runs may have left
 watch_log="$LG_LOG_DIR/watch.log"
 kUnavailable=4  # WARNING_UNAVAILABLE
 kStateMissing=2 # REASON_STATE_MISSING
@@ -144,4 +146,13 @@ lg_check "warnings available again within 1 s of the new plant's first state at 
   test "$t1" -gt 0 -a "$after_seen_us" -lt 1000000
 lg_check "warnings available again within 1 s of the new plant's first publication ($recovery_ms ms)" \
   test "$t1" -gt 0 -a "$recovery_us" -ge 0 -a "$recovery_us" -lt 1000000
+
+# The others rode through the plant's death: each still running, and stops cleanly.
+for name in watch warning_arbiter risk_estimator road_map; do
+  lg_check "$name: running after the plant's kill and restart" lg_running "$name"
+  rc=0; lg_stop "$name" || rc=$?
+  lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
+done
+left="$(comm -13 <(echo "$shm_before" | sort) <(lg_shm_files "$LEANGUARD_DOMAIN" | sort) | grep -c . || true)"
+lg_check "no shared-memory file of the domain left ($left new)" test "$left" -eq 0
 lg_finish

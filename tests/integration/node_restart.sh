@@ -22,6 +22,7 @@ lg_require_executables "$LG_BIN/road_map" "$LG_BIN/risk_estimator" "$LG_BIN/warn
   "$LG_BIN/plant" "$LG_BIN/health_monitor" "$LG_BIN/scenario_info" "$LG_BIN/warning_watch"
 
 risk_deadline_ms=100
+shm_before="$(lg_shm_files "$LEANGUARD_DOMAIN")"   # what earlier runs may have left
 warning_deadline_ms=500
 work="$LG_LOG_DIR/work"
 mkdir -p "$work"
@@ -120,6 +121,6 @@ for name in follower watch warning_arbiter risk_estimator plant; do
   rc=0; lg_stop "$name" || rc=$?
   lg_check "$name: exit 0 on SIGTERM (got $rc)" test "$rc" -eq 0
 done
-left="$(lg_shm_files "$LEANGUARD_DOMAIN" | wc -l)"
-lg_check "no shared-memory file of the domain left ($left)" test "$left" -eq 0
+left="$(comm -13 <(echo "$shm_before" | sort) <(lg_shm_files "$LEANGUARD_DOMAIN" | sort) | grep -c . || true)"
+lg_check "no shared-memory file of the domain left ($left new)" test "$left" -eq 0
 lg_finish
