@@ -22,11 +22,14 @@
 # LEANGUARD_SECURITY_DIR or else BUILD_DIR/security (made by launch_scripts/make_certs.sh when
 # missing), on the localhost_udp profile unless LEANGUARD_DDS_PROFILE names another.
 # LEANGUARD_SECURITY_DIR set without --secure secures the run too.
+# LEANGUARD_PLANT_LAUNCHER: words the plant's command line is prefixed with, a launcher that
+# execs it (so its PID is the plant's), e.g. "ip netns exec vehicle env LEANGUARD_DDS_PROFILE=P":
+# the plant on another host's network (tests/integration/two_hosts.sh).
 # Exit: 0 all processes exited 0 and the trace was written; 2 bad arguments or scenario file;
 # 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
 scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
@@ -98,7 +101,9 @@ security="off"
 # those readers KEEP_ALL; QoS on the wire (reliability, durability, deadline) and every other
 # process's profiles are unchanged.
 if [ "$recorder" = 1 ]; then
-  profiles="${LEANGUARD_DDS_PROFILES:-$repo/config/dds/leanguard_profiles.xml}"
+  # The file every other process reads (node_command_line.cpp: FASTRTPS_DEFAULT_PROFILES_FILE,
+  # else the shipped one); LEANGUARD_DDS_PROFILES names it for the recorder alone.
+  profiles="${LEANGUARD_DDS_PROFILES:-${FASTRTPS_DEFAULT_PROFILES_FILE:-$repo/config/dds/leanguard_profiles.xml}}"
   "$bin/keep_all_profiles" --profiles "$profiles" --out "$out/recorder_profiles.xml" \
     --reader vehicle_state.realtime --reader road_position.realtime --reader risk.realtime \
     --reader plant_truth.realtime --reader warning.realtime \
@@ -136,7 +141,9 @@ if ! "$bin/health_monitor" --expect "$expect" --timeout 30 --log-level warn > "$
 fi
 
 # The plant last: it waits for the VehicleState consumers (road_map, risk_estimator, recorder).
-lg_start plant "$bin/plant" "${common[@]}" --scenario "$scenario" --state-readers $(( 2 + recorder ))
+read -ra plant_launcher <<< "${LEANGUARD_PLANT_LAUNCHER:-}"
+lg_start plant "${plant_launcher[@]}" "$bin/plant" "${common[@]}" --scenario "$scenario" \
+  --state-readers $(( 2 + recorder ))
 echo "plant $LG_LAST_PID" >> "$out/pids.txt"
 plant_timeout=600
 if [ "$mode" = realtime ] && [ -n "$duration" ]; then

@@ -16,6 +16,10 @@ leanguard_script_test(loopback_capture ${scripts}/loopback_capture.sh TIMEOUT 18
 # The capture test watches the machine's interfaces for this test's ports only, but keep it
 # from overlapping the other network-heavy tests so its positive control is unambiguous.
 set_tests_properties(loopback_capture PROPERTIES RUN_SERIAL TRUE)
+# The pipeline over two hosts (network namespaces the test makes and removes, joined by veth
+# pairs): lan multicast, then a Discovery Server on a third host; lockstep equals the batch and
+# nothing reaches the machine's own interfaces. Root only (skips elsewhere, fails in CI).
+leanguard_script_test(two_hosts ${scripts}/two_hosts.sh TIMEOUT 300 LABELS network)
 
 file(GLOB component_tests ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(file ${component_tests})
