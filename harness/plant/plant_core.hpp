@@ -105,6 +105,11 @@ class DeadlineSchedule {
   std::int64_t period_ns() const { return period_ns_; }
   // When to compute sample k + 1: midway between deadlines k and k + 1.
   std::int64_t step_ns(long k) const { return deadline_ns(k) + period_ns_ / 2; }
+  // The newest sample due at woke_ns: the largest k whose deadline is not after it (0 before
+  // the first deadline).
+  long latest_due(std::int64_t woke_ns) const {
+    return woke_ns <= start_ns_ ? 0 : static_cast<long>((woke_ns - start_ns_) / period_ns_);
+  }
 
  private:
   std::int64_t start_ns_;

@@ -50,6 +50,11 @@ void report(const plant::PlantRunner& runner, const health::HealthCounters& coun
     spdlog::info("loop jitter p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us; {} overruns", jitter.p50,
                  jitter.p99, jitter.max, counters.loop_overruns.load());
   }
+  if (runner.unpublished_samples() > 0) {
+    spdlog::info("{} samples not published: stepped through after overruns, the newest due one "
+                 "published instead",
+                 runner.unpublished_samples());
+  }
 }
 
 int run(int argc, char** argv) {
@@ -93,7 +98,10 @@ int run(int argc, char** argv) {
         lockstep ? runner.run_lockstep(config->lockstep_timeout_s) : runner.run_realtime();
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    if (end == plant::RunEnd::kStopped) return 0;
+    if (end == plant::RunEnd::kStopped) {  // a realtime ride cut short: its account so far
+      report(runner, node.counters, wall_s);
+      return 0;
+    }
     if (end == plant::RunEnd::kLockstepTimeout) {
       spdlog::error("lockstep: no RiderWarning for {} within {} s; stopping", runner.pending(),
                     config->lockstep_timeout_s);

@@ -105,7 +105,18 @@ RunEnd PlantRunner::run_realtime() {
     if (!sleep_until_or_stop(schedule.deadline_ns(k))) return RunEnd::kStopped;
     const std::int64_t woke = io_.now_ns();
     counters_.loop_jitter_us.record(schedule.lateness_us(k, woke));
-    if (schedule.overrun(k, woke)) ++counters_.loop_overruns;
+    if (schedule.overrun(k, woke)) {
+      ++counters_.loop_overruns;
+      // A sample whose successor is already due is stale before it goes out (realtime: only
+      // the newest state matters). Published anyway, the missed periods would reach the
+      // consumers as a burst they could only drop (risk_estimator keeps 8 unjoined states a
+      // vehicle); the physics still steps through them, in simulated time.
+      for (const long present = schedule.latest_due(woke); k < present; ++k) {
+        take_inputs(false);
+        if (!advance_all()) return RunEnd::kFinished;
+        ++unpublished_samples_;
+      }
+    }
     take_inputs(false);
     publish_samples();
     // Sample k + 1 is computed half a period later (DeadlineSchedule), with the newest warning.

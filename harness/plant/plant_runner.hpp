@@ -70,8 +70,12 @@ class PlantRunner {
   RunEnd run_lockstep(double lockstep_timeout_s);
   // Realtime: sample k published at start + (k + 1) periods of the scenario's output rate
   // (absolute deadlines, DeadlineSchedule), sample k + 1 computed half a period later with the
-  // newest warning of each vehicle.
+  // newest warning of each vehicle. After an overrun (a stall: the process descheduled or
+  // stopped), the samples already followed by a due one are stepped through unpublished, and
+  // the newest due one goes out.
   RunEnd run_realtime();
+  // Samples realtime stepped through without publishing them, so far.
+  std::uint64_t unpublished_samples() const { return unpublished_samples_; }
 
   // After kLockstepTimeout: "vehicle 1 seq 42" of the warnings still awaited.
   std::string pending() const { return gate_.describe_pending(); }
@@ -89,6 +93,7 @@ class PlantRunner {
   health::HealthCounters& counters_;
   std::vector<PlantVehicle> vehicles_;
   WarningGate gate_;
+  std::uint64_t unpublished_samples_ = 0;
 };
 
 }  // namespace leanguard::plant

@@ -16,3 +16,8 @@ leanguard_script_test(node_restart ${CMAKE_CURRENT_SOURCE_DIR}/node_restart.sh
 # no shared-memory file of its domain left (run_scenario_faults.sh).
 leanguard_script_test(run_scenario_faults ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario_faults.sh
   TIMEOUT 120 LABELS fault)
+
+# The realtime plant stopped for 0.5 s (SIGSTOP) and continued: it publishes the present, not a
+# burst of the periods it missed, and no consumer drops a state for a full buffer (plant_stall.sh).
+leanguard_script_test(plant_stall ${CMAKE_CURRENT_SOURCE_DIR}/plant_stall.sh
+  TIMEOUT 120 LABELS fault)

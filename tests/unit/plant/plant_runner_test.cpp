@@ -3,7 +3,9 @@
 // steps only once each state is answered; it ignores warnings that answer no pending state, ends
 // on a timeout naming the state still awaited, and sees a stop within one poll slice. Realtime
 // publishes sample k at start + (k + 1) periods whatever the lateness before, records each
-// wake-up's lateness and counts a period whose work began after the next deadline.
+// wake-up's lateness and counts a period whose work began after the next deadline; after such
+// an overrun it steps through the samples already followed by a due one and publishes the
+// newest due.
 #include "harness/plant/plant_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -226,21 +228,21 @@ TEST(PlantRunner, RealtimePublishesOnAbsoluteDeadlinesAndCountsLateWakeUps) {
   PlantRunner runner(sc, {1}, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
 
-  // Sample k goes out at deadline k plus its wake-up's lateness, or, when the loop is still busy
-  // with period k - 1 (past deadline k, or before its mid-period step), as soon as it is free.
-  ASSERT_EQ(io.published.size(), 11u);
-  std::int64_t free_ns = 0;
-  for (long k = 0; k < 11; ++k) {
-    const auto late = io.late_ns.find(deadline(k));
-    const std::int64_t woke =
-        std::max(deadline(k), free_ns) + (late == io.late_ns.end() ? 0 : late->second);
-    EXPECT_EQ(io.published[k].at_ns, woke) << "sample " << k;
-    EXPECT_EQ(io.published[k].seq, static_cast<std::uint64_t>(k + 1));
-    free_ns = std::max(woke, deadline(k) + period_ns / 2);
+  // Sample k goes out at deadline k plus its wake-up's lateness (period 3's 2 ms end before its
+  // mid-period step). Period 6 woke past deadline 7: sample 6 is stepped through unpublished,
+  // and sample 7 goes out at once, at that wake-up; from sample 8 on, the deadlines again.
+  std::vector<std::pair<std::uint64_t, std::int64_t>> expected;  // (seq, at)
+  for (long k = 0; k <= 5; ++k) expected.emplace_back(k + 1, deadline(k) + (k == 3 ? 2 * kMs : 0));
+  expected.emplace_back(8, deadline(6) + 15 * kMs);
+  for (long k = 8; k <= 10; ++k) expected.emplace_back(k + 1, deadline(k));
+  ASSERT_EQ(io.published.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(io.published[i].seq, expected[i].first) << "publication " << i;
+    EXPECT_EQ(io.published[i].at_ns, expected[i].second) << "publication " << i;
   }
-  EXPECT_EQ(io.published[7].at_ns, deadline(6) + 15 * kMs);  // at once after the late period 6
+  EXPECT_EQ(runner.unpublished_samples(), 1u);
   const auto jitter = counters.loop_jitter_us.summary();
-  EXPECT_EQ(jitter.count, 11u);
+  EXPECT_EQ(jitter.count, 10u);  // one wake-up per published sample
   EXPECT_DOUBLE_EQ(jitter.max, 15'000.0);  // period 6's wake-up, 15 ms late
   EXPECT_EQ(counters.loop_overruns.load(), 1u);
 }
