@@ -63,6 +63,13 @@ void PlantRunner::publish_samples() {
   }
 }
 
+bool PlantRunner::at_last_sample() const {
+  for (const PlantVehicle& v : vehicles_) {
+    if (!v.finished && !v.stepper->done()) return false;
+  }
+  return true;
+}
+
 // Steps every running vehicle to its next sample; false when all have finished.
 bool PlantRunner::advance_all() {
   bool any = false;
@@ -107,14 +114,17 @@ RunEnd PlantRunner::run_realtime() {
     counters_.loop_jitter_us.record(schedule.lateness_us(k, woke));
     if (schedule.overrun(k, woke)) {
       ++counters_.loop_overruns;
-      // A sample whose successor is already due is stale before it goes out (realtime: only
-      // the newest state matters). Published anyway, the missed periods would reach the
-      // consumers as a burst they could only drop (risk_estimator keeps 8 unjoined states a
-      // vehicle); the physics still steps through them, in simulated time.
-      for (const long present = schedule.latest_due(woke); k < present; ++k) {
-        take_inputs(false);
-        if (!advance_all()) return RunEnd::kFinished;
-        ++unpublished_samples_;
+      // A short lateness is caught up, every sample published. After a stall, the missed
+      // periods would reach the consumers as a burst they could only drop (risk_estimator
+      // keeps 8 unjoined states a vehicle), and they are stale anyway (realtime: only the
+      // newest state matters): the physics steps through them unpublished, in simulated time,
+      // and the newest due sample goes out.
+      const long present = schedule.latest_due(woke);
+      if (present - k > kMaxCatchUpSamples) {
+        for (; k < present && !at_last_sample(); ++k) {
+          advance_all();
+          ++unpublished_samples_;
+        }
       }
     }
     take_inputs(false);

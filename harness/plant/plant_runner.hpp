@@ -58,6 +58,9 @@ class PlantRunner {
  public:
   // Waits are sliced so that a stop request is seen within this.
   static constexpr std::chrono::milliseconds kStopPoll{50};
+  // Realtime: at most this many late samples are published back to back after an overrun
+  // (half of risk_estimator's join buffer); further behind, the newest due one alone.
+  static constexpr long kMaxCatchUpSamples = 4;
 
   // One vehicle per id, each riding `scenario` from its start. Writes the vehicle count, and
   // while running realtime the wake-up lateness (loop_jitter_us) and overruns, to `counters`.
@@ -70,9 +73,9 @@ class PlantRunner {
   RunEnd run_lockstep(double lockstep_timeout_s);
   // Realtime: sample k published at start + (k + 1) periods of the scenario's output rate
   // (absolute deadlines, DeadlineSchedule), sample k + 1 computed half a period later with the
-  // newest warning of each vehicle. After an overrun (a stall: the process descheduled or
-  // stopped), the samples already followed by a due one are stepped through unpublished, and
-  // the newest due one goes out.
+  // newest warning of each vehicle. After an overrun of more than kMaxCatchUpSamples periods
+  // (a stall: the process descheduled or stopped), the samples already followed by a due one
+  // are stepped through unpublished, and the newest due one goes out.
   RunEnd run_realtime();
   // Samples realtime stepped through without publishing them, so far.
   std::uint64_t unpublished_samples() const { return unpublished_samples_; }
@@ -85,6 +88,7 @@ class PlantRunner {
   void take_inputs(bool lockstep);
   void publish_samples();
   bool advance_all();
+  bool at_last_sample() const;  // no running vehicle has a sample after its current one
   bool sleep_until_or_stop(std::int64_t deadline_ns);
   PlantVehicle* find(std::uint32_t id);
 

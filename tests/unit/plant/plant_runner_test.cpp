@@ -3,9 +3,9 @@
 // steps only once each state is answered; it ignores warnings that answer no pending state, ends
 // on a timeout naming the state still awaited, and sees a stop within one poll slice. Realtime
 // publishes sample k at start + (k + 1) periods whatever the lateness before, records each
-// wake-up's lateness and counts a period whose work began after the next deadline; after such
-// an overrun it steps through the samples already followed by a due one and publishes the
-// newest due.
+// wake-up's lateness and counts a period whose work began after the next deadline; after a
+// stall of more periods than it catches up, it steps through the stale samples unpublished and
+// publishes the newest due one.
 #include "harness/plant/plant_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -228,23 +228,64 @@ TEST(PlantRunner, RealtimePublishesOnAbsoluteDeadlinesAndCountsLateWakeUps) {
   PlantRunner runner(sc, {1}, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
 
-  // Sample k goes out at deadline k plus its wake-up's lateness (period 3's 2 ms end before its
-  // mid-period step). Period 6 woke past deadline 7: sample 6 is stepped through unpublished,
-  // and sample 7 goes out at once, at that wake-up; from sample 8 on, the deadlines again.
+  // Sample k goes out at deadline k plus its wake-up's lateness, or, when the loop is still busy
+  // with period k - 1 (past deadline k, or before its mid-period step), as soon as it is free.
+  ASSERT_EQ(io.published.size(), 11u);
+  std::int64_t free_ns = 0;
+  for (long k = 0; k < 11; ++k) {
+    const auto late = io.late_ns.find(deadline(k));
+    const std::int64_t woke =
+        std::max(deadline(k), free_ns) + (late == io.late_ns.end() ? 0 : late->second);
+    EXPECT_EQ(io.published[k].at_ns, woke) << "sample " << k;
+    EXPECT_EQ(io.published[k].seq, static_cast<std::uint64_t>(k + 1));
+    free_ns = std::max(woke, deadline(k) + period_ns / 2);
+  }
+  EXPECT_EQ(io.published[7].at_ns, deadline(6) + 15 * kMs);  // at once after the late period 6
+  const auto jitter = counters.loop_jitter_us.summary();
+  EXPECT_EQ(jitter.count, 11u);
+  EXPECT_DOUBLE_EQ(jitter.max, 15'000.0);  // period 6's wake-up, 15 ms late
+  EXPECT_EQ(counters.loop_overruns.load(), 1u);
+}
+
+TEST(PlantRunner, RealtimeStepsThroughAStallAndPublishesTheNewestDueSample) {
+  const scenario::Scenario sc = short_ride(0.3, 100.0);  // 31 samples, 10 ms period
+  FakeIo io;
+  const std::int64_t start_ns = io.now;
+  const std::int64_t period_ns = 10 * kMs;
+  const auto deadline = [&](long k) { return start_ns + (k + 1) * period_ns; };
+  io.late_ns[deadline(5)] = 123 * kMs;  // period 5 wakes 12.3 periods late: deadline 17 passed
+  health::HealthCounters counters;
+  PlantRunner runner(sc, {1}, io, counters);
+  ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
+  ASSERT_GT(12, PlantRunner::kMaxCatchUpSamples);
+
+  // Samples 0-4 on their deadlines; 5-16 stepped through; 17 at the late wake-up; 18-30 on their
+  // deadlines again. The last sample (seq 31) goes out like any other.
   std::vector<std::pair<std::uint64_t, std::int64_t>> expected;  // (seq, at)
-  for (long k = 0; k <= 5; ++k) expected.emplace_back(k + 1, deadline(k) + (k == 3 ? 2 * kMs : 0));
-  expected.emplace_back(8, deadline(6) + 15 * kMs);
-  for (long k = 8; k <= 10; ++k) expected.emplace_back(k + 1, deadline(k));
+  for (long k = 0; k <= 4; ++k) expected.emplace_back(k + 1, deadline(k));
+  expected.emplace_back(18, deadline(5) + 123 * kMs);
+  for (long k = 18; k <= 30; ++k) expected.emplace_back(k + 1, deadline(k));
   ASSERT_EQ(io.published.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(io.published[i].seq, expected[i].first) << "publication " << i;
     EXPECT_EQ(io.published[i].at_ns, expected[i].second) << "publication " << i;
   }
-  EXPECT_EQ(runner.unpublished_samples(), 1u);
-  const auto jitter = counters.loop_jitter_us.summary();
-  EXPECT_EQ(jitter.count, 10u);  // one wake-up per published sample
-  EXPECT_DOUBLE_EQ(jitter.max, 15'000.0);  // period 6's wake-up, 15 ms late
+  EXPECT_EQ(runner.unpublished_samples(), 12u);
   EXPECT_EQ(counters.loop_overruns.load(), 1u);
+}
+
+TEST(PlantRunner, RealtimeStallAtTheEndStillPublishesTheLastSample) {
+  const scenario::Scenario sc = short_ride(0.1, 100.0);  // 11 samples
+  FakeIo io;
+  const std::int64_t start_ns = io.now;
+  io.late_ns[start_ns + 4 * 10 * kMs] = 500 * kMs;  // period 3 wakes long after the ride's end
+  health::HealthCounters counters;
+  PlantRunner runner(sc, {1}, io, counters);
+  ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
+  ASSERT_FALSE(io.published.empty());
+  EXPECT_EQ(io.published.back().seq, 11u);
+  EXPECT_EQ(io.published.size(), 4u);  // samples 0-2, then the last
+  EXPECT_EQ(runner.unpublished_samples(), 7u);
 }
 
 TEST(PlantRunner, RealtimeSleepsInSlicesAndStopsWithinOne) {
