@@ -15,9 +15,9 @@ leanguard_library(leanguard_health
 
 # leanguard_tracking: per-vehicle tracks, bounded, and the freshness of a source's samples by
 # writer incarnation and seq (no DDS): the one rule road_map, risk_estimator and warning_arbiter
-# share.
+# share; and lockstep's gate, which states still await their warning.
 leanguard_library(leanguard_tracking
-  SOURCES tracking/vehicle_table_config.cpp
+  SOURCES tracking/vehicle_table_config.cpp tracking/lockstep_gate.cpp tracking/source_freshness.cpp
   PUBLIC_DEPS leanguard_config)
 
 add_subdirectory(dds)

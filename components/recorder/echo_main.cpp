@@ -5,9 +5,9 @@
 // road_position, road_horizon, risk, warning, plant_truth, rider_command or health. It ends
 // after N samples, or on SIGINT/SIGTERM. Logs go to standard error.
 #include <cstddef>
-#include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/topics.hpp"

@@ -10,6 +10,7 @@
 #include "components/arbiter/arbiter_config.hpp"
 #include "components/common/config/node_config.hpp"
 #include "components/common/config/yaml_reader.hpp"
+#include "components/common/tracking/lockstep_gate.hpp"
 #include "components/risk_estimator/risk_estimator_config.hpp"
 #include "components/risk_estimator/risk_estimator_core.hpp"
 #include "components/risk_estimator/risk_estimator_wire.hpp"
@@ -74,7 +75,7 @@ RunResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
 
   ScenarioStepper stepper(sc, options);
   RunResult result;
-  plant::WarningGate gate;
+  tracking::LockstepGate gate;
   msg::VehicleState state;
   msg::RoadPosition position;
   msg::RoadHorizon horizon;
@@ -100,7 +101,7 @@ RunResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
         const plant::WarningSample s = plant::to_sample(p.message);
         if (!plant::invalid_field(s).empty()) continue;
         if (s.vehicle_id != config.vehicle_id) continue;
-        if (!gate.settle(s)) continue;
+        if (!gate.settle(s.vehicle_id, s.seq)) continue;
         if (config.feed_warnings) stepper.set_warning(plant::rider_warning(s));
       }
     }

@@ -95,22 +95,6 @@ rider::IntegratorHold ExternalRider::held_channels(double sim_time_s) const {
   return {command_->override_longitudinal, command_->override_steer};
 }
 
-bool WarningGate::settle(const WarningSample& sample) {
-  const auto it = pending_.find(sample.vehicle_id);
-  if (it == pending_.end() || it->second != sample.seq) return false;
-  pending_.erase(it);
-  return true;
-}
-
-std::string WarningGate::describe_pending() const {
-  std::string out;
-  for (const auto& [vehicle, seq] : pending_) {
-    if (!out.empty()) out += ", ";
-    out += "vehicle " + std::to_string(vehicle) + " seq " + std::to_string(seq);
-  }
-  return out;
-}
-
 double DeadlineSchedule::lateness_us(long k, std::int64_t woke_ns) const {
   return static_cast<double>(std::max<std::int64_t>(0, woke_ns - deadline_ns(k))) * 1e-3;
 }

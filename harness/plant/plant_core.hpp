@@ -1,12 +1,11 @@
 #pragma once
 // The plant node's own logic, pure C++ on plain value types (no DDS types; the node main
 // converts): validation of what arrives from the bus, the external rider's per-channel
-// overrides while fresh, the lockstep hand-shake bookkeeping and the realtime loop's
-// absolute-deadline arithmetic. The simulation itself is scenario::ScenarioStepper, shared
-// with the batch runner so that both step the plant alike.
+// overrides while fresh, and the realtime loop's absolute-deadline arithmetic (lockstep's gate
+// is components/common/tracking/lockstep_gate.hpp). The simulation itself is
+// scenario::ScenarioStepper, shared with the batch runner so that both step the plant alike.
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 
@@ -71,20 +70,6 @@ class ExternalRider {
   std::optional<CommandSample> command_;
   double received_s_ = 0.0;
   long overridden_samples_ = 0;
-};
-
-// Lockstep: which vehicles still owe the warning for the state just published.
-class WarningGate {
- public:
-  void expect(std::uint32_t vehicle_id, std::uint64_t seq) { pending_[vehicle_id] = seq; }
-  // True when `sample` answers a pending state (same vehicle and seq); it is then settled.
-  bool settle(const WarningSample& sample);
-  bool open() const { return pending_.empty(); }
-  // "vehicle 1 seq 42, vehicle 2 seq 42" for the timeout message.
-  std::string describe_pending() const;
-
- private:
-  std::map<std::uint32_t, std::uint64_t> pending_;
 };
 
 // Realtime pacing on absolute deadlines: deadline k = start + k * period, never "now +

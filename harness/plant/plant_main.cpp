@@ -66,12 +66,14 @@ int run(int argc, char** argv) {
     // participant exists.
     sc = plant::load_configured_scenario(*config);
   };
+  spec.vehicle_ids = [&] {
+    // --config "": no node config file, the defaults under the flags.
+    if (!config) config = plant::default_plant_config(flags, config::config_dir());
+    return config->vehicle_ids;
+  };
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
-    if (!config) {  // --config "" : no node config file
-      config = plant::default_plant_config(flags, config::config_dir());
-      sc = plant::load_configured_scenario(*config);
-    }
+    if (!sc) sc = plant::load_configured_scenario(*config);  // --config ""
     const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;
     plant::PlantNodeIo io(node);
     plant::PlantRunner runner(*sc, config->vehicle_ids, io, node.counters);

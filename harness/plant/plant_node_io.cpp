@@ -9,28 +9,15 @@
 
 #include <cerrno>
 #include <cstring>
-#include <random>
 #include <thread>
 
 #include "components/common/dds/clock.hpp"
+#include "components/common/tracking/source_freshness.hpp"
 #include "harness/plant/plant_wire.hpp"
 
 namespace leanguard::plant {
 
 using std::chrono::milliseconds;
-
-namespace {
-
-// A nonzero random number per run: consumers tell this run's seqs from a previous run's by it
-// (docs/system.md, "Freshness"), so it must differ between runs, not be secret.
-std::uint64_t draw_incarnation() {
-  std::random_device device;
-  std::uint64_t x = 0;
-  while (x == 0) x = (static_cast<std::uint64_t>(device()) << 32) ^ device();
-  return x;
-}
-
-}  // namespace
 
 std::string setup_realtime(const PlantNodeConfig& config) {
   std::string report;
@@ -62,7 +49,7 @@ PlantNodeIo::PlantNodeIo(dds::NodeContext& node)
       truths_(node.participant, &node.counters),
       warnings_(node.participant, &node.counters),
       commands_(node.participant, &node.counters),
-      incarnation_(draw_incarnation()),
+      incarnation_(tracking::new_writer_incarnation()),
       drops_(node.counters) {
   waitset_.attach_condition(warnings_.data_condition());
   waitset_.attach_condition(commands_.data_condition());

@@ -35,7 +35,7 @@ void PlantRunner::take_inputs(bool lockstep) {
         }
         PlantVehicle* v = find(s.vehicle_id);
         if (v == nullptr || v->finished) return;
-        const bool answers = gate_.settle(s);
+        const bool answers = gate_.settle(s.vehicle_id, s.seq);
         if (lockstep && !answers) return;
         v->stepper->set_warning(rider_warning(s));
       },

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "components/common/health/health_counters.hpp"
+#include "components/common/tracking/lockstep_gate.hpp"
 #include "harness/plant/plant_core.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
@@ -88,7 +89,7 @@ class PlantRunner {
   PlantIo& io_;
   health::HealthCounters& counters_;
   std::vector<PlantVehicle> vehicles_;
-  WarningGate gate_;
+  tracking::LockstepGate gate_;
 };
 
 }  // namespace leanguard::plant

@@ -28,8 +28,8 @@ void to_truth_message(const scenario::ScenarioStepper& stepper, std::uint32_t ve
                       const msg::Stamp& stamp, msg::PlantTruth& truth);
 
 // The node applies a warning as PlantRunner's take_inputs() shows (plant_runner.cpp):
-// invalid_field(), then the lockstep gate (WarningGate::settle), then rider_warning() to the
-// stepper.
+// invalid_field(), then the lockstep gate (tracking::LockstepGate::settle), then
+// rider_warning() to the stepper.
 WarningSample to_sample(const msg::RiderWarning& warning);
 CommandSample to_sample(const msg::RiderCommand& command);
 

@@ -34,7 +34,7 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
   try {
     const config::CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
-    Participant participant(options.participant_config());
+    Participant participant(options.participant_config(spec.vehicle_ids()));
     EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline
                                                          : DataDispatch::kLoopThread);
     shutdown.on_signal([&loop](int) { loop.request_stop(); });

@@ -8,8 +8,10 @@
 // config files or DDS profiles (nothing was started), 1 for a failure while running.
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "components/common/config/yaml_reader.hpp"
 #include "components/common/dds/event_loop.hpp"
@@ -30,6 +32,11 @@ struct NodeSpec {
   // Reads the node's own keys of its --config file (the common ones are read already); throw
   // config::ConfigError, or call map.fail_at(), for bad values.
   std::function<void(config::YamlMap&)> read_config = [](config::YamlMap&) {};
+  // The vehicles the node serves, for its participant's name (participant_name); called after
+  // read_config (or without it, for --config ""). Empty: every vehicle that comes.
+  std::function<std::vector<std::uint32_t>()> vehicle_ids = [] {
+    return std::vector<std::uint32_t>{};
+  };
 };
 
 struct NodeContext {

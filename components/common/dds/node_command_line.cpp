@@ -4,9 +4,11 @@
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/log/Log.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include "components/common/config/config_dir.hpp"
 
@@ -15,6 +17,30 @@ namespace leanguard::dds {
 std::string default_profiles_file() {
   if (const char* file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); file && *file) return file;
   return config::config_dir() + "/dds/leanguard_profiles.xml";
+}
+
+std::string participant_name(const std::string& program, std::vector<std::uint32_t> vehicle_ids) {
+  std::string name = "leanguard/" + program + "/vehicles=";
+  if (vehicle_ids.empty()) return name + "all";
+  std::sort(vehicle_ids.begin(), vehicle_ids.end());
+  vehicle_ids.erase(std::unique(vehicle_ids.begin(), vehicle_ids.end()), vehicle_ids.end());
+  // Fast DDS keeps a participant's name in a string_255.
+  constexpr std::size_t kMaxName = 255;
+  constexpr std::string_view kMore = ",...";
+  const std::size_t head = name.size();
+  for (std::size_t i = 0; i < vehicle_ids.size();) {
+    std::size_t last = i;  // the run of consecutive ids from i
+    while (last + 1 < vehicle_ids.size() && vehicle_ids[last + 1] == vehicle_ids[last] + 1) ++last;
+    std::string run = std::to_string(vehicle_ids[i]);
+    if (last > i) run += "-" + std::to_string(vehicle_ids[last]);
+    if (name.size() > head) run = "," + run;
+    if (name.size() + run.size() + (last + 1 < vehicle_ids.size() ? kMore.size() : 0) > kMaxName) {
+      return name + std::string(kMore);
+    }
+    name += run;
+    i = last + 1;
+  }
+  return name;
 }
 
 NodeCommandLine::NodeCommandLine(std::string program, std::string description,

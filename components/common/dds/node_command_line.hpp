@@ -7,12 +7,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "components/common/dds/participant.hpp"
 
 namespace leanguard::dds {
+
+// The name discovery shows for a LeanGuard process, so that tools and other stacks tell the
+// processes on a domain apart (docs/operations.md, "Participant names"):
+//   leanguard/<program>/vehicles=<set>
+// the set "all" for a process that serves whatever vehicles come (road_map, risk_estimator,
+// warning_arbiter, the recorder), else the ids ascending, consecutive ones as a range ("1-3,7").
+// Within Fast DDS's 255 characters: a set too long to spell ends in ",...".
+std::string participant_name(const std::string& program, std::vector<std::uint32_t> vehicle_ids);
 
 struct NodeOptions {
   std::string config_file;  // node parameters (YAML); empty = defaults
@@ -25,9 +35,15 @@ struct NodeOptions {
   std::string security_dir;  // DDS Security credentials (make_certs.sh); empty: none
 
   // The program's name is also its DDS Security identity: its credentials are
-  // security_dir/<program>/.
-  ParticipantConfig participant_config() const {
-    return {domain_id, dds_profiles_file, dds_profile, mode, "leanguard/" + program, security_dir,
+  // security_dir/<program>/. `vehicle_ids`: the vehicles the process serves, for its name
+  // (participant_name); empty: every vehicle on the domain.
+  ParticipantConfig participant_config(const std::vector<std::uint32_t>& vehicle_ids = {}) const {
+    return {domain_id,
+            dds_profiles_file,
+            dds_profile,
+            mode,
+            participant_name(program, vehicle_ids),
+            security_dir,
             program};
   }
 };

@@ -24,7 +24,7 @@ struct ParticipantConfig {
   std::string profile_name = "localhost";   // participant profile in that file
   TimingMode mode = TimingMode::kRealtime;  // picks the per-sample topics' QoS profiles
   // The participant's name as discovery shows it to other participants and tools; empty: the
-  // profile's <name>. Nodes use "leanguard/<program>" so that tools can tell them apart.
+  // profile's <name>. Nodes use participant_name() (node_command_line.hpp).
   std::string participant_name;
   // DDS Security (security.hpp): a credentials folder made by launch_scripts/make_certs.sh, and
   // the identity whose certificate, key and permissions in it this participant uses (a program

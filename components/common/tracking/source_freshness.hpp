@@ -112,4 +112,9 @@ class SourceFreshness {
   std::uint64_t candidate_seq_ = 0;
 };
 
+// A new writer incarnation for a state source's run (the plant's, a replay's): nonzero and
+// random, so that consumers tell this run's seqs from a previous run's by it. It must differ
+// between runs, not be secret.
+std::uint64_t new_writer_incarnation();
+
 }  // namespace leanguard::tracking

@@ -1,7 +1,9 @@
 // The flags every node shares: defaults, environment, and bad input turned into exit code 2.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "components/common/dds/node_command_line.hpp"
@@ -81,4 +83,29 @@ TEST(NodeCommandLine, SecureNamesTheCredentialsAndTheProgramsIdentity) {
 
   NodeCommandLine missing("node_missing", "test");
   EXPECT_EQ(parse(missing, {"--secure", "/nonexistent/credentials"}), std::optional<int>(2));
+}
+
+// The participant's name says which process it is and which vehicles it serves (the format
+// docs/operations.md, "Participant names", documents).
+TEST(NodeCommandLine, ParticipantIsNamedAfterTheProgramAndItsVehicles) {
+  using leanguard::dds::participant_name;
+  EXPECT_EQ(participant_name("road_map", {}), "leanguard/road_map/vehicles=all");
+  EXPECT_EQ(participant_name("plant", {1}), "leanguard/plant/vehicles=1");
+  // Ascending whatever the order given; consecutive ids as one range, a repeat once.
+  EXPECT_EQ(participant_name("plant", {7, 2, 1, 3, 3, 9, 10}),
+            "leanguard/plant/vehicles=1-3,7,9-10");
+  EXPECT_EQ(participant_name("replay", {4294967295u}), "leanguard/replay/vehicles=4294967295");
+  NodeCommandLine line("node_named", "test");
+  ASSERT_FALSE(parse(line, {}).has_value());
+  EXPECT_EQ(line.options().participant_config().participant_name,
+            "leanguard/node_named/vehicles=all");
+  EXPECT_EQ(line.options().participant_config({5, 6}).participant_name,
+            "leanguard/node_named/vehicles=5-6");
+  // Every other id of 0 .. 999: far more than Fast DDS's 255 characters can spell.
+  std::vector<std::uint32_t> many;
+  for (std::uint32_t id = 0; id < 1000; id += 2) many.push_back(id);
+  const std::string name = participant_name("plant", many);
+  EXPECT_LE(name.size(), 255u);
+  EXPECT_EQ(name.rfind("leanguard/plant/vehicles=0,2,4,", 0), 0u) << name;
+  EXPECT_EQ(name.substr(name.size() - 4), ",...") << name;
 }

@@ -193,29 +193,6 @@ TEST_F(ExternalRiderTest, ChestOverrideIsTheRidersPdToTheCommand) {
   EXPECT_EQ(external_.apply(inputs_, state_, 0.0).rider_torque_nm, chest_.max_torque_nm);
 }
 
-TEST(WarningGate, SettlesOnlyTheExpectedSeqOfEachVehicle) {
-  WarningGate gate;
-  EXPECT_TRUE(gate.open());
-  gate.expect(1, 42);
-  gate.expect(2, 42);
-  EXPECT_FALSE(gate.open());
-  EXPECT_EQ(gate.describe_pending(), "vehicle 1 seq 42, vehicle 2 seq 42");
-  WarningSample w;
-  w.vehicle_id = 1;
-  w.seq = 41;  // a heartbeat of the previous decision
-  EXPECT_FALSE(gate.settle(w));
-  w.vehicle_id = 3;
-  w.seq = 42;  // somebody else's vehicle
-  EXPECT_FALSE(gate.settle(w));
-  w.vehicle_id = 1;
-  EXPECT_TRUE(gate.settle(w));
-  EXPECT_FALSE(gate.settle(w));  // settled once
-  EXPECT_EQ(gate.describe_pending(), "vehicle 2 seq 42");
-  w.vehicle_id = 2;
-  EXPECT_TRUE(gate.settle(w));
-  EXPECT_TRUE(gate.open());
-}
-
 TEST(DeadlineSchedule, AbsoluteDeadlinesLatenessAndOverruns) {
   const DeadlineSchedule s(1'000'000, 5'000'000);  // 200 Hz from t = 1 ms
   EXPECT_EQ(s.deadline_ns(0), 1'000'000);
