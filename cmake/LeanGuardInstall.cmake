@@ -13,7 +13,7 @@ include(CMakePackageConfigHelpers)
 # nor the benchmarks.
 install(TARGETS
     road_map_node risk_estimator_node warning_arbiter_node recorder leanguard_echo
-    health_monitor trace_merge keep_all_profiles road_tool
+    health_monitor trace_merge keep_all_profiles road_tool replay
     plant_node batch_runner scenario_info score
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

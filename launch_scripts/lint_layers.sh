@@ -41,7 +41,7 @@ components/road_map          components/fields components/wire components/road c
 components/risk_estimator    components/fields components/wire components/risk components/arbiter components/road components/vehicle components/common/config components/common/health components/common/dds leanguard_idl components/common/tracking
 components/warning_arbiter   components/wire components/arbiter components/common/config components/common/health components/common/dds leanguard_idl components/common/tracking
 components/recorder          components/wire components/common/config components/common/health components/common/dds leanguard_idl
-components/tools             components/wire components/common/config components/common/health components/common/dds leanguard_idl
+components/tools             components/fields components/wire components/common/config components/common/health components/common/dds components/common/tracking leanguard_idl
 sim/model                    components/vehicle
 sim/integrator               sim/model components/vehicle
 sim/rider                    sim/model components/road components/vehicle components/common/config

@@ -46,6 +46,7 @@ CsvTable read_csv(const std::string& path) {
                                std::to_string(t.names.size()));
     }
     t.rows.push_back(std::move(cells));
+    t.lines.push_back(number);
   }
   return t;
 }

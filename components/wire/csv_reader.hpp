@@ -23,6 +23,7 @@ struct CsvTable {
   std::vector<std::string> names;
   std::unordered_map<std::string, std::size_t> index;
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> lines;  // each row's line number in the file (blank lines skipped)
 
   // Throws std::runtime_error naming the file when there is no such column.
   std::size_t column(const std::string& name) const;
@@ -44,9 +45,11 @@ class CsvRow {
   const std::string& cell(const std::string& name) const {
     return table_.rows[row_][table_.column(name)];
   }
+  // "file:line: column", the place errors name.
   std::string where(const std::string& name) const {
-    return table_.path + ":" + std::to_string(row_ + 2) + ": " + name;
+    return table_.path + ":" + std::to_string(line()) + ": " + name;
   }
+  std::size_t line() const { return table_.lines.empty() ? row_ + 2 : table_.lines[row_]; }
   double d(const std::string& name) const { return parse_double(cell(name), where(name)); }
   std::uint64_t u(const std::string& name) const { return parse_uint(cell(name), where(name)); }
 
@@ -96,27 +99,40 @@ std::string recorded_text(const T& value) {
   }
 }
 
-// A sample of a numeric topic (no bounded strings) from one recorded row: every field of its
-// table, then checked to format back to the recorded text.
-template <class Message>
-Message read_sample(const CsvRow& r) {
+// A sample of a numeric topic (no bounded strings) from one row of a table with other column
+// names (a trace.csv's): `column_of(name)` is the row's column that carries the type's column
+// `name`, empty for one the row does not carry (its field keeps its default). Every field read
+// is checked to format back to the text it was read from.
+template <class Message, class ColumnOf>
+Message read_sample(const CsvRow& r, ColumnOf&& column_of) {
   Message m;
   const auto& table = fields_of(m);
   const std::vector<std::string>& names = column_names(table);
   std::size_t i = 0;
   fields::for_each_field(table, [&](const auto& row) {
     if constexpr (!std::remove_cvref_t<decltype(row)>::is_sequence) {
+      const std::string column = column_of(names[i++]);
+      if (column.empty()) return;
       auto& value = row.wire(m);
-      value = r.as<std::remove_cvref_t<decltype(value)>>(names[i++]);
+      value = r.as<std::remove_cvref_t<decltype(value)>>(column);
     }
   });
   visit_fields(m, [&](const std::string& name, const auto& value) {
-    if (recorded_text(value) != r.cell(name)) {
-      throw std::runtime_error(r.where(name) + ": parsed back as '" + recorded_text(value) +
-                               "', recorded '" + r.cell(name) + "'");
+    const std::string column = column_of(name);
+    if (column.empty()) return;
+    if (recorded_text(value) != r.cell(column)) {
+      throw std::runtime_error(r.where(column) + ": parsed back as '" + recorded_text(value) +
+                               "', recorded '" + r.cell(column) + "'");
     }
   });
   return m;
+}
+
+// A sample of a numeric topic from one recorded row (the recorder's columns): every field of its
+// table, then checked to format back to the recorded text.
+template <class Message>
+Message read_sample(const CsvRow& r) {
+  return read_sample<Message>(r, [](const std::string& name) { return name; });
 }
 
 }  // namespace leanguard::wire

@@ -11,3 +11,5 @@ leanguard_library(leanguard_driver_support SOURCES driver_support.cpp
 # The fault tests' display and forger (incarnation_recovery.sh).
 leanguard_executable(warning_watch SOURCES warning_watch_main.cpp DEPS leanguard_dds)
 leanguard_executable(state_forger SOURCES state_forger_main.cpp DEPS leanguard_dds)
+# The names discovery shows (tests/integration/replay.sh).
+leanguard_executable(participant_names SOURCES participant_names_main.cpp DEPS leanguard_dds)
