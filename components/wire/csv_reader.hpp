@@ -29,8 +29,9 @@ struct CsvTable {
   std::size_t column(const std::string& name) const;
 };
 
-// Throws std::runtime_error naming the file (and line) when it cannot be read, has no header or
-// has a row of another width (a recorder killed mid-write leaves a short last line).
+// Throws std::runtime_error naming the file (and line) when it cannot be read, is not a regular
+// file, has no header or has a row of another width (a recorder killed mid-write leaves a short
+// last line).
 CsvTable read_csv(const std::string& path);
 
 // Cell parsers; `what` names the place in the error.

@@ -162,4 +162,6 @@ expect_bad time_back.csv "5: t_s: "
 expect_bad short_row.csv "4: 5 cells"
 expect_bad neither.csv "1: neither"
 expect_bad header_only.csv " no states"
+ln -sf /dev/zero "$bad/device.csv"
+expect_bad device.csv " not a regular file"
 lg_finish
