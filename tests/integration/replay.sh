@@ -148,10 +148,16 @@ awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "roll_rad") c = 
   > "$bad/short_row.csv"
 printf 'a,b\n1,2\n' > "$bad/neither.csv"
 head -n 1 "$live/trace.csv" > "$bad/header_only.csv"
+{ head -n 3 "$live/recorded/vehicle_state.csv"; sed -n 3p "$live/recorded/vehicle_state.csv"; } \
+  > "$bad/seq_repeat.csv"
+awk -F, -v OFS=, 'NR > 1 && NR % 2 == 0 { $1 = 2 } { print }' "$live/recorded/vehicle_state.csv" |
+  head -n 9 > "$bad/two_vehicles.csv"
+# expect_bad FILE PLACE [REPLAY_ARGS...]
 expect_bad() {
   local file="$1" place="$2" rc=0 started_ms
+  shift 2
   started_ms=$(lg_now_ms)
-  timeout 20 "$LG_BIN/replay" --input "$bad/$file" --mode lockstep > "$bad/$file.out" 2>&1 || rc=$?
+  timeout 20 "$LG_BIN/replay" --input "$bad/$file" --mode lockstep "$@" > "$bad/$file.out" 2>&1 || rc=$?
   lg_check "$file: exit 2 within 5 s (rc $rc, $(( $(lg_now_ms) - started_ms )) ms): $(head -n 1 "$bad/$file.out")" \
     test "$rc" -eq 2 -a "$(( $(lg_now_ms) - started_ms ))" -lt 5000
   lg_check "$file: names $place" grep -qF "$bad/$file:$place" "$bad/$file.out"
@@ -162,6 +168,9 @@ expect_bad time_back.csv "5: t_s: "
 expect_bad short_row.csv "4: 5 cells"
 expect_bad neither.csv "1: neither"
 expect_bad header_only.csv " no states"
+expect_bad seq_repeat.csv "4: source_seq: seq 2 of vehicle 1 does not follow seq 2 (line 3)"
+expect_bad two_vehicles.csv " --vehicle-id renames one vehicle, and this file records 2 vehicles" \
+  --vehicle-id 7
 ln -sf /dev/zero "$bad/device.csv"
 expect_bad device.csv " not a regular file"
 lg_finish
