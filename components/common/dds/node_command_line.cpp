@@ -31,9 +31,9 @@ std::string participant_name(const std::string& program, std::vector<std::uint32
   for (std::size_t i = 0; i < vehicle_ids.size();) {
     std::size_t last = i;  // the run of consecutive ids from i
     while (last + 1 < vehicle_ids.size() && vehicle_ids[last + 1] == vehicle_ids[last] + 1) ++last;
-    std::string run = std::to_string(vehicle_ids[i]);
-    if (last > i) run += "-" + std::to_string(vehicle_ids[last]);
-    if (name.size() > head) run = "," + run;
+    std::string run = name.size() > head ? "," : "";
+    run += std::to_string(vehicle_ids[i]);
+    if (last > i) run.append("-").append(std::to_string(vehicle_ids[last]));
     if (name.size() + run.size() + (last + 1 < vehicle_ids.size() ? kMore.size() : 0) > kMaxName) {
       return name + std::string(kMore);
     }
