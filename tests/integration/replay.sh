@@ -26,7 +26,7 @@ lg_check "the live run recorded states ($states)" test "$states" -gt 1000
 # The recorder keeps every sample (as run_scenario.sh's does).
 "$LG_BIN/keep_all_profiles" --profiles "$LG_REPO/config/dds/leanguard_profiles.xml" \
   --out "$WORK/recorder_profiles.xml" --reader vehicle_state.realtime --reader road_position.realtime \
-  --reader risk.realtime --reader plant_truth.realtime --reader warning \
+  --reader risk.realtime --reader plant_truth.realtime --reader warning.realtime \
   --max-samples 102400000 --max-samples-per-instance 100000 > /dev/null
 
 # replay_through NAME MODE INPUT [REPLAY_ARGS...]: the three nodes and a recorder (into
