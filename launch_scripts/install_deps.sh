@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev llvm                                        # sanitizers, libFuzzer, symbolizer
   gnuplot-nox                                                          # plots
   tcpdump iproute2 procps                                              # traffic checks, netns, ps
+  gdb                                                                  # stacks of a process that ignores SIGTERM
   openssl                                                              # make_certs.sh (DDS Security)
 )
 

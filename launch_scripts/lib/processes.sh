@@ -62,6 +62,11 @@ lg_stop() {
   while kill -0 "$pid" 2>/dev/null && lg_now_us && [ "$LG_NOW_US" -lt "$deadline" ]; do lg_pause 0.01; done
   if kill -0 "$pid" 2>/dev/null; then
     echo "lg_stop: $name (pid $pid) ignored SIGTERM for ${LG_STOP_TIMEOUT_S:-2} s; killing it" >&2
+    # Where it was stuck, for the one who reads the logs: every thread's stack (gdb, at most 20 s).
+    if command -v gdb > /dev/null && [ -n "${LG_LOG_DIR:-}" ]; then
+      timeout 20 gdb -p "$pid" -batch -ex "thread apply all bt" > "$LG_LOG_DIR/$name.stacks" 2>&1 &&
+        echo "lg_stop: $name's thread stacks in $LG_LOG_DIR/$name.stacks" >&2
+    fi
     kill -KILL "$pid" 2>/dev/null || true
   fi
   wait "$pid" 2>/dev/null || rc=$?
