@@ -1026,20 +1026,23 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- warning, lockstep: one decision per assessment, each kept until every reader has it: a
-         reader that falls behind must not lose a decision to a newer one (with KEEP_LAST 1 a
-         datagram lost on UDP cannot be resent once the next decision replaced it). No deadline:
-         lockstep time is simulated. Transient local, as in realtime, so that the two differ only
-         in history and deadline. -->
+    <!-- warning, lockstep: one decision per assessment, the last 1000 per vehicle kept for
+         readers that fall behind: with keep last 1 a datagram lost on UDP cannot be resent once
+         the next decision replaced it. Keep last, not keep all: the plant paces the run by
+         waiting for each decision, so a full history could only make the arbiter wait for an
+         observer (a recorder, a display) or for a reader that has gone, and the arbiter must
+         never block. No deadline: lockstep time is simulated. Transient local, as in realtime,
+         so that the two differ only in history and deadline. -->
     <data_writer profile_name="warning.lockstep">
       <topic>
         <historyQos>
-          <kind>KEEP_ALL</kind>
+          <kind>KEEP_LAST</kind>
+          <depth>1000</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>262144</max_samples>
+          <max_samples>1024000</max_samples>
           <max_instances>1024</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>1000</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -1068,12 +1071,13 @@
     <data_reader profile_name="warning.lockstep">
       <topic>
         <historyQos>
-          <kind>KEEP_ALL</kind>
+          <kind>KEEP_LAST</kind>
+          <depth>1000</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>262144</max_samples>
+          <max_samples>1024000</max_samples>
           <max_instances>1024</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>1000</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -20,6 +20,7 @@ struct Expected {
   HistoryQosPolicyKind history;
   bool has_deadline;
   bool automatic_liveliness = false;
+  int depth = 1;  // KEEP_LAST's depth per key (per vehicle)
 };
 
 std::vector<Expected> system_md_table() {
@@ -37,11 +38,11 @@ std::vector<Expected> system_md_table() {
   table.push_back({"road_horizon", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, false});
   // warning: "reliable, transient local; realtime: keep last 1 per vehicle, deadline 500 ms;
-  // lockstep: keep all, no deadline".
+  // lockstep: keep last 1000 per vehicle, no deadline".
   table.push_back({"warning.realtime", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, true});
   table.push_back({"warning.lockstep", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
-                   KEEP_ALL_HISTORY_QOS, false});
+                   KEEP_LAST_HISTORY_QOS, false, false, 1000});
   table.push_back({"health", RELIABLE_RELIABILITY_QOS, TRANSIENT_LOCAL_DURABILITY_QOS,
                    KEEP_LAST_HISTORY_QOS, false, true});
   return table;
@@ -70,8 +71,8 @@ TEST_F(QosProfiles, MatchTheSystemTopicTable) {
     EXPECT_EQ(writer.history().kind, expected.history);
     EXPECT_EQ(reader.history().kind, expected.history);
     if (expected.history == KEEP_LAST_HISTORY_QOS) {
-      EXPECT_EQ(writer.history().depth, 1);  // keep last 1 per key (per vehicle)
-      EXPECT_EQ(reader.history().depth, 1);
+      EXPECT_EQ(writer.history().depth, expected.depth);  // keep last N per key (per vehicle)
+      EXPECT_EQ(reader.history().depth, expected.depth);
     }
     const bool writer_deadline = writer.deadline().period != eprosima::fastrtps::c_TimeInfinite;
     EXPECT_EQ(writer_deadline, expected.has_deadline);
