@@ -26,6 +26,7 @@ option(LEANGUARD_BUILD_TESTS "Build the test suite" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(LeanGuardTargets)
 include(LeanGuardSanitizers)
+include(LeanGuardIdl)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)

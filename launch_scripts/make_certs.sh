@@ -25,9 +25,10 @@ while [ $# -gt 0 ]; do
 done
 command -v openssl > /dev/null || { echo "make_certs.sh: openssl is not installed" >&2; exit 1; }
 
-# Every identity that joins the bus, with the topics (without the "leanguard/" prefix) it may
+# Every identity that joins the bus, with the topics (without their prefix: topic_list) it may
 # publish and subscribe to, as the code creates its writers and readers (dds::Writer<T> and
-# dds::Reader<T> in each main; every process publishes its health, components/common/dds/node.cpp).
+# dds::Reader<T> in each main; every process publishes its health and reads the others', for
+# their contracts: components/common/dds/node.cpp, contract.hpp).
 # Only the plant may publish vehicle_state. rider_command has no publisher here: an external
 # rider needs an identity of its own.
 all_topics="vehicle_state road_position road_horizon risk warning health plant_truth rider_command"
@@ -38,7 +39,9 @@ while IFS='|' read -r name publishes subscribes; do
   name="${name// /}"
   identities+=("$name")
   publish[$name]="$publishes"
-  subscribe[$name]="${subscribes//ALL/$all_topics}"
+  subscribes="${subscribes//ALL/$all_topics}"
+  case " $subscribes " in *" health "*) ;; *) subscribes="$subscribes health" ;; esac
+  subscribe[$name]="$subscribes"
 done <<'EOF_TABLE'
 plant           | vehicle_state plant_truth health | warning rider_command
 road_map        | road_position road_horizon health | vehicle_state
@@ -147,9 +150,21 @@ domains_xml() {
     "$1" "$1" "$1" "$1" "$1" "$1"
 }
 
+# The topics' names (components/common/dds/topics.hpp, cmake/LeanGuardContract.cmake): data
+# topics leanguard/v<CONTRACT_VERSION of idl/Common.idl>/<topic>; health, the same in every
+# contract version, leanguard/health.
+contract_version=$(sed -n 's/^ *const unsigned long CONTRACT_VERSION *= *\([0-9]*\) *;.*/\1/p' \
+  "$repo/idl/Common.idl")
+[ -n "$contract_version" ] || { echo "make_certs.sh: no CONTRACT_VERSION in $repo/idl/Common.idl" >&2; exit 1; }
 topic_list() {
   local topic
-  for topic in $1; do printf '            <topic>leanguard/%s</topic>\n' "$topic"; done
+  for topic in $1; do
+    if [ "$topic" = health ]; then
+      printf '            <topic>leanguard/health</topic>\n'
+    else
+      printf '            <topic>leanguard/v%s/%s</topic>\n' "$contract_version" "$topic"
+    fi
+  done
 }
 
 make_ca identity_ca

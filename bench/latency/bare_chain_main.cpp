@@ -15,8 +15,9 @@
 //   warnings back as the plant does: the bare arbiter writes one per sample, LeanGuard's
 //   realtime arbiter only on a change and as a heartbeat, so a reader there would load the
 //   bare side more.
-//   --topics bare (default) | leanguard: topic names bare/... or LeanGuard's own leanguard/...,
-//   so that bare stages can stand in for LeanGuard nodes (what one node costs, docs/latency.md)
+//   --topics bare (default) | leanguard: topic names bare/... or LeanGuard's own leanguard/v1/...
+//   with its type names (the contract header, leanguard_idl/contract.h), so that bare stages can
+//   stand in for LeanGuard nodes (what one node costs, docs/latency.md)
 #include <time.h>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -46,6 +47,7 @@
 #include "leanguard_idl/RiskAssessmentPubSubTypes.h"
 #include "leanguard_idl/RoadPositionPubSubTypes.h"
 #include "leanguard_idl/VehicleStatePubSubTypes.h"
+#include "leanguard_idl/contract.h"
 
 namespace fdds = eprosima::fastdds::dds;
 namespace msg = leanguard::msg;
@@ -75,7 +77,23 @@ struct Options {
   bool pipeline = true;                // --topology pipeline: LeanGuard's side deliveries too
   std::string topic_prefix = "bare/";  // --topics leanguard: LeanGuard's own topic names
   std::string topic(const char* name) const { return topic_prefix + name; }
+  bool leanguard_names() const { return topic_prefix != "bare/"; }
 };
+
+// LeanGuard's DDS name of a type (the IDL name and the type's hash, topics.hpp).
+template <class T>
+const char* contract_type_name() {
+  if constexpr (std::is_same_v<T, msg::VehicleState>) {
+    return LEANGUARD_TYPE_NAME_VehicleState;
+  } else if constexpr (std::is_same_v<T, msg::RoadPosition>) {
+    return LEANGUARD_TYPE_NAME_RoadPosition;
+  } else if constexpr (std::is_same_v<T, msg::RiskAssessment>) {
+    return LEANGUARD_TYPE_NAME_RiskAssessment;
+  } else {
+    static_assert(std::is_same_v<T, msg::RiderWarning>, "a type the bare chain does not use");
+    return LEANGUARD_TYPE_NAME_RiderWarning;
+  }
+}
 
 // One of a flag's two values: true for `first`, false for `second`; anything else exits 2.
 bool either(const std::string& key, const std::string& value, const char* first,
@@ -111,7 +129,8 @@ Options parse(int argc, char** argv) {
     else if (key == "--topology")
       o.pipeline = either(key, value, "pipeline", "chain");
     else if (key == "--topics")
-      o.topic_prefix = either(key, value, "bare", "leanguard") ? "bare/" : "leanguard/";
+      o.topic_prefix =
+          either(key, value, "bare", "leanguard") ? "bare/" : LEANGUARD_TOPIC_PREFIX_VehicleState;
     else {
       std::fprintf(stderr, "bare_chain: unknown flag %s\n", key.c_str());
       std::exit(2);
@@ -134,7 +153,9 @@ struct Dds {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
 
-  Dds(const Options& o) {
+  bool leanguard_names = false;
+
+  Dds(const Options& o) : leanguard_names(o.leanguard_names()) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     factory->load_XML_profiles_file(o.profiles);
     participant = factory->create_participant_with_profile(o.domain, "localhost");
@@ -148,7 +169,9 @@ struct Dds {
   }
   template <class PubSub>
   fdds::Topic* topic(const std::string& name) {
-    fdds::TypeSupport type(new PubSub());
+    auto* pub_sub = new PubSub();
+    if (leanguard_names) pub_sub->setName(contract_type_name<typename PubSub::type>());
+    fdds::TypeSupport type(pub_sub);
     type.register_type(participant);
     return participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   }

@@ -41,6 +41,10 @@ inline constexpr auto kPlantTruthFields = std::tuple_cat(
 
 inline constexpr auto kComponentHealthFields = std::tuple_cat(
     std::tuple{
+        field("contract_version", kWireOnly,
+              [](auto& m) -> decltype(auto) { return m.contract_version(); }),
+        field("contract_hash", kWireOnly,
+              [](auto& m) -> decltype(auto) { return m.contract_hash(); }),
         field("component_name", kWireOnly,
               [](auto& m) -> decltype(auto) { return m.component_name(); }),
         field("instance_id", kWireOnly, [](auto& m) -> decltype(auto) { return m.instance_id(); }),

@@ -1,9 +1,9 @@
 // leanguard_echo: one LeanGuard topic on standard output as CSV, with the recorder's columns
 // (components/recorder/topic_csv.hpp), for a look at a running deployment from a shell:
 //   leanguard_echo TOPIC [--count N] [--mode realtime|lockstep] [--domain N] [--dds-profile P]
-// TOPIC is the topic's name with or without its "leanguard/" prefix: vehicle_state,
-// road_position, road_horizon, risk, warning, plant_truth, rider_command or health. It ends
-// after N samples, or on SIGINT/SIGTERM. Logs go to standard error.
+// TOPIC is the topic's name with or without its prefix (leanguard/v1/, leanguard/ for health):
+// vehicle_state, road_position, road_horizon, risk, warning, plant_truth, rider_command or
+// health. It ends after N samples, or on SIGINT/SIGTERM. Logs go to standard error.
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -19,12 +19,13 @@ namespace {
 // Calls f with a null pointer of the wire type named `topic`; false when no topic has the name.
 template <class F>
 bool with_topic_type(std::string_view topic, F&& f) {
-  constexpr std::string_view kPrefix = "leanguard/";
-  if (topic.substr(0, kPrefix.size()) == kPrefix) topic.remove_prefix(kPrefix.size());
   bool found = false;
   const auto check = [&](auto* type) {
     using T = std::remove_pointer_t<decltype(type)>;
-    if (found || dds::TopicTraits<T>::topic_name.substr(kPrefix.size()) != topic) return;
+    // The full name (leanguard/v1/vehicle_state, leanguard/health) or its last part.
+    const std::string_view name = dds::TopicTraits<T>::topic_name;
+    const std::string_view last = name.substr(name.rfind('/') + 1);
+    if (found || (topic != name && topic != last)) return;
     found = true;
     f(type);
   };

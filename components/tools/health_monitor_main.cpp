@@ -45,8 +45,19 @@ std::vector<Expectation> parse_expectations(const std::string& text) {
 
 using dds::state_name;
 
+void print_refused(const std::string& refusal) {
+  std::printf("REFUSED: %s\n", refusal.c_str());
+  std::fflush(stdout);
+}
+
 void print_gone(const dds::PeerHealth::Gone& gone) {
   const msg::ComponentHealth& h = gone.last;
+  if (gone.refused) {  // only the stable prefix is ours to read
+    std::printf("%-16s instance %-7u REFUSED   gone after %.1f s of silence\n",
+                h.component_name().c_str(), h.instance_id(), gone.silent_s);
+    std::fflush(stdout);
+    return;
+  }
   std::printf("%-16s pid %-7u %-9s silent for %.1f s; last state %s\n", h.component_name().c_str(),
               h.pid(), gone.lost ? "LOST" : "ENDED", gone.silent_s, state_name(h.state()));
   std::fflush(stdout);
@@ -79,7 +90,7 @@ int run(int argc, char** argv) {
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     auto expected = parse_expectations(expect_text);
-    dds::PeerHealth peers(node.participant, &node.counters);
+    dds::PeerHealth peers(node.participant, &node.counters, "health_monitor");
     const bool printing = follow || expect_text.empty();
     const auto start = std::chrono::steady_clock::now();
     const auto all_running = [&] {
@@ -89,17 +100,20 @@ int run(int argc, char** argv) {
       return true;
     };
     node.loop.on_condition(peers.reader().data_condition(), [&] {
-      peers.take([&](const msg::ComponentHealth& h) {
-        if (printing) print(h);
-        for (auto& e : expected) {
-          if (e.running || e.component != h.component_name() || (e.pid != 0 && e.pid != h.pid()))
-            continue;
-          if (h.state() == msg::HEALTH_RUNNING || h.state() == msg::HEALTH_DEGRADED) {
-            e.running = true;
-            if (!follow) print(h);
-          }
-        }
-      });
+      peers.take(
+          [&](const msg::ComponentHealth& h) {
+            if (printing) print(h);
+            for (auto& e : expected) {
+              if (e.running || e.component != h.component_name() ||
+                  (e.pid != 0 && e.pid != h.pid()))
+                continue;
+              if (h.state() == msg::HEALTH_RUNNING || h.state() == msg::HEALTH_DEGRADED) {
+                e.running = true;
+                if (!follow) print(h);
+              }
+            }
+          },
+          [&](const msg::ComponentHealth&, const std::string& refusal) { print_refused(refusal); });
       if (!expected.empty() && !follow && all_running()) node.loop.request_stop();
     });
     node.loop.on_wake([&] {

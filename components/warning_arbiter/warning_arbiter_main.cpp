@@ -141,7 +141,7 @@ int run(int argc, char** argv) {
 
     // Supervision of the processes upstream, on the health topic's liveliness: a LOST one with
     // none of its name serving in its place is a cause of DEGRADED until one is heard again.
-    dds::PeerHealth peers(node.participant, &node.counters);
+    dds::PeerHealth peers(node.participant, &node.counters, "warning_arbiter");
     const auto supervised = [&](const std::string& component) {
       const auto& names = node_config.supervised_components;
       return std::find(names.begin(), names.end(), component) != names.end();

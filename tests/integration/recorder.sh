@@ -22,12 +22,13 @@ lg_check "$("$LG_BIN/recorded_states_check" "$out/vehicle_state.csv" 3 700 99 2>
 lg_check "checker rejects a different stream" bash -c "! '$LG_BIN/recorded_states_check' '$out/vehicle_state.csv' 3 700 98 > /dev/null 2>&1"
 for topic in vehicle_state road_position road_horizon risk warning plant_truth rider_command health; do
   lg_check "$topic.csv has a header naming vehicle or component" \
-    grep -qE "^(vehicle_id|component_name)," "$out/$topic.csv"
+    grep -qE "^(vehicle_id|contract_version,contract_hash,component_name)," "$out/$topic.csv"
 done
-lg_check "health.csv recorded the sender's health" grep -q "^state_sender," "$out/health.csv"
+# Health's stable prefix first: contract version 1 (idl/Common.idl), its hash, the component.
+lg_check "health.csv recorded the sender's health" grep -qE "^1,[0-9]+,state_sender," "$out/health.csv"
 
 echo_csv="$LG_LOG_DIR/echo.csv"
-lg_start echo bash -c "exec '$LG_BIN/leanguard_echo' leanguard/vehicle_state --count 1000 --mode lockstep --log-level warn > '$echo_csv'"
+lg_start echo bash -c "exec '$LG_BIN/leanguard_echo' leanguard/v1/vehicle_state --count 1000 --mode lockstep --log-level warn > '$echo_csv'"
 lg_start sender2 "$LG_BIN/state_sender" --mode lockstep --vehicles 2 --count 500 --seed 77 --log-level warn
 sender_rc=0; lg_wait sender2 120 || sender_rc=$?
 echo_rc=0; lg_wait echo 60 || echo_rc=$?

@@ -109,7 +109,7 @@ rc=0
 lg_wait granted_forger 30 || rc=$?
 lg_check "a certified forger without a vehicle_state grant is refused: exit 2 (got $rc)" test "$rc" -eq 2
 lg_check "its refusal names the topic and its permissions file" \
-  grep -q "cannot create a writer for leanguard/vehicle_state .*granted to 'state_forger' by $certs/state_forger/permissions.p7s" \
+  grep -q "cannot create a writer for leanguard/v1/vehicle_state .*granted to 'state_forger' by $certs/state_forger/permissions.p7s" \
   "$LG_LOG_DIR/granted_forger.log"
 rc=0
 lg_wait forger 30 || rc=$?

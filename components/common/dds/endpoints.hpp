@@ -67,14 +67,18 @@ class ReaderListener : public eprosima::fastdds::dds::DataReaderListener {
     const bool gone = status.not_alive_count_change > 0 ||
                       (status.alive_count_change < 0 && status.not_alive_count_change == 0);
     if (!gone) return;
-    std::lock_guard<std::mutex> lock(gone_mutex_);
-    gone_writers_.push_back(status.last_publication_handle);
+    {
+      std::lock_guard<std::mutex> lock(gone_mutex_);
+      gone_writers_.push_back(status.last_publication_handle);
+    }
+    if (on_gone) on_gone();
   }
   std::vector<eprosima::fastdds::dds::InstanceHandle_t> take_gone_writers() {
     std::lock_guard<std::mutex> lock(gone_mutex_);
     return std::exchange(gone_writers_, {});
   }
   std::function<void()> on_data;  // set once, before Fast DDS may call on_data_available
+  std::function<void()> on_gone;  // the same, for a gone writer (after it is listed)
 
  private:
   health::HealthCounters* counters_;
@@ -246,8 +250,10 @@ class Reader {
 
   // From now on, remember each matched writer that loses its liveliness or goes away while
   // alive; take_gone_writers() hands them over (their handles: SampleInfo::publication_handle
-  // of their samples). Thread-safe.
-  void watch_writer_liveliness() {
+  // of their samples). Thread-safe. `on_gone`, when given, is called in Fast DDS's thread
+  // each time one is listed.
+  void watch_writer_liveliness(std::function<void()> on_gone = {}) {
+    listener_.on_gone = std::move(on_gone);
     listener_mask_ << eprosima::fastdds::dds::StatusMask::liveliness_changed();
     reader_->set_listener(&listener_, listener_mask_);
   }

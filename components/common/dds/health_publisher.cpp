@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 
+#include "components/common/dds/contract.hpp"
+
 namespace leanguard::dds {
 
 msg::HealthState to_wire(health::ProcessState state) {
@@ -34,6 +36,9 @@ HealthPublisher::HealthPublisher(Participant& participant, std::string component
   sample_.instance_id(instance_id == 0 ? pid : instance_id);
   sample_.pid(pid);
   sample_.host(std::string(host.data()));
+  // This build's contract, in the sample's stable prefix: what peers check first.
+  sample_.contract_version(kContract.version);
+  sample_.contract_hash(kContract.hash);
   publish(to_wire(counters_.state()));
   counters_.on_state_change([this] {
     {

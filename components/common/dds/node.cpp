@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "components/common/config/node_config.hpp"
+#include "components/common/dds/contract.hpp"
 #include "components/common/dds/health_publisher.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 
@@ -41,8 +42,11 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     HealthPublisher health(
         participant, spec.name, counters,
         std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
-    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, {}", options.domain_id,
-                 options.dds_profile, options.dds_profiles_file, to_string(options.mode),
+    // Every node refuses a peer of another contract by name (contract.hpp).
+    ContractWatch contract_watch(participant, counters, spec.name);
+    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {}",
+                 options.domain_id, options.dds_profile, options.dds_profiles_file,
+                 to_string(options.mode), to_string(kContract),
                  options.security_dir.empty()
                      ? std::string("no DDS Security")
                      : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");

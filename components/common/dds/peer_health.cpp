@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "components/common/dds/contract.hpp"
+
 namespace leanguard::dds {
 
 const char* state_name(msg::HealthState state) {
@@ -18,14 +20,22 @@ const char* state_name(msg::HealthState state) {
   return "?";
 }
 
-PeerHealth::PeerHealth(Participant& participant, health::HealthCounters* counters)
-    : reader_(participant, counters) {
-  reader_.watch_writer_liveliness();
+PeerHealth::PeerHealth(Participant& participant, health::HealthCounters* counters,
+                       std::string this_process, std::function<void()> on_gone)
+    : reader_(participant, counters), this_process_(std::move(this_process)) {
+  reader_.watch_writer_liveliness(std::move(on_gone));
 }
 
-void PeerHealth::take(const std::function<void(const msg::ComponentHealth&)>& on_sample) {
+void PeerHealth::take(const OnSample& on_sample, const OnRefused& on_refused) {
   reader_.take_each([&](const msg::ComponentHealth& h, const auto& info) {
-    heard_[info.publication_handle] = {h, std::chrono::steady_clock::now()};
+    Heard& heard = heard_[info.publication_handle];
+    const bool known_refused = heard.refused;
+    heard = {h, std::chrono::steady_clock::now(), false};
+    if (const auto refusal = contract_refusal(h, this_process_)) {
+      heard.refused = true;
+      if (!known_refused && on_refused) on_refused(h, *refusal);
+      return;
+    }
     if (on_sample) on_sample(h);
   });
 }
@@ -39,7 +49,8 @@ std::vector<PeerHealth::Gone> PeerHealth::take_gone() {
     g.last = it->second.health;
     g.silent_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.at).count();
-    g.lost = g.last.state() != msg::HEALTH_STOPPING;
+    g.refused = it->second.refused;
+    g.lost = !g.refused && g.last.state() != msg::HEALTH_STOPPING;
     gone.push_back(std::move(g));
     heard_.erase(it);
   }
@@ -49,6 +60,7 @@ std::vector<PeerHealth::Gone> PeerHealth::take_gone() {
 bool PeerHealth::serving(const std::string& component, std::uint32_t other_than_pid) const {
   for (const auto& [writer, heard] : heard_) {
     const msg::ComponentHealth& h = heard.health;
+    if (heard.refused) continue;
     if (h.component_name().to_string() == component && h.pid() != other_than_pid &&
         h.state() != msg::HEALTH_STOPPING)
       return true;

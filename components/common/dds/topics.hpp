@@ -2,10 +2,14 @@
 // The topic table of docs/system.md, in one place: for each wire type its topic name, its
 // generated PubSubType and the name of its QoS profile in config/dds/leanguard_profiles.xml.
 // Per-sample topics have one profile per timing mode ("vehicle_state.realtime",
-// "vehicle_state.lockstep"); the others have one profile.
+// "vehicle_state.lockstep"); the others have one profile. The topic's prefix (leanguard/v1/
+// for data, leanguard/ for health) and the type's DDS name (with its hash) come from the
+// contract header generated from the IDL (leanguard_idl/contract.h, docs/system.md, "The wire
+// contract").
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <fastcdr/exceptions/Exception.h>
 
@@ -19,6 +23,7 @@
 #include "leanguard_idl/RoadHorizonPubSubTypes.h"
 #include "leanguard_idl/RoadPositionPubSubTypes.h"
 #include "leanguard_idl/VehicleStatePubSubTypes.h"
+#include "leanguard_idl/contract.h"
 
 namespace leanguard::dds {
 
@@ -36,6 +41,14 @@ namespace detail {
 // take() that returns it, in the taking thread, so a reader that reads this count around its
 // take learns how many samples it dropped, even with other readers of the type in the process.
 inline thread_local std::uint64_t refused_payloads = 0;
+
+// A ComponentHealth that does not decode as this build's, read as far as its stable prefix
+// (contract version and hash, component name, instance): true, with only those members set,
+// when they decode and name another contract, so that a peer whose health is shorter than ours
+// (another version's) is still heard and refused by name (contract.hpp). Defined in
+// contract.cpp.
+bool decode_health_prefix(eprosima::fastrtps::rtps::SerializedPayload_t* payload,
+                          msg::ComponentHealth* health);
 }  // namespace detail
 
 // The generated type, except that a payload its deserializer cannot decode is refused instead
@@ -43,10 +56,18 @@ inline thread_local std::uint64_t refused_payloads = 0;
 // is not CDR, a boolean byte other than 0 or 1) and the generated code catches only a short
 // payload, so one forged sample would escape take() and end the node; refused, Fast DDS drops
 // the sample and the reader counts it (Reader::take_each).
+//
+// It is registered under the type name of the contract header (the IDL name plus the type's
+// hash): an endpoint whose IDL differs has another name, and DDS never matches the two, so
+// no sample of an altered type is ever decoded as ours with its fields shifted.
 template <class GeneratedType>
 class CheckedPubSubType : public GeneratedType {
  public:
   using Generated = GeneratedType;
+
+  CheckedPubSubType() {
+    this->setName(std::string(TopicTraits<typename Generated::type>::type_name).c_str());
+  }
 
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
     bool decoded = false;
@@ -55,18 +76,23 @@ class CheckedPubSubType : public GeneratedType {
     } catch (const eprosima::fastcdr::exception::Exception&) {
       decoded = false;
     }
+    if constexpr (std::is_same_v<typename Generated::type, msg::ComponentHealth>) {
+      if (!decoded)
+        decoded = detail::decode_health_prefix(payload, static_cast<msg::ComponentHealth*>(data));
+    }
     if (!decoded) ++detail::refused_payloads;
     return decoded;
   }
 };
 
-#define LEANGUARD_TOPIC(Type, topic, qos, per_mode)                    \
-  template <>                                                          \
-  struct TopicTraits<msg::Type> {                                      \
-    using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;       \
-    static constexpr std::string_view topic_name = "leanguard/" topic; \
-    static constexpr std::string_view qos_profile = qos;               \
-    static constexpr bool qos_per_mode = per_mode;                     \
+#define LEANGUARD_TOPIC(Type, topic, qos, per_mode)                                     \
+  template <>                                                                           \
+  struct TopicTraits<msg::Type> {                                                       \
+    using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;                        \
+    static constexpr std::string_view topic_name = LEANGUARD_TOPIC_PREFIX_##Type topic; \
+    static constexpr std::string_view type_name = LEANGUARD_TYPE_NAME_##Type;           \
+    static constexpr std::string_view qos_profile = qos;                                \
+    static constexpr bool qos_per_mode = per_mode;                                      \
   }
 
 LEANGUARD_TOPIC(VehicleState, "vehicle_state", "vehicle_state", true);

@@ -32,6 +32,10 @@ target_link_libraries(leanguard_cyclone_idl PUBLIC CycloneDDS::ddsc)
 foreach(program cyclone_sub cyclone_pub)
   add_executable(${program} ${program}.c lgcy.c)
   target_link_libraries(${program} PRIVATE leanguard_cyclone_idl)
+  # The contract header (topic prefixes, type names with their hashes) of the same IDL, as
+  # LeanGuard's own build generates it (cmake/LeanGuardContract.cmake).
+  add_dependencies(${program} leanguard_idl)
+  target_include_directories(${program} SYSTEM PRIVATE ${CMAKE_BINARY_DIR}/gen)
   set_target_properties(${program} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
                                               C_EXTENSIONS OFF)
   leanguard_warnings(${program})

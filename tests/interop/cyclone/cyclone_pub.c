@@ -53,7 +53,7 @@ static bool parse_uint(const char *text, uint32_t *value) {
 static dds_entity_t make_endpoint(dds_entity_t participant, int type, lgcy_mode mode,
                                   bool writer) {
   const lgcy_type *t = &lgcy_types[type];
-  const dds_entity_t topic = dds_create_topic(participant, t->desc, t->topic, NULL, NULL);
+  const dds_entity_t topic = lgcy_create_topic(participant, type);
   if (topic < 0) {
     fprintf(stderr, "cyclone_pub: topic %s: %s\n", t->topic, dds_strretcode(topic));
     return topic;

@@ -104,7 +104,7 @@ int main(int argc, char **argv) {
   const dds_entity_t waitset = dds_create_waitset(participant);
   for (int type = 0; type < LGCY_TYPE_COUNT; ++type) {
     const lgcy_type *t = &lgcy_types[type];
-    const dds_entity_t topic = dds_create_topic(participant, t->desc, t->topic, NULL, NULL);
+    const dds_entity_t topic = lgcy_create_topic(participant, type);
     dds_qos_t *qos = lgcy_qos(type, mode, false);
     topics[type].reader = topic < 0 ? topic : dds_create_reader(participant, topic, qos, NULL);
     dds_delete_qos(qos);

@@ -16,6 +16,7 @@
 #include "RoadHorizon.h"
 #include "RoadPosition.h"
 #include "VehicleState.h"
+#include "leanguard_idl/contract.h"
 
 /* Enums are read as int: idlc's C enums have the size of one. */
 _Static_assert(sizeof(leanguard_msg_MatchStatus) == sizeof(int), "enum size");
@@ -184,6 +185,8 @@ static const lgcy_field kRiderCommand[] = {
 
 #define CH leanguard_msg_ComponentHealth
 static const lgcy_field kHealth[] = {
+    F(CH, "contract_version", contract_version, LGCY_U32),
+    F(CH, "contract_hash", contract_hash, LGCY_U64),
     S(CH, "component_name", component_name),
     F(CH, "instance_id", instance_id, LGCY_U32),
     HEADER(CH),
@@ -205,24 +208,56 @@ static const lgcy_field kHealth[] = {
 };
 
 #define TABLE(array) array, sizeof(array) / sizeof(array[0])
+/* Topic and type names from the contract header generated from the same IDL
+ * (cmake/LeanGuardContract.cmake): data topics leanguard/v<version>/..., each type named with
+ * its hash, as LeanGuard's own endpoints (components/common/dds/topics.hpp). */
+#define NAMES(type, topic) LEANGUARD_TOPIC_PREFIX_##type topic, LEANGUARD_TYPE_NAME_##type
 const lgcy_type lgcy_types[LGCY_TYPE_COUNT] = {
-    [LGCY_VEHICLE_STATE] = {"leanguard/vehicle_state", "vehicle_state.csv",
+    [LGCY_VEHICLE_STATE] = {NAMES(VehicleState, "vehicle_state"), "vehicle_state.csv",
                             &leanguard_msg_VehicleState_desc, TABLE(kVehicleState), true, false},
-    [LGCY_ROAD_POSITION] = {"leanguard/road_position", "road_position.csv",
+    [LGCY_ROAD_POSITION] = {NAMES(RoadPosition, "road_position"), "road_position.csv",
                             &leanguard_msg_RoadPosition_desc, TABLE(kRoadPosition), true, false},
-    [LGCY_ROAD_HORIZON] = {"leanguard/road_horizon", "road_horizon.csv",
+    [LGCY_ROAD_HORIZON] = {NAMES(RoadHorizon, "road_horizon"), "road_horizon.csv",
                            &leanguard_msg_RoadHorizon_desc, TABLE(kRoadHorizon), false, true},
-    [LGCY_RISK] = {"leanguard/risk", "risk.csv", &leanguard_msg_RiskAssessment_desc, TABLE(kRisk),
-                   true, false},
-    [LGCY_WARNING] = {"leanguard/warning", "warning.csv", &leanguard_msg_RiderWarning_desc,
-                      TABLE(kWarning), false, true},
-    [LGCY_PLANT_TRUTH] = {"leanguard/plant_truth", "plant_truth.csv",
+    [LGCY_RISK] = {NAMES(RiskAssessment, "risk"), "risk.csv", &leanguard_msg_RiskAssessment_desc,
+                   TABLE(kRisk), true, false},
+    [LGCY_WARNING] = {NAMES(RiderWarning, "warning"), "warning.csv",
+                      &leanguard_msg_RiderWarning_desc, TABLE(kWarning), false, true},
+    [LGCY_PLANT_TRUTH] = {NAMES(PlantTruth, "plant_truth"), "plant_truth.csv",
                           &leanguard_msg_PlantTruth_desc, TABLE(kPlantTruth), true, false},
-    [LGCY_RIDER_COMMAND] = {"leanguard/rider_command", "rider_command.csv",
+    [LGCY_RIDER_COMMAND] = {NAMES(RiderCommand, "rider_command"), "rider_command.csv",
                             &leanguard_msg_RiderCommand_desc, TABLE(kRiderCommand), true, false},
-    [LGCY_HEALTH] = {"leanguard/health", "health.csv", &leanguard_msg_ComponentHealth_desc,
-                     TABLE(kHealth), false, true},
+    [LGCY_HEALTH] = {NAMES(ComponentHealth, "health"), "health.csv",
+                     &leanguard_msg_ComponentHealth_desc, TABLE(kHealth), false, true},
 };
+
+dds_entity_t lgcy_create_topic(dds_entity_t participant, int type) {
+  /* idlc's descriptor with the contract's type name: Cyclone takes the type name from the
+   * descriptor, and matches on it (no type information on the wire). Its members are const:
+   * initialised once per type into storage of its own, kept for the process's life. */
+  static dds_topic_descriptor_t *named[LGCY_TYPE_COUNT];
+  const lgcy_type *t = &lgcy_types[type];
+  if (named[type] == NULL) {
+    const dds_topic_descriptor_t *d = t->desc;
+    const dds_topic_descriptor_t copy = {
+        .m_size = d->m_size,
+        .m_align = d->m_align,
+        .m_flagset = d->m_flagset,
+        .m_nkeys = d->m_nkeys,
+        .m_typename = t->type_name,
+        .m_keys = d->m_keys,
+        .m_nops = d->m_nops,
+        .m_ops = d->m_ops,
+        .m_meta = d->m_meta,
+        .type_information = d->type_information,
+        .type_mapping = d->type_mapping,
+        .restrict_data_representation = d->restrict_data_representation};
+    named[type] = malloc(sizeof copy);
+    if (named[type] == NULL) return DDS_RETCODE_OUT_OF_RESOURCES;
+    memcpy(named[type], &copy, sizeof copy);
+  }
+  return dds_create_topic(participant, named[type], t->topic, NULL, NULL);
+}
 
 /* ---- CSV out ---------------------------------------------------------------------------- */
 

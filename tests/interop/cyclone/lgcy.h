@@ -35,7 +35,8 @@ typedef struct {
 } lgcy_field;
 
 typedef struct {
-  const char *topic;                  /* "leanguard/vehicle_state" */
+  const char *topic;                  /* "leanguard/v1/vehicle_state" */
+  const char *type_name;              /* "leanguard::msg::VehicleState_<its hash>" */
   const char *file;                   /* the recorder's CSV name: "vehicle_state.csv" */
   const dds_topic_descriptor_t *desc;
   const lgcy_field *fields;           /* RoadHorizon: the horizon's own rows, before the sample's */
@@ -57,6 +58,9 @@ enum {
 };
 
 extern const lgcy_type lgcy_types[LGCY_TYPE_COUNT];
+
+/* The topic of TYPE, under LeanGuard's topic and type names. */
+dds_entity_t lgcy_create_topic(dds_entity_t participant, int type);
 
 /* The header row of a type's CSV, and one sample's row(s): a RoadHorizon gives one row per
  * horizon sample (identity, sample index, s_m, then the sample's fields), as the recorder does.

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -29,10 +30,12 @@ struct Forged {
   std::vector<std::uint8_t> bytes;
 };
 
-// The generated type under its own name, but writing the forged bytes unchanged.
+// The generated type under the contract's name (topics.hpp), but writing the forged bytes
+// unchanged.
 template <class Message, class Generated>
 class ForgingType : public Generated {
  public:
+  ForgingType() { this->setName(std::string(dds::TopicTraits<Message>::type_name).c_str()); }
   bool serialize(void* data, SerializedPayload_t* payload) override {
     const auto& forged = *static_cast<Forged<Message>*>(data);
     std::memcpy(payload->data, forged.bytes.data(), forged.bytes.size());

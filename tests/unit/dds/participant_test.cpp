@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <regex>
 #include <set>
 #include <string>
 #include <thread>
@@ -39,8 +40,15 @@ TEST(Participant, StartsFromTheShippedLocalhostProfile) {
   auto& a = participant.topic<leanguard::msg::VehicleState>();
   auto& b = participant.topic<leanguard::msg::VehicleState>();
   EXPECT_EQ(&a, &b);
-  EXPECT_EQ(a.get_name(), "leanguard/vehicle_state");
-  EXPECT_EQ(a.get_type_name(), "leanguard::msg::VehicleState");
+  // docs/system.md, "The wire contract": data topics carry the contract version, type names
+  // the IDL name and 16 hex digits of the type's hash; health's names never change.
+  EXPECT_EQ(a.get_name(), "leanguard/v1/vehicle_state");
+  EXPECT_TRUE(
+      std::regex_match(a.get_type_name(), std::regex("leanguard::msg::VehicleState_[0-9a-f]{16}")))
+      << a.get_type_name();
+  auto& health = participant.topic<leanguard::msg::ComponentHealth>();
+  EXPECT_EQ(health.get_name(), "leanguard/health");
+  EXPECT_EQ(health.get_type_name(), "leanguard::msg::ComponentHealth");
 }
 
 TEST(Participant, MissingFileIsNamed) {
