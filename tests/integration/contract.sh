@@ -12,11 +12,16 @@
 #      altered node matches no reader, none of its samples is read by anyone (no vehicle 3
 #      anywhere, no speed but 7.25), road_map logs its refusal once, naming its pid and both
 #      contracts, and is DEGRADED with the cause until the altered node is gone.
-# Arguments: the real contract header, the altered one, cmake/LeanGuardContract.cmake.
+#   3. Then contract_sender_v2 (vehicle 4), built with CONTRACT_VERSION 2 and a ComponentHealth
+#      one field longer: its data topics are leanguard/v2/..., so it matches no reader either;
+#      road_map refuses it by name and version, and it refuses road_map, whose health (version
+#      1's, shorter than its own) it reads as far as the stable prefix.
+# Arguments: the contract headers of the real IDL, the altered one and the v2 one, and
+# cmake/LeanGuardContract.cmake.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-real_header="$1" altered_header="$2" contract_script="$3"
+real_header="$1" altered_header="$2" v2_header="$3" contract_script="$4"
 lg_require_executables "$LG_BIN/road_map" "$LG_BIN/leanguard_echo" "$LG_BIN/health_monitor" \
-  "$LG_BIN/contract_sender" "$LG_BIN/contract_sender_altered"
+  "$LG_BIN/contract_sender" "$LG_BIN/contract_sender_altered" "$LG_BIN/contract_sender_v2"
 WORK="$LG_LOG_DIR/work"
 mkdir -p "$WORK"
 
@@ -64,6 +69,13 @@ lg_check "the altered VehicleState has another type name" \
 lg_check "the unaltered RoadPosition keeps its type name" \
   test "$(define LEANGUARD_TYPE_NAME_RoadPosition "$altered_header")" = \
        "$(define LEANGUARD_TYPE_NAME_RoadPosition "$real_header")"
+v2_hash=$(hash_hex "$v2_header")
+lg_check "the v2 IDL: version 2, data topics leanguard/v2/, another hash ($v2_hash)" test \
+  "$(define LEANGUARD_CONTRACT_VERSION "$v2_header") $(define LEANGUARD_TOPIC_PREFIX_VehicleState "$v2_header")" = \
+  '2u "leanguard/v2/"' -a -n "$v2_hash" -a "$v2_hash" != "$real_hash"
+lg_check "... health keeps its topic and type name" test \
+  "$(define LEANGUARD_TYPE_NAME_ComponentHealth "$v2_header")$(define LEANGUARD_TOPIC_PREFIX_ComponentHealth "$v2_header")" = \
+  '"leanguard::msg::ComponentHealth""leanguard/"'
 lg_check "health keeps its names in both" test \
   "$(define LEANGUARD_TYPE_NAME_ComponentHealth "$altered_header")$(define LEANGUARD_TOPIC_PREFIX_ComponentHealth "$altered_header")" = \
   '"leanguard::msg::ComponentHealth""leanguard/"'
@@ -104,6 +116,31 @@ lg_pause 1.5
 last_state=$(awk -v pid="$road_map_pid" '$1 == "road_map" && $3 == pid { s = $4 } END { print s }' \
   "$LG_LOG_DIR/monitor.log")
 lg_check "... its last health RUNNING (got $last_state)" test "$last_state" = RUNNING
+
+# 3. A node of contract version 2.
+lg_start v2 "$LG_BIN/contract_sender_v2" "${common[@]}" --vehicle 4 --count 20 --interval 0.1 \
+  --readers 2 --wait 3 --speed 7.25 --yaw 0.5
+v2_pid=$LG_LAST_PID
+lg_check "road_map reports DEGRADED with the version 2 node" \
+  wait_for_line "^road_map +pid $road_map_pid +DEGRADED .*contract mismatch: contract_sender \(instance $v2_pid\) v2 hash $v2_hash" \
+  "$LG_LOG_DIR/monitor.log" 20
+rc=0; lg_wait v2 60 || rc=$?
+lg_check "contract_sender_v2 ends with exit 0 ($rc)" test "$rc" -eq 0
+sed -n 's/^contract_sender: /    v2: /p' "$LG_LOG_DIR/v2.log"
+lg_check "the v2 sender matched no reader" \
+  grep -q "wrote 20 samples of vehicle 4, .*matched 0 readers" "$LG_LOG_DIR/v2.log"
+lg_check "road_map RUNNING again once the v2 node is gone" \
+  wait_for_line "^contract_sender +instance $v2_pid +REFUSED +gone" "$LG_LOG_DIR/monitor.log" 10
+lg_pause 1.5
+last_state=$(awk -v pid="$road_map_pid" '$1 == "road_map" && $3 == pid { s = $4 } END { print s }' \
+  "$LG_LOG_DIR/monitor.log")
+lg_check "... its last health RUNNING (got $last_state)" test "$last_state" = RUNNING
+lg_check "road_map logged the v2 node's refusal, naming its version" grep -qF \
+  "contract_sender (instance $v2_pid) speaks contract v2 hash $v2_hash, this process (road_map) v1 hash $real_hash: refused" \
+  "$LG_LOG_DIR/road_map.log"
+lg_check "the v2 node refused road_map, from version 1's shorter health" grep -qF \
+  "road_map (instance $road_map_pid) speaks contract v1 hash $real_hash, this process (contract_sender) v2 hash $v2_hash: refused" \
+  "$LG_LOG_DIR/v2.log"
 lg_pause 0.5
 lg_stop echo_states || true
 lg_stop echo_positions || true
@@ -114,28 +151,30 @@ column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 vid=$(column "$states_csv" vehicle_id)
 speed=$(column "$states_csv" speed_mps)
 yaw=$(column "$states_csv" yaw_rad)
-read -r n2 n3 bad <<< "$(awk -F, -v v="$vid" -v s="$speed" -v y="$yaw" 'NR > 1 {
+read -r n2 n3 n4 bad <<< "$(awk -F, -v v="$vid" -v s="$speed" -v y="$yaw" 'NR > 1 {
     if ($v == 2) n2++
     if ($v == 3) n3++
+    if ($v == 4) n4++
     if ($s != 7.25 || $y != 0.5) bad++
-  } END { print n2 + 0, n3 + 0, bad + 0 }' "$states_csv")"
-echo "    VehicleState read: vehicle 2 $n2, vehicle 3 $n3, with another speed or yaw $bad"
+  } END { print n2 + 0, n3 + 0, n4 + 0, bad + 0 }' "$states_csv")"
+echo "    VehicleState read: vehicle 2 $n2, vehicle 3 $n3, vehicle 4 $n4, with another speed or yaw $bad"
 lg_check "the reader took the real sender's 40 states" test "$n2" -eq 40
 lg_check "... none of the altered node's" test "$n3" -eq 0
+lg_check "... none of the v2 node's" test "$n4" -eq 0
 lg_check "... every one with speed 7.25 and yaw 0.5 (nothing shifted)" test "$bad" -eq 0
 pvid=$(column "$positions_csv" vehicle_id)
-read -r p2 p3 <<< "$(awk -F, -v v="$pvid" 'NR > 1 { if ($v == 2) a++; if ($v == 3) b++ }
-  END { print a + 0, b + 0 }' "$positions_csv")"
-echo "    RoadPosition from road_map: vehicle 2 $p2, vehicle 3 $p3"
+read -r p2 p3 p4 <<< "$(awk -F, -v v="$pvid" 'NR > 1 { if ($v == 2) a++; if ($v == 3) b++; if ($v == 4) c++ }
+  END { print a + 0, b + 0, c + 0 }' "$positions_csv")"
+echo "    RoadPosition from road_map: vehicle 2 $p2, vehicle 3 $p3, vehicle 4 $p4"
 lg_check "road_map answered the real sender's states" test "$p2" -eq 40
-lg_check "road_map answered none of the altered node's" test "$p3" -eq 0
+lg_check "road_map answered none of the altered or v2 node's" test "$p3" -eq 0 -a "$p4" -eq 0
 
 refusal="contract_sender (instance $altered_pid) speaks contract v1 hash $altered_hash, this process (road_map) v1 hash $real_hash: refused"
 refusals=$(grep -cF "$refusal" "$LG_LOG_DIR/road_map.log")
 lg_check "road_map logged the refusal once, naming the pid and both contracts ($refusals)" \
   test "$refusals" -eq 1
 lg_check "road_map refused no other peer" \
-  test "$(grep -c 'speaks contract' "$LG_LOG_DIR/road_map.log")" -eq 1
+  test "$(grep -c 'speaks contract' "$LG_LOG_DIR/road_map.log")" -eq 2
 lg_check "the altered node refused road_map in turn" grep -qF \
   "road_map (instance $road_map_pid) speaks contract v1 hash $real_hash, this process (contract_sender) v1 hash $altered_hash: refused" \
   "$LG_LOG_DIR/altered.log"

@@ -1,7 +1,8 @@
 // The contract check (components/common/dds/contract.hpp): a peer's health announcing another
 // contract version or hash is refused by name, once per writer, and never handed on as a peer's
 // health; a peer of this build's contract is; a node's ContractWatch is DEGRADED while a
-// refused peer is on the bus and RUNNING again once it is gone.
+// refused peer is on the bus and RUNNING again once it is gone; another version's shorter
+// health is still read as far as its stable prefix.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -135,6 +136,39 @@ TEST(Contract, WatchIsDegradedWhileAForeignPeerIsOnTheBus) {
   EXPECT_EQ(counters.state(), ProcessState::kRunning);
   EXPECT_EQ(counters.detail(), "fine");
   EXPECT_EQ(watch.refused(), 1u);
+}
+
+}  // namespace
+
+namespace {
+
+// The health of another version, shorter than ours (its later members fewer): this build's
+// type does not decode it, yet its stable prefix is read, so that the peer is refused by name;
+// a short health that claims our own contract is malformed and is refused as undecodable.
+TEST(Contract, AShorterHealthOfAnotherContractIsReadAsFarAsItsPrefix) {
+  using PubSubType = dds::TopicTraits<msg::ComponentHealth>::PubSubType;
+  const auto truncated = [](msg::ComponentHealth h) {
+    PubSubType type;
+    auto payload = std::make_unique<eprosima::fastrtps::rtps::SerializedPayload_t>(
+        type.getSerializedSizeProvider(&h)());
+    EXPECT_TRUE(type.serialize(&h, payload.get()));
+    payload->length /= 2;  // the prefix is in the first 50 bytes of a few hundred
+    return payload;
+  };
+  PubSubType type;
+  auto other = health_of("old_node", 9, dds::kContract.version + 1, 0x1234);
+  other.host("a host name long enough to be cut");
+  msg::ComponentHealth read;
+  ASSERT_TRUE(type.deserialize(truncated(other).get(), &read));
+  EXPECT_EQ(read.contract_version(), dds::kContract.version + 1);
+  EXPECT_EQ(read.contract_hash(), 0x1234u);
+  EXPECT_EQ(read.component_name().to_string(), "old_node");
+  EXPECT_EQ(read.instance_id(), 9u);
+  EXPECT_EQ(read.host().to_string(), "");  // past the prefix: not read
+  EXPECT_TRUE(dds::contract_refusal(read, "me"));
+
+  auto ours = health_of("new_node", 10, dds::kContract.version, dds::kContract.hash);
+  EXPECT_FALSE(type.deserialize(truncated(ours).get(), &read));
 }
 
 }  // namespace
