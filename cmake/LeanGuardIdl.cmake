@@ -1,8 +1,9 @@
-# leanguard_idl_library(NAME <target> IDL_DIR <dir> GEN_ROOT <dir> TYPES <type...> [DEPENDS <file...>])
+# leanguard_idl_library(NAME <target> IDL_DIR <dir> GEN_ROOT <dir> TYPES <type...>
+#                       [DEPENDS <file...>])
 # The C++ wire types of one copy of the IDL: fastddsgen's code into <GEN_ROOT>/leanguard_idl/,
 # compiled into the static library <target>, and the contract header of that IDL
 # (<GEN_ROOT>/leanguard_idl/contract.h, cmake/LeanGuardContract.cmake). idl/ builds the real
-# one; the contract test builds another from an altered copy (tests/integration/contract.cmake).
+# one; the contract test builds others from altered copies (tests/integration/contract.cmake).
 # No -typeobject: with it subscribers crashed in type discovery and Cyclone DDS rejected the
 # readers (docs/toolchain.md).
 set(LEANGUARD_CONTRACT_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/LeanGuardContract.cmake)

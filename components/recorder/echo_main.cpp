@@ -45,9 +45,10 @@ int run(int argc, char** argv) {
   long long count = 0;
   dds::NodeSpec spec{"leanguard_echo", "LeanGuard echo: one topic on standard output as CSV"};
   spec.add_options = [&](CLI::App& app) {
-    app.add_option("topic", topic,
-                   "vehicle_state, road_position, road_horizon, risk, warning, plant_truth, "
-                   "rider_command or health (a leanguard/ prefix may be given)")
+    app.add_option(
+           "topic", topic,
+           "vehicle_state, road_position, road_horizon, risk, warning, plant_truth, "
+           "rider_command or health (the full name, leanguard/v1/vehicle_state, may be given)")
         ->required()
         ->check([](const std::string& name) -> std::string {
           return with_topic_type(name, [](auto*) {}) ? "" : "no LeanGuard topic is named " + name;
