@@ -447,8 +447,13 @@ int run(int argc, char** argv) {
         });
         return;
       }
-      assessments.take_each(
-          [&](const msg::RiskAssessment& a, const auto&) { driver.check(a, runs); });
+      assessments.take_each([&](const msg::RiskAssessment& a, const auto&) {
+        if (a.vehicle_id() == kWarmUpVehicle) {
+          warmed_up = true;
+          return;
+        }
+        driver.check(a, runs);
+      });
     };
     const auto wait_until = [&](auto done) {
       return testing::wait_until(waitset, node.loop, timeout_s, take_all, done);
@@ -469,6 +474,25 @@ int run(int argc, char** argv) {
       e.expect_answer = expect_answer;
       r.states[seq] = e;
     };
+
+    // 0. The samples below must find every endpoint matched both ways, whatever this side's
+    // matched status says: a reader drops what a writer it has not matched yet sends, and
+    // risk_estimator's writer sends nothing to a reader it has not matched. A vehicle of its
+    // own is sent, one pair every 100 ms, until its assessment comes back.
+    if (!road_map_loop) {
+      msg::RoadHorizon wire =
+          Driver::to_wire(kWarmUpVehicle, 1, road::build_horizon(road, 50.0), road.length_m());
+      if (!horizons.write(wire)) driver.fail("write refused");
+      for (std::uint64_t k = 1; k <= 100 && !warmed_up; ++k) {
+        msg::VehicleState st = Driver::state(kWarmUpVehicle, k, 15.0, 0.1);
+        msg::RoadPosition p = driver.position(kWarmUpVehicle, k, 50.0, 1);
+        if (!states.write(st) || !positions.write(p)) driver.fail("write refused");
+        ++warm_up_states;
+        const auto until = steady_clock::now() + milliseconds(100);
+        wait_until([&] { return warmed_up || steady_clock::now() > until; });
+      }
+      if (!warmed_up) driver.fail("no assessment of the warm-up vehicle within 10 s");
+    }
 
     // 1. Invalid samples of every kind: dropped and counted, never assessed. Each orphans its
     // partner, which the valid pair 4 makes stale: 3 invalid + 3 orphans + 1 horizon = 7.
@@ -609,9 +633,13 @@ int run(int argc, char** argv) {
     const std::uint64_t dropped = last_health ? last_health->samples_dropped() : 0;
     const std::uint32_t tracked = last_health ? last_health->vehicles() : 0;
     // In the loop only the warm-up's first states may have lost their positions.
+    // Alone, the 7 below, plus at most one state and one position for each warm-up pair that
+    // went unanswered (it reached the node while its partner did not).
     const std::uint64_t expected_dropped = road_map_loop ? 0 : 7;
-    const std::uint32_t expected_vehicles = road_map_loop ? vehicles + 1 : vehicles + 2;
-    if (road_map_loop ? dropped >= warm_up_states : dropped != expected_dropped) {
+    const std::uint32_t expected_vehicles = road_map_loop ? vehicles + 1 : vehicles + 3;
+    const std::uint64_t warm_up_orphans = warm_up_states > 0 ? 2 * (warm_up_states - 1) : 0;
+    if (road_map_loop ? dropped >= warm_up_states
+                      : dropped < expected_dropped || dropped > expected_dropped + warm_up_orphans) {
       driver.fail("risk_estimator reports " + std::to_string(dropped) + " dropped, expected " +
                   std::to_string(expected_dropped));
     }

@@ -304,8 +304,20 @@ int run(int argc, char** argv) {
       return testing::wait_until(waitset, node.loop, timeout_s, take_all, done);
     };
 
-    // Invalid states first (never answered), and one vehicle far beside the road.
+    // One vehicle far beside the road first, sent every 100 ms until its answer comes: the
+    // samples after it must find every endpoint matched both ways, whatever this side's matched
+    // status says (a reader drops what a writer it has not matched yet sends, and road_map's
+    // writer sends nothing to a reader it has not matched). Then invalid states (never
+    // answered).
     {
+      for (std::uint64_t k = 1; k <= 100 && !off_map_seen; ++k) {
+        msg::VehicleState off = driver.state(off_map_vehicle_id, k, 50.0, 0.0, 0.0);
+        off.x_m(off.x_m() + 5000.0);  // far from every part of the road
+        if (!states.write(off)) driver.fail("write refused");
+        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+        wait_until([&] { return off_map_seen || std::chrono::steady_clock::now() > until; });
+      }
+      if (!off_map_seen) driver.fail("no answer for the off-map vehicle within 10 s");
       msg::VehicleState bad = driver.state(invalid_vehicle_id, 1, 50.0, 0.0, 0.0);
       bad.x_m(std::numeric_limits<double>::quiet_NaN());
       states.write(bad);
@@ -315,11 +327,6 @@ int run(int argc, char** argv) {
       bad = driver.state(invalid_vehicle_id, 3, 50.0, 0.0, 0.0);
       bad.roll_rad(-std::numeric_limits<double>::infinity());
       states.write(bad);
-      msg::VehicleState off = driver.state(off_map_vehicle_id, 1, 50.0, 0.0, 0.0);
-      off.x_m(off.x_m() + 5000.0);  // far from every part of the road
-      states.write(off);
-      if (!wait_until([&] { return off_map_seen; }))
-        driver.fail("no answer for the off-map vehicle");
     }
 
     for (std::uint64_t k = 1; k <= samples && !node.loop.stop_requested(); ++k) {
