@@ -16,7 +16,7 @@ list(TRANSFORM dds_sources PREPEND ${dds_dir}/)
 get_target_property(dds_deps leanguard_dds LINK_LIBRARIES)
 set(sender ${CMAKE_CURRENT_LIST_DIR}/tools/contract_sender_main.cpp)
 
-function(leanguard_contract_variant variant alteration)
+function(leanguard_contract_variant variant alteration after)
   set(root ${CMAKE_BINARY_DIR}/contract_${variant})
   set(idl "")
   foreach(type ${LEANGUARD_IDL_TYPES})
@@ -30,7 +30,7 @@ function(leanguard_contract_variant variant alteration)
     COMMENT "contract test: the IDL with its ${alteration} altered (${variant})"
     VERBATIM)
   leanguard_idl_library(NAME leanguard_idl_${variant} IDL_DIR ${root}/idl GEN_ROOT ${root}/gen
-                        TYPES ${LEANGUARD_IDL_TYPES} DEPENDS ${idl})
+                        TYPES ${LEANGUARD_IDL_TYPES} DEPENDS ${idl} AFTER ${after})
   # leanguard_dds again, from its own sources and dependencies, on the variant's types.
   set(deps ${dds_deps})
   list(TRANSFORM deps REPLACE "^leanguard_idl$" leanguard_idl_${variant})
@@ -43,8 +43,8 @@ function(leanguard_contract_variant variant alteration)
 endfunction()
 
 leanguard_executable(contract_sender SOURCES ${sender} DEPS leanguard_dds)
-leanguard_contract_variant(altered field)
-leanguard_contract_variant(v2 version)
+leanguard_contract_variant(altered field leanguard_idl)
+leanguard_contract_variant(v2 version leanguard_idl_altered)
 
 # The contract headers of the real IDL and the variants, for the test's comparisons.
 leanguard_script_test(contract_mismatch ${CMAKE_CURRENT_LIST_DIR}/contract.sh TIMEOUT 180
