@@ -19,6 +19,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -125,7 +126,24 @@ class Writer {
                        profile + "'" + participant.refusal_hint());
     }
   }
-  ~Writer() { participant_.publisher().delete_datawriter(writer_); }
+  // Fast DDS 2.9 releases a reliable writer's samples while the writer's periodic heartbeat may
+  // still fire, and a heartbeat that fires then walks the half-released history holding the
+  // writer's mutex for seconds (an arbiter ignored SIGTERM so, stacks in hand). The heartbeat
+  // fires one period after the last sample and is not rearmed once every reader acknowledged
+  // everything: so wait for the acknowledgements, then for that last period to pass.
+  ~Writer() {
+    const eprosima::fastdds::dds::DataWriterQos qos = writer_->get_qos();
+    if (qos.reliability().kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS &&
+        matched_readers() > 0) {
+      if (wait_for_acknowledgments(kTeardownAckTimeout)) {
+        const auto& period = qos.reliable_writer_qos().times.heartbeatPeriod;
+        std::this_thread::sleep_for(std::chrono::seconds(period.seconds) +
+                                    std::chrono::nanoseconds(period.nanosec) +
+                                    std::chrono::milliseconds(10));
+      }
+    }
+    participant_.publisher().delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -165,6 +183,8 @@ class Writer {
   eprosima::fastdds::dds::DataWriter& get() { return *writer_; }
 
  private:
+  // Bounded so that a reader that died unannounced delays a shutdown only this much.
+  static constexpr std::chrono::milliseconds kTeardownAckTimeout{300};
   Participant& participant_;
   detail::WriterDeadlineCounter listener_;
   health::HealthCounters* counters_;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A second DDS vendor on LeanGuard's bus (docs/interop.md): Cyclone DDS programs built from idl/
 # with idlc (cyclone_sub, cyclone_pub) join a lockstep pipeline whose Fast DDS processes run the
-# localhost_udp profile; Cyclone runs config/dds/cyclonedds_loopback.xml.
+# default profile (UDP on 127.0.0.1); Cyclone runs config/dds/cyclonedds_loopback.xml.
 #  1. config/scenarios/too_fast_bend.yaml through plant, road_map, risk_estimator,
 #     warning_arbiter and the recorder, with cyclone_sub reading every topic beside the recorder
 #     and cyclone_pub as an external rider (RiderCommand: -1.37 m/s^2 for t in [0.5, 1.5] s).
@@ -78,15 +78,22 @@ lg_start_nodes "$ROAD" "$VEHICLE" "${FASTDDS[@]}"
 lg_start recorder "$LG_BIN/recorder" "${FASTDDS[@]}" --dds-profiles "$WORK/recorder_profiles.xml" \
   --out "$R1/fastdds" --wait-for-pipeline
 expect="$LG_EXPECT,recorder@$LG_LAST_PID"
-lg_start cyclone_sub "$LG_BIN/cyclone_sub" --mode lockstep --out "$R1/cyclone" --wait-for-pipeline
+lg_start cyclone_sub "$LG_BIN/cyclone_sub" --mode lockstep --out "$R1/cyclone" --wait-for-pipeline \
+  --gate-plant
+# The rider's commands go to the plant, the recorder and cyclone_sub; its VehicleState reader,
+# which the plant waits for, exists once all three have matched the command writer.
 lg_start cyclone_rider "$LG_BIN/cyclone_pub" command --mode lockstep --vehicle 1 --from "$FROM" \
-  --until "$UNTIL" --accel "$ACCEL" --valid "$VALID"
+  --until "$UNTIL" --accel "$ACCEL" --valid "$VALID" --command-readers 3
 lg_await_running "$expect" --dds-profile "$PROFILE"
 lg_check "cyclone_sub matched every pipeline writer" \
   wait_for_line "cyclone_sub: ready" "$LG_LOG_DIR/cyclone_sub.log" 15
-lg_check "cyclone_pub (rider) ready" wait_for_line "cyclone_pub: ready" "$LG_LOG_DIR/cyclone_rider.log" 15
-# VehicleState readers: road_map, risk_estimator, the recorder and the two Cyclone programs.
-lg_start plant "$LG_BIN/plant" "${FASTDDS[@]}" --scenario "$SCENARIO" --state-readers 5
+# VehicleState readers: road_map, risk_estimator, the recorder, the two Cyclone programs and
+# cyclone_sub's gate (created once its own readers know the plant's writers, --gate-plant).
+lg_start plant "$LG_BIN/plant" "${FASTDDS[@]}" --scenario "$SCENARIO" --state-readers 6
+lg_check "cyclone_pub (rider) ready: its commands have every reader" \
+  wait_for_line "cyclone_pub: ready" "$LG_LOG_DIR/cyclone_rider.log" 30
+lg_check "cyclone_sub knows the plant's writers before the first state" \
+  wait_for_line "cyclone_sub: plant writers matched" "$LG_LOG_DIR/cyclone_sub.log" 30
 plant_rc=0
 lg_wait plant 120 || plant_rc=$?
 lg_check "run 1: plant ends by itself with exit 0 (got $plant_rc)" test "$plant_rc" -eq 0
@@ -109,10 +116,13 @@ done
 # Health: each process publishes from its start, before either reader may have matched it, so
 # the two see different first samples of an instance; from the recorder's first one on (per
 # component_name and instance_id), every sample Cyclone received must be one of the recorder's.
-read -r health_compared health_extra < <(awk -F, -v seq="$(column "$R1/fastdds/health.csv" source_seq)" '
+health="$R1/fastdds/health.csv"
+read -r health_compared health_extra < <(awk -F, -v seq="$(column "$health" source_seq)" \
+  -v name="$(column "$health" component_name)" -v instance="$(column "$health" instance_id)" '
   FNR == 1 { next }
-  NR == FNR { key = $1 "," $2; if (!(key in first) || $seq + 0 < first[key]) first[key] = $seq + 0; seen[$0] = 1; next }
-  { key = $1 "," $2; if (!(key in first) || $seq + 0 < first[key]) next; compared++; if (!($0 in seen)) extra++ }
+  { key = $name "," $instance }
+  NR == FNR { if (!(key in first) || $seq + 0 < first[key]) first[key] = $seq + 0; seen[$0] = 1; next }
+  { if (!(key in first) || $seq + 0 < first[key]) next; compared++; if (!($0 in seen)) extra++ }
   END { print compared + 0, extra + 0 }' "$R1/fastdds/health.csv" "$R1/cyclone/health.csv")
 lg_check "run 1: health: each of Cyclone's $health_compared samples from the recorder's first on is one of the recorder's ($health_extra not)" \
   test "$health_compared" -gt 10 -a "$health_extra" -eq 0

@@ -7,10 +7,14 @@
  *     lockstep then waits, like the plant, for the RiderWarning answering each state (same
  *     vehicle and source_seq) before the next; realtime paces the rows by their simulation time.
  *   cyclone_pub command --vehicle ID --from S --until S --accel A --valid S
- *                       [--mode lockstep|realtime] [--domain N]
+ *                       [--command-readers N] [--start-timeout S] [--mode lockstep|realtime]
+ *                       [--domain N]
  *     An external rider: answers every VehicleState of vehicle ID whose simulation time lies in
  *     [from, until] with a RiderCommand overriding the longitudinal channel with A m/s^2, valid
- *     for S seconds. Prints "cyclone_pub: ready" once its endpoints exist; runs until
+ *     for S seconds. Its VehicleState reader exists only once N RiderCommand readers (default 1:
+ *     the plant) have matched its writer: a volatile writer gives a reader it learns of later
+ *     none of the commands sent before, and a plant waiting for this VehicleState reader
+ *     (--state-readers) cannot start before. Then prints "cyclone_pub: ready"; runs until
  *     SIGINT/SIGTERM.
  * CYCLONEDDS_URI must name a loopback configuration. Exit: 0 done (replay: every state
  * published and, in lockstep, answered; command: stopped by a signal), 1 DDS error, file error
@@ -32,6 +36,7 @@ static int usage(void) {
           "                          [--state-readers N] [--start-timeout S] "
           "[--lockstep-timeout S]\n"
           "       cyclone_pub command --vehicle ID --from S --until S --accel A --valid S\n"
+          "                           [--command-readers N] [--start-timeout S]\n"
           "                           [--mode lockstep|realtime] [--domain N]\n");
   return 2;
 }
@@ -186,10 +191,26 @@ done:
 }
 
 static int command(dds_entity_t participant, lgcy_mode mode, uint32_t vehicle, double from_s,
-                   double until_s, double accel, double valid_s) {
-  const dds_entity_t states = make_endpoint(participant, LGCY_VEHICLE_STATE, mode, false);
+                   double until_s, double accel, double valid_s, uint32_t command_readers,
+                   double start_timeout_s) {
   const dds_entity_t writer = make_endpoint(participant, LGCY_RIDER_COMMAND, mode, true);
-  if (states < 0 || writer < 0) return 1;
+  if (writer < 0) return 1;
+  const dds_time_t start_deadline = dds_time() + (dds_duration_t)(start_timeout_s * 1e9);
+  for (;;) {
+    dds_publication_matched_status_t pm;
+    dds_get_publication_matched_status(writer, &pm);
+    if (pm.current_count >= command_readers) break;
+    if (lgcy_stop_requested) return 0;
+    if (dds_time() >= start_deadline) {
+      fprintf(stderr,
+              "cyclone_pub: %" PRIu32 " of %" PRIu32 " RiderCommand readers matched within %g s\n",
+              pm.current_count, command_readers, start_timeout_s);
+      return 1;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  const dds_entity_t states = make_endpoint(participant, LGCY_VEHICLE_STATE, mode, false);
+  if (states < 0) return 1;
   const dds_entity_t waitset = dds_create_waitset(participant);
   dds_waitset_attach(waitset, dds_create_readcondition(states, DDS_ANY_STATE), 0);
   printf("cyclone_pub: ready (vehicle %" PRIu32 ", %g m/s^2 for t in [%g, %g] s)\n", vehicle,
@@ -245,7 +266,7 @@ int main(int argc, char **argv) {
   if (!is_replay && strcmp(verb, "command") != 0) return usage();
   const char *states_file = NULL;
   lgcy_mode mode = LGCY_LOCKSTEP;
-  uint32_t domain = lgcy_default_domain(), state_readers = 2, vehicle = 0;
+  uint32_t domain = lgcy_default_domain(), state_readers = 2, command_readers = 1, vehicle = 0;
   double start_timeout = 30.0, lockstep_timeout = 5.0;
   double from = 0.0, until = 0.0, accel = 0.0, valid = 0.0;
   bool have_vehicle = false, have_from = false, have_until = false, have_accel = false,
@@ -263,7 +284,9 @@ int main(int argc, char **argv) {
       states_file = value;
     } else if (is_replay && strcmp(arg, "--state-readers") == 0) {
       ok = parse_uint(value, &state_readers);
-    } else if (is_replay && strcmp(arg, "--start-timeout") == 0) {
+    } else if (!is_replay && strcmp(arg, "--command-readers") == 0) {
+      ok = parse_uint(value, &command_readers);
+    } else if (strcmp(arg, "--start-timeout") == 0) {
       ok = parse_double(value, &start_timeout) && start_timeout > 0;
     } else if (is_replay && strcmp(arg, "--lockstep-timeout") == 0) {
       ok = parse_double(value, &lockstep_timeout) && lockstep_timeout > 0;
@@ -291,7 +314,8 @@ int main(int argc, char **argv) {
   if (participant < 0) return 1;
   const int status = is_replay ? replay(participant, states_file, mode, state_readers,
                                         start_timeout, lockstep_timeout)
-                               : command(participant, mode, vehicle, from, until, accel, valid);
+                               : command(participant, mode, vehicle, from, until, accel, valid,
+                                         command_readers, start_timeout);
   dds_delete(participant);
   return status;
 }

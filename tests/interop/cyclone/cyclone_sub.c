@@ -5,8 +5,14 @@
  *   (until SIGINT/SIGTERM; CYCLONEDDS_URI must name a loopback configuration, docs/interop.md)
  * --wait-for-pipeline: print "cyclone_sub: ready" only once RoadPosition, RoadHorizon,
  * RiskAssessment and RiderWarning each have a matched writer (exit 1 after 10 s otherwise);
- * without it, once the readers exist. Exit: 0 stopped by a signal, 1 DDS or file error,
- * 2 bad arguments. */
+ * without it, once the readers exist.
+ * --gate-plant: once the VehicleState and PlantTruth readers have each matched a writer (the
+ * plant's), create one more VehicleState reader (best effort, keep last 1, never read) and print
+ * "cyclone_sub: plant writers matched". A plant told to wait for that reader too (--state-readers)
+ * publishes its first state only after Cyclone knows its writers: a volatile Cyclone reader drops
+ * the samples that reach it before it has discovered their writer, and never asks for them again,
+ * while a writer's own matched count says nothing about the reader's side.
+ * Exit: 0 stopped by a signal, 1 DDS or file error, 2 bad arguments. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <inttypes.h>
@@ -19,7 +25,7 @@
 static int usage(void) {
   fprintf(stderr,
           "usage: cyclone_sub --out DIR [--mode lockstep|realtime] [--domain N] "
-          "[--wait-for-pipeline]\n");
+          "[--wait-for-pipeline] [--gate-plant]\n");
   return 2;
 }
 
@@ -69,11 +75,44 @@ static bool take_all(topic_out *t, int type) {
   }
 }
 
+static bool plant_writers_matched(const topic_out *topics) {
+  static const int kPlant[] = {LGCY_VEHICLE_STATE, LGCY_PLANT_TRUTH};
+  for (size_t i = 0; i < sizeof kPlant / sizeof kPlant[0]; ++i) {
+    dds_subscription_matched_status_t s;
+    if (dds_get_subscription_matched_status(topics[kPlant[i]].reader, &s) < 0 ||
+        s.current_count == 0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/* The reader a plant waiting for one more VehicleState reader starts on (--gate-plant). */
+static bool create_gate_reader(dds_entity_t participant) {
+  const dds_entity_t topic = lgcy_create_topic(participant, LGCY_VEHICLE_STATE);
+  dds_qos_t *qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  const dds_entity_t reader = topic < 0 ? topic : dds_create_reader(participant, topic, qos, NULL);
+  dds_delete_qos(qos);
+  if (reader < 0) {
+    fprintf(stderr, "cyclone_sub: gate reader of %s: %s\n", lgcy_types[LGCY_VEHICLE_STATE].topic,
+            dds_strretcode(reader));
+    return false;
+  }
+  printf("cyclone_sub: plant writers matched\n");
+  fflush(stdout);
+  return true;
+}
+
 int main(int argc, char **argv) {
   const char *out_dir = NULL;
   lgcy_mode mode = LGCY_LOCKSTEP;
   uint32_t domain = lgcy_default_domain();
   bool wait_for_pipeline = false;
+  bool gate_plant = false;
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -85,6 +124,8 @@ int main(int argc, char **argv) {
       if (!lgcy_parse_domain(argv[++i], &domain)) return usage();
     } else if (strcmp(arg, "--wait-for-pipeline") == 0) {
       wait_for_pipeline = true;
+    } else if (strcmp(arg, "--gate-plant") == 0) {
+      gate_plant = true;
     } else {
       return usage();
     }
@@ -158,6 +199,13 @@ int main(int argc, char **argv) {
 
   dds_time_t next_flush = dds_time() + DDS_MSECS(100);
   while (!lgcy_stop_requested && status == 0) {
+    if (gate_plant && plant_writers_matched(topics)) {
+      if (!create_gate_reader(participant)) {
+        status = 1;
+        break;
+      }
+      gate_plant = false;
+    }
     dds_attach_t triggered[LGCY_TYPE_COUNT];
     const dds_return_t n = dds_waitset_wait(waitset, triggered, LGCY_TYPE_COUNT, DDS_MSECS(100));
     if (n < 0) {
