@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev llvm                                        # sanitizers, libFuzzer, symbolizer
   gnuplot-nox                                                          # plots
   tcpdump iproute2 procps                                              # traffic checks, netns, ps
+  nftables                                                             # packet loss and partitions between netns hosts
   gdb                                                                  # stacks of a process that ignores SIGTERM
   openssl                                                              # make_certs.sh (DDS Security)
 )

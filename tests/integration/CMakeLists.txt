@@ -20,6 +20,9 @@ set_tests_properties(loopback_capture PROPERTIES RUN_SERIAL TRUE)
 # pairs): lan multicast, then a Discovery Server on a third host; lockstep equals the batch and
 # nothing reaches the machine's own interfaces. Root only (skips elsewhere, fails in CI).
 leanguard_script_test(two_hosts ${scripts}/two_hosts.sh TIMEOUT 300 LABELS network)
+# The same two hosts over a link made worse (nftables loss and a partition, netem delay where
+# the kernel has it): lockstep still equals the batch, realtime's losses and UNAVAILABLE bounded.
+leanguard_script_test(impaired_network ${scripts}/impaired_network.sh TIMEOUT 420 LABELS network fault)
 
 file(GLOB component_tests ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(file ${component_tests})

@@ -62,9 +62,7 @@ unset LEANGUARD_DDS_PROFILE
 source "$LG_REPO/launch_scripts/lib/security.sh"
 lg_secure_credentials "$LG_REPO" "$LG_LOG_DIR"
 scenario="$LG_REPO/config/scenarios/too_fast_bend.yaml"
-batch_rc=0
-"$LG_REPO/launch_scripts/run_batch.sh" "$scenario" --out "$WORK/batch" > "$LG_LOG_DIR/batch.log" 2>&1 || batch_rc=$?
-lg_check "batch runner: exit 0 (got $batch_rc)" test "$batch_rc" -eq 0
+batch_columns "$scenario"
 run_scenario secure_lockstep "$scenario" lockstep --no-plots --secure
 lg_check "secure_lockstep: the run says it is secured" \
   grep -q "security DDS Security, credentials in $certs" "$LG_LOG_DIR/secure_lockstep.log"
@@ -74,9 +72,7 @@ for node in road_map risk_estimator warning_arbiter recorder plant; do
 done
 lg_check "secure_lockstep: no state misses its position, assessment or warning ($(grep '^missing' "$RUN_OUT/summary.txt" 2> /dev/null))" \
   grep -qx 'missing: position 0 (0.000 %), assessment 0 (0.000 %), warning 0 (0.000 %)' "$RUN_OUT/summary.txt"
-columns=$("$TRACE_MERGE" --print-risk-warning-columns)
-select_columns "$WORK/batch/trace.csv" "$columns" > "$WORK/batch.cols"
-select_columns "$RUN_OUT/trace.csv" "$columns" > "$WORK/secure.cols"
+select_columns "$RUN_OUT/trace.csv" "$RISK_WARNING_COLUMNS" > "$WORK/secure.cols"
 rows=$(($(wc -l < "$WORK/secure.cols") - 1))
 lg_check "secure_lockstep: risk and warning columns byte-identical to the batch run ($rows rows)" \
   bash -c "[ $rows -gt 2000 ] && cmp '$WORK/batch.cols' '$WORK/secure.cols'"
