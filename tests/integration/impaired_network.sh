@@ -13,8 +13,9 @@
 #   3. realtime, a 2 s partition 3 s into the ride: the arbiter, on the map host, enters
 #      UNAVAILABLE within 0.5 s of the cut (no assessment for its 0.1 s deadline), leaves it within
 #      1 s of the link's return, and declares it at no other time; the times are reported.
-#   4. realtime, 5 ms and 20 ms (+-5 ms) delay each way (netem): the decision latency reported,
-#      its median at least the one-way delay (the positive control that the delay applied).
+#   4. realtime, 5 ms and 20 ms (+-5 ms) delay each way: the decision latency reported, its
+#      median at least the one-way delay less the jitter (the positive control that the delay
+#      applied), and no UNAVAILABLE (the 0.1 s deadlines outlast 20 ms).
 # Throughout, a capture on the machine's own interfaces sees no packet of the domain: nothing
 # leaves the namespaces. Every namespace and process the test made is removed at the end.
 # Needs root (ip netns) and nft; skips (77) without them, except in CI.
@@ -53,14 +54,46 @@ table inet lg_impair {
 RULES
   done
 }
-# delay ARGS...: netem on both ends of the link (tc's words in $LG_LOG_DIR/netem.err when refused).
-delay() {
-  in_ns "$veh" tc qdisc replace dev "$veh_link" root netem "$@" 2> "$LG_LOG_DIR/netem.err" &&
-    in_ns "$map" tc qdisc replace dev "$map_link" root netem "$@" 2>> "$LG_LOG_DIR/netem.err"
+# delay_link MS JITTER_MS: a delayed link from the vehicle host to the map host, each way, for
+# the profile prefix it sets in DELAY_PREFIX: netem on the veth where the kernel has it (prefix lan), else
+# tap_wire's TAP pair moved into the two namespaces (prefix lan_tap, multicast routed over it);
+# returns 1, with why in $LG_LOG_DIR/delay.err, when neither can be had.
+delay_link() {
+  local ms="$1" jitter="$2" netem=(delay "${1}ms")
+  [ "$jitter" != 0 ] && netem+=("${jitter}ms")
+  if in_ns "$veh" tc qdisc replace dev "$veh_link" root netem "${netem[@]}" 2> "$LG_LOG_DIR/delay.err" &&
+    in_ns "$map" tc qdisc replace dev "$map_link" root netem "${netem[@]}" 2>> "$LG_LOG_DIR/delay.err"; then
+    DELAY_PREFIX=lan
+    return 0
+  fi
+  if [ ! -x "$LG_BIN/tap_wire" ]; then
+    echo "no netem ($(head -n 1 "$LG_LOG_DIR/delay.err")) and tap_wire not built" > "$LG_LOG_DIR/delay.err"
+    return 1
+  fi
+  lg_start tap_wire "$LG_BIN/tap_wire" --tap "lg2h_tv$$" --tap "lg2h_tm$$" --delay-ms "$ms" \
+    --jitter-ms "$jitter" > /dev/null
+  wait_for_line "tap_wire: ready" "$LG_LOG_DIR/tap_wire.log" 5 || {
+    echo "tap_wire did not start: $(tail -n 1 "$LG_LOG_DIR/tap_wire.log")" > "$LG_LOG_DIR/delay.err"
+    return 1
+  }
+  ip link set "lg2h_tv$$" netns "$veh"
+  ip link set "lg2h_tm$$" netns "$map"
+  in_ns "$veh" ip addr add "$veh_tap_addr/24" dev "lg2h_tv$$"
+  in_ns "$map" ip addr add "$map_tap_addr/24" dev "lg2h_tm$$"
+  in_ns "$veh" ip link set "lg2h_tv$$" up
+  in_ns "$map" ip link set "lg2h_tm$$" up
+  in_ns "$veh" ip route replace 224.0.0.0/4 dev "lg2h_tv$$"
+  in_ns "$map" ip route replace 224.0.0.0/4 dev "lg2h_tm$$"
+  DELAY_PREFIX=lan_tap
 }
-undelay() {
+undelay_link() {
   in_ns "$veh" tc qdisc del dev "$veh_link" root 2> /dev/null || true
   in_ns "$map" tc qdisc del dev "$map_link" root 2> /dev/null || true
+  if lg_running tap_wire; then
+    lg_stop tap_wire || true
+    in_ns "$veh" ip route replace 224.0.0.0/4 dev "$veh_link"
+    in_ns "$map" ip route replace 224.0.0.0/4 dev "$map_link"
+  fi
 }
 now_ns() { date +%s%N; }
 # states_lost: the states the plant published that the recorder (on the other host) never got.
@@ -163,23 +196,29 @@ after=$(unavailable_rows "${left:-0}" "$(last_state_ns)")
 lg_check "partition: no UNAVAILABLE between the first decision and the cut (got $before)" test "$before" -eq 0
 lg_check "partition: no UNAVAILABLE from its end to the last state (got $after)" test "$after" -eq 0
 
-# ---- 4. realtime through delay (netem) --------------------------------------------------------
-for spec in "5ms" "20ms 5ms"; do
-  name="realtime_delay_${spec// /_}"
-  # shellcheck disable=SC2086  # the netem words
-  if ! delay delay $spec; then
-    undelay
-    echo "    delay $spec: not measured: netem refused ($(head -n 1 "$LG_LOG_DIR/netem.err"))"
+# ---- 4. realtime through delay ----------------------------------------------------------------
+for spec in "5 0" "20 5"; do
+  read -r ms jitter <<< "$spec"
+  name="realtime_delay_${ms}ms_jitter_${jitter}ms"
+  if ! delay_link "$ms" "$jitter"; then
+    undelay_link
+    echo "    delay $ms ms (jitter $jitter ms): not measured: $(cat "$LG_LOG_DIR/delay.err")"
+    [ "${CI:-}" = true ] && lg_fail "delay $ms ms: a delayed link (install_deps.sh installs what tap_wire needs)"
     continue
   fi
-  host_run "$name" "$ride" realtime lan --no-plots --arbiter-latency-log "$WORK/$name.csv"
-  undelay
-  p50_us=$(awk -F, 'NR > 1 && !seen[$1 "," $2]++ { print $3 }' "$WORK/$name.csv" | sort -n |
-    awk '{ v[NR] = $1 } END { if (NR > 0) printf "%.0f", v[int(NR * 0.5) + 1] / 1e3 }')
-  one_way_us=$(( ${spec%%ms*} * 1000 ))
-  echo "    realtime, delay $spec each way: decision latency p50 ${p50_us:-?} us; $(grep -m1 '^missing:' "$RUN_OUT/summary.txt")"
-  lg_check "delay $spec: the median decision latency is at least the one-way delay (${p50_us:-?} us >= $one_way_us us)" \
-    test "${p50_us:-0}" -ge "$one_way_us"
+  prefix=$DELAY_PREFIX
+  host_run "$name" "$ride" realtime "$prefix" --no-plots --arbiter-latency-log "$WORK/$name.csv"
+  undelay_link
+  read -r p50_us p99_us < <(awk -F, 'NR > 1 && !seen[$1 "," $2]++ { print $3 }' "$WORK/$name.csv" |
+    sort -n | awk '{ v[NR] = $1 } END { if (NR > 0) { p99 = int(NR * 0.99) + 1; if (p99 > NR) p99 = NR
+      printf "%.0f %.0f", v[int(NR * 0.5) + 1] / 1e3, v[p99] / 1e3 } }')
+  echo "    realtime, $ms ms (jitter $jitter ms) each way over $prefix: decision latency p50 ${p50_us:-?} us, p99 ${p99_us:-?} us; $(states_lost); of those received, $(grep -m1 '^missing:' "$RUN_OUT/summary.txt")"
+  lg_check "delay $ms ms: the plant joined on the delayed link's profile" \
+    grep -q "profile '${prefix}_vehicle_host'" "$RUN_OUT/logs/plant.log"
+  lg_check "delay $ms ms: the median decision latency is at least the one-way delay less the jitter (${p50_us:-?} us >= $(( (ms - jitter) * 1000 )) us)" \
+    test "${p50_us:-0}" -ge $(( (ms - jitter) * 1000 ))
+  n=$(unavailable_rows "$(first_decision_ns)" "$(last_state_ns)")
+  lg_check "delay $ms ms: no UNAVAILABLE from the first decision to the last state (got $n)" test "$n" -eq 0
 done
 
 sleep 0.3

@@ -5,12 +5,15 @@
 # and 10.231.1.2 towards the third) and a Discovery Server host (10.231.1.3); the map host
 # routes between its two links. It writes $profiles: the shipped profiles plus, per host, a lan
 # participant (UDP whitelisted to the host's veth address, multicast discovery on the veth) and a
-# Discovery Server client, named lan_<host> and client_<host>. The namespaces go when the test
+# Discovery Server client, named lan_<host> and client_<host>, and lan_tap_<host> for a second
+# link at $veh_tap_addr and $map_tap_addr that a test may add. The namespaces go when the test
 # exits (remove_namespaces). Needs root; exits 77 where namespaces cannot be made, except in CI.
 # Sets: veh map ds (namespace names), veh_link map_link (the vehicle-map veth ends), the
 # addresses, ds_port, profiles; in_ns NS COMMAND... runs a command in a namespace.
 veh="lg2h_veh_$$" map="lg2h_map_$$" ds="lg2h_ds_$$" veh_link="lg2h_v$$" map_link="lg2h_m$$"
 veh_addr=10.231.0.1 map_addr=10.231.0.2 map_ds_addr=10.231.1.2 ds_addr=10.231.1.3 ds_port=11811
+# A second vehicle-map link, when a test adds one (impaired_network.sh: tap_wire's TAP pair).
+veh_tap_addr=10.231.2.1 map_tap_addr=10.231.2.2
 remove_namespaces() {
   local ns
   for ns in "$veh" "$map" "$ds"; do ip netns del "$ns" 2> /dev/null || true; done
@@ -69,12 +72,16 @@ participant() {  # participant NAME TRANSPORT ADDRESS lan|client
   transport udp_vehicle_host "$veh_addr"
   transport udp_map_host "$map_addr"
   transport udp_map_host_ds "$map_ds_addr"
+  transport udp_tap_vehicle_host "$veh_tap_addr"
+  transport udp_tap_map_host "$map_tap_addr"
 } > "$LG_LOG_DIR/transports.xml"
 {
   participant lan_vehicle_host udp_vehicle_host "$veh_addr" lan
   participant lan_map_host udp_map_host "$map_addr" lan
   participant client_vehicle_host udp_vehicle_host "$veh_addr" client
   participant client_map_host udp_map_host_ds "$map_ds_addr" client
+  participant lan_tap_vehicle_host udp_tap_vehicle_host "$veh_tap_addr" lan
+  participant lan_tap_map_host udp_tap_map_host "$map_tap_addr" lan
 } > "$LG_LOG_DIR/participants.xml"
 awk -v transports="$LG_LOG_DIR/transports.xml" -v participants="$LG_LOG_DIR/participants.xml" '
   /<\/profiles>/ { while ((getline line < participants) > 0) print line }

@@ -13,3 +13,8 @@ leanguard_executable(warning_watch SOURCES warning_watch_main.cpp DEPS leanguard
 leanguard_executable(state_forger SOURCES state_forger_main.cpp DEPS leanguard_dds)
 # The names discovery shows (tests/integration/replay.sh).
 leanguard_executable(participant_names SOURCES participant_names_main.cpp DEPS leanguard_dds)
+# The delayed link of impaired_network.sh on kernels without netem: a TAP pair it carries frames
+# between (Linux only, no library).
+add_executable(tap_wire tap_wire.c)
+set_target_properties(tap_wire PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+leanguard_warnings(tap_wire)
