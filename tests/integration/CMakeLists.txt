@@ -20,6 +20,9 @@ set_tests_properties(loopback_capture PROPERTIES RUN_SERIAL TRUE)
 # pairs): lan multicast, then a Discovery Server on a third host; lockstep equals the batch and
 # nothing reaches the machine's own interfaces. Root only (skips elsewhere, fails in CI).
 leanguard_script_test(two_hosts ${scripts}/two_hosts.sh TIMEOUT 300 LABELS network)
+# ROS 2 naming: the pipeline under rt/ topics and leanguard_msgs type names, read by a plain
+# Fast DDS subscriber with the ROS names and rclcpp's default QoS.
+leanguard_script_test(ros2_naming ${scripts}/ros2_naming.sh TIMEOUT 180)
 # The same two hosts over a link made worse (nftables loss and a partition, netem delay where
 # the kernel has it): lockstep still equals the batch, realtime's losses and UNAVAILABLE bounded.
 leanguard_script_test(impaired_network ${scripts}/impaired_network.sh TIMEOUT 420 LABELS network fault)

@@ -6,6 +6,7 @@ CommonNodeConfig read_common_node_keys(YamlMap& map) {
   CommonNodeConfig common;
   common.health_period_s =
       map.optional_double("health_period_s", common.health_period_s, Bounds::closed(0.05, 60.0));
+  common.naming = map.optional_choice("naming", common.naming, {"leanguard", "ros2"});
   return common;
 }
 

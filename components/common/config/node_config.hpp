@@ -1,5 +1,5 @@
 #pragma once
-// The keys every node's config file may carry beside its own (today: health_period_s), with
+// The keys every node's config file may carry beside its own (health_period_s, naming), with
 // their bounds in one place: dds::run_node reads them before the node's own keys, and the
 // in-process batch (harness/batch), which reads the very same files, reads them alike.
 
@@ -9,6 +9,8 @@ namespace leanguard::config {
 
 struct CommonNodeConfig {
   double health_period_s = 0.5;  // ComponentHealth period [s], in [0.05, 60]
+  // Topic and type names on the wire: "leanguard" or "ros2" (dds::Naming); --naming overrides.
+  std::string naming = "leanguard";
 };
 
 // Reads the common keys of `map`; throws ConfigError located at an offending key.

@@ -111,18 +111,34 @@ bool wait_for_status(Entity& entity, eprosima::fastdds::dds::StatusMask mask, Do
 
 }  // namespace detail
 
+// ROS 2 naming's one QoS rule (topics.hpp): a best-effort writer (the realtime per-sample
+// topics) becomes reliable, its history unchanged (keep last 1 per vehicle, so it never waits),
+// for ROS subscribers, reliable by default, to match it.
+inline void apply_naming(const ParticipantConfig& config,
+                         eprosima::fastdds::dds::DataWriterQos& qos) {
+  if (config.naming == Naming::kRos2 &&
+      qos.reliability().kind == eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS) {
+    qos.reliability().kind = eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
+  }
+}
+
 template <class T>
 class Writer {
  public:
   Writer(Participant& participant, health::HealthCounters* counters = nullptr)
       : participant_(participant), listener_(counters), counters_(counters) {
     const std::string profile = qos_profile_name<T>(participant.config().mode);
-    writer_ = participant.publisher().create_datawriter_with_profile(
-        &participant.topic<T>(), profile, &listener_,
-        eprosima::fastdds::dds::StatusMask::offered_deadline_missed());
+    eprosima::fastdds::dds::DataWriterQos qos;
+    if (participant.publisher().get_datawriter_qos_from_profile(profile, qos) ==
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      apply_naming(participant.config(), qos);
+      writer_ = participant.publisher().create_datawriter(
+          &participant.topic<T>(), qos, &listener_,
+          eprosima::fastdds::dds::StatusMask::offered_deadline_missed());
+    }
     if (writer_ == nullptr) {
       throw SetupError(participant.config().profiles_file + ": cannot create a writer for " +
-                       std::string(TopicTraits<T>::topic_name) + " from data_writer profile '" +
+                       topic_name<T>(participant.config().naming) + " from data_writer profile '" +
                        profile + "'" + participant.refusal_hint());
     }
   }
@@ -202,7 +218,7 @@ class Reader {
         eprosima::fastdds::dds::StatusMask::requested_deadline_missed());
     if (reader_ == nullptr) {
       throw SetupError(participant.config().profiles_file + ": cannot create a reader for " +
-                       std::string(TopicTraits<T>::topic_name) + " from data_reader profile '" +
+                       topic_name<T>(participant.config().naming) + " from data_reader profile '" +
                        profile + "'" + participant.refusal_hint());
     }
     reader_->get_statuscondition().set_enabled_statuses(

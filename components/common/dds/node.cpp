@@ -35,7 +35,10 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
   try {
     const config::CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
-    Participant participant(options.participant_config(spec.vehicle_ids()));
+    ParticipantConfig participant_config = options.participant_config(spec.vehicle_ids());
+    participant_config.naming = options.naming.value_or(
+        common.naming == "ros2" ? Naming::kRos2 : Naming::kLeanGuard);
+    Participant participant(participant_config);
     EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline
                                                          : DataDispatch::kLoopThread);
     shutdown.on_signal([&loop](int) { loop.request_stop(); });
@@ -44,9 +47,10 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
         std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
     // Every node refuses a peer of another contract by name (contract.hpp).
     ContractWatch contract_watch(participant, counters, spec.name);
-    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {}",
+    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {} naming, {}",
                  options.domain_id, options.dds_profile, options.dds_profiles_file,
                  to_string(options.mode), to_string(kContract),
+                 to_string(participant_config.naming),
                  options.security_dir.empty()
                      ? std::string("no DDS Security")
                      : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");

@@ -78,6 +78,11 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
   app_.add_option("--mode", mode_text_, "timing mode, picks the per-sample QoS profiles")
       ->check(CLI::IsMember({"realtime", "lockstep"}))
       ->capture_default_str();
+  app_.add_option("--naming", naming_text_,
+                  "topic and type names on the wire: leanguard, or ros2 (rt/ topics, "
+                  "leanguard_msgs types; env LEANGUARD_NAMING; default: the config's naming key)")
+      ->envname("LEANGUARD_NAMING")
+      ->check(CLI::IsMember({"leanguard", "ros2"}));
   // The folder is checked here, its files (the program's own) when the participant is made.
   app_.add_option("--secure", options_.security_dir,
                   "DDS Security: join with the credentials in DIR/" + options_.program +
@@ -105,6 +110,8 @@ std::optional<int> NodeCommandLine::parse(int argc, char** argv) {
     return 2;
   }
   options_.mode = mode_text_ == "lockstep" ? TimingMode::kLockstep : TimingMode::kRealtime;
+  if (!naming_text_.empty())
+    options_.naming = naming_text_ == "ros2" ? Naming::kRos2 : Naming::kLeanGuard;
   // Only the file chosen here may shape the participant: stop Fast DDS from loading another
   // one behind our back (its environment variable, or a DEFAULT_FASTRTPS_PROFILES.xml in the
   // working directory).

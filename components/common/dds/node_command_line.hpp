@@ -1,7 +1,7 @@
 #pragma once
 // The flags every LeanGuard process shares (docs/system.md "Operations"), parsed with CLI11:
 //   --help  --config FILE  --domain N  --dds-profiles FILE  --dds-profile NAME
-//   --mode realtime|lockstep  --log-level LEVEL  --secure DIR
+//   --mode realtime|lockstep  --naming leanguard|ros2  --log-level LEVEL  --secure DIR
 // Nodes add their own options to app() before parse(). Bad flags print one clear message
 // naming the flag and make the process exit 2.
 
@@ -30,6 +30,8 @@ struct NodeOptions {
   std::string dds_profiles_file;
   std::string dds_profile = "localhost";
   TimingMode mode = TimingMode::kRealtime;
+  // --naming (or LEANGUARD_NAMING) when given; else the node config's `naming` key decides.
+  std::optional<Naming> naming;
   std::string log_level = "info";
   std::string program;       // the process's name, which names its participant
   std::string security_dir;  // DDS Security credentials (make_certs.sh); empty: none
@@ -42,6 +44,7 @@ struct NodeOptions {
             dds_profiles_file,
             dds_profile,
             mode,
+            naming.value_or(Naming::kLeanGuard),
             participant_name(program, vehicle_ids),
             security_dir,
             program};
@@ -70,6 +73,7 @@ class NodeCommandLine {
   CLI::App app_;
   NodeOptions options_;
   std::string mode_text_ = "realtime";
+  std::string naming_text_;
 };
 
 // spdlog's level from --log-level; Fast DDS's own log goes to warnings at debug and below.

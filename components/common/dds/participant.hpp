@@ -23,6 +23,7 @@ struct ParticipantConfig {
   std::string profiles_file;                // Fast DDS XML with LeanGuard's profiles
   std::string profile_name = "localhost";   // participant profile in that file
   TimingMode mode = TimingMode::kRealtime;  // picks the per-sample topics' QoS profiles
+  Naming naming = Naming::kLeanGuard;       // topic and type names on the wire (topics.hpp)
   // The participant's name as discovery shows it to other participants and tools; empty: the
   // profile's <name>. Nodes use participant_name() (node_command_line.hpp).
   std::string participant_name;
@@ -57,8 +58,9 @@ class Participant {
   template <class T>
   eprosima::fastdds::dds::Topic& topic() {
     using Traits = TopicTraits<T>;
-    return topic_for(std::string(Traits::topic_name),
-                     eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType()));
+    return topic_for(topic_name<T>(config_.naming),
+                     eprosima::fastdds::dds::TypeSupport(
+                         new typename Traits::PubSubType(type_name<T>(config_.naming))));
   }
 
  private:

@@ -33,6 +33,17 @@ inline std::string_view to_string(TimingMode mode) {
   return mode == TimingMode::kLockstep ? "lockstep" : "realtime";
 }
 
+// How topics and types are named on the wire (docs/system.md, "ROS 2 naming"). kLeanGuard: the
+// contract's names (leanguard/v1/vehicle_state, the IDL name with its hash). kRos2: what a ROS 2
+// node of the leanguard_msgs package expects: rt/leanguard/v1/vehicle_state and
+// leanguard_msgs::msg::dds_::VehicleState_, with the realtime per-sample writers reliable (a ROS
+// subscriber is reliable by default, and a reliable reader never matches a best-effort writer).
+enum class Naming { kLeanGuard, kRos2 };
+
+inline std::string_view to_string(Naming naming) {
+  return naming == Naming::kRos2 ? "ros2" : "leanguard";
+}
+
 template <class T>
 struct TopicTraits;
 
@@ -65,8 +76,10 @@ class CheckedPubSubType : public GeneratedType {
  public:
   using Generated = GeneratedType;
 
-  CheckedPubSubType() {
-    this->setName(std::string(TopicTraits<typename Generated::type>::type_name).c_str());
+  CheckedPubSubType() : CheckedPubSubType(TopicTraits<typename Generated::type>::type_name) {}
+  // Under another name (ROS 2 naming): the same bytes on the wire.
+  explicit CheckedPubSubType(std::string_view type_name) {
+    this->setName(std::string(type_name).c_str());
   }
 
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
@@ -91,6 +104,7 @@ class CheckedPubSubType : public GeneratedType {
     using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;                        \
     static constexpr std::string_view topic_name = LEANGUARD_TOPIC_PREFIX_##Type topic; \
     static constexpr std::string_view type_name = LEANGUARD_TYPE_NAME_##Type;           \
+    static constexpr std::string_view ros_type_name = "leanguard_msgs::msg::dds_::" #Type "_"; \
     static constexpr std::string_view qos_profile = qos;                                \
     static constexpr bool qos_per_mode = per_mode;                                      \
   }
@@ -105,6 +119,18 @@ LEANGUARD_TOPIC(PlantTruth, "plant_truth", "plant_truth", true);
 LEANGUARD_TOPIC(RiderCommand, "rider_command", "rider_command", true);
 
 #undef LEANGUARD_TOPIC
+
+// T's topic and type names on the wire under `naming`.
+template <class T>
+std::string topic_name(Naming naming) {
+  const std::string name(TopicTraits<T>::topic_name);
+  return naming == Naming::kRos2 ? "rt/" + name : name;
+}
+template <class T>
+std::string type_name(Naming naming) {
+  return std::string(naming == Naming::kRos2 ? TopicTraits<T>::ros_type_name
+                                             : TopicTraits<T>::type_name);
+}
 
 // The QoS profile name a writer or reader of T uses in the given timing mode.
 template <class T>

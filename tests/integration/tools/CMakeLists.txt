@@ -13,6 +13,9 @@ leanguard_executable(warning_watch SOURCES warning_watch_main.cpp DEPS leanguard
 leanguard_executable(state_forger SOURCES state_forger_main.cpp DEPS leanguard_dds)
 # The names discovery shows (tests/integration/replay.sh).
 leanguard_executable(participant_names SOURCES participant_names_main.cpp DEPS leanguard_dds)
+# A ROS 2 subscriber's view of the bus in plain Fast DDS, ROS names spelled by hand
+# (tests/integration/ros2_naming.sh): no LeanGuard DDS layer, only the generated types.
+leanguard_executable(ros_name_subscriber SOURCES ros_name_subscriber_main.cpp DEPS leanguard_idl)
 # The delayed link of impaired_network.sh on kernels without netem: a TAP pair it carries frames
 # between (Linux only, no library).
 add_executable(tap_wire tap_wire.c)

@@ -17,7 +17,7 @@ inline int test_domain() {
 }
 
 inline dds::ParticipantConfig localhost_config(dds::TimingMode mode = dds::TimingMode::kRealtime) {
-  return {test_domain(), LEANGUARD_PROFILES_XML, "localhost", mode, "", "", ""};
+  return {test_domain(), LEANGUARD_PROFILES_XML, "localhost", mode, dds::Naming::kLeanGuard, "", "", ""};
 }
 
 // Writes `text` to a fresh file in the temp directory and returns its path.

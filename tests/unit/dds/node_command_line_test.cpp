@@ -109,3 +109,28 @@ TEST(NodeCommandLine, ParticipantIsNamedAfterTheProgramAndItsVehicles) {
   EXPECT_EQ(name.rfind("leanguard/plant/vehicles=0,2,4,", 0), 0u) << name;
   EXPECT_EQ(name.substr(name.size() - 4), ",...") << name;
 }
+
+TEST(NodeCommandLine, NamingComesFromTheFlagOrTheEnvironmentElseIsLeftToTheConfig) {
+  ::unsetenv("LEANGUARD_NAMING");
+  NodeCommandLine unset("node_naming_unset", "test");
+  ASSERT_FALSE(parse(unset, {}).has_value());
+  EXPECT_FALSE(unset.options().naming.has_value());  // the config's key decides
+  EXPECT_EQ(unset.options().participant_config().naming, leanguard::dds::Naming::kLeanGuard);
+
+  NodeCommandLine flag("node_naming_flag", "test");
+  ASSERT_FALSE(parse(flag, {"--naming", "ros2"}).has_value());
+  EXPECT_EQ(flag.options().naming, leanguard::dds::Naming::kRos2);
+  EXPECT_EQ(flag.options().participant_config().naming, leanguard::dds::Naming::kRos2);
+
+  ::setenv("LEANGUARD_NAMING", "ros2", 1);
+  NodeCommandLine env("node_naming_env", "test");
+  ASSERT_FALSE(parse(env, {}).has_value());
+  EXPECT_EQ(env.options().naming, leanguard::dds::Naming::kRos2);
+  NodeCommandLine flag_wins("node_naming_flag_wins", "test");
+  ASSERT_FALSE(parse(flag_wins, {"--naming", "leanguard"}).has_value());
+  EXPECT_EQ(flag_wins.options().naming, leanguard::dds::Naming::kLeanGuard);
+  ::unsetenv("LEANGUARD_NAMING");
+
+  NodeCommandLine bad("node_naming_bad", "test");
+  EXPECT_EQ(parse(bad, {"--naming", "ros3"}), std::optional<int>(2));
+}
