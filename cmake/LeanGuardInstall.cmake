@@ -6,6 +6,7 @@
 #   lib/cmake/LeanGuard/     LeanGuardConfig.cmake for find_package(LeanGuard)
 #   share/leanguard/         the shipped configs (config/ of the source tree), where an
 #                            installed binary finds them (components/common/config/config_dir.hpp)
+#   share/leanguard/ros2/    the ROS 2 interface package leanguard_msgs (idl/ros2_package.py)
 # Included by the top CMakeLists.txt once every target exists.
 include(CMakePackageConfigHelpers)
 
@@ -32,6 +33,7 @@ install(TARGETS leanguard_idl EXPORT LeanGuardTargets ARCHIVE DESTINATION ${CMAK
 install(FILES ${LEANGUARD_IDL_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/leanguard_idl)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${LEANGUARD_INSTALL_CONFIG_DIR})
+install(DIRECTORY ${LEANGUARD_ROS2_ROOT}/leanguard_msgs DESTINATION ${LEANGUARD_INSTALL_CONFIG_DIR}/ros2)
 
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/LeanGuard)
 install(EXPORT LeanGuardTargets NAMESPACE LeanGuard:: DESTINATION ${package_dir})

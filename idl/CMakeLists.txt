@@ -9,3 +9,21 @@ leanguard_idl_library(NAME leanguard_idl IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}
 # Installed as LeanGuard::idl (cmake/LeanGuardInstall.cmake): the generated headers keep their
 # leanguard_idl/ folder under include/.
 set(LEANGUARD_IDL_HEADERS ${leanguard_idl_HEADERS} PARENT_SCOPE)
+
+# The ROS 2 interface package leanguard_msgs (docs/system.md, "ROS 2 naming"), generated from
+# these files by ros2_package.py at configure time (again whenever an IDL file or the script
+# changes), so that its file list is known here (cmake/LeanGuardInstall.cmake installs it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB leanguard_idl_files ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${leanguard_idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_package.py)
+set(LEANGUARD_ROS2_ROOT ${CMAKE_BINARY_DIR}/ros2)
+file(REMOVE_RECURSE ${LEANGUARD_ROS2_ROOT}/leanguard_msgs)
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_package.py
+          --idl-dir ${CMAKE_CURRENT_SOURCE_DIR} --out ${LEANGUARD_ROS2_ROOT}
+  RESULT_VARIABLE ros2_package_result ERROR_VARIABLE ros2_package_error)
+if(NOT ros2_package_result EQUAL 0)
+  message(FATAL_ERROR "idl/ros2_package.py: ${ros2_package_error}")
+endif()
+set(LEANGUARD_ROS2_ROOT ${LEANGUARD_ROS2_ROOT} PARENT_SCOPE)

@@ -16,6 +16,7 @@ packages=(
   tcpdump iproute2 procps                                              # traffic checks, netns, ps
   nftables                                                             # packet loss and partitions between netns hosts
   gdb                                                                  # stacks of a process that ignores SIGTERM
+  python3                                                              # idl/ros2_package.py (the ROS 2 interface package)
   openssl                                                              # make_certs.sh (DDS Security)
 )
 

@@ -40,7 +40,9 @@ step install cmake --install "$build" --prefix "$prefix"
 for file in bin/road_map bin/risk_estimator bin/warning_arbiter bin/road_tool bin/health_monitor \
             lib/cmake/LeanGuard/LeanGuardConfig.cmake include/components/road/road.hpp \
             include/components/common/config/config_dir.hpp include/leanguard_idl/RoadPosition.h \
-            share/leanguard/nodes/road_map.yaml share/leanguard/dds/leanguard_profiles.xml; do
+            share/leanguard/nodes/road_map.yaml share/leanguard/dds/leanguard_profiles.xml \
+            share/leanguard/ros2/leanguard_msgs/package.xml \
+            share/leanguard/ros2/leanguard_msgs/msg/VehicleState.idl; do
   lg_check "installed: $file" test -e "$prefix/$file"
 done
 lg_check "installed: no build- or source-tree path in the exported CMake files" \
