@@ -98,15 +98,15 @@ class CheckedPubSubType : public GeneratedType {
   }
 };
 
-#define LEANGUARD_TOPIC(Type, topic, qos, per_mode)                                     \
-  template <>                                                                           \
-  struct TopicTraits<msg::Type> {                                                       \
-    using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;                        \
-    static constexpr std::string_view topic_name = LEANGUARD_TOPIC_PREFIX_##Type topic; \
-    static constexpr std::string_view type_name = LEANGUARD_TYPE_NAME_##Type;           \
+#define LEANGUARD_TOPIC(Type, topic, qos, per_mode)                                            \
+  template <>                                                                                  \
+  struct TopicTraits<msg::Type> {                                                              \
+    using PubSubType = CheckedPubSubType<msg::Type##PubSubType>;                               \
+    static constexpr std::string_view topic_name = LEANGUARD_TOPIC_PREFIX_##Type topic;        \
+    static constexpr std::string_view type_name = LEANGUARD_TYPE_NAME_##Type;                  \
     static constexpr std::string_view ros_type_name = "leanguard_msgs::msg::dds_::" #Type "_"; \
-    static constexpr std::string_view qos_profile = qos;                                \
-    static constexpr bool qos_per_mode = per_mode;                                      \
+    static constexpr std::string_view qos_profile = qos;                                       \
+    static constexpr bool qos_per_mode = per_mode;                                             \
   }
 
 LEANGUARD_TOPIC(VehicleState, "vehicle_state", "vehicle_state", true);

@@ -111,10 +111,9 @@ int main(int argc, char** argv) {
   // FASTRTPS_DEFAULT_PROFILES_FILE would give rmw_fastrtps.
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   DomainParticipant* participant = nullptr;
-  if (!profiles.empty() &&
-      factory->load_XML_profiles_file(profiles) == ReturnCode_t::RETCODE_OK) {
-    participant = factory->create_participant_with_profile(static_cast<DomainId_t>(domain),
-                                                           "localhost");
+  if (!profiles.empty() && factory->load_XML_profiles_file(profiles) == ReturnCode_t::RETCODE_OK) {
+    participant =
+        factory->create_participant_with_profile(static_cast<DomainId_t>(domain), "localhost");
   }
   if (participant == nullptr) {
     std::fprintf(stderr, "ros_name_subscriber: no participant from profile 'localhost' of '%s'\n",
@@ -128,7 +127,8 @@ int main(int argc, char** argv) {
     bool states;
     Counted counted;
   };
-  const std::string states_topic = std::string(LEANGUARD_TOPIC_PREFIX_VehicleState) + "vehicle_state";
+  const std::string states_topic =
+      std::string(LEANGUARD_TOPIC_PREFIX_VehicleState) + "vehicle_state";
   const std::string warning_topic = std::string(LEANGUARD_TOPIC_PREFIX_RiderWarning) + "warning";
   Subscription subscriptions[] = {
       {"rt/" + states_topic,
@@ -161,8 +161,7 @@ int main(int argc, char** argv) {
   std::printf("ros_name_subscriber: ready\n");
   std::fflush(stdout);
 
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < deadline) {
     for (Subscription& s : subscriptions) {
       if (s.states) {

@@ -85,14 +85,14 @@ static int64_t monotonic_ns(void) {
 }
 
 /* xorshift64*: uniform in [0, 1). */
-static double uniform(uint64_t *state) {
+static double uniform(uint64_t* state) {
   *state ^= *state >> 12;
   *state ^= *state << 25;
   *state ^= *state >> 27;
   return (double)((*state * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
 }
 
-static int open_tap(const char *name) {
+static int open_tap(const char* name) {
   const int fd = open("/dev/net/tun", O_RDWR | O_NONBLOCK);
   if (fd < 0) {
     fprintf(stderr, "tap_wire: /dev/net/tun: %s\n", strerror(errno));
@@ -110,8 +110,8 @@ static int open_tap(const char *name) {
   return fd;
 }
 
-static bool parse_number(const char *text, double low, double high, double *value) {
-  char *end = NULL;
+static bool parse_number(const char* text, double low, double high, double* value) {
+  char* end = NULL;
   errno = 0;
   const double v = strtod(text, &end);
   if (errno != 0 || end == text || *end != '\0' || !(v >= low && v <= high)) return false;
@@ -119,7 +119,7 @@ static bool parse_number(const char *text, double low, double high, double *valu
   return true;
 }
 
-static int usage(const char *why) {
+static int usage(const char* why) {
   fprintf(stderr,
           "tap_wire: %s\nusage: tap_wire --tap NAME_A --tap NAME_B --delay-ms D [--jitter-ms J] "
           "[--seed S]\n",
@@ -127,13 +127,13 @@ static int usage(const char *why) {
   return 2;
 }
 
-int main(int argc, char **argv) {
-  const char *names[2] = {NULL, NULL};
+int main(int argc, char** argv) {
+  const char* names[2] = {NULL, NULL};
   double delay_ms = -1, jitter_ms = 0, seed = 1;
   for (int i = 1; i < argc; ++i) {
     if (i + 1 >= argc) return usage("every flag takes a value");
-    const char *flag = argv[i];
-    const char *value = argv[++i];
+    const char* flag = argv[i];
+    const char* value = argv[++i];
     bool ok = true;
     if (strcmp(flag, "--tap") == 0) {
       ok = strlen(value) > 0 && strlen(value) < IFNAMSIZ && (names[0] == NULL || names[1] == NULL);

@@ -19,7 +19,8 @@ TEST(Naming, LeanGuardNamingIsTheContractsOwn) {
 }
 
 TEST(Naming, Ros2NamingIsWhatRmwFastrtpsFormsForTheTopicAndTheMessage) {
-  EXPECT_EQ(lgd::topic_name<msg::VehicleState>(lgd::Naming::kRos2), "rt/leanguard/v1/vehicle_state");
+  EXPECT_EQ(lgd::topic_name<msg::VehicleState>(lgd::Naming::kRos2),
+            "rt/leanguard/v1/vehicle_state");
   EXPECT_EQ(lgd::topic_name<msg::RiderWarning>(lgd::Naming::kRos2), "rt/leanguard/v1/warning");
   EXPECT_EQ(lgd::topic_name<msg::ComponentHealth>(lgd::Naming::kRos2), "rt/leanguard/health");
   EXPECT_EQ(lgd::type_name<msg::VehicleState>(lgd::Naming::kRos2),

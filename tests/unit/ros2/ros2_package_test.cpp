@@ -107,7 +107,8 @@ TEST(Ros2Package, RiderWarningEnumsAreFourByteIntegersNumberedAsInTheIdl) {
   EXPECT_EQ(theirs.level(), ros::RiderWarning_Constants::WARNING_STRONG);
   EXPECT_EQ(theirs.cause(), ros::RiderWarning_Constants::CAUSE_CURVE_AHEAD);
   EXPECT_EQ(theirs.unavailable_reason(), ros::RiderWarning_Constants::REASON_INVALID_INPUT);
-  EXPECT_EQ(ros::RiderWarning_Constants::WARNING_NONE, static_cast<std::uint32_t>(lg::WARNING_NONE));
+  EXPECT_EQ(ros::RiderWarning_Constants::WARNING_NONE,
+            static_cast<std::uint32_t>(lg::WARNING_NONE));
   EXPECT_EQ(ros::RiderWarning_Constants::WARNING_UNAVAILABLE,
             static_cast<std::uint32_t>(lg::WARNING_UNAVAILABLE));
   EXPECT_EQ(theirs.recommended_speed_mps(), 13.5);
