@@ -6,10 +6,10 @@
 # are reported as not measured, with tc's words.
 #   1. lockstep, 5 % loss: the risk and warning columns byte-identical to the batch runner's.
 #      Every lockstep topic is reliable: a lost datagram is resent, nothing is lost.
-#   2. realtime, 1 % and 5 % loss: the states lost and those without a decision are reported,
-#      the latter bounded by what independent losses at road_map and risk_estimator give (5
-#      sigmas), and the arbiter never declares UNAVAILABLE (its risk deadline is 20 periods:
-#      random loss never starves it that long).
+#   2. realtime, 1 % and 5 % loss: the states lost and those without a decision are reported;
+#      from the first state assessed on, those without an assessment are bounded by what
+#      independent losses at road_map and risk_estimator give (5 sigmas); the arbiter never
+#      declares UNAVAILABLE (its risk deadline is 20 periods: random loss never starves it).
 #   3. realtime, a 2 s partition 3 s into the ride: the arbiter, on the map host, enters
 #      UNAVAILABLE within 0.5 s of the cut (no assessment for its 0.1 s deadline), leaves it within
 #      1 s of the link's return, and declares it at no other time; the times are reported.
@@ -102,10 +102,6 @@ states_lost() {
   published=$(sed -n 's/.*vehicle 1: \([0-9]*\) states.*/\1/p' "$RUN_OUT/logs/plant.log")
   echo "$(( ${published:-0} - $(wc -l < "$RUN_OUT/recorded/vehicle_state.csv") + 1 )) of ${published:-?} states lost on the link"
 }
-# warning_missing_pct: the share of states without a decision, from the run's summary.
-warning_missing_pct() {
-  sed -n 's/^missing:.*warning [0-9]* (\([0-9.]*\) %).*/\1/p' "$RUN_OUT/summary.txt" | head -n 1
-}
 # unavailable_rows FROM_NS TO_NS: UNAVAILABLE decisions for vehicle 1 published in [FROM, TO).
 unavailable_rows() {
   awk -F, -v from="$1" -v to="$2" -v level="$(csv_column "$RUN_OUT/recorded/warning.csv" level)" \
@@ -145,15 +141,23 @@ for loss in 1 5; do
   impair loss "$loss"
   host_run "realtime_loss$loss" "$ride" realtime lan --no-plots
   impair clear
-  pct=$(warning_missing_pct)
   echo "    realtime, $loss % loss: $(states_lost); of those received, $(grep -m1 '^missing:' "$RUN_OUT/summary.txt")"
-  # A decision needs the state at both road_map and risk_estimator, each of which loses it with
-  # probability p: 1 - (1 - p)^2 expected, bounded at 5 binomial sigmas over the states
-  # received, plus 0.5 % for matching at the start.
-  bound=$(awk -v p="$loss" -v n="$(( $(wc -l < "$RUN_OUT/recorded/vehicle_state.csv") - 1 ))" '
-    BEGIN { p /= 100; e = 1 - (1 - p) ^ 2; printf "%.2f", 100 * (e + 5 * sqrt(e * (1 - e) / n)) + 0.5 }')
-  lg_check "realtime, $loss % loss: at most $bound % of the states without a decision (${pct:-?} %)" \
-    awk -v p="${pct:-100}" -v bound="$bound" 'BEGIN { exit !(p <= bound) }'
+  # From the first state assessed on (matching at the start, slowed by the loss, is not what
+  # is measured here): the recorded states no assessment answers. An assessment needs the state
+  # at both road_map and risk_estimator, each losing it with probability p independently of the
+  # recorder: 1 - (1 - p)^2 expected, bounded at 5 binomial sigmas.
+  read -r unanswered assessed_from < <(awk -F, -v seq_s="$(csv_column "$RUN_OUT/recorded/vehicle_state.csv" source_seq)" \
+    -v seq_r="$(csv_column "$RUN_OUT/recorded/risk.csv" source_seq)" '
+    FNR == 1 { next }
+    NR == FNR { if ($1 == 1) { answered[$seq_r] = 1; if (first == "" || $seq_r + 0 < first) first = $seq_r + 0 }; next }
+    $1 == 1 && first != "" && $seq_s + 0 >= first { n++; if (!($seq_s in answered)) missing++ }
+    END { print missing + 0, n + 0 }' "$RUN_OUT/recorded/risk.csv" "$RUN_OUT/recorded/vehicle_state.csv")
+  read -r pct bound < <(awk -v m="$unanswered" -v n="$assessed_from" -v p="$loss" 'BEGIN {
+    p /= 100; e = 1 - (1 - p) ^ 2; if (n < 1) n = 1
+    share = 100 * m / n; bound = 100 * (e + 5 * sqrt(e * (1 - e) / n))
+    printf "%.2f %.2f\n", share, bound }')
+  lg_check "realtime, $loss % loss: at most $bound % of the $assessed_from states from the first assessed on without an assessment ($pct %)" \
+    awk -v p="${pct:-100}" -v bound="${bound:-0}" -v n="$assessed_from" 'BEGIN { exit !(n > 1000 && p + 0 <= bound + 0) }'
   first=$(first_decision_ns)
   n=$(unavailable_rows "${first:-0}" "$(last_state_ns)")
   lg_check "realtime, $loss % loss: no UNAVAILABLE from the first decision to the last state (got $n)" \
