@@ -25,6 +25,8 @@ lg_require_executables() {
     [ -x "$exe" ] || { echo "missing $exe (build its CMake target first)" >&2; exit 1; }
   done
 }
+# csv_column FILE NAME: the 1-based position of column NAME in FILE's header (empty when none).
+csv_column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 # wait_for_line PATTERN FILE SECONDS: until a line of FILE matches (grep -E); false after SECONDS.
 wait_for_line() {
   local i

@@ -147,10 +147,9 @@ lg_stop echo_positions || true
 lg_stop monitor || true
 
 # What the readers took: column by name from the CSV header.
-column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
-vid=$(column "$states_csv" vehicle_id)
-speed=$(column "$states_csv" speed_mps)
-yaw=$(column "$states_csv" yaw_rad)
+vid=$(csv_column "$states_csv" vehicle_id)
+speed=$(csv_column "$states_csv" speed_mps)
+yaw=$(csv_column "$states_csv" yaw_rad)
 read -r n2 n3 n4 bad <<< "$(awk -F, -v v="$vid" -v s="$speed" -v y="$yaw" 'NR > 1 {
     if ($v == 2) n2++
     if ($v == 3) n3++
@@ -162,7 +161,7 @@ lg_check "the reader took the real sender's 40 states" test "$n2" -eq 40
 lg_check "... none of the altered node's" test "$n3" -eq 0
 lg_check "... none of the v2 node's" test "$n4" -eq 0
 lg_check "... every one with speed 7.25 and yaw 0.5 (nothing shifted)" test "$bad" -eq 0
-pvid=$(column "$positions_csv" vehicle_id)
+pvid=$(csv_column "$positions_csv" vehicle_id)
 read -r p2 p3 p4 <<< "$(awk -F, -v v="$pvid" 'NR > 1 { if ($v == 2) a++; if ($v == 3) b++; if ($v == 4) c++ }
   END { print a + 0, b + 0, c + 0 }' "$positions_csv")"
 echo "    RoadPosition from road_map: vehicle 2 $p2, vehicle 3 $p3, vehicle 4 $p4"

@@ -104,18 +104,22 @@ states_lost() {
 }
 # unavailable_rows FROM_NS TO_NS: UNAVAILABLE decisions for vehicle 1 published in [FROM, TO).
 unavailable_rows() {
-  awk -F, -v from="$1" -v to="$2" -v level="$(csv_column "$RUN_OUT/recorded/warning.csv" level)" \
-    -v at="$(csv_column "$RUN_OUT/recorded/warning.csv" publish_realtime_ns)" '
-    NR > 1 && $1 == 1 && $level == "WARNING_UNAVAILABLE" && $at + 0 >= from + 0 && $at + 0 < to + 0 { n++ }
-    END { print n + 0 }' "$RUN_OUT/recorded/warning.csv"
+  warning_rows "$1" "$2" == | wc -l
 }
+# first_ns FROM_NS ==|!=: when vehicle 1's first warning at or after FROM was (==) or was not
+# (!=) UNAVAILABLE; empty when none.
+first_ns() { warning_rows "$1" 9223372036854775807 "$2" | head -n 1; }
 # first_decision_ns: when the arbiter first published a decision other than UNAVAILABLE.
-first_decision_ns() {
-  awk -F, -v level="$(csv_column "$RUN_OUT/recorded/warning.csv" level)" \
-    -v at="$(csv_column "$RUN_OUT/recorded/warning.csv" publish_realtime_ns)" '
-    NR > 1 && $1 == 1 && $level != "WARNING_UNAVAILABLE" { print $at; exit }' "$RUN_OUT/recorded/warning.csv"
+first_decision_ns() { first_ns 0 "!="; }
+# warning_rows FROM_NS TO_NS ==|!=: the publication times of vehicle 1's recorded warnings in
+# [FROM, TO) that are (==) or are not (!=) UNAVAILABLE, in order.
+warning_rows() {
+  local warnings="$RUN_OUT/recorded/warning.csv"
+  awk -F, -v from="$1" -v to="$2" -v op="$3" -v level="$(csv_column "$warnings" level)" \
+    -v at="$(csv_column "$warnings" publish_realtime_ns)" '
+    NR > 1 && $1 == 1 && $at + 0 >= from + 0 && $at + 0 < to + 0 &&
+      (($level == "WARNING_UNAVAILABLE") == (op == "==")) { print $at }' "$warnings"
 }
-csv_column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 # last_state_ns: the publication of the ride's last state (the arbiter rightly declares
 # UNAVAILABLE once the states stop, before it is stopped itself).
 last_state_ns() {
@@ -178,14 +182,8 @@ sleep 2
 impair clear
 back_ns=$(now_ns)
 host_run_finish realtime_partition
-entered=$(awk -F, -v from="$cut_ns" -v level="$(csv_column "$RUN_OUT/recorded/warning.csv" level)" \
-  -v at="$(csv_column "$RUN_OUT/recorded/warning.csv" publish_realtime_ns)" '
-  NR > 1 && $1 == 1 && $level == "WARNING_UNAVAILABLE" && $at + 0 >= from + 0 { print $at; exit }' \
-  "$RUN_OUT/recorded/warning.csv")
-left=$(awk -F, -v from="$back_ns" -v level="$(csv_column "$RUN_OUT/recorded/warning.csv" level)" \
-  -v at="$(csv_column "$RUN_OUT/recorded/warning.csv" publish_realtime_ns)" '
-  NR > 1 && $1 == 1 && $level != "WARNING_UNAVAILABLE" && $at + 0 >= from + 0 { print $at; exit }' \
-  "$RUN_OUT/recorded/warning.csv")
+entered=$(first_ns "$cut_ns" ==)
+left=$(first_ns "$back_ns" "!=")
 enter_text=never leave_text=never
 [ -n "$entered" ] && enter_ms=$(( (entered - cut_ns) / 1000000 )) && enter_text="$enter_ms ms after the cut"
 [ -n "$left" ] && leave_ms=$(( (left - back_ns) / 1000000 )) && leave_text="$leave_ms ms after the link came back"

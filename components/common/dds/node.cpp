@@ -36,8 +36,7 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     const config::CommonNodeConfig common = read_node_config(options.config_file, spec);
     health::HealthCounters counters;
     ParticipantConfig participant_config = options.participant_config(spec.vehicle_ids());
-    participant_config.naming =
-        options.naming.value_or(common.naming == "ros2" ? Naming::kRos2 : Naming::kLeanGuard);
+    participant_config.naming = options.naming.value_or(naming_from(common.naming));
     Participant participant(participant_config);
     EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline
                                                          : DataDispatch::kLoopThread);

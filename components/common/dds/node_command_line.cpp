@@ -110,8 +110,7 @@ std::optional<int> NodeCommandLine::parse(int argc, char** argv) {
     return 2;
   }
   options_.mode = mode_text_ == "lockstep" ? TimingMode::kLockstep : TimingMode::kRealtime;
-  if (!naming_text_.empty())
-    options_.naming = naming_text_ == "ros2" ? Naming::kRos2 : Naming::kLeanGuard;
+  if (!naming_text_.empty()) options_.naming = naming_from(naming_text_);
   // Only the file chosen here may shape the participant: stop Fast DDS from loading another
   // one behind our back (its environment variable, or a DEFAULT_FASTRTPS_PROFILES.xml in the
   // working directory).

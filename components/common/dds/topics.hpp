@@ -43,6 +43,11 @@ enum class Naming { kLeanGuard, kRos2 };
 inline std::string_view to_string(Naming naming) {
   return naming == Naming::kRos2 ? "ros2" : "leanguard";
 }
+// The naming a config key or flag names: "ros2", else LeanGuard's (the caller has checked the
+// text is one of to_string's).
+inline Naming naming_from(std::string_view text) {
+  return text == "ros2" ? Naming::kRos2 : Naming::kLeanGuard;
+}
 
 template <class T>
 struct TopicTraits;

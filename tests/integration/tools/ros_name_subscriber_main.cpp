@@ -53,25 +53,25 @@ DataReader* subscribe(DomainParticipant& participant, const std::string& topic_n
   return subscriber->create_datareader(topic, qos);
 }
 
-void take_states(DataReader* reader, Counted& counted) {
-  leanguard::msg::VehicleState state;
+// Takes every sample of `reader` into `counted`; `inspect` checks one (true: well formed).
+template <class Sample, class Inspect>
+void take_all(DataReader* reader, Counted& counted, Inspect inspect) {
+  Sample sample;
   SampleInfo info;
-  while (reader->take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     ++counted.samples;
-    if (state.vehicle_id() == 0 || !std::isfinite(state.speed_mps())) ++counted.bad;
+    if (!inspect(sample, counted)) ++counted.bad;
   }
 }
 
-void take_warnings(DataReader* reader, Counted& counted) {
-  leanguard::msg::RiderWarning warning;
-  SampleInfo info;
-  while (reader->take_next_sample(&warning, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    ++counted.samples;
-    if (warning.vehicle_id() == 0) ++counted.bad;
-    counted.levels.insert(static_cast<int>(warning.level()));
-  }
+bool state_well_formed(const leanguard::msg::VehicleState& state, Counted&) {
+  return state.vehicle_id() != 0 && std::isfinite(state.speed_mps());
+}
+
+bool warning_well_formed(const leanguard::msg::RiderWarning& warning, Counted& counted) {
+  counted.levels.insert(static_cast<int>(warning.level()));
+  return warning.vehicle_id() != 0;
 }
 
 int usage(const char* why) {
@@ -165,9 +165,9 @@ int main(int argc, char** argv) {
   while (std::chrono::steady_clock::now() < deadline) {
     for (Subscription& s : subscriptions) {
       if (s.states) {
-        take_states(s.reader, s.counted);
+        take_all<leanguard::msg::VehicleState>(s.reader, s.counted, state_well_formed);
       } else {
-        take_warnings(s.reader, s.counted);
+        take_all<leanguard::msg::RiderWarning>(s.reader, s.counted, warning_well_formed);
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

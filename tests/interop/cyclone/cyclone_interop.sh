@@ -63,8 +63,6 @@ else
   echo "note: tcpdump missing or not permitted: the loopback check is skipped"
 fi
 
-# column FILE NAME: the 1-based position of column NAME in FILE's header (empty when none).
-column() { head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 rows() { echo $(( $(wc -l < "$1") - 1 )); }
 # stop_all_of NAMES...: stops each (by PID, lib/processes.sh), failing the check on a bad exit.
 stop_all_of() {
@@ -117,8 +115,8 @@ done
 # the two see different first samples of an instance; from the recorder's first one on (per
 # component_name and instance_id), every sample Cyclone received must be one of the recorder's.
 health="$R1/fastdds/health.csv"
-read -r health_compared health_extra < <(awk -F, -v seq="$(column "$health" source_seq)" \
-  -v name="$(column "$health" component_name)" -v instance="$(column "$health" instance_id)" '
+read -r health_compared health_extra < <(awk -F, -v seq="$(csv_column "$health" source_seq)" \
+  -v name="$(csv_column "$health" component_name)" -v instance="$(csv_column "$health" instance_id)" '
   FNR == 1 { next }
   { key = $name "," $instance }
   NR == FNR { if (!(key in first) || $seq + 0 < first[key]) first[key] = $seq + 0; seen[$0] = 1; next }
@@ -126,14 +124,14 @@ read -r health_compared health_extra < <(awk -F, -v seq="$(column "$health" sour
   END { print compared + 0, extra + 0 }' "$R1/fastdds/health.csv" "$R1/cyclone/health.csv")
 lg_check "run 1: health: each of Cyclone's $health_compared samples from the recorder's first on is one of the recorder's ($health_extra not)" \
   test "$health_compared" -gt 10 -a "$health_extra" -eq 0
-levels=$(tail -n +2 "$R1/fastdds/warning.csv" | cut -d, -f"$(column "$R1/fastdds/warning.csv" level)" | sort -u | tr '\n' ' ')
+levels=$(tail -n +2 "$R1/fastdds/warning.csv" | cut -d, -f"$(csv_column "$R1/fastdds/warning.csv" level)" | sort -u | tr '\n' ' ')
 lg_check "run 1: the warnings compared include real decisions (levels: $levels)" \
   bash -c "grep -qE 'WARNING_(LOW|MEDIUM|STRONG)' <<< '$levels'"
 
 # The external rider: Fast DDS got Cyclone's commands as sent, and the plant obeyed them.
 commands=$(rows "$R1/fastdds/rider_command.csv")
-bad_commands=$(awk -F, -v a="$ACCEL" -v o="$(column "$R1/fastdds/rider_command.csv" override_longitudinal)" \
-  -v x="$(column "$R1/fastdds/rider_command.csv" longitudinal_accel_mps2)" \
+bad_commands=$(awk -F, -v a="$ACCEL" -v o="$(csv_column "$R1/fastdds/rider_command.csv" override_longitudinal)" \
+  -v x="$(csv_column "$R1/fastdds/rider_command.csv" longitudinal_accel_mps2)" \
   'NR > 1 && ($o != 1 || $x != a) { n++ } END { print n + 0 }' "$R1/fastdds/rider_command.csv")
 lg_check "run 1: the recorder got $commands commands, each -1.37 m/s^2 on the longitudinal channel ($bad_commands not)" \
   test "$commands" -gt 150 -a "$bad_commands" -eq 0
@@ -144,8 +142,8 @@ lg_check "run 1: the plant counted overridden samples (${overridden:-none})" tes
 # wait for commands: the window is checked from 10 samples after it opens, so that a command
 # late by a few samples under load does not fail the test.
 read -r fresh fresh_off before before_on after after_off < <(awk -F, -v a="$ACCEL" -v from="$FROM" \
-  -v until="$UNTIL" -v valid="$VALID" -v t="$(column "$R1/fastdds/vehicle_state.csv" source_sim_time_s)" \
-  -v ax="$(column "$R1/fastdds/vehicle_state.csv" ax_mps2)" '
+  -v until="$UNTIL" -v valid="$VALID" -v t="$(csv_column "$R1/fastdds/vehicle_state.csv" source_sim_time_s)" \
+  -v ax="$(csv_column "$R1/fastdds/vehicle_state.csv" ax_mps2)" '
   NR == 1 { next }
   { d = $ax - a; if (d < 0) d = -d }
   $t >= from + 0.05 && $t <= until { fresh++; if (d > 0.01) fresh_off++ }
@@ -181,8 +179,8 @@ lg_check "run 2: the states Fast DDS received from Cyclone equal run 1's byte fo
   cmp "$R1/fastdds/vehicle_state.csv" "$R2/fastdds/vehicle_state.csv"
 # comparable FILE: without the publication clock columns, without heartbeats.
 comparable() {
-  awk -F, -v OFS=, -v m="$(column "$1" publish_monotonic_ns)" -v r="$(column "$1" publish_realtime_ns)" \
-    -v hb="$(column "$1" heartbeat)" '
+  awk -F, -v OFS=, -v m="$(csv_column "$1" publish_monotonic_ns)" -v r="$(csv_column "$1" publish_realtime_ns)" \
+    -v hb="$(csv_column "$1" heartbeat)" '
     hb != "" && NR > 1 && $hb == 1 { next }
     { line = ""; for (i = 1; i <= NF; i++) if (i != m && i != r) line = line (line == "" ? "" : ",") $i; print line }' "$1"
 }
