@@ -72,11 +72,13 @@ done
 # folder): a bad file stops here with the loader's file:line:col message, before any process.
 declare -A info=()
 info_text="$("$bin/scenario_info" "$scenario" --field name --field vehicle_file --field road_file \
-  --field duration_s)" || exit $?
+  --field route_file --field duration_s)" || exit $?
 while IFS='=' read -r key value; do info[$key]="$value"; done <<< "$info_text"
 name="${info[name]}"
 vehicle="${info[vehicle_file]}"
 road="${info[road_file]}"
+route=()
+[ -z "${info[route_file]}" ] || route=(--route "${info[route_file]}")
 duration="${info[duration_s]}"
 out="${out:-$repo/out/$name}"
 mkdir -p "$out"
@@ -114,7 +116,7 @@ echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, security
 started_ms=$(lg_now_ms)
 common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
 nodes=(road_map risk_estimator warning_arbiter)
-lg_start road_map "$bin/road_map" "${common[@]}" --road "$road"
+lg_start road_map "$bin/road_map" "${common[@]}" --road "$road" "${route[@]}"
 expect="road_map@$LG_LAST_PID"
 lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" --vehicle "$vehicle"
 expect="$expect,risk_estimator@$LG_LAST_PID"

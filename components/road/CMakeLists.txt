@@ -3,7 +3,7 @@
 leanguard_library(leanguard_road
   SOURCES
     segment.cpp spiral.cpp poly3.cpp param_poly3.cpp profile.cpp road.cpp
-    horizon.cpp map_matcher.cpp road_yaml.cpp opendrive.cpp road_file.cpp
+    horizon.cpp map_matcher.cpp road_yaml.cpp opendrive.cpp road_file.cpp route.cpp
   PUBLIC_DEPS leanguard_config leanguard_fields Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2)
 

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 
@@ -456,8 +458,10 @@ CubicProfile lane_width(const Reader& reader, const XMLElement* lane, double sec
                        {&kWidthKind});
 }
 
+// lane_ids: the driven lane in each laneSection (after records at the same s are merged).
 LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::string& rpath,
-                    double s0, double length, const OpenDriveSelection& selection) {
+                    double s0, double length, const OpenDriveSelection& selection,
+                    const std::vector<int>& lane_ids) {
   const std::string path = rpath + "/lanes";
   const XMLElement* lanes = reader.required_child(road, "lanes", rpath);
   const CubicProfile offset =
@@ -472,14 +476,19 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
   if (sections.empty()) reader.fail(lanes, path, "no <laneSection>");
   drop_repeated_s(reader, section_starts, sections, sp);
 
-  const int id = selection.lane_id;
-  const int side = id > 0 ? 1 : -1;
+  if (lane_ids.size() != sections.size()) {
+    reader.fail(lanes, path,
+                "internal: " + std::to_string(lane_ids.size()) + " lanes chosen for " +
+                    std::to_string(sections.size()) + " laneSections");
+  }
   std::vector<CubicRecord> centre_records;
   std::vector<CubicRecord> width_records;
   std::vector<StepRecord> mu_records;
   LaneData out;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const XMLElement* section = sections[i];
+    const int id = lane_ids[i];
+    const int side = id > 0 ? 1 : -1;
     const double begin = section_starts[i].s_m;
     const double end =
         i + 1 < sections.size() ? section_starts[i + 1].s_m : std::max(length, begin) + 1.0;
@@ -572,7 +581,7 @@ LaneData read_lanes(const Reader& reader, const XMLElement* road, const std::str
 }
 
 Road read_road(const Reader& reader, const XMLElement* road, const std::string& id,
-               const OpenDriveSelection& selection) {
+               const OpenDriveSelection& selection, const std::vector<int>& lane_ids) {
   const std::string rpath = "road[" + id + "]";
   const PlanView plan = read_plan_view(reader, road, rpath);
   double length = 0.0;
@@ -594,7 +603,7 @@ Road read_road(const Reader& reader, const XMLElement* road, const std::string& 
   profiles.bank_rad =
       read_cubic_list(reader, road->FirstChildElement("lateralProfile"), "superelevation",
                       rpath + "/lateralProfile", plan.s0, length, {&kBankKind});
-  const LaneData lanes = read_lanes(reader, road, rpath, plan.s0, length, selection);
+  const LaneData lanes = read_lanes(reader, road, rpath, plan.s0, length, selection, lane_ids);
   profiles.lane_offset_m = lanes.lane_offset;
   profiles.width_m = lanes.width;
   profiles.mu_x = lanes.mu;
@@ -636,43 +645,408 @@ Road read_road(const Reader& reader, const XMLElement* road, const std::string& 
   }
 }
 
-struct Link {
-  std::string type, id, contact;
+// ---- The road network: what a route needs to know of its roads and junctions ----
+
+struct LinkTarget {
+  std::string type;  // "road" or "junction" (anything else is refused where it is used)
+  std::string id;
+  std::string contact;  // "start", "end" or "" (roads only)
+  const XMLElement* element = nullptr;
 };
 
-std::optional<Link> link_of(const XMLElement* road, const char* which) {
+std::optional<LinkTarget> link_of(const XMLElement* road, const char* which) {
   const XMLElement* link = road->FirstChildElement("link");
   const XMLElement* e = link ? link->FirstChildElement(which) : nullptr;
   if (!e) return std::nullopt;
   const char* type = e->Attribute("elementType");
   const char* id = e->Attribute("elementId");
   const char* contact = e->Attribute("contactPoint");
-  return Link{type ? type : "", id ? id : "", contact ? contact : ""};
+  return LinkTarget{type ? type : "", id ? id : "", contact ? contact : "", e};
 }
 
-void check_linked(const Reader& reader, const XMLElement* from, const std::string& from_id,
-                  const XMLElement* to, const std::string& to_id) {
-  const auto successor = link_of(from, "successor");
-  if (successor && successor->type == "road" && successor->id == to_id) {
-    if (successor->contact == "end") {
-      reader.fail(from, "road[" + from_id + "]/link/successor@contactPoint",
-                  "road " + to_id + " is entered at its end (driven against its s): not supported");
-    }
-    return;
+struct LaneLinks {
+  std::optional<int> predecessor, successor;
+  const XMLElement* element = nullptr;
+};
+
+struct SectionLanes {
+  double s_m = 0.0;  // from the road's start
+  const XMLElement* element = nullptr;
+  std::map<int, LaneLinks> lanes;  // every lane but the centre one
+};
+
+// One road as driven by a route: which way, and the lane it is entered on.
+struct Visit {
+  std::string road;
+  bool against_s = false;
+  int lane = 0;
+  bool operator<(const Visit& o) const {
+    return std::tie(road, against_s, lane) < std::tie(o.road, o.against_s, o.lane);
   }
-  const auto predecessor = link_of(to, "predecessor");
-  if (predecessor && predecessor->type == "road" && predecessor->id == from_id) {
-    if (predecessor->contact == "start") {
-      reader.fail(to, "road[" + to_id + "]/link/predecessor@contactPoint",
-                  "road " + from_id +
-                      " would be left at its start (driven against its s): not "
-                      "supported");
-    }
-    return;
+};
+
+struct Connection {
+  std::string incoming_road, connecting_road, contact;
+  std::vector<std::pair<int, int>> lane_links;  // incoming road's lane -> connecting road's
+  const XMLElement* element = nullptr;
+};
+
+std::string describe(const Visit& v) {
+  return "road " + v.road + " lane " + std::to_string(v.lane) +
+         (v.against_s ? " (against its s)" : " (with its s)");
+}
+
+// Roads and junctions of one file, read on demand: a road the route never touches is never
+// parsed beyond its id and links.
+class Network {
+ public:
+  Network(const Reader& reader, const Reader& quiet, const XMLElement* root)
+      : reader_(reader), quiet_(quiet), root_(root) {
+    for_each_child(root, "road", [&](const XMLElement* r) {
+      const std::string id = reader.required_text(r, "id", "road");
+      if (!roads_.emplace(id, r).second) reader.fail(r, "road@id", "duplicate road id '" + id + "'");
+      order_.push_back(id);
+    });
+    for_each_child(root, "junction", [&](const XMLElement* j) {
+      const std::string id = reader.required_text(j, "id", "junction");
+      std::vector<Connection>& list = junctions_[id];
+      const std::string jp = "junction[" + id + "]/connection";
+      for_each_child(j, "connection", [&](const XMLElement* c) {
+        Connection connection;
+        connection.incoming_road = reader.required_text(c, "incomingRoad", jp);
+        connection.connecting_road = reader.required_text(c, "connectingRoad", jp);
+        const char* contact = c->Attribute("contactPoint");
+        connection.contact = contact ? contact : "start";
+        connection.element = c;
+        for_each_child(c, "laneLink", [&](const XMLElement* l) {
+          connection.lane_links.emplace_back(
+              static_cast<int>(reader.bounded(l, "from", jp + "/laneLink", -100, 100)),
+              static_cast<int>(reader.bounded(l, "to", jp + "/laneLink", -100, 100)));
+        });
+        list.push_back(std::move(connection));
+      });
+    });
   }
-  reader.fail(from, "road[" + from_id + "]/link",
-              "road " + from_id + " is not linked to road " + to_id +
-                  " (no successor or predecessor link between them)");
+
+  const std::vector<std::string>& order() const { return order_; }
+  std::size_t junction_count() const { return junctions_.size(); }
+  bool has(const std::string& id) const { return roads_.count(id) > 0; }
+  const XMLElement* element(const std::string& id) const { return roads_.at(id); }
+
+  [[noreturn]] void fail_no_road(const std::string& id, const std::string& key) const {
+    std::string known;
+    for (const auto& r : order_) known += (known.empty() ? "" : ", ") + r;
+    throw ConfigError(reader_.file(), root_->GetLineNum(), 0, key,
+                      "no road with id '" + id + "' (the file has: " + known + ")");
+  }
+
+  bool left_hand_traffic(const std::string& id) const {
+    const char* rule = element(id)->Attribute("rule");
+    return rule && std::strcmp(rule, "LHT") == 0;
+  }
+
+  // The lane sections, as read_lanes reads them (records at the same s merged).
+  const std::vector<SectionLanes>& sections(const std::string& id) {
+    auto it = sections_.find(id);
+    if (it != sections_.end()) return it->second;
+    const XMLElement* road = element(id);
+    const std::string rpath = "road[" + id + "]";
+    const double s0 = plan(id).s0;  // the planView's problems first, as read_road meets them
+    const XMLElement* lanes = quiet_.required_child(road, "lanes", rpath);
+    const std::string sp = rpath + "/lanes/laneSection";
+    std::vector<StepRecord> starts;
+    std::vector<const XMLElement*> elements;
+    for_each_child(lanes, "laneSection", [&](const XMLElement* e) {
+      starts.push_back({quiet_.record_s(e, "s", sp) - s0, 0.0});
+      elements.push_back(e);
+    });
+    if (elements.empty()) quiet_.fail(lanes, rpath + "/lanes", "no <laneSection>");
+    drop_repeated_s(quiet_, starts, elements, sp);
+    std::vector<SectionLanes> out;
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      SectionLanes section{starts[i].s_m, elements[i], {}};
+      for (const char* side : {"left", "right"}) {
+        for_each_child(elements[i]->FirstChildElement(side), "lane", [&](const XMLElement* lane) {
+          const int lane_id = static_cast<int>(quiet_.bounded(lane, "id", sp + "/lane", -100, 100));
+          LaneLinks links;
+          links.element = lane;
+          const XMLElement* link = lane->FirstChildElement("link");
+          const auto linked = [&](const char* which) -> std::optional<int> {
+            const XMLElement* e = link ? link->FirstChildElement(which) : nullptr;
+            if (!e) return std::nullopt;
+            return static_cast<int>(
+                quiet_.bounded(e, "id", sp + "/lane[" + std::to_string(lane_id) + "]/link/" + which,
+                               -100, 100));
+          };
+          links.predecessor = linked("predecessor");
+          links.successor = linked("successor");
+          if (lane_id != 0) section.lanes[lane_id] = links;
+        });
+      }
+      out.push_back(std::move(section));
+    }
+    return sections_.emplace(id, std::move(out)).first->second;
+  }
+
+  const PlanView& plan(const std::string& id) {
+    auto it = plans_.find(id);
+    if (it != plans_.end()) return it->second;
+    return plans_.emplace(id, read_plan_view(quiet_, element(id), "road[" + id + "]"))
+        .first->second;
+  }
+
+  double length_m(const std::string& id) {
+    double length = 0.0;
+    for (const auto& s : plan(id).segments) length += s.length_m();
+    return length;
+  }
+
+  // How far the road's reference line turns, driven the visit's way.
+  double turn_rad(const Visit& v) {
+    const PlanView& p = plan(v.road);
+    const double entry = p.segments.front().start().heading_rad;
+    const double exit = p.segments.back().end_pose().heading_rad;
+    return std::abs(wrap_angle(v.against_s ? entry - exit : exit - entry));
+  }
+
+  // The lane driven in each lane section, in file order, entering on v.lane.
+  std::vector<int> lanes_through(const Visit& v) {
+    const std::vector<SectionLanes>& list = sections(v.road);
+    const std::size_t n = list.size();
+    std::vector<int> ids(n, 0);
+    const std::string sp = "road[" + v.road + "]/lanes/laneSection";
+    const std::size_t first = v.against_s ? n - 1 : 0;
+    if (!list[first].lanes.count(v.lane)) {
+      reader_.fail(list[first].element, sp,
+                   "no lane with id " + std::to_string(v.lane) + " in the laneSection at s=" +
+                       number(list[first].s_m + plan(v.road).s0) + ", where the route enters " +
+                       describe(v));
+    }
+    ids[first] = v.lane;
+    for (std::size_t k = 1; k < n; ++k) {
+      const std::size_t from = v.against_s ? n - k : k - 1;
+      const std::size_t to = v.against_s ? n - k - 1 : k;
+      const LaneLinks& links = list[from].lanes.at(ids[from]);
+      const int next = (v.against_s ? links.predecessor : links.successor).value_or(ids[from]);
+      if (next == 0 || !list[to].lanes.count(next)) {
+        reader_.fail(links.element, sp + "/lane[" + std::to_string(ids[from]) + "]/link",
+                     "lane " + std::to_string(ids[from]) + " continues as lane " +
+                         std::to_string(next) + ", which the laneSection at s=" +
+                         number(list[to].s_m + plan(v.road).s0) + " does not have");
+      }
+      ids[to] = next;
+    }
+    return ids;
+  }
+
+  // Where a visit can go on, leaving on exit_lane: the roads its link (or a junction's
+  // connections) lead to, or, with no link, the roads that link back to it.
+  std::vector<Visit> next_visits(const Visit& v, int exit_lane) {
+    const XMLElement* road = element(v.road);
+    const std::string rpath = "road[" + v.road + "]";
+    const char* which = v.against_s ? "predecessor" : "successor";
+    const std::string exit_contact = v.against_s ? "start" : "end";
+    const std::vector<SectionLanes>& list = sections(v.road);
+    const LaneLinks& exit_links = (v.against_s ? list.front() : list.back()).lanes.at(exit_lane);
+    const std::optional<int> linked_lane =
+        v.against_s ? exit_links.predecessor : exit_links.successor;
+    std::vector<Visit> out;
+    const std::optional<LinkTarget> link = link_of(road, which);
+    if (link && link->type == "road") {
+      const std::string key = rpath + "/link/" + which;
+      if (!has(link->id)) reader_.fail(link->element, key, "links to road '" + link->id + "', which the file does not have");
+      if (link->contact != "" && link->contact != "start" && link->contact != "end")
+        reader_.fail(link->element, key + "@contactPoint", "expected 'start' or 'end', found '" + link->contact + "'");
+      // Without a contact point, the usual chain: a successor entered at its start.
+      const bool at_end = link->contact.empty() ? v.against_s : link->contact == "end";
+      const int lane = linked_lane.value_or(at_end == v.against_s ? exit_lane : -exit_lane);
+      out.push_back({link->id, at_end, lane});
+      return out;
+    }
+    if (link && link->type == "junction") {
+      const auto it = junctions_.find(link->id);
+      if (it == junctions_.end()) {
+        reader_.fail(link->element, rpath + "/link/" + which,
+                     "links to junction '" + link->id + "', which the file does not have");
+      }
+      for (const Connection& c : it->second) {
+        if (c.incoming_road != v.road || !has(c.connecting_road)) continue;
+        const bool at_end = c.contact == "end";
+        std::optional<int> lane;
+        for (const auto& [from, to] : c.lane_links) {
+          if (from == exit_lane) lane = to;
+        }
+        if (!lane && c.lane_links.empty()) lane = at_end == v.against_s ? exit_lane : -exit_lane;
+        if (lane) out.push_back({c.connecting_road, at_end, *lane});
+      }
+      return out;
+    }
+    if (link) {
+      reader_.fail(link->element, rpath + "/link/" + std::string(which) + "@elementType",
+                   "expected 'road' or 'junction', found '" + link->type + "'");
+    }
+    // No link of its own: roads whose links point back at this end of it.
+    for (const std::string& id : order_) {
+      if (id == v.road) continue;
+      for (const char* back : {"predecessor", "successor"}) {
+        const std::optional<LinkTarget> b = link_of(element(id), back);
+        if (!b || b->type != "road" || b->id != v.road) continue;
+        if (!b->contact.empty() && b->contact != exit_contact) continue;
+        // Linked by its predecessor: entered at its start.
+        const bool at_end = std::strcmp(back, "successor") == 0;
+        out.push_back({id, at_end, at_end == v.against_s ? exit_lane : -exit_lane});
+      }
+    }
+    return out;
+  }
+
+ private:
+  const Reader& reader_;
+  const Reader& quiet_;
+  const XMLElement* root_;
+  std::map<std::string, const XMLElement*> roads_;
+  std::vector<std::string> order_;
+  std::map<std::string, std::vector<Connection>> junctions_;
+  std::map<std::string, std::vector<SectionLanes>> sections_;
+  std::map<std::string, PlanView> plans_;
+};
+
+struct RoutePiece {
+  Visit visit;
+  std::vector<int> lanes;  // per lane section, file order
+};
+
+std::string list_of(const std::vector<Visit>& visits) {
+  std::string out;
+  for (const auto& v : visits) out += (out.empty() ? "" : ", ") + v.road;
+  return out;
+}
+
+// The visits of the shortest path (by length driven) from start to a visit of road target.
+std::vector<Visit> shortest_path(Network& network, const Visit& start, const std::string& target,
+                                 const std::string& file, int line) {
+  std::map<Visit, double> cost{{start, 0.0}};
+  std::map<Visit, Visit> previous;
+  std::set<std::pair<double, Visit>> open{{0.0, start}};
+  std::set<Visit> done;
+  while (!open.empty()) {
+    const auto [c, v] = *open.begin();
+    open.erase(open.begin());
+    if (!done.insert(v).second) continue;
+    if (v.road == target) {
+      std::vector<Visit> path{v};
+      while (path.back().road != start.road || path.back().against_s != start.against_s ||
+             path.back().lane != start.lane) {
+        path.push_back(previous.at(path.back()));
+      }
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    // A road the route cannot drive (a broken lane link, a missing road) is no way through.
+    std::vector<Visit> nexts;
+    double through = 0.0;
+    try {
+      const std::vector<int> lanes = network.lanes_through(v);
+      nexts = network.next_visits(v, v.against_s ? lanes.front() : lanes.back());
+      through = c + network.length_m(v.road);
+    } catch (const ConfigError&) {
+      continue;
+    }
+    for (const Visit& next : nexts) {
+      if (!network.has(next.road)) continue;
+      const auto known = cost.find(next);
+      if (known != cost.end() && known->second <= through) continue;
+      cost[next] = through;
+      previous[next] = v;
+      open.insert({through, next});
+    }
+  }
+  throw ConfigError(file, line, 0, "route.to_road",
+                    "road " + target + " cannot be reached from " + describe(start));
+}
+
+std::vector<RoutePiece> walk_route(Network& network, const Route& route, const std::string& file,
+                                   int line) {
+  if (!network.has(route.start_road))
+    network.fail_no_road(route.start_road, route.every_road_listed ? "road_id" : "route.start.road");
+  if (!route.to_road.empty() && !network.has(route.to_road))
+    network.fail_no_road(route.to_road, "route.to_road");
+  for (const auto& id : route.through) {
+    if (!network.has(id)) network.fail_no_road(id, route.every_road_listed ? "road_id" : "route.through");
+  }
+  const bool traffic_with_s = (route.start_lane > 0) == network.left_hand_traffic(route.start_road);
+  Visit visit{route.start_road,
+              route.direction == RouteDirection::kAgainstS ||
+                  (route.direction == RouteDirection::kByTraffic && !traffic_with_s),
+              route.start_lane};
+  std::vector<Visit> path;
+  if (route.at_junctions == JunctionChoice::kShortestPath)
+    path = shortest_path(network, visit, route.to_road, file, line);
+  const double max_length_m =
+      route.max_length_m > 0.0 ? route.max_length_m : kRoadLimits.max_road_length_m;
+  std::size_t listed = 0;
+  std::set<std::pair<std::string, bool>> driven;
+  std::vector<RoutePiece> pieces;
+  double length = 0.0;
+  while (true) {
+    driven.insert({visit.road, visit.against_s});
+    RoutePiece piece{visit, network.lanes_through(visit)};
+    const int exit_lane = visit.against_s ? piece.lanes.front() : piece.lanes.back();
+    pieces.push_back(std::move(piece));
+    length += network.length_m(visit.road);
+    if (length >= max_length_m) break;
+    if (route.every_road_listed && listed == route.through.size()) break;
+    if (!path.empty() && pieces.size() == path.size()) break;
+    const std::vector<Visit> next = network.next_visits(visit, exit_lane);
+    const auto take = [&](const std::string& id) {
+      return std::find_if(next.begin(), next.end(), [&](const Visit& n) { return n.road == id; });
+    };
+    std::vector<Visit>::const_iterator chosen = next.end();
+    if (!path.empty()) {
+      chosen = std::find_if(next.begin(), next.end(), [&](const Visit& n) {
+        return !(n < path[pieces.size()]) && !(path[pieces.size()] < n);
+      });
+    } else if (listed < route.through.size() && take(route.through[listed]) != next.end()) {
+      chosen = take(route.through[listed++]);
+    } else if (route.every_road_listed) {
+      const XMLElement* road = network.element(visit.road);
+      const XMLElement* link = road->FirstChildElement("link");
+      throw ConfigError(file, (link ? link : road)->GetLineNum(), 0,
+                        "road[" + visit.road + "]/link",
+                        "road " + visit.road + " is not linked to road " + route.through[listed] +
+                            (next.empty() ? std::string(" (driven ") +
+                                                (visit.against_s ? "against" : "with") +
+                                                " its s, it leads nowhere from lane " +
+                                                std::to_string(exit_lane) + ")"
+                                          : " (from lane " + std::to_string(exit_lane) +
+                                                " it leads to: " + list_of(next) + ")"));
+    } else if (next.size() == 1) {
+      chosen = next.begin();
+    } else if (next.empty()) {
+      break;  // a dead end
+    } else if (listed < route.through.size()) {
+      throw ConfigError(file, network.element(visit.road)->GetLineNum(), 0, "route.through",
+                        "road " + route.through[listed] + " is not where " + describe(visit) +
+                            " leads (from lane " + std::to_string(exit_lane) +
+                            " it leads to: " + list_of(next) + ")");
+    } else if (route.at_junctions == JunctionChoice::kStraightest) {
+      chosen = std::min_element(next.begin(), next.end(), [&](const Visit& a, const Visit& b) {
+        return network.turn_rad(a) < network.turn_rad(b);
+      });
+    } else {
+      break;  // at_junctions: end
+    }
+    if (chosen == next.end()) break;
+    if (!network.has(chosen->road)) break;
+    // A route that would drive a road the same way again ends before it (a loop).
+    if (driven.count({chosen->road, chosen->against_s})) break;
+    visit = *chosen;
+  }
+  if (listed < route.through.size()) {
+    throw ConfigError(file, line, 0, route.every_road_listed ? "road_id" : "route.through",
+                      "the route ends before it reaches road " + route.through[listed]);
+  }
+  return pieces;
 }
 
 // tinyxml2's message without its "Error=XML_ERROR_... ErrorID=14 (0xe) Line number=6: " prefix:
@@ -746,47 +1120,60 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
                       "default speed limit be > 0");
   }
 
-  std::map<std::string, const XMLElement*> roads;
-  std::vector<std::string> order;
-  for_each_child(root, "road", [&](const XMLElement* r) {
-    const std::string id = reader.required_text(r, "id", "road");
-    if (!roads.emplace(id, r).second) reader.fail(r, "road@id", "duplicate road id '" + id + "'");
-    order.push_back(id);
-  });
-  std::vector<std::string> ids = selection.road_ids;
-  if (ids.empty()) {
-    if (order.size() != 1) {
-      std::size_t junctions = 0;
-      for_each_child(root, "junction", [&](const XMLElement*) { ++junctions; });
-      throw ConfigError(file_name, root->GetLineNum(), 0, "road_id",
-                        "the file has " + std::to_string(order.size()) + " roads" +
-                            (junctions > 0 ? " and " + std::to_string(junctions) +
-                                                 (junctions == 1 ? " junction" : " junctions")
-                                           : std::string()) +
-                            ": choose one road, or a chain of linked roads in driving order, by "
-                            "id (routes through junctions are not supported)");
+  // The network is read quietly: the roads the route drives are read again, with warnings.
+  LoadWarnings unused;
+  const Reader quiet(file_name, &unused);
+  Network network(reader, quiet, root);
+  Route route = selection.route;
+  if (route.start_road.empty()) {
+    if (selection.road_ids.empty()) {
+      if (network.order().size() != 1) {
+        const std::size_t junctions = network.junction_count();
+        throw ConfigError(file_name, root->GetLineNum(), 0, "road_id",
+                          "the file has " + std::to_string(network.order().size()) + " roads" +
+                              (junctions > 0 ? " and " + std::to_string(junctions) +
+                                                   (junctions == 1 ? " junction" : " junctions")
+                                             : std::string()) +
+                              ": give a route (a start road and lane, and the choices at "
+                              "junctions), or a chain of linked roads in driving order, by id");
+      }
+      route.start_road = network.order().front();
+    } else {
+      route.start_road = selection.road_ids.front();
+      route.through.assign(selection.road_ids.begin() + 1, selection.road_ids.end());
     }
-    ids = order;
+    route.start_lane = selection.lane_id;
+    route.every_road_listed = true;
   }
+  const std::vector<RoutePiece> pieces = walk_route(network, route, file_name, root->GetLineNum());
   std::vector<Road> chain;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    const auto it = roads.find(ids[k]);
-    if (it == roads.end()) {
-      std::string known;
-      for (const auto& id : order) known += (known.empty() ? "" : ", ") + id;
-      throw ConfigError(file_name, root->GetLineNum(), 0, "road_id",
-                        "no road with id '" + ids[k] + "' (the file has: " + known + ")");
-    }
-    if (k > 0) check_linked(reader, roads.at(ids[k - 1]), ids[k - 1], it->second, ids[k]);
-    chain.push_back(read_road(reader, it->second, ids[k], selection));
-  }
-  if (chain.size() == 1) return chain.front();
   std::string name;
-  for (const auto& id : ids) name += (name.empty() ? "" : "+") + id;
+  for (const RoutePiece& piece : pieces) {
+    const std::string& id = piece.visit.road;
+    Road road = read_road(reader, network.element(id), id, selection, piece.lanes);
+    const std::string piece_name = piece.visit.against_s ? id + "(against s)" : id;
+    chain.push_back(piece.visit.against_s ? reversed_road(road, piece_name) : std::move(road));
+    if (chain.size() > 1) {
+      // Where roads meet, the driving line may be off by the rounding of the file's digits;
+      // more than that (up to chain_roads' limit) loads with a warning, as inside one road.
+      const Road& before = chain[chain.size() - 2];
+      const CurvePoint end = before.lane(before.length_m());
+      const CurvePoint start = chain.back().lane(0.0);
+      const double gap = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
+      const double kink = std::abs(wrap_angle(end.heading_rad - start.heading_rad));
+      if (gap > kSilentJoint_m || kink > kSilentJointKink_rad) {
+        reader.warn(network.element(id), "road[" + id + "]",
+                    "the route's lane starts " + number(gap) + " m and " + number(kink) +
+                        " rad off where it leaves road " + pieces[chain.size() - 2].visit.road);
+      }
+    }
+    name += (name.empty() ? "" : "+") + piece_name;
+  }
+  if (chain.size() == 1 && !pieces.front().visit.against_s) return chain.front();
   try {
     return chain_roads(chain, name);
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(file_name, root->GetLineNum(), 0, "road_id", e.what());
+    throw ConfigError(file_name, root->GetLineNum(), 0, "route", e.what());
   }
 }
 

@@ -14,17 +14,20 @@
 #include <vector>
 
 #include "components/road/road.hpp"
+#include "components/road/route.hpp"
 
 namespace leanguard::road {
 
 struct OpenDriveSelection {
-  // One road id, or several roads in driving order, each linked to the next (successor of
-  // road k is road k+1, or predecessor of road k+1 is road k; junction connecting roads
-  // included). Empty: the file must contain exactly one road.
+  // One road id, or several roads in driving order, each linked to the next by a road link or
+  // through a junction (a chain: the route that lists every road). Empty, and no route: the
+  // file must contain exactly one road.
   std::vector<std::string> road_ids;
-  // Driving lane (OpenDRIVE lane id, != 0). It is driven in the direction of increasing s;
-  // -1 is the first lane right of the reference line, the usual choice under RHT.
+  // Driving lane (OpenDRIVE lane id, != 0) on the first road of road_ids, driven as the road's
+  // traffic rule says (route.hpp); -1 is the first lane right of the reference line.
   int lane_id = -1;
+  // A route through the network (start_road not empty): replaces road_ids and lane_id.
+  Route route = {};
   // Used where the file gives no friction or speed.
   double default_mu = 0.8;
   double default_speed_limit_mps = 100.0 / 3.6;

@@ -124,6 +124,26 @@ CubicProfile CubicProfile::joined(const CubicProfile& next, double s_join_m) con
   return CubicProfile(std::move(out));
 }
 
+CubicProfile CubicProfile::reflected(double length_m, double sign) const {
+  std::vector<double> breaks{0.0};
+  for (const auto& r : records_) {
+    if (r.s_m > 0.0 && r.s_m < length_m) breaks.push_back(r.s_m);
+  }
+  breaks.push_back(length_m);
+  std::vector<CubicRecord> out;
+  for (std::size_t j = breaks.size() - 1; j-- > 0;) {
+    // The piece on [breaks[j], breaks[j + 1]] starts, read backwards, at its far end.
+    const CubicRecord& r = records_[record_index(records_, breaks[j])];
+    const double x = breaks[j + 1] - r.s_m;
+    const double value = r.a + x * (r.b + x * (r.c + x * r.d));
+    const double first = r.b + x * (2.0 * r.c + 3.0 * r.d * x);
+    const double half_second = r.c + 3.0 * r.d * x;
+    out.push_back({length_m - breaks[j + 1], sign * value, -sign * first, sign * half_second,
+                   -sign * r.d});
+  }
+  return CubicProfile(std::move(out));
+}
+
 CubicProfile CubicProfile::sum(const std::vector<std::pair<double, const CubicProfile*>>& terms) {
   std::vector<double> breaks;
   for (const auto& [weight, profile] : terms) {
@@ -187,6 +207,21 @@ StepProfile StepProfile::joined(const StepProfile& next, double s_join_m) const 
   out.push_back({s_join_m, next.value(0.0)});
   for (const auto& r : next.records_) {
     if (r.s_m > 0.0) out.push_back({r.s_m + s_join_m, r.value});
+  }
+  return StepProfile(std::move(out));
+}
+
+StepProfile StepProfile::reflected(double length_m) const {
+  // The value just below s: the step that covers the stretch before it.
+  const auto value_below = [&](double s_m) {
+    std::size_t i = record_index(records_, s_m);
+    if (i > 0 && records_[i].s_m >= s_m) --i;
+    return records_[i].value;
+  };
+  std::vector<StepRecord> out{{0.0, value_below(length_m)}};
+  for (std::size_t i = records_.size(); i-- > 0;) {
+    const double s = records_[i].s_m;
+    if (s > 0.0 && s < length_m) out.push_back({length_m - s, value_below(s)});
   }
   return StepProfile(std::move(out));
 }

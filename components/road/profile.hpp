@@ -47,6 +47,9 @@ class CubicProfile {
 
   // This profile up to s_join_m, then `next` shifted by s_join_m (chains of roads).
   CubicProfile joined(const CubicProfile& next, double s_join_m) const;
+  // The profile over [0, length_m] read backwards, times sign: sign * this(length_m - s), each
+  // piece re-expanded exactly at its new start (a road driven against its s).
+  CubicProfile reflected(double length_m, double sign) const;
   // Exact sum of weighted profiles: re-expands every polynomial at the union of breakpoints.
   static CubicProfile sum(const std::vector<std::pair<double, const CubicProfile*>>& terms);
 
@@ -70,6 +73,8 @@ class StepProfile {
   // Overrides [s_begin_m, s_end_m) with value (a wet patch on a dry road).
   void set_range(double s_begin_m, double s_end_m, double value);
   StepProfile joined(const StepProfile& next, double s_join_m) const;
+  // this(length_m - s) over [0, length_m]: each step keeps its value over the same stretch.
+  StepProfile reflected(double length_m) const;
 
  private:
   std::vector<StepRecord> records_;

@@ -185,6 +185,24 @@ RoadSurface Road::surface(double s_m) const {
   return out;
 }
 
+Road reversed_road(const Road& road, std::string name) {
+  std::vector<Segment> segments;
+  segments.reserve(road.segments().size());
+  for (auto it = road.segments().rbegin(); it != road.segments().rend(); ++it)
+    segments.push_back(it->reversed());
+  const double length = road.length_m();
+  const RoadProfiles& p = road.profiles();
+  RoadProfiles out;
+  out.bank_rad = p.bank_rad.reflected(length, -1.0);
+  out.elevation_m = p.elevation_m.reflected(length, 1.0);
+  out.lane_offset_m = p.lane_offset_m.reflected(length, -1.0);
+  out.width_m = p.width_m.reflected(length, 1.0);
+  out.mu_x = p.mu_x.reflected(length);
+  out.mu_y = p.mu_y.reflected(length);
+  out.speed_limit_mps = p.speed_limit_mps.reflected(length);
+  return Road(std::move(name), std::move(segments), std::move(out));
+}
+
 Road chain_roads(const std::vector<Road>& roads, std::string name, double max_gap_m,
                  double max_kink_rad) {
   if (roads.empty()) throw std::invalid_argument("a chain needs at least one road");
@@ -194,13 +212,16 @@ Road chain_roads(const std::vector<Road>& roads, std::string name, double max_ga
   for (std::size_t k = 0; k < roads.size(); ++k) {
     const Road& road = roads[k];
     if (k > 0) {
-      const Pose2 end = segments.back().end_pose();
-      const Pose2 start = road.segments().front().start();
+      // The driving line must be continuous; reference lines may meet only lane to lane (a
+      // junction's connecting road starts at the lane it continues). Then, headings equal, the
+      // reference line steps sideways only, and map matching's foot point stays continuous.
+      const CurvePoint end = roads[k - 1].lane(roads[k - 1].length_m());
+      const CurvePoint start = road.lane(0.0);
       const double gap = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
       const double kink = std::abs(wrap_angle(end.heading_rad - start.heading_rad));
       if (gap > max_gap_m || kink > max_kink_rad) {
-        throw std::invalid_argument("road '" + road.name() + "' does not start where road '" +
-                                    roads[k - 1].name() + "' ends (gap " + std::to_string(gap) +
+        throw std::invalid_argument("road '" + road.name() + "''s lane does not start where road '" +
+                                    roads[k - 1].name() + "''s ends (gap " + std::to_string(gap) +
                                     " m, kink " + std::to_string(kink) + " rad)");
       }
       const RoadProfiles& p = road.profiles();

@@ -83,9 +83,16 @@ class Road {
   RoadProfiles profiles_;
 };
 
+// The road driven from its end to its start, with its own s' = length - s. Directions follow the
+// driver: the segments are traced backwards (curvatures change sign), the lane offset and the
+// bank change sign (the reference line's left is the driver's right), and the elevation is
+// read backwards, so its grade changes sign; widths, adhesion and speed limits keep their
+// stretches. Exact: no value is resampled.
+Road reversed_road(const Road& road, std::string name);
+
 // Roads joined end to end into one, s continuing across; segments keep their absolute poses.
-// Throws std::invalid_argument when road k's end does not meet road k+1's start within
-// max_gap_m / max_kink_rad.
+// Throws std::invalid_argument when road k's driving lane does not end where road k+1's starts,
+// within max_gap_m / max_kink_rad (the reference lines may step sideways at the joint).
 Road chain_roads(const std::vector<Road>& roads, std::string name, double max_gap_m = 0.05,
                  double max_kink_rad = 0.01);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -42,7 +43,7 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 }  // namespace
 
 Segment::Segment(Pose2 start, double length_m, Geometry geometry)
-    : start_(start), length_m_(length_m), geometry_(geometry) {
+    : start_(start), filed_start_(start), length_m_(length_m), geometry_(geometry) {
   if (!all_finite({start.x_m, start.y_m, start.heading_rad})) {
     throw std::invalid_argument("segment start pose must be finite");
   }
@@ -76,8 +77,26 @@ Segment::Segment(Pose2 start, double length_m, Geometry geometry)
              geometry_);
 }
 
+Segment Segment::reversed() const {
+  Segment out = *this;
+  out.reversed_ = !reversed_;
+  const CurvePoint far_end = evaluate(length_m_);
+  out.start_ = {far_end.x_m, far_end.y_m, wrap_angle(far_end.heading_rad + std::numbers::pi)};
+  return out;
+}
+
 CurvePoint Segment::evaluate(double s_local_m) const {
   const double s = std::clamp(s_local_m, 0.0, length_m_);
+  if (!reversed_) return evaluate_as_filed(s);
+  // Traced backwards: r(t) = c(L - t), so the heading turns by pi and the curvature
+  // -k(L - t) changes sign, while its rate d/dt = k'(L - t) keeps it.
+  CurvePoint p = evaluate_as_filed(length_m_ - s);
+  p.heading_rad = wrap_angle(p.heading_rad + std::numbers::pi);
+  p.curvature_1pm = -p.curvature_1pm;
+  return p;
+}
+
+CurvePoint Segment::evaluate_as_filed(double s) const {
   const CurvePoint local = std::visit(
       Overloaded{
           [&](const LineGeometry&) {
@@ -94,13 +113,17 @@ CurvePoint Segment::evaluate(double s_local_m) const {
           },
       },
       geometry_);
-  return place(start_, local);
+  return place(filed_start_, local);
 }
 
 ParameterRate Segment::parameter_rate(double s_local_m) const {
-  if (const auto* g = std::get_if<ParamPoly3Geometry>(&geometry_))
-    return detail::param_poly3_rate(*g, length_m_, std::clamp(s_local_m, 0.0, length_m_));
-  return {};
+  const auto* g = std::get_if<ParamPoly3Geometry>(&geometry_);
+  if (!g) return {};
+  const double s = std::clamp(s_local_m, 0.0, length_m_);
+  if (!reversed_) return detail::param_poly3_rate(*g, length_m_, s);
+  ParameterRate rate = detail::param_poly3_rate(*g, length_m_, length_m_ - s);
+  rate.dspeed_ds_1pm = -rate.dspeed_ds_1pm;
+  return rate;
 }
 
 Pose2 Segment::end_pose() const {

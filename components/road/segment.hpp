@@ -53,11 +53,18 @@ class Segment {
   // coefficients, or a paramPoly3 whose parametric speed vanishes (heading undefined).
   Segment(Pose2 start, double length_m, Geometry geometry);
 
+  // The same curve traced from its end to its start (a road driven against its s): its
+  // evaluate(s) is this one's evaluate(length - s) turned by pi, with the curvature's sign
+  // flipped. Exact: the file's geometry is kept and evaluated at the mirrored arc length.
+  Segment reversed() const;
+
   // Exact point at local arc length s_local_m, clamped to [0, length].
   CurvePoint evaluate(double s_local_m) const;
   ParameterRate parameter_rate(double s_local_m) const;
 
+  // Where the segment starts in its driving direction (the file's start unless reversed).
   const Pose2& start() const { return start_; }
+  bool is_reversed() const { return reversed_; }
   double length_m() const { return length_m_; }
   const Geometry& geometry() const { return geometry_; }
   Pose2 end_pose() const;
@@ -65,7 +72,11 @@ class Segment {
   const char* kind() const;
 
  private:
+  CurvePoint evaluate_as_filed(double s_m) const;
+
   Pose2 start_;
+  Pose2 filed_start_;  // the geometry's start pose as the file gives it
+  bool reversed_ = false;
   double length_m_;
   Geometry geometry_;
   double poly3_u_end_ = 0.0;  // poly3 only: the u at which the graph's arc length is length_m

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "components/road/road_file.hpp"
+#include "components/road/route.hpp"
 
 namespace leanguard::road_map {
 namespace {
@@ -15,16 +16,19 @@ bool is_opendrive(const std::string& path) {
 }  // namespace
 
 RoadMapNodeConfig default_road_map_config(const std::string& road_override,
-                                          std::size_t max_samples) {
+                                          std::size_t max_samples,
+                                          const std::string& route_override) {
   RoadMapNodeConfig config;
   config.road_file = road_override;
+  config.route_file = route_override;
   config.horizon.max_samples = max_samples;
   return config;
 }
 
 RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& road_override,
-                                       std::size_t max_samples) {
-  RoadMapNodeConfig config = default_road_map_config(road_override, max_samples);
+                                       std::size_t max_samples,
+                                       const std::string& route_override) {
+  RoadMapNodeConfig config = default_road_map_config(road_override, max_samples, route_override);
 
   const std::string road_file = map.optional_string("road_file", "");
   if (road_override.empty()) {
@@ -35,6 +39,14 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
     config.road_file = path.lexically_normal().string();
     if (!std::filesystem::is_regular_file(config.road_file))
       map.fail_at("road_file", "no such file: " + config.road_file);
+  }
+  const std::string route_file = map.optional_string("route", "");
+  if (route_override.empty() && !route_file.empty()) {
+    std::filesystem::path path(route_file);
+    if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
+    config.route_file = path.lexically_normal().string();
+    if (!std::filesystem::is_regular_file(config.route_file))
+      map.fail_at("route", "no such file: " + config.route_file);
   }
 
   config.selection.road_ids = map.optional_string_list("road_ids");
@@ -48,6 +60,14 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
       map.fail_at("road_ids", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
     if (lane_given)
       map.fail_at("lane_id", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
+    if (!config.route_file.empty())
+      map.fail_at("route", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
+  }
+  if (!config.route_file.empty()) {
+    // A route names its own start road and lane.
+    if (!config.selection.road_ids.empty())
+      map.fail_at("road_ids", "give either a route or road_ids, not both");
+    if (lane_given) map.fail_at("lane_id", "give either a route or lane_id (the route's start lane)");
   }
 
   config.horizon.ds_m =
@@ -74,8 +94,16 @@ std::shared_ptr<const road::Road> load_configured_road(const RoadMapNodeConfig& 
     throw config::ConfigError("", 0, 0, "road_file",
                               "no road: give --road FILE or road_file in --config");
   }
-  return std::make_shared<const road::Road>(
-      road::load_road_file(config.road_file, config.selection));
+  road::OpenDriveSelection selection = config.selection;
+  if (!config.route_file.empty()) {
+    if (std::filesystem::path(config.road_file).extension() != ".xodr") {
+      throw config::ConfigError(config.route_file, 0, 0, "route",
+                                "a route applies to OpenDRIVE (.xodr) roads only, not " +
+                                    config.road_file);
+    }
+    selection.route = road::load_route_file(config.route_file);
+  }
+  return std::make_shared<const road::Road>(road::load_road_file(config.road_file, selection));
 }
 
 }  // namespace leanguard::road_map

@@ -29,6 +29,7 @@ using road_map::to_sample;
 
 int run(int argc, char** argv) {
   std::string road_override;
+  std::string route_override;
   road_map::RoadMapNodeConfig node_config;
   std::shared_ptr<const road::Road> road;
 
@@ -39,9 +40,14 @@ int run(int argc, char** argv) {
                    "road file (LeanGuard YAML or OpenDRIVE .xodr); overrides the config's "
                    "road_file")
         ->check(CLI::ExistingFile);
+    app.add_option("--route", route_override,
+                   "OpenDRIVE route file (start road and lane, choices at junctions); overrides "
+                   "the config's route, road_ids and lane_id")
+        ->check(CLI::ExistingFile);
   };
   spec.read_config = [&](config::YamlMap& map) {
-    node_config = road_map::read_road_map_config(map, road_override, max_horizon_samples);
+    node_config =
+        road_map::read_road_map_config(map, road_override, max_horizon_samples, route_override);
     // Loaded here, not in the body: a bad road must end the process before the participant
     // exists.
     road = road_map::load_configured_road(node_config);

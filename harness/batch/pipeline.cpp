@@ -55,7 +55,8 @@ RunResult run_pipeline(const Scenario& sc, const PipelineConfig& config,
   // Every config first: a bad file ends the run before anything is simulated.
   const road_map::RoadMapNodeConfig road_config =
       read_node_file(config.road_map_config, [&](config::YamlMap& map) {
-        return road_map::read_road_map_config(map, sc.road_file, msg::HORIZON_MAX_SAMPLES);
+        return road_map::read_road_map_config(map, sc.road_file, msg::HORIZON_MAX_SAMPLES,
+                                              sc.route_file);
       });
   const risk_estimator::RiskEstimatorNodeConfig risk_config =
       read_node_file(config.risk_config, [&](config::YamlMap& map) {

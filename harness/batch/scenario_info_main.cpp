@@ -42,6 +42,8 @@ const std::vector<Field>& fields() {
       {"vehicle_file", [](const Scenario& s) { return absolute_path(s.vehicle_file); }},
       {"vehicle_name", [](const Scenario& s) { return s.vehicle.name; }},
       {"road_file", [](const Scenario& s) { return absolute_path(s.road_file); }},
+      {"route_file",
+       [](const Scenario& s) { return s.route_file.empty() ? "" : absolute_path(s.route_file); }},
       {"rider_file", [](const Scenario& s) { return absolute_path(s.rider_file); }},
       {"duration_s", [](const Scenario& s) { return number(s.duration_s); }},
       {"output_rate_hz", [](const Scenario& s) { return number(s.output_rate_hz); }},

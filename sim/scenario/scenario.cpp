@@ -8,6 +8,7 @@
 #include "components/common/config/config_file.hpp"
 #include "components/common/config/yaml_reader.hpp"
 #include "components/road/road_file.hpp"
+#include "components/road/route.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::scenario {
@@ -99,6 +100,11 @@ Scenario load_scenario(const std::string& path) {
   doc.optional_string("description", "");
   s.vehicle_file = resolve(doc, "vehicle", doc.required_string("vehicle"));
   s.road_file = resolve(doc, "road", doc.required_string("road"));
+  if (doc.has("route")) {
+    s.route_file = resolve(doc, "route", doc.required_string("route"));
+    if (std::filesystem::path(s.road_file).extension() != ".xodr")
+      doc.fail_at("route", "applies to OpenDRIVE (.xodr) roads only, not " + s.road_file);
+  }
   s.rider_file = resolve(doc, "rider", doc.required_string("rider"));
   {
     YamlMap initial = doc.required_map("initial");
@@ -131,7 +137,9 @@ Scenario load_scenario(const std::string& path) {
 
   // The named files, each reporting its own located errors.
   s.vehicle = model::load_vehicle_parameters(s.vehicle_file);
-  s.road = std::make_shared<const road::Road>(road::load_road_file(s.road_file));
+  road::OpenDriveSelection selection;
+  if (!s.route_file.empty()) selection.route = road::load_route_file(s.route_file);
+  s.road = std::make_shared<const road::Road>(road::load_road_file(s.road_file, selection));
   s.rider = rider::load_rider_parameters(s.rider_file);
   if (s.initial_s_m > s.road->length_m()) {
     YamlMap again = YamlMap::load_file(path);

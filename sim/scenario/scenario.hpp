@@ -20,6 +20,7 @@ struct Scenario {
   std::string file;  // the scenario file itself (empty when built in code)
   std::string vehicle_file;
   std::string road_file;
+  std::string route_file;  // OpenDRIVE route (components/road/route.hpp); empty for none
   std::string rider_file;
   model::VehicleParameters vehicle;
   std::shared_ptr<const road::Road> road;

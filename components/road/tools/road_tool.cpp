@@ -25,9 +25,10 @@ void print_summary(const Road& road) {
     const CurvePoint b = seg.evaluate(seg.length_m());
     std::printf(
         "  %3zu %-10s s=%10.3f len=%9.3f start=(%.3f, %.3f, %.5f rad) end=(%.3f, %.3f, %.5f rad) "
-        "kappa %.6f -> %.6f 1/m\n",
+        "kappa %.6f -> %.6f 1/m%s\n",
         k, seg.kind(), road.segment_start_s(k), seg.length_m(), a.x_m, a.y_m, a.heading_rad, b.x_m,
-        b.y_m, b.heading_rad, a.curvature_1pm, b.curvature_1pm);
+        b.y_m, b.heading_rad, a.curvature_1pm, b.curvature_1pm,
+        seg.is_reversed() ? " (traced against the file's s)" : "");
   }
 }
 
@@ -60,16 +61,53 @@ int main(int argc, char** argv) {
   bool summary = false;
   std::vector<double> match;
   app.add_option("road", file, "road file (.yaml or .xodr)")->required();
-  app.add_option("--road-id", selection.road_ids, "OpenDRIVE road id(s), in driving order");
+  std::string route_file;
+  std::string at_junctions = "end";
+  app.add_option("--road-id", selection.road_ids,
+                 "OpenDRIVE road id(s), in driving order (a chain: every road listed)");
   app.add_option("--lane", selection.lane_id, "OpenDRIVE driving lane id (default -1)");
+  app.add_option("--route", route_file, "OpenDRIVE route file (docs/road.md, \"Routes\")");
+  app.add_option("--start-road", selection.route.start_road,
+                 "OpenDRIVE route: start road (on --lane, driven as its traffic rule says)");
+  app.add_option("--through", selection.route.through,
+                 "OpenDRIVE route: roads to take where the network branches, in order");
+  app.add_option("--at-junctions", at_junctions,
+                 "OpenDRIVE route: past the --through roads, end or straightest (default end)")
+      ->check(CLI::IsMember({"end", "straightest"}));
+  app.add_option("--to-road", selection.route.to_road,
+                 "OpenDRIVE route: the shortest path to this road, ending with it");
+  app.add_option("--max-length", selection.route.max_length_m,
+                 "OpenDRIVE route: end once the route is this long, in m")
+      ->check(CLI::PositiveNumber);
   app.add_option("--ds", ds, "profile step in m (default 1)")->check(CLI::PositiveNumber);
   app.add_option("--from", from, "profile start s in m");
   app.add_option("--to", to, "profile end s in m (default: road end)");
   app.add_flag("--summary", summary, "list the segments only");
   app.add_option("--match", match, "map-match x_m y_m heading_deg")->expected(3);
   CLI11_PARSE(app, argc, argv);
+  const bool route_flags = !selection.route.through.empty() || !selection.route.to_road.empty() ||
+                           selection.route.max_length_m > 0.0 || app.count("--at-junctions") > 0;
+  if (!selection.route.start_road.empty() || route_flags) {
+    if (!route_file.empty() || !selection.road_ids.empty() || selection.route.start_road.empty()) {
+      std::cerr << "road_tool: a route is --route FILE, or --start-road with --lane, --through, "
+                   "--at-junctions, --to-road, --max-length; not with --road-id\n";
+      return 2;
+    }
+    selection.route.start_lane = selection.lane_id;
+    selection.route.at_junctions = !selection.route.to_road.empty() ? JunctionChoice::kShortestPath
+                                   : at_junctions == "straightest" ? JunctionChoice::kStraightest
+                                                                   : JunctionChoice::kEnd;
+  }
 
   try {
+    if (!route_file.empty()) {
+      if (!selection.road_ids.empty() || app.count("--lane") > 0) {
+        std::cerr << "road_tool: --route FILE names its start road and lane; drop --road-id and "
+                     "--lane\n";
+        return 2;
+      }
+      selection.route = load_route_file(route_file);
+    }
     const auto road = std::make_shared<const Road>(load_road_file(file, selection));
     if (summary) {
       print_summary(*road);

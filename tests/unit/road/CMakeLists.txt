@@ -1,7 +1,7 @@
 leanguard_gtest(road_tests
   SOURCES geometry_test.cpp yaml_test.cpp opendrive_test.cpp map_matching_test.cpp
           horizon_test.cpp bad_input_test.cpp irregular_test.cpp
-          lane_geometry_test.cpp
+          lane_geometry_test.cpp route_test.cpp reversal_test.cpp
   DEPS leanguard_road tinyxml2::tinyxml2)
 
 # Bad input through the real executables: exit code 2, file and line named.

@@ -240,11 +240,23 @@ TEST(OpenDrive, LinkedRoadsChainEndToEnd) {
 
 TEST(OpenDrive, LanePositionIsOnTheChosenSide) {
   const Road right = load_opendrive(data("curve_r100.xodr"), {{"0"}, -1});
-  const Road left = load_opendrive(data("curve_r100.xodr"), {{"0"}, 1});
   EXPECT_NEAR(right.surface(10.0).lane_offset_m, -3.07 / 2.0, 1e-12);
-  EXPECT_NEAR(left.surface(10.0).lane_offset_m, 3.07 / 2.0, 1e-12);
   // In the left arc of radius 100 m the right lane is the outer one.
   EXPECT_NEAR(right.lane(550.0).curvature_1pm, 1.0 / (100.0 + 3.07 / 2.0), 1e-12);
+  // Lane 1 under right-hand traffic is driven against s: still the driver's right of the
+  // (reversed) reference line, and the inner lane of what is now a right-hand bend.
+  const Road left = load_opendrive(data("curve_r100.xodr"), {{"0"}, 1});
+  const double length = left.length_m();
+  EXPECT_NEAR(left.surface(10.0).lane_offset_m, -3.07 / 2.0, 1e-12);
+  EXPECT_NEAR(left.lane(length - 550.0).curvature_1pm, -1.0 / (100.0 - 3.07 / 2.0), 1e-12);
+  // Driven with s on request, it is left of the reference line, as the file places it.
+  OpenDriveSelection with_s;
+  with_s.route.start_road = "0";
+  with_s.route.start_lane = 1;
+  with_s.route.direction = RouteDirection::kWithS;
+  const Road forward = load_opendrive(data("curve_r100.xodr"), with_s);
+  EXPECT_NEAR(forward.surface(10.0).lane_offset_m, 3.07 / 2.0, 1e-12);
+  EXPECT_NEAR(forward.lane(550.0).curvature_1pm, 1.0 / (100.0 - 3.07 / 2.0), 1e-12);
 }
 
 }  // namespace
