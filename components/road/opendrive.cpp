@@ -15,6 +15,7 @@
 
 #include "components/common/config/config_error.hpp"
 #include "components/common/config/config_file.hpp"
+#include "components/road/map_matcher.hpp"
 #include "components/road/road_limits.hpp"
 
 namespace leanguard::road {
@@ -35,6 +36,7 @@ constexpr double kZeroLength_m = 1e-6;
 constexpr double kClosedLane_m = kRoadLimits.closed_lane_width_m;
 // Records whose s are this close are at the same s.
 constexpr double kSameS_m = 1e-9;
+constexpr double kPi = 3.141592653589793;
 
 std::string number(double value) {
   std::ostringstream out;
@@ -965,6 +967,54 @@ std::vector<Visit> shortest_path(Network& network, const Visit& start, const std
                     "road " + target + " cannot be reached from " + describe(start));
 }
 
+// The road, lane and direction a pose lies on: of every road's lanes where a route can enter
+// it (driven the way its traffic rule says), the nearest to the pose among those heading within
+// 60 deg of it.
+Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& selection,
+               const Pose2& pose, const std::string& file, int line) {
+  std::optional<Visit> best;
+  double best_offset_m = 0.0;
+  for (const std::string& id : network.order()) {
+    for (const bool against_s : {false, true}) {
+      std::vector<int> lanes;
+      try {
+        const auto& sections = network.sections(id);
+        for (const auto& [lane, links] : (against_s ? sections.back() : sections.front()).lanes) {
+          // Only the lanes traffic drives this way round.
+          if (((lane > 0) == network.left_hand_traffic(id)) == !against_s) lanes.push_back(lane);
+        }
+      } catch (const ConfigError&) {
+        continue;  // a road the route could not drive is no start
+      }
+      for (const int lane : lanes) {
+        const Visit visit{id, against_s, lane};
+        try {
+          Road road = read_road(quiet, network.element(id), id, selection,
+                                network.lanes_through(visit));
+          if (against_s) road = reversed_road(road, id);
+          MapMatcher matcher(std::make_shared<const Road>(std::move(road)));
+          const MatchResult m = matcher.update(pose);
+          if (m.status != MatchStatus::kOnMap || std::abs(m.heading_error_rad) > kPi / 3.0)
+            continue;
+          if (!best || std::abs(m.lateral_offset_m) < best_offset_m) {
+            best = visit;
+            best_offset_m = std::abs(m.lateral_offset_m);
+          }
+        } catch (const ConfigError&) {
+        } catch (const std::invalid_argument&) {
+        }
+      }
+    }
+  }
+  if (!best) {
+    throw ConfigError(file, line, 0, "route.start",
+                      "no lane of any road is within 8 m of the start pose (" + number(pose.x_m) +
+                          ", " + number(pose.y_m) + ") heading within 60 deg of " +
+                          number(pose.heading_rad * 180.0 / kPi) + " deg");
+  }
+  return *best;
+}
+
 std::vector<RoutePiece> walk_route(Network& network, const Route& route, const std::string& file,
                                    int line) {
   if (!network.has(route.start_road))
@@ -1125,7 +1175,7 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
   const Reader quiet(file_name, &unused);
   Network network(reader, quiet, root);
   Route route = selection.route;
-  if (route.start_road.empty()) {
+  if (route.start_road.empty() && !route.start_pose) {
     if (selection.road_ids.empty()) {
       if (network.order().size() != 1) {
         const std::size_t junctions = network.junction_count();
@@ -1144,6 +1194,13 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
     }
     route.start_lane = selection.lane_id;
     route.every_road_listed = true;
+  }
+  if (route.start_pose) {
+    const Visit start =
+        visit_at(network, quiet, selection, *route.start_pose, file_name, root->GetLineNum());
+    route.start_road = start.road;
+    route.start_lane = start.lane;
+    route.direction = start.against_s ? RouteDirection::kAgainstS : RouteDirection::kWithS;
   }
   const std::vector<RoutePiece> pieces = walk_route(network, route, file_name, root->GetLineNum());
   std::vector<Road> chain;

@@ -1,5 +1,7 @@
 #include "components/road/route.hpp"
 
+#include <numbers>
+
 #include "components/road/road_limits.hpp"
 
 namespace leanguard::road {
@@ -7,14 +9,29 @@ namespace leanguard::road {
 Route read_route(config::YamlMap& map) {
   Route route;
   config::YamlMap start = map.required_map("start");
-  route.start_road = start.required_string("road");
-  route.start_lane = static_cast<int>(start.optional_int("lane", -1, -100, 100));
-  if (route.start_lane == 0) start.fail_at("lane", "lane 0 is the centre lane, which is never driven");
-  const std::string direction =
-      start.optional_choice("direction", "by_traffic", {"by_traffic", "with_s", "against_s"});
-  route.direction = direction == "with_s"      ? RouteDirection::kWithS
-                    : direction == "against_s" ? RouteDirection::kAgainstS
-                                               : RouteDirection::kByTraffic;
+  if (start.has("x_m") || start.has("y_m") || start.has("heading_deg")) {
+    for (const char* key : {"road", "lane", "direction"}) {
+      if (start.has(key))
+        start.fail_at(key, "a start is a road and lane, or a pose (x_m, y_m, heading_deg), not both");
+    }
+    const double xy = kRoadLimits.max_abs_coordinate_m;
+    Pose2 pose;
+    pose.x_m = start.required_double("x_m", config::Bounds::closed(-xy, xy));
+    pose.y_m = start.required_double("y_m", config::Bounds::closed(-xy, xy));
+    pose.heading_rad = start.required_double("heading_deg", config::Bounds::closed(-360.0, 360.0)) *
+                       std::numbers::pi / 180.0;
+    route.start_pose = pose;
+  } else {
+    route.start_road = start.required_string("road");
+    route.start_lane = static_cast<int>(start.optional_int("lane", -1, -100, 100));
+    if (route.start_lane == 0)
+      start.fail_at("lane", "lane 0 is the centre lane, which is never driven");
+    const std::string direction =
+        start.optional_choice("direction", "by_traffic", {"by_traffic", "with_s", "against_s"});
+    route.direction = direction == "with_s"      ? RouteDirection::kWithS
+                      : direction == "against_s" ? RouteDirection::kAgainstS
+                                                 : RouteDirection::kByTraffic;
+  }
   start.finish();
 
   route.through = map.optional_string_list("through");

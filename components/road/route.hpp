@@ -6,15 +6,18 @@
 //
 // In a route file or a `route:` section (docs/road.md, "Routes"):
 //   start: {road: "1", lane: -1, direction: by_traffic}   # direction: by_traffic | with_s | against_s
+//   # or start: {x_m: 12.0, y_m: -3.5, heading_deg: 90}   # the lane that pose is on
 //   through: ["5"]             # roads to take where the route branches, in order
 //   at_junctions: end          # past the listed roads: end | straightest
 //   to_road: "3"               # instead of through: the shortest path to this road, ending with it
 //   max_length_m: 5000         # the route ends once it is this long
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "components/common/config/yaml_reader.hpp"
+#include "components/road/pose.hpp"
 
 namespace leanguard::road {
 
@@ -27,8 +30,11 @@ enum class RouteDirection { kByTraffic, kWithS, kAgainstS };
 enum class JunctionChoice { kEnd, kStraightest, kShortestPath };
 
 struct Route {
-  std::string start_road;  // empty: no route
+  std::string start_road;  // empty: no route (unless start_pose)
   int start_lane = -1;
+  // Instead of start_road and start_lane: the road and lane this pose lies on, driven the way
+  // it heads (the lane nearest the pose among those within 60 deg of its heading).
+  std::optional<Pose2> start_pose;
   RouteDirection direction = RouteDirection::kByTraffic;
   std::vector<std::string> through;
   JunctionChoice at_junctions = JunctionChoice::kEnd;

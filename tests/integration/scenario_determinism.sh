@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Determinism: for every scenario in config/scenarios/ (top level *.yaml), the
-# lockstep run through the four processes (launch_scripts/run_scenario.sh, merged trace.csv)
+# Determinism: for every scenario in config/scenarios/ (top level *.yaml, and the rides on
+# OpenDRIVE networks in config/scenarios/networks), the lockstep run through the four processes (launch_scripts/run_scenario.sh, merged trace.csv)
 # gives the batch runner's (launch_scripts/run_batch.sh) risk and warning columns byte for byte.
 # Columns are compared by name (trace_merge --print-risk-warning-columns: wire::risk_column_names()
 # then wire::warning_column_names()); a batch trace without them fails naming the missing ones.
@@ -10,7 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/scenario_common.sh"
 
 columns=$("$TRACE_MERGE" --print-risk-warning-columns)
 lg_check "compared columns: $columns" test -n "$columns"
-for scenario in "$LG_REPO"/config/scenarios/*.yaml; do
+for scenario in "$LG_REPO"/config/scenarios/*.yaml "$LG_REPO"/config/scenarios/networks/*.yaml; do
   name=$(basename "$scenario" .yaml)
   batch_rc=0
   "$LG_REPO/launch_scripts/run_batch.sh" "$scenario" --out "$WORK/batch_$name" \

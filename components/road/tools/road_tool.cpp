@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   app.add_option("--route", route_file, "OpenDRIVE route file (docs/road.md, \"Routes\")");
   app.add_option("--start-road", selection.route.start_road,
                  "OpenDRIVE route: start road (on --lane, driven as its traffic rule says)");
+  std::vector<double> start_pose;
+  app.add_option("--start-pose", start_pose,
+                 "OpenDRIVE route: start on the lane this pose lies on (x_m y_m heading_deg)")
+      ->expected(3);
   app.add_option("--through", selection.route.through,
                  "OpenDRIVE route: roads to take where the network branches, in order");
   app.add_option("--at-junctions", at_junctions,
@@ -87,10 +91,17 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   const bool route_flags = !selection.route.through.empty() || !selection.route.to_road.empty() ||
                            selection.route.max_length_m > 0.0 || app.count("--at-junctions") > 0;
-  if (!selection.route.start_road.empty() || route_flags) {
-    if (!route_file.empty() || !selection.road_ids.empty() || selection.route.start_road.empty()) {
-      std::cerr << "road_tool: a route is --route FILE, or --start-road with --lane, --through, "
-                   "--at-junctions, --to-road, --max-length; not with --road-id\n";
+  if (!start_pose.empty()) {
+    selection.route.start_pose =
+        Pose2{start_pose[0], start_pose[1], start_pose[2] * std::numbers::pi / 180.0};
+  }
+  const bool route_start = !selection.route.start_road.empty() || !start_pose.empty();
+  if (route_start || route_flags) {
+    if (!route_file.empty() || !selection.road_ids.empty() || !route_start ||
+        (!start_pose.empty() && (!selection.route.start_road.empty() || app.count("--lane") > 0))) {
+      std::cerr << "road_tool: a route is --route FILE, or --start-road with --lane (or "
+                   "--start-pose) with --through, --at-junctions, --to-road, --max-length; not "
+                   "with --road-id\n";
       return 2;
     }
     selection.route.start_lane = selection.lane_id;

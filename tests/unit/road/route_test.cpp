@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 #include <sstream>
 
+#include "components/road/horizon.hpp"
 #include "components/road/map_matcher.hpp"
 #include "components/road/opendrive.hpp"
 #include "components/road/route.hpp"
@@ -244,6 +246,54 @@ TEST(Routes, BankAndGradeFollowTheDrivingDirection) {
     EXPECT_NEAR(std::hypot(lane.x_m - 100.0, lane.y_m + 60.0), 60.0 - 1.75, 1e-9);
   }
   EXPECT_GT(check_lane_against_positions(road, 0.7, true).points, 200);
+  // What the risk estimator reads: the horizon from s = 50 m carries the bend's signs.
+  HorizonConfig config;
+  config.ds_m = 1.0;
+  config.length_m = 140.0;
+  const Horizon horizon = build_horizon(road, 50.0, config);
+  int in_bend = 0;
+  for (const HorizonSample& h : horizon.samples) {
+    if (h.s_m <= 100.5) continue;
+    EXPECT_NEAR(h.bank_rad, 0.1, 1e-15) << h.s_m;
+    EXPECT_NEAR(h.grade_rad, -std::atan(0.05), 1e-15) << h.s_m;
+    EXPECT_LT(h.curvature_1pm, 0.0) << h.s_m;
+    ++in_bend;
+  }
+  EXPECT_GT(in_bend, 80);
+}
+
+TEST(Routes, EverySampleMapLoads) {
+  // Each multi-road map through its shipped route; each single road as it is; tilted_crest is
+  // refused: its elevation cubic climbs at 150 %, beyond the 30 % range (road_limits.hpp).
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("config/maps"))) {
+    if (entry.path().extension() != ".xodr") continue;
+    const std::string map = entry.path().stem().string();
+    SCOPED_TRACE(map);
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile(entry.path().c_str()), tinyxml2::XML_SUCCESS);
+    int roads = 0;
+    for (const XMLElement* r = doc.RootElement()->FirstChildElement("road"); r;
+         r = r->NextSiblingElement("road")) {
+      ++roads;
+    }
+    LoadWarnings warnings;
+    if (map == "tilted_crest") {
+      const auto e = config_error_of([&] { load_opendrive(entry.path().string(), {}, &warnings); });
+      EXPECT_NE(e.reason().find("grade 150 %"), std::string::npos) << e.what();
+      continue;
+    }
+    if (roads == 1) {
+      EXPECT_GT(load_opendrive(entry.path().string(), {}, &warnings).length_m(), 0.0);
+    } else {
+      const auto it = std::find_if(shipped_routes().begin(), shipped_routes().end(),
+                                   [&](const ShippedRoute& r) { return r.map == map; });
+      ASSERT_NE(it, shipped_routes().end()) << "a network needs a route in config/routes";
+      EXPECT_GT(load_shipped(*it).length_m(), 0.0);
+    }
+    ++loaded;
+  }
+  EXPECT_EQ(loaded, 12);
 }
 
 // A world pose at offset d from the lane centre (along the reference line's normal).
@@ -417,6 +467,33 @@ TEST(Routes, LaneLinksCarryTheLaneAcrossLaneSections) {
   EXPECT_NE(e.reason().find("continues as lane -3"), std::string::npos) << e.what();
 }
 
+TEST(Routes, APoseStartsTheRouteOnTheLaneItLiesOn) {
+  // Poses placed on known routes' lanes: the route from each begins on that road and lane.
+  for (const auto& [map, road_id, lane] :
+       {std::tuple{"fabriksgatan", "2", -1}, std::tuple{"fabriksgatan", "2", 1},
+        std::tuple{"fabriksgatan", "3", -1}, std::tuple{"multi_intersections", "196", -1},
+        std::tuple{"e6mini-lht", "0", 1}, std::tuple{"e6mini-lht", "0", -2}}) {
+    SCOPED_TRACE(std::string(map) + " road " + road_id + " lane " + std::to_string(lane));
+    Route known;
+    known.start_road = road_id;
+    known.start_lane = lane;
+    const Road road = load_route(map_path(map), known);
+    const std::string first = road.name().substr(0, road.name().find('+'));
+    const double s = 0.3 * std::min(road.length_m(), 60.0);
+    const CurvePoint p = road.lane(s);
+    Route by_pose;
+    by_pose.start_pose = Pose2{p.x_m + 0.2 * std::sin(p.heading_rad),
+                               p.y_m - 0.2 * std::cos(p.heading_rad), p.heading_rad + 0.1};
+    const Road found = load_route(map_path(map), by_pose);
+    EXPECT_EQ(found.name(), road.name());
+    EXPECT_NEAR(found.surface(s).lane_offset_m, road.surface(s).lane_offset_m, 1e-12);
+  }
+  Route nowhere;
+  nowhere.start_pose = Pose2{5000.0, 5000.0, 0.0};
+  const auto e = config_error_of([&] { load_route(map_path("fabriksgatan"), nowhere); });
+  EXPECT_EQ(e.key(), "route.start") << e.what();
+}
+
 TEST(Routes, RoutesThatCannotBeDrivenAreLocated) {
   const std::string fabriksgatan = map_path("fabriksgatan");
   Route through;
@@ -462,6 +539,8 @@ TEST(Routes, RouteFilesAreCheckedWhereTheyAreWrong) {
       {"start: {road: \"1\"}\nmax_length_m: -5\n", 2, "max_length_m", ""},
       {"start: {road: \"1\"}\nvia: [\"5\"]\n", 2, "via", ""},
       {"through: [\"5\"]\n", 1, "start", "missing"},
+      {"start: {road: \"1\", x_m: 3, y_m: 4, heading_deg: 0}\n", 1, "start.road", "not both"},
+      {"start: {x_m: 3, y_m: 4}\n", 1, "start.heading_deg", "missing"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
