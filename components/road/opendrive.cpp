@@ -698,6 +698,14 @@ std::string describe(const Visit& v) {
          (v.against_s ? " (against its s)" : " (with its s)");
 }
 
+// A route the map cannot drive: reported where the route file gave the value, or, for a route
+// built in code, at the map.
+[[noreturn]] void fail_route(const std::optional<ConfigError>& at, const std::string& file,
+                             int line, const std::string& key, const std::string& reason) {
+  if (at) throw ConfigError(at->file(), at->line(), at->column(), at->key(), reason);
+  throw ConfigError(file, line, 0, key, reason);
+}
+
 // Roads and junctions of one file, read on demand: a road the route never touches is never
 // parsed beyond its id and links.
 class Network {
@@ -735,11 +743,12 @@ class Network {
   bool has(const std::string& id) const { return roads_.count(id) > 0; }
   const XMLElement* element(const std::string& id) const { return roads_.at(id); }
 
-  [[noreturn]] void fail_no_road(const std::string& id, const std::string& key) const {
+  [[noreturn]] void fail_no_road(const std::string& id, const std::string& key,
+                                 const std::optional<ConfigError>& at = std::nullopt) const {
     std::string known;
     for (const auto& r : order_) known += (known.empty() ? "" : ", ") + r;
-    throw ConfigError(reader_.file(), root_->GetLineNum(), 0, key,
-                      "no road with id '" + id + "' (the file has: " + known + ")");
+    fail_route(at, reader_.file(), root_->GetLineNum(), key,
+               "no road with id '" + id + "' in " + reader_.file() + " (it has: " + known + ")");
   }
 
   bool left_hand_traffic(const std::string& id) const {
@@ -926,7 +935,8 @@ std::string list_of(const std::vector<Visit>& visits) {
 
 // The visits of the shortest path (by length driven) from start to a visit of road target.
 std::vector<Visit> shortest_path(Network& network, const Visit& start, const std::string& target,
-                                 const std::string& file, int line) {
+                                 const std::optional<ConfigError>& at, const std::string& file,
+                                 int line) {
   std::map<Visit, double> cost{{start, 0.0}};
   std::map<Visit, Visit> previous;
   std::set<std::pair<double, Visit>> open{{0.0, start}};
@@ -963,15 +973,16 @@ std::vector<Visit> shortest_path(Network& network, const Visit& start, const std
       open.insert({through, next});
     }
   }
-  throw ConfigError(file, line, 0, "route.to_road",
-                    "road " + target + " cannot be reached from " + describe(start));
+  fail_route(at, file, line, "route.to_road",
+             "road " + target + " of " + file + " cannot be reached from " + describe(start));
 }
 
 // The road, lane and direction a pose lies on: of every road's lanes where a route can enter
 // it (driven the way its traffic rule says), the nearest to the pose among those heading within
 // 60 deg of it.
 Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& selection,
-               const Pose2& pose, const std::string& file, int line) {
+               const Pose2& pose, const std::optional<ConfigError>& at, const std::string& file,
+               int line) {
   std::optional<Visit> best;
   double best_offset_m = 0.0;
   for (const std::string& id : network.order()) {
@@ -1007,10 +1018,10 @@ Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& 
     }
   }
   if (!best) {
-    throw ConfigError(file, line, 0, "route.start",
-                      "no lane of any road is within 8 m of the start pose (" + number(pose.x_m) +
-                          ", " + number(pose.y_m) + ") heading within 60 deg of " +
-                          number(pose.heading_rad * 180.0 / kPi) + " deg");
+    fail_route(at, file, line, "route.start",
+               "no lane of any road in " + file + " is within 8 m of the start pose (" +
+                   number(pose.x_m) + ", " + number(pose.y_m) + ") heading within 60 deg of " +
+                   number(pose.heading_rad * 180.0 / kPi) + " deg");
   }
   return *best;
 }
@@ -1018,11 +1029,14 @@ Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& 
 std::vector<RoutePiece> walk_route(Network& network, const Route& route, const std::string& file,
                                    int line) {
   if (!network.has(route.start_road))
-    network.fail_no_road(route.start_road, route.every_road_listed ? "road_id" : "route.start.road");
+    network.fail_no_road(route.start_road, route.every_road_listed ? "road_id" : "route.start.road",
+                         route.start_at);
   if (!route.to_road.empty() && !network.has(route.to_road))
-    network.fail_no_road(route.to_road, "route.to_road");
+    network.fail_no_road(route.to_road, "route.to_road", route.to_road_at);
   for (const auto& id : route.through) {
-    if (!network.has(id)) network.fail_no_road(id, route.every_road_listed ? "road_id" : "route.through");
+    if (!network.has(id))
+      network.fail_no_road(id, route.every_road_listed ? "road_id" : "route.through",
+                           route.through_at);
   }
   const bool traffic_with_s = (route.start_lane > 0) == network.left_hand_traffic(route.start_road);
   Visit visit{route.start_road,
@@ -1031,7 +1045,7 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
               route.start_lane};
   std::vector<Visit> path;
   if (route.at_junctions == JunctionChoice::kShortestPath)
-    path = shortest_path(network, visit, route.to_road, file, line);
+    path = shortest_path(network, visit, route.to_road, route.to_road_at, file, line);
   const double max_length_m =
       route.max_length_m > 0.0 ? route.max_length_m : kRoadLimits.max_road_length_m;
   std::size_t listed = 0;
@@ -1075,10 +1089,11 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
     } else if (next.empty()) {
       break;  // a dead end
     } else if (listed < route.through.size()) {
-      throw ConfigError(file, network.element(visit.road)->GetLineNum(), 0, "route.through",
-                        "road " + route.through[listed] + " is not where " + describe(visit) +
-                            " leads (from lane " + std::to_string(exit_lane) +
-                            " it leads to: " + list_of(next) + ")");
+      fail_route(route.through_at, file, network.element(visit.road)->GetLineNum(),
+                 "route.through",
+                 "road " + route.through[listed] + " is not where " + describe(visit) + " of " +
+                     file + " leads (from lane " + std::to_string(exit_lane) +
+                     " it leads to: " + list_of(next) + ")");
     } else if (route.at_junctions == JunctionChoice::kStraightest) {
       chosen = std::min_element(next.begin(), next.end(), [&](const Visit& a, const Visit& b) {
         return network.turn_rad(a) < network.turn_rad(b);
@@ -1093,8 +1108,12 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
     visit = *chosen;
   }
   if (listed < route.through.size()) {
-    throw ConfigError(file, line, 0, route.every_road_listed ? "road_id" : "route.through",
-                      "the route ends before it reaches road " + route.through[listed]);
+    if (route.every_road_listed) {
+      throw ConfigError(file, line, 0, "road_id",
+                        "the route ends before it reaches road " + route.through[listed]);
+    }
+    fail_route(route.through_at, file, line, "route.through",
+               "the route in " + file + " ends before it reaches road " + route.through[listed]);
   }
   return pieces;
 }
@@ -1196,8 +1215,8 @@ Road parse_collecting(const std::string& xml_text, const std::string& file_name,
     route.every_road_listed = true;
   }
   if (route.start_pose) {
-    const Visit start =
-        visit_at(network, quiet, selection, *route.start_pose, file_name, root->GetLineNum());
+    const Visit start = visit_at(network, quiet, selection, *route.start_pose, route.start_at,
+                                 file_name, root->GetLineNum());
     route.start_road = start.road;
     route.start_lane = start.lane;
     route.direction = start.against_s ? RouteDirection::kAgainstS : RouteDirection::kWithS;

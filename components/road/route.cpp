@@ -9,6 +9,7 @@ namespace leanguard::road {
 Route read_route(config::YamlMap& map) {
   Route route;
   config::YamlMap start = map.required_map("start");
+  route.start_at = start.has("road") ? start.error_at("road", "") : map.error_at("start", "");
   if (start.has("x_m") || start.has("y_m") || start.has("heading_deg")) {
     for (const char* key : {"road", "lane", "direction"}) {
       if (start.has(key))
@@ -36,6 +37,8 @@ Route read_route(config::YamlMap& map) {
 
   route.through = map.optional_string_list("through");
   route.to_road = map.optional_string("to_road", "");
+  if (!route.through.empty()) route.through_at = map.error_at("through", "");
+  if (!route.to_road.empty()) route.to_road_at = map.error_at("to_road", "");
   const std::string at = map.optional_choice("at_junctions", "end", {"end", "straightest"});
   route.at_junctions = at == "straightest" ? JunctionChoice::kStraightest : JunctionChoice::kEnd;
   if (!route.to_road.empty()) {

@@ -43,6 +43,9 @@ struct Route {
   // A chain of roads (road_ids): every road is listed, each must be the next one, and the
   // route ends with the last.
   bool every_road_listed = false;
+  // Where a route file gave the start, through and to_road (read_route): a route the map
+  // cannot drive is reported there. Empty for a route built in code: then at the map.
+  std::optional<config::ConfigError> start_at, through_at, to_road_at;
 };
 
 // The route in an open mapping; throws config::ConfigError at the key.

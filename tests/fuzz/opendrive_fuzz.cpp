@@ -1,5 +1,7 @@
 // ASAM OpenDRIVE import (components/road/opendrive.hpp), with the default selection (the file's
-// one road, lane -1) and with a three-road chain, which exercises the link checks.
+// one road, lane -1), with a three-road chain, which exercises the link checks, and with routes
+// through whatever network the input holds: straight on from road "1", the shortest path from
+// road "0" to road "3", and from a pose.
 #include "components/road/opendrive.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
@@ -15,5 +17,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   chain.road_ids = {"10", "11", "12"};  // tests/data/opendrive/leanguard_chain.xodr's
   leanguard::fuzz::expect_accepted_or_located(
       read, [&] { leanguard::road::parse_opendrive(text, "fuzz.xodr", chain, &warnings); });
+  leanguard::road::OpenDriveSelection straightest;
+  straightest.route.start_road = "1";
+  straightest.route.at_junctions = leanguard::road::JunctionChoice::kStraightest;
+  leanguard::fuzz::expect_accepted_or_located(
+      read, [&] { leanguard::road::parse_opendrive(text, "fuzz.xodr", straightest, &warnings); });
+  leanguard::road::OpenDriveSelection shortest;
+  shortest.route.start_road = "0";
+  shortest.route.to_road = "3";
+  shortest.route.at_junctions = leanguard::road::JunctionChoice::kShortestPath;
+  leanguard::fuzz::expect_accepted_or_located(
+      read, [&] { leanguard::road::parse_opendrive(text, "fuzz.xodr", shortest, &warnings); });
+  leanguard::road::OpenDriveSelection posed;
+  posed.route.start_pose = leanguard::road::Pose2{40.0, -10.0, -1.4};
+  leanguard::fuzz::expect_accepted_or_located(
+      read, [&] { leanguard::road::parse_opendrive(text, "fuzz.xodr", posed, &warnings); });
   return 0;
 }

@@ -182,9 +182,14 @@ void YamlMap::fail(const std::string& reason) const {
 }
 
 void YamlMap::fail_at(std::string_view key, const std::string& reason) const {
+  throw error_at(key, reason);
+}
+
+ConfigError YamlMap::error_at(std::string_view key, const std::string& reason) const {
   const YAML::Node node = child(key);
-  if (node) fail_node(node, key, reason);
-  throw ConfigError(file_, line(), column(), full_key(key), reason);
+  if (node && !node.Mark().is_null())
+    return ConfigError(file_, node.Mark().line + 1, node.Mark().column + 1, full_key(key), reason);
+  return ConfigError(file_, line(), column(), full_key(key), reason);
 }
 
 void YamlMap::fail_node(const YAML::Node& node, std::string_view key,

@@ -71,6 +71,9 @@ class YamlMap {
   // Errors located at this mapping, or at one of its keys.
   [[noreturn]] void fail(const std::string& reason) const;
   [[noreturn]] void fail_at(std::string_view key, const std::string& reason) const;
+  // The error fail_at would throw, to be thrown later (a value whose problem shows only once
+  // another file is read, such as a route's road ids against the map).
+  ConfigError error_at(std::string_view key, const std::string& reason) const;
 
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return key_path_; }

@@ -12,5 +12,6 @@ add_test(NAME road_tool_bad_input
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}
           -DROAD_MAP=$<TARGET_FILE:road_map_node>
           -DGOOD=${PROJECT_SOURCE_DIR}/config/roads/mountain_pass.yaml
+          -DMAP=${PROJECT_SOURCE_DIR}/config/maps/fabriksgatan.xodr
           -P ${CMAKE_CURRENT_SOURCE_DIR}/road_tool_exit_codes.cmake)
 set_tests_properties(road_tool_bad_input PROPERTIES LABELS "unit" TIMEOUT 60)

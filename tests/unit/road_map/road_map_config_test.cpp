@@ -70,6 +70,17 @@ TEST(RoadMapConfig, OpenDriveSelection) {
   EXPECT_EQ(config.selection.lane_id, 1);
 }
 
+TEST(RoadMapConfig, RouteFileRelativeToTheConfig) {
+  const auto config = read("road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n");
+  EXPECT_EQ(config.route_file, kSource + "/config/routes/fabriksgatan_turn.yaml");
+  const auto road = load_configured_road(config);
+  EXPECT_EQ(road->name(), "2+16+3(against s)");
+  // --route replaces it (relative to the working directory, as --road).
+  config::YamlMap map = config::YamlMap::load_string("road_file: ../maps/fabriksgatan.xodr\n", kConfigName);
+  const auto flagged = read_road_map_config(map, "", 1024, "elsewhere.yaml");
+  EXPECT_EQ(flagged.route_file, "elsewhere.yaml");
+}
+
 TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
   struct Case {
     std::string text;
@@ -95,6 +106,13 @@ TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
       {"road_file: ../roads/tight_circle_r40.yaml\nmax_vehicles: 1025\n", 2, "max_vehicles"},
       {"road_file: ../roads/tight_circle_r40.yaml\nvehicle_idle_expiry_s: 0\n", 2,
        "vehicle_idle_expiry_s"},
+      {"road_file: ../roads/tight_circle_r40.yaml\nroute: ../routes/fabriksgatan_turn.yaml\n", 2,
+       "route"},
+      {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/none.yaml\n", 2, "route"},
+      {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
+       "road_ids: [\"2\"]\n", 3, "road_ids"},
+      {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
+       "lane_id: -1\n", 3, "lane_id"},
   };
   for (const Case& c : cases) {
     const config::ConfigError e = error_of(c.text);

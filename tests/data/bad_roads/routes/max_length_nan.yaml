@@ -1,0 +1,2 @@
+start: {road: "2"}
+max_length_m: .nan

@@ -1,0 +1,1 @@
+start: {road: "2", lane: -7}

@@ -1,0 +1,2 @@
+start: {road: "2", lane: -1}
+through: ["8"]

@@ -1,0 +1,1 @@
+start: {road: "99", lane: -1}

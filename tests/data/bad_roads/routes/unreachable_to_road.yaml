@@ -1,0 +1,2 @@
+start: {road: "0", lane: -1}
+to_road: "3"
