@@ -40,7 +40,19 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
     if (!std::filesystem::is_regular_file(config.road_file))
       map.fail_at("road_file", "no such file: " + config.road_file);
   }
-  const std::string route_file = map.optional_string("route", "");
+  // A route inline (a mapping) or in a file of its own; --route replaces either.
+  bool inline_route = false;
+  std::string route_file;
+  if (map.is_mapping("route")) {
+    config::YamlMap route = map.required_map("route");
+    const road::Route read = road::read_route(route);
+    if (route_override.empty()) {
+      config.selection.route = read;
+      inline_route = true;
+    }
+  } else {
+    route_file = map.optional_string("route", "");
+  }
   if (route_override.empty() && !route_file.empty()) {
     std::filesystem::path path(route_file);
     if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
@@ -60,10 +72,10 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
       map.fail_at("road_ids", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
     if (lane_given)
       map.fail_at("lane_id", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
-    if (!config.route_file.empty())
+    if (!config.route_file.empty() || inline_route)
       map.fail_at("route", "applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
   }
-  if (!config.route_file.empty()) {
+  if (!config.route_file.empty() || inline_route) {
     // A route names its own start road and lane.
     if (!config.selection.road_ids.empty())
       map.fail_at("road_ids", "give either a route or road_ids, not both");

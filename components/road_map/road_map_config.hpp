@@ -8,7 +8,8 @@
 //   road_ids: ["1", "2"]                    # OpenDRIVE only: road id(s) in driving order
 //   lane_id: -1                             # OpenDRIVE only: driving lane (!= 0)
 //   route: ../routes/x.yaml                 # OpenDRIVE only, instead of road_ids and lane_id:
-//                                           # a route file (components/road/route.hpp)
+//                                           # a route file (components/road/route.hpp), or the
+//                                           # route inline: route: {start: {road: "2"}, ...}
 //   horizon_ds_m: 1.0                       # horizon grid spacing
 //   horizon_length_m: 300.0                 # horizon length; floor(length / ds) + 1 samples
 //                                           # must fit the IDL bound HORIZON_MAX_SAMPLES

@@ -173,6 +173,10 @@ bool YamlMap::has(std::string_view key) const {
   return static_cast<bool>(node_[std::string(key)]);
 }
 
+bool YamlMap::is_mapping(std::string_view key) const {
+  return has(key) && child(key).IsMap();
+}
+
 YAML::Node YamlMap::child(std::string_view key) const {
   return node_[std::string(key)];
 }

@@ -44,6 +44,8 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string file, std::string key_path);
 
   bool has(std::string_view key) const;
+  // The key holds a mapping (for a value that may be given inline or as a file name).
+  bool is_mapping(std::string_view key) const;
 
   double required_double(std::string_view key, Bounds bounds = {});
   double optional_double(std::string_view key, double fallback, Bounds bounds = {});

@@ -79,6 +79,12 @@ TEST(RoadMapConfig, RouteFileRelativeToTheConfig) {
   config::YamlMap map = config::YamlMap::load_string("road_file: ../maps/fabriksgatan.xodr\n", kConfigName);
   const auto flagged = read_road_map_config(map, "", 1024, "elsewhere.yaml");
   EXPECT_EQ(flagged.route_file, "elsewhere.yaml");
+  // Inline, the same route.
+  const auto inline_config = read(
+      "road_file: ../maps/fabriksgatan.xodr\nroute:\n  start: {road: \"2\", lane: -1}\n"
+      "  through: [\"16\"]\n");
+  EXPECT_TRUE(inline_config.route_file.empty());
+  EXPECT_EQ(load_configured_road(inline_config)->name(), "2+16+3(against s)");
 }
 
 TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
@@ -109,6 +115,9 @@ TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
       {"road_file: ../roads/tight_circle_r40.yaml\nroute: ../routes/fabriksgatan_turn.yaml\n", 2,
        "route"},
       {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/none.yaml\n", 2, "route"},
+      {"road_file: ../maps/fabriksgatan.xodr\nroute:\n  start: {road: \"2\", lane: 0}\n", 3,
+       "route.start.lane"},
+      {"road_file: ../roads/tight_circle_r40.yaml\nroute: {start: {road: \"2\"}}\n", 2, "route"},
       {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
        "road_ids: [\"2\"]\n", 3, "road_ids"},
       {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
