@@ -445,6 +445,22 @@ void Arbiter::fill_advice(const Track& track, const Assessment& a, Warning& w) {
   }
 }
 
+std::optional<Warning> Arbiter::report_unassessed(std::uint32_t vehicle_id, double now_s,
+                                                  double sim_s) {
+  auto [it, inserted] = vehicles_.try_emplace(vehicle_id);
+  if (!inserted) return std::nullopt;
+  Track& track = it->second;
+  track.warning.vehicle_id = vehicle_id;
+  track.warning.level_since_s = sim_s;
+  track.level_began_now_s = now_s;
+  track.last_input_now_s = track.last_advance_now_s = now_s;
+  track.last_input_sim_s = sim_s;
+  set_level(track, Level::kUnavailable, Cause::kNone, now_s, sim_s);
+  track.warning.reason = UnavailableReason::kRiskMissing;
+  track.warning.has_recommendation = false;
+  return track.warning;
+}
+
 std::vector<Warning> Arbiter::supervise(double now_s) {
   std::vector<Warning> changed;
   for (auto& [id, track] : vehicles_) {

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "components/fields/rider_warning.hpp"
@@ -139,6 +140,10 @@ class Arbiter {
     for (const auto& [id, track] : vehicles_) f(track.warning);
   }
   const Warning* current(std::uint32_t vehicle_id) const;
+  // A vehicle whose states come but no assessment of it ever did (no risk_estimator serves it):
+  // tracked from now on as UNAVAILABLE (risk_missing) at arbiter time now_s, simulation time
+  // sim_s. Returns its warning; nothing for a vehicle already tracked.
+  std::optional<Warning> report_unassessed(std::uint32_t vehicle_id, double now_s, double sim_s);
   std::size_t vehicle_count() const { return vehicles_.size(); }
   void forget(std::uint32_t vehicle_id) { vehicles_.erase(vehicle_id); }
   const ArbiterConfig& config() const { return config_; }

@@ -1,7 +1,7 @@
 # leanguard_config: schema-checked YAML reading and located errors (no DDS).
 leanguard_library(leanguard_config
   SOURCES config/config_error.cpp config/config_file.cpp config/yaml_reader.cpp
-          config/node_config.cpp config/config_dir.cpp
+          config/node_config.cpp config/config_dir.cpp config/vehicle_slice.cpp
   PUBLIC_DEPS yaml-cpp)
 # The shipped configs relative to the executable's folder (top CMakeLists.txt): the same for an
 # installed binary and one in the build tree, so no absolute path is compiled in.

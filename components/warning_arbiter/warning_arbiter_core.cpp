@@ -22,6 +22,7 @@ NodeConfig read_node_config(config::YamlMap& map) {
   c.arbiter = arbiter::read_arbiter_node_config(map);
   if (map.has("supervised_components"))
     c.supervised_components = map.optional_string_list("supervised_components");
+  c.report_unserved_vehicles = map.optional_bool("report_unserved_vehicles", false);
   return c;
 }
 
@@ -36,6 +37,7 @@ CoreConfig core_config(const arbiter::ArbiterNodeConfig& node_config, bool locks
 CoreConfig core_config(const NodeConfig& node_config, bool lockstep) {
   CoreConfig c = core_config(node_config.arbiter, lockstep);
   c.vehicles = node_config.vehicles;
+  c.report_unserved = node_config.report_unserved_vehicles;
   return c;
 }
 
@@ -80,6 +82,36 @@ void WarningArbiterCore::publish_changes(double arbiter_now_s, std::int64_t now_
   }
 }
 
+void WarningArbiterCore::on_state(std::uint32_t vehicle_id, const msg::SampleHeader& header,
+                                  std::int64_t now_ns, std::vector<Publication>& out) {
+  out.clear();
+  if (config_.lockstep || !config_.report_unserved) return;
+  VehicleOut& o = *out_.use(
+                           vehicle_id, now_ns, [] { return VehicleOut{}; },
+                           [&](std::uint32_t id, VehicleOut&) { evict(id, now_ns, out); })
+                       .track;
+  if (o.assessed || o.first_state_ns != 0) return;
+  o.first_state_ns = now_ns;
+  o.source = header;  // what its UNAVAILABLE will name, until an assessment comes
+}
+
+void WarningArbiterCore::report_unserved(std::int64_t now_ns, std::vector<Publication>& out) {
+  const auto deadline_ns =
+      static_cast<std::int64_t>(config_.arbiter.supervision.risk_deadline_s * 1e9);
+  std::vector<std::uint32_t> due;
+  out_.for_each([&](std::uint32_t id, const VehicleOut& o) {
+    if (!o.assessed && o.first_state_ns != 0 && now_ns - o.first_state_ns > deadline_ns)
+      due.push_back(id);
+  });
+  for (const std::uint32_t id : due) {
+    VehicleOut* o = out_.find(id);
+    const auto warning = arbiter_.report_unassessed(
+        id, seconds_of(now_ns), o->source.publish_stamp().sim_time_s());
+    o->first_state_ns = 0;
+    if (warning) publish(PublicationKind::kChange, *warning, now_ns, out);
+  }
+}
+
 void WarningArbiterCore::on_assessment(const msg::RiskAssessment& in, std::int64_t now_ns,
                                        AssessmentOutcome& out) {
   out.invalid_field = nullptr;
@@ -116,6 +148,7 @@ void WarningArbiterCore::on_assessment(const msg::RiskAssessment& in, std::int64
   }
   if (tracking::accepted(freshness)) ++o.fresh_count;
   o.source = in.header();
+  o.assessed = true;
   arbiter::Assessment supervised = *converted;
   supervised.seq = o.fresh_count;
   out.decision = arbiter_.decide(supervised, arbiter_now_s);
@@ -158,6 +191,7 @@ void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& 
   if (!config_.lockstep) {
     out_.expire_idle(now_ns, [&](std::uint32_t id, VehicleOut&) { arbiter_.forget(id); });
     publish_changes(seconds_of(now_ns), now_ns, out);
+    if (config_.report_unserved) report_unserved(now_ns, out);
   }
   arbiter_.for_each_warning([&](const arbiter::Warning& w) {
     const VehicleOut* o = out_.find(w.vehicle_id);

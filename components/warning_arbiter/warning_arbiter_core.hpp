@@ -44,6 +44,11 @@ struct CoreConfig {
   // for a newcomer is told UNAVAILABLE (risk_missing: its assessments are no longer followed)
   // unless it was already.
   tracking::VehicleTableConfig vehicles;
+  // Realtime: the node also reads VehicleState, and a vehicle whose states come but no
+  // assessment of it within the risk deadline of its first state is told UNAVAILABLE
+  // (risk_missing): no risk_estimator serves it (a slice nobody took, docs/system.md "Sharding by
+  // vehicle"), or none runs. Off: vehicles are known from their assessments only.
+  bool report_unserved = false;
 };
 
 // The node's config file: the arbiter's keys (arbiter::read_arbiter_node_config) and the
@@ -55,6 +60,7 @@ struct NodeConfig {
   // LOST (killed, hung, cut off) with no other process of its name serving makes this node
   // DEGRADED, naming it, until one of that name is heard again.
   std::vector<std::string> supervised_components = {"road_map", "risk_estimator"};
+  bool report_unserved_vehicles = false;  // CoreConfig::report_unserved
 };
 // Reads the node keys from `map` (the common keys are read by the caller); throws
 // config::ConfigError located at the offending key.
@@ -108,6 +114,12 @@ class WarningArbiterCore {
   // values, so a restarted plant or a forged seq never reads as a stopped state.
   void on_assessment(const msg::RiskAssessment& in, std::int64_t now_ns, AssessmentOutcome& out);
 
+  // A VehicleState of `vehicle_id` (its header) taken at now_ns, with report_unserved in
+  // realtime (ignored otherwise). Fills `out` (cleared first) with the UNAVAILABLE of a vehicle
+  // evicted to make room, if any.
+  void on_state(std::uint32_t vehicle_id, const msg::SampleHeader& header, std::int64_t now_ns,
+                std::vector<Publication>& out);
+
   // The node's periodic work at now_ns: vehicles idle beyond the expiry forgotten, realtime
   // supervision's changes, then the heartbeats due. Fills `out` (cleared first).
   void on_tick(std::int64_t now_ns, std::vector<Publication>& out);
@@ -134,12 +146,16 @@ class WarningArbiterCore {
     std::int64_t sent_ns = 0;
     tracking::SourceFreshness freshness;
     std::uint64_t fresh_count = 0;  // fresh assessments: the seq the arbiter supervises
+    bool assessed = false;          // an assessment of it came (report_unserved)
+    std::int64_t first_state_ns = 0;  // when its first state came, before any assessment
   };
 
   // Appends the publication of `w` and records it as sent at now_ns.
   void publish(PublicationKind kind, const arbiter::Warning& w, std::int64_t now_ns,
                std::vector<Publication>& out);
   void publish_changes(double arbiter_now_s, std::int64_t now_ns, std::vector<Publication>& out);
+  // report_unserved: vehicles seen by their states that no assessment came for in time.
+  void report_unserved(std::int64_t now_ns, std::vector<Publication>& out);
   // A vehicle leaves the table to make room: UNAVAILABLE unless it is already, then forgotten.
   void evict(std::uint32_t vehicle_id, std::int64_t now_ns, std::vector<Publication>& out);
 

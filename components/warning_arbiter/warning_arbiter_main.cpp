@@ -26,6 +26,7 @@
 #include "components/common/dds/peer_health.hpp"
 #include "components/warning_arbiter/latency_log.hpp"
 #include "components/warning_arbiter/warning_arbiter_core.hpp"
+#include "leanguard_idl/VehicleState.h"
 
 // Inside namespace leanguard so that dds:: means ours: Fast DDS declares a global ::dds.
 namespace leanguard {
@@ -125,6 +126,20 @@ int run(int argc, char** argv) {
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
     });
+
+    // report_unserved_vehicles (realtime): the states say which vehicles exist, so that one no
+    // risk_estimator serves is told UNAVAILABLE instead of never hearing a warning.
+    std::unique_ptr<dds::Reader<msg::VehicleState>> states;
+    std::vector<warning_arbiter::Publication> evicted;
+    if (node_config.report_unserved_vehicles && !lockstep) {
+      states = std::make_unique<dds::Reader<msg::VehicleState>>(node.participant, &node.counters);
+      node.loop.on_data(*states, [&] {
+        states->take_each([&](const msg::VehicleState& in, const auto&) {
+          core.on_state(in.vehicle_id(), in.header(), dds::monotonic_ns(), evicted);
+          for (warning_arbiter::Publication& p : evicted) write(p);
+        });
+      });
+    }
 
     // The node's health tells what its warnings tell: DEGRADED while any vehicle's is
     // UNAVAILABLE, naming them (one cause of health's; dropped samples and lost peers are

@@ -7,3 +7,4 @@ leanguard_script_test(scenario_determinism ${CMAKE_CURRENT_SOURCE_DIR}/scenario_
 leanguard_script_test(scenario_warnings ${CMAKE_CURRENT_SOURCE_DIR}/scenario_warnings.sh TIMEOUT 240)
 set_tests_properties(scenario_e2e PROPERTIES RUN_SERIAL TRUE)  # realtime: < 1 % missing on 2 cores
 leanguard_script_test(network_rides ${CMAKE_CURRENT_SOURCE_DIR}/network_rides.sh TIMEOUT 120)
+leanguard_script_test(sharded_estimators ${CMAKE_CURRENT_SOURCE_DIR}/sharded_estimators.sh TIMEOUT 300)

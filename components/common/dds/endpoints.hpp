@@ -214,7 +214,7 @@ class Reader {
       : participant_(participant), listener_(counters), counters_(counters) {
     const std::string profile = qos_profile_name<T>(participant.config().mode);
     reader_ = participant.subscriber().create_datareader_with_profile(
-        &participant.topic<T>(), profile, &listener_,
+        &participant.reader_topic<T>(), profile, &listener_,
         eprosima::fastdds::dds::StatusMask::requested_deadline_missed());
     if (reader_ == nullptr) {
       throw SetupError(participant.config().profiles_file + ": cannot create a reader for " +

@@ -37,6 +37,15 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
     health::HealthCounters counters;
     ParticipantConfig participant_config = options.participant_config(spec.vehicle_ids());
     participant_config.naming = options.naming.value_or(naming_from(common.naming));
+    participant_config.vehicles = options.serve_vehicles.value_or(common.serve_vehicles);
+    // A shard's name says which vehicles it serves.
+    if (!participant_config.vehicles.all()) {
+      std::string name =
+          "leanguard/" + options.program + "/vehicles=" + participant_config.vehicles.text();
+      // Within Fast DDS's 255 characters, as participant_name() keeps them.
+      if (name.size() > 255) name = name.substr(0, name.rfind(',', 251)) + ",...";
+      participant_config.participant_name = name;
+    }
     Participant participant(participant_config);
     EventLoop loop(options.mode == TimingMode::kRealtime ? DataDispatch::kInline
                                                          : DataDispatch::kLoopThread);
@@ -46,10 +55,11 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
         std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
     // Every node refuses a peer of another contract by name (contract.hpp).
     ContractWatch contract_watch(participant, counters, spec.name);
-    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {} naming, {}",
+    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {} naming, "
+                 "vehicles {}, {}",
                  options.domain_id, options.dds_profile, options.dds_profiles_file,
                  to_string(options.mode), to_string(kContract),
-                 to_string(participant_config.naming),
+                 to_string(participant_config.naming), participant_config.vehicles.text(),
                  options.security_dir.empty()
                      ? std::string("no DDS Security")
                      : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");

@@ -83,6 +83,15 @@ NodeCommandLine::NodeCommandLine(std::string program, std::string description,
                   "leanguard_msgs types; env LEANGUARD_NAMING; default: the config's naming key)")
       ->envname("LEANGUARD_NAMING")
       ->check(CLI::IsMember({"leanguard", "ros2"}));
+  app_.add_option("--serve-vehicles", serve_vehicles_text_,
+                  "serve only these vehicles, a slice like 1-100,200 (sharding: each process of "
+                  "a kind takes its slice; default: the config's serve_vehicles key, else all)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            std::string error;
+            return config::VehicleSlice::parse(text, error) ? std::string() : error;
+          },
+          "SLICE"));
   // The folder is checked here, its files (the program's own) when the participant is made.
   app_.add_option("--secure", options_.security_dir,
                   "DDS Security: join with the credentials in DIR/" + options_.program +
@@ -111,6 +120,10 @@ std::optional<int> NodeCommandLine::parse(int argc, char** argv) {
   }
   options_.mode = mode_text_ == "lockstep" ? TimingMode::kLockstep : TimingMode::kRealtime;
   if (!naming_text_.empty()) options_.naming = naming_from(naming_text_);
+  if (!serve_vehicles_text_.empty()) {
+    std::string error;
+    options_.serve_vehicles = config::VehicleSlice::parse(serve_vehicles_text_, error);
+  }
   // Only the file chosen here may shape the participant: stop Fast DDS from loading another
   // one behind our back (its environment variable, or a DEFAULT_FASTRTPS_PROFILES.xml in the
   // working directory).

@@ -1,7 +1,8 @@
 #pragma once
 // The flags every LeanGuard process shares (docs/system.md "Operations"), parsed with CLI11:
 //   --help  --config FILE  --domain N  --dds-profiles FILE  --dds-profile NAME
-//   --mode realtime|lockstep  --naming leanguard|ros2  --log-level LEVEL  --secure DIR
+//   --mode realtime|lockstep  --naming leanguard|ros2  --serve-vehicles SLICE  --log-level LEVEL
+//   --secure DIR
 // Nodes add their own options to app() before parse(). Bad flags print one clear message
 // naming the flag and make the process exit 2.
 
@@ -20,7 +21,8 @@ namespace leanguard::dds {
 // processes on a domain apart (docs/operations.md, "Participant names"):
 //   leanguard/<program>/vehicles=<set>
 // the set "all" for a process that serves whatever vehicles come (road_map, risk_estimator,
-// warning_arbiter, the recorder), else the ids ascending, consecutive ones as a range ("1-3,7").
+// warning_arbiter, the recorder, unless given a slice), else the ids ascending, consecutive ones
+// as a range ("1-3,7").
 // Within Fast DDS's 255 characters: a set too long to spell ends in ",...".
 std::string participant_name(const std::string& program, std::vector<std::uint32_t> vehicle_ids);
 
@@ -32,6 +34,8 @@ struct NodeOptions {
   TimingMode mode = TimingMode::kRealtime;
   // --naming (or LEANGUARD_NAMING) when given; else the node config's `naming` key decides.
   std::optional<Naming> naming;
+  // --serve-vehicles when given; else the node config's `serve_vehicles` key decides.
+  std::optional<config::VehicleSlice> serve_vehicles;
   std::string log_level = "info";
   std::string program;       // the process's name, which names its participant
   std::string security_dir;  // DDS Security credentials (make_certs.sh); empty: none
@@ -47,7 +51,8 @@ struct NodeOptions {
             naming.value_or(Naming::kLeanGuard),
             participant_name(program, vehicle_ids),
             security_dir,
-            program};
+            program,
+            serve_vehicles.value_or(config::VehicleSlice{})};
   }
 };
 
@@ -74,6 +79,7 @@ class NodeCommandLine {
   NodeOptions options_;
   std::string mode_text_ = "realtime";
   std::string naming_text_;
+  std::string serve_vehicles_text_;
 };
 
 // spdlog's level from --log-level; Fast DDS's own log goes to warnings at debug and below.

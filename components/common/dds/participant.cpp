@@ -84,6 +84,13 @@ Participant::Participant(const ParticipantConfig& config,
     }
     throw SetupError(text);
   }
+  // Every participant knows the vehicle filter, so that a writer can apply it for its readers.
+  if (participant_->register_content_filter_factory(kVehicleSliceFilterClass,
+                                                    &vehicle_slice_filter_factory()) !=
+      ReturnCode::RETCODE_OK) {
+    throw SetupError("Fast DDS refused the vehicle filter class " +
+                     std::string(kVehicleSliceFilterClass));
+  }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -114,6 +121,18 @@ eprosima::fastdds::dds::Topic& Participant::topic_for(const std::string& topic_n
   if (topic == nullptr) throw SetupError("cannot create topic " + topic_name);
   topics_.emplace(topic_name, topic);
   return *topic;
+}
+
+eprosima::fastdds::dds::TopicDescription& Participant::filtered_topic(
+    eprosima::fastdds::dds::Topic& related) {
+  const std::string name = related.get_name() + "/vehicles=" + config_.vehicles.text();
+  if (auto found = filtered_topics_.find(name); found != filtered_topics_.end())
+    return *found->second;
+  auto* filtered = participant_->create_contentfilteredtopic(
+      name, &related, config_.vehicles.text(), {}, kVehicleSliceFilterClass);
+  if (filtered == nullptr) throw SetupError("cannot create the filtered topic " + name);
+  filtered_topics_.emplace(name, filtered);
+  return *filtered;
 }
 
 }  // namespace leanguard::dds

@@ -7,14 +7,17 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <map>
 #include <string>
 
+#include "components/common/config/vehicle_slice.hpp"
 #include "components/common/dds/setup_error.hpp"
 #include "components/common/dds/topics.hpp"
+#include "components/common/dds/vehicle_filter.hpp"
 
 namespace leanguard::dds {
 
@@ -32,6 +35,9 @@ struct ParticipantConfig {
   // name). Empty folder: a plain participant.
   std::string security_dir;
   std::string identity;
+  // The vehicles this process serves: its readers of per-vehicle topics are filtered to them
+  // (reader_topic, vehicle_filter.hpp). Every vehicle by default.
+  config::VehicleSlice vehicles = {};
 };
 
 // Loads the profiles file into Fast DDS, after checking that it exists and is well-formed XML
@@ -63,15 +69,28 @@ class Participant {
                          new typename Traits::PubSubType(type_name<T>(config_.naming))));
   }
 
+  // What a reader of T subscribes to: the topic, or, for a per-vehicle type in a process that
+  // serves a slice of the vehicles, a ContentFilteredTopic of it with that slice.
+  template <class T>
+  eprosima::fastdds::dds::TopicDescription& reader_topic() {
+    eprosima::fastdds::dds::Topic& related = topic<T>();
+    if constexpr (PerVehicle<T>) {
+      if (!config_.vehicles.all()) return filtered_topic(related);
+    }
+    return related;
+  }
+
  private:
   eprosima::fastdds::dds::Topic& topic_for(const std::string& topic_name,
                                            const eprosima::fastdds::dds::TypeSupport& type);
+  eprosima::fastdds::dds::TopicDescription& filtered_topic(eprosima::fastdds::dds::Topic& related);
 
   ParticipantConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::TopicDescription*> filtered_topics_;
 };
 
 }  // namespace leanguard::dds

@@ -234,6 +234,57 @@ TEST(WarningArbiterCore, StaleInputTurnsUnavailableAfterTheRiskDeadlineAndRecove
   EXPECT_EQ(out.publications.front().message.unavailable_reason(), msg::REASON_NONE);
 }
 
+TEST(WarningArbiterCore, AVehicleWhoseStatesComeButNoAssessmentIsToldUnavailable) {
+  CoreConfig c = config(false);  // risk deadline 0.1 s
+  c.report_unserved = true;
+  WarningArbiterCore core(c);
+  std::vector<Publication> out, periodic;
+  const std::int64_t t0_ns = 1'000 * kMs;
+  msg::SampleHeader state;
+  state.source_seq(1);
+  state.source_incarnation(0x51);
+  state.publish_stamp().sim_time_s(0.005);
+  // Vehicle 3: states, never an assessment (no shard serves it). Vehicle 1: states and an
+  // assessment within the deadline (served).
+  for (int k = 0; k < 30; ++k) {
+    state.source_seq(static_cast<std::uint64_t>(k + 1));
+    core.on_state(3, state, t0_ns + k * 5 * kMs, out);
+    EXPECT_TRUE(out.empty());
+    core.on_state(1, state, t0_ns + k * 5 * kMs, out);
+  }
+  AssessmentOutcome decided;
+  core.on_assessment(wire(calm(1)), t0_ns + 50 * kMs, decided);
+  core.on_tick(t0_ns + 99 * kMs, periodic);  // within the deadline of vehicle 3's first state
+  for (const Publication& p : periodic) EXPECT_NE(p.message.vehicle_id(), 3u);
+  core.on_tick(t0_ns + 101 * kMs, periodic);
+  std::vector<const Publication*> for_3;
+  for (const Publication& p : periodic) {
+    if (p.message.vehicle_id() == 3) for_3.push_back(&p);
+    EXPECT_NE(p.message.vehicle_id(), 1u);  // vehicle 1 is assessed: nothing changes for it
+  }
+  ASSERT_EQ(for_3.size(), 1u);
+  EXPECT_EQ(for_3[0]->kind, PublicationKind::kChange);
+  EXPECT_EQ(for_3[0]->message.level(), msg::WARNING_UNAVAILABLE);
+  EXPECT_EQ(for_3[0]->message.unavailable_reason(), msg::REASON_RISK_MISSING);
+  EXPECT_EQ(for_3[0]->message.header().source_incarnation(), 0x51u);  // names its first state
+  core.on_tick(t0_ns + 140 * kMs, periodic);  // told once; then heartbeats as any vehicle
+  for (const Publication& p : periodic) EXPECT_NE(p.message.vehicle_id(), 3u);
+  core.on_tick(t0_ns + 210 * kMs, periodic);
+  bool heartbeat = false;
+  for (const Publication& p : periodic) {
+    if (p.message.vehicle_id() == 3) {
+      heartbeat = p.kind == PublicationKind::kHeartbeat &&
+                  p.message.level() == msg::WARNING_UNAVAILABLE;
+    }
+  }
+  EXPECT_TRUE(heartbeat);
+  // Without report_unserved, states are ignored: nothing is ever said of vehicle 3.
+  WarningArbiterCore quiet(config(false));
+  quiet.on_state(3, state, t0_ns, out);
+  quiet.on_tick(t0_ns + 500 * kMs, periodic);
+  EXPECT_TRUE(periodic.empty());
+}
+
 TEST(WarningArbiterCore, ItsHealthSummaryCountsTheVehiclesItToldUnavailable) {
   WarningArbiterCore core(config(false));  // risk deadline 0.1 s
   AssessmentOutcome out;
