@@ -29,6 +29,7 @@ write_configs() {
   { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: 0.5\nhelth_period_s: 1\n'; } > "$work/unknown_key.yaml"
   { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: -1\n'; } > "$work/out_of_range.yaml"
   { [ -n "$prefix" ] && echo "$prefix"; printf 'health_period_s: [1, 2\n'; } > "$work/syntax.yaml"
+  { [ -n "$prefix" ] && echo "$prefix"; printf 'serve_vehicles: "5-3"\n'; } > "$work/bad_slice.yaml"
 }
 
 # expect_rejection NODE EXPECTED_TEXT ARGS...: exit 2, EXPECTED_TEXT on stderr, quickly.
@@ -58,6 +59,8 @@ for node in plant road_map risk_estimator warning_arbiter; do
   expect_rejection "$node" "unknown_key.yaml:$((prefix_lines + 2)):1: helth_period_s: unknown key" --config "$work/unknown_key.yaml"
   expect_rejection "$node" "out_of_range.yaml:$((prefix_lines + 1)):18: health_period_s:" --config "$work/out_of_range.yaml"
   expect_rejection "$node" "syntax.yaml:" --config "$work/syntax.yaml"
+  expect_rejection "$node" "bad_slice.yaml:$((prefix_lines + 1)):17: serve_vehicles: range '5-3' ends below its start" --config "$work/bad_slice.yaml"
+  expect_rejection "$node" "--serve-vehicles" --serve-vehicles 1-10,5
   expect_rejection "$node" "$work/missing.xml: DDS profiles file: cannot open file (no such file)" --dds-profiles "$work/missing.xml"
   expect_rejection "$node" "$work: DDS profiles file: not a regular file (a directory)" --dds-profiles "$work"
   expect_rejection "$node" "/dev/zero: DDS profiles file: not a regular file (a character device)" --dds-profiles /dev/zero

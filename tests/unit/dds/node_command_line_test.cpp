@@ -48,12 +48,25 @@ TEST(NodeCommandLine, BadInputExitsTwo) {
   const std::vector<std::vector<std::string>> bad = {
       {"--bogus"},        {"--domain", "233"},     {"--domain", "x"},
       {"--mode", "fast"}, {"--log-level", "loud"}, {"--config", "/nonexistent.yaml"},
-      {"stray"}};
+      {"stray"},          {"--serve-vehicles", "3-1"}, {"--serve-vehicles", "x"}};
   int i = 0;
   for (const auto& args : bad) {
     NodeCommandLine line("node_bad" + std::to_string(i++), "test");
     EXPECT_EQ(parse(line, args), std::optional<int>(2)) << args[0];
   }
+}
+
+TEST(NodeCommandLine, ServeVehiclesGivesTheParticipantItsSlice) {
+  NodeCommandLine line("node_slice", "test");
+  ASSERT_FALSE(parse(line, {"--serve-vehicles", "1-100,200"}).has_value());
+  ASSERT_TRUE(line.options().serve_vehicles.has_value());
+  const auto config = line.options().participant_config();
+  EXPECT_TRUE(config.vehicles.contains(200));
+  EXPECT_FALSE(config.vehicles.contains(150));
+  NodeCommandLine unset("node_slice_unset", "test");
+  ASSERT_FALSE(parse(unset, {}).has_value());
+  EXPECT_FALSE(unset.options().serve_vehicles.has_value());  // the config's key decides
+  EXPECT_TRUE(unset.options().participant_config().vehicles.all());
 }
 
 TEST(NodeCommandLine, HelpExitsZero) {
