@@ -9,9 +9,9 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <tuple>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "components/common/config/config_error.hpp"
 #include "components/common/config/config_file.hpp"
@@ -714,7 +714,8 @@ class Network {
       : reader_(reader), quiet_(quiet), root_(root) {
     for_each_child(root, "road", [&](const XMLElement* r) {
       const std::string id = reader.required_text(r, "id", "road");
-      if (!roads_.emplace(id, r).second) reader.fail(r, "road@id", "duplicate road id '" + id + "'");
+      if (!roads_.emplace(id, r).second)
+        reader.fail(r, "road@id", "duplicate road id '" + id + "'");
       order_.push_back(id);
     });
     for_each_child(root, "junction", [&](const XMLElement* j) {
@@ -785,9 +786,8 @@ class Network {
           const auto linked = [&](const char* which) -> std::optional<int> {
             const XMLElement* e = link ? link->FirstChildElement(which) : nullptr;
             if (!e) return std::nullopt;
-            return static_cast<int>(
-                quiet_.bounded(e, "id", sp + "/lane[" + std::to_string(lane_id) + "]/link/" + which,
-                               -100, 100));
+            return static_cast<int>(quiet_.bounded(
+                e, "id", sp + "/lane[" + std::to_string(lane_id) + "]/link/" + which, -100, 100));
           };
           links.predecessor = linked("predecessor");
           links.successor = linked("successor");
@@ -829,9 +829,9 @@ class Network {
     const std::size_t first = v.against_s ? n - 1 : 0;
     if (!list[first].lanes.count(v.lane)) {
       reader_.fail(list[first].element, sp,
-                   "no lane with id " + std::to_string(v.lane) + " in the laneSection at s=" +
-                       number(list[first].s_m + plan(v.road).s0) + ", where the route enters " +
-                       describe(v));
+                   "no lane with id " + std::to_string(v.lane) +
+                       " in the laneSection at s=" + number(list[first].s_m + plan(v.road).s0) +
+                       ", where the route enters " + describe(v));
     }
     ids[first] = v.lane;
     for (std::size_t k = 1; k < n; ++k) {
@@ -865,9 +865,12 @@ class Network {
     const std::optional<LinkTarget> link = link_of(road, which);
     if (link && link->type == "road") {
       const std::string key = rpath + "/link/" + which;
-      if (!has(link->id)) reader_.fail(link->element, key, "links to road '" + link->id + "', which the file does not have");
+      if (!has(link->id))
+        reader_.fail(link->element, key,
+                     "links to road '" + link->id + "', which the file does not have");
       if (link->contact != "" && link->contact != "start" && link->contact != "end")
-        reader_.fail(link->element, key + "@contactPoint", "expected 'start' or 'end', found '" + link->contact + "'");
+        reader_.fail(link->element, key + "@contactPoint",
+                     "expected 'start' or 'end', found '" + link->contact + "'");
       // Without a contact point, the usual chain: a successor entered at its start.
       const bool at_end = link->contact.empty() ? v.against_s : link->contact == "end";
       const int lane = linked_lane.value_or(at_end == v.against_s ? exit_lane : -exit_lane);
@@ -1000,8 +1003,8 @@ Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& 
       for (const int lane : lanes) {
         const Visit visit{id, against_s, lane};
         try {
-          Road road = read_road(quiet, network.element(id), id, selection,
-                                network.lanes_through(visit));
+          Road road =
+              read_road(quiet, network.element(id), id, selection, network.lanes_through(visit));
           if (against_s) road = reversed_road(road, id);
           MapMatcher matcher(std::make_shared<const Road>(std::move(road)));
           const MatchResult m = matcher.update(pose);
@@ -1075,22 +1078,20 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
     } else if (route.every_road_listed) {
       const XMLElement* road = network.element(visit.road);
       const XMLElement* link = road->FirstChildElement("link");
-      throw ConfigError(file, (link ? link : road)->GetLineNum(), 0,
-                        "road[" + visit.road + "]/link",
-                        "road " + visit.road + " is not linked to road " + route.through[listed] +
-                            (next.empty() ? std::string(" (driven ") +
-                                                (visit.against_s ? "against" : "with") +
-                                                " its s, it leads nowhere from lane " +
-                                                std::to_string(exit_lane) + ")"
-                                          : " (from lane " + std::to_string(exit_lane) +
-                                                " it leads to: " + list_of(next) + ")"));
+      throw ConfigError(
+          file, (link ? link : road)->GetLineNum(), 0, "road[" + visit.road + "]/link",
+          "road " + visit.road + " is not linked to road " + route.through[listed] +
+              (next.empty()
+                   ? std::string(" (driven ") + (visit.against_s ? "against" : "with") +
+                         " its s, it leads nowhere from lane " + std::to_string(exit_lane) + ")"
+                   : " (from lane " + std::to_string(exit_lane) + " it leads to: " + list_of(next) +
+                         ")"));
     } else if (next.size() == 1) {
       chosen = next.begin();
     } else if (next.empty()) {
       break;  // a dead end
     } else if (listed < route.through.size()) {
-      fail_route(route.through_at, file, network.element(visit.road)->GetLineNum(),
-                 "route.through",
+      fail_route(route.through_at, file, network.element(visit.road)->GetLineNum(), "route.through",
                  "road " + route.through[listed] + " is not where " + describe(visit) + " of " +
                      file + " leads (from lane " + std::to_string(exit_lane) +
                      " it leads to: " + list_of(next) + ")");

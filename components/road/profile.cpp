@@ -138,8 +138,8 @@ CubicProfile CubicProfile::reflected(double length_m, double sign) const {
     const double value = r.a + x * (r.b + x * (r.c + x * r.d));
     const double first = r.b + x * (2.0 * r.c + 3.0 * r.d * x);
     const double half_second = r.c + 3.0 * r.d * x;
-    out.push_back({length_m - breaks[j + 1], sign * value, -sign * first, sign * half_second,
-                   -sign * r.d});
+    out.push_back(
+        {length_m - breaks[j + 1], sign * value, -sign * first, sign * half_second, -sign * r.d});
   }
   return CubicProfile(std::move(out));
 }

@@ -220,9 +220,9 @@ Road chain_roads(const std::vector<Road>& roads, std::string name, double max_ga
       const double gap = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
       const double kink = std::abs(wrap_angle(end.heading_rad - start.heading_rad));
       if (gap > max_gap_m || kink > max_kink_rad) {
-        throw std::invalid_argument("road '" + road.name() + "''s lane does not start where road '" +
-                                    roads[k - 1].name() + "''s ends (gap " + std::to_string(gap) +
-                                    " m, kink " + std::to_string(kink) + " rad)");
+        throw std::invalid_argument(
+            "road '" + road.name() + "''s lane does not start where road '" + roads[k - 1].name() +
+            "''s ends (gap " + std::to_string(gap) + " m, kink " + std::to_string(kink) + " rad)");
       }
       const RoadProfiles& p = road.profiles();
       profiles.bank_rad = profiles.bank_rad.joined(p.bank_rad, s_join);

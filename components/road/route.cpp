@@ -13,7 +13,8 @@ Route read_route(config::YamlMap& map) {
   if (start.has("x_m") || start.has("y_m") || start.has("heading_deg")) {
     for (const char* key : {"road", "lane", "direction"}) {
       if (start.has(key))
-        start.fail_at(key, "a start is a road and lane, or a pose (x_m, y_m, heading_deg), not both");
+        start.fail_at(key,
+                      "a start is a road and lane, or a pose (x_m, y_m, heading_deg), not both");
     }
     const double xy = kRoadLimits.max_abs_coordinate_m;
     Pose2 pose;

@@ -5,8 +5,8 @@
 // lane sections, roads and junctions.
 //
 // In a route file or a `route:` section (docs/road.md, "Routes"):
-//   start: {road: "1", lane: -1, direction: by_traffic}   # direction: by_traffic | with_s | against_s
-//   # or start: {x_m: 12.0, y_m: -3.5, heading_deg: 90}   # the lane that pose is on
+//   start: {road: "1", lane: -1, direction: by_traffic}   # direction: by_traffic | with_s |
+//   against_s # or start: {x_m: 12.0, y_m: -3.5, heading_deg: 90}   # the lane that pose is on
 //   through: ["5"]             # roads to take where the route branches, in order
 //   at_junctions: end          # past the listed roads: end | straightest
 //   to_road: "3"               # instead of through: the shortest path to this road, ending with it
@@ -38,7 +38,7 @@ struct Route {
   RouteDirection direction = RouteDirection::kByTraffic;
   std::vector<std::string> through;
   JunctionChoice at_junctions = JunctionChoice::kEnd;
-  std::string to_road;  // kShortestPath only
+  std::string to_road;        // kShortestPath only
   double max_length_m = 0.0;  // 0: the road length bound (road_limits.hpp)
   // A chain of roads (road_ids): every road is listed, each must be the next one, and the
   // route ends with the last.

@@ -15,8 +15,7 @@ bool is_opendrive(const std::string& path) {
 
 }  // namespace
 
-RoadMapNodeConfig default_road_map_config(const std::string& road_override,
-                                          std::size_t max_samples,
+RoadMapNodeConfig default_road_map_config(const std::string& road_override, std::size_t max_samples,
                                           const std::string& route_override) {
   RoadMapNodeConfig config;
   config.road_file = road_override;
@@ -26,8 +25,7 @@ RoadMapNodeConfig default_road_map_config(const std::string& road_override,
 }
 
 RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& road_override,
-                                       std::size_t max_samples,
-                                       const std::string& route_override) {
+                                       std::size_t max_samples, const std::string& route_override) {
   RoadMapNodeConfig config = default_road_map_config(road_override, max_samples, route_override);
 
   const std::string road_file = map.optional_string("road_file", "");
@@ -79,7 +77,8 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
     // A route names its own start road and lane.
     if (!config.selection.road_ids.empty())
       map.fail_at("road_ids", "give either a route or road_ids, not both");
-    if (lane_given) map.fail_at("lane_id", "give either a route or lane_id (the route's start lane)");
+    if (lane_given)
+      map.fail_at("lane_id", "give either a route or lane_id (the route's start lane)");
   }
 
   config.horizon.ds_m =
@@ -109,9 +108,9 @@ std::shared_ptr<const road::Road> load_configured_road(const RoadMapNodeConfig& 
   road::OpenDriveSelection selection = config.selection;
   if (!config.route_file.empty()) {
     if (std::filesystem::path(config.road_file).extension() != ".xodr") {
-      throw config::ConfigError(config.route_file, 0, 0, "route",
-                                "a route applies to OpenDRIVE (.xodr) roads only, not " +
-                                    config.road_file);
+      throw config::ConfigError(
+          config.route_file, 0, 0, "route",
+          "a route applies to OpenDRIVE (.xodr) roads only, not " + config.road_file);
     }
     selection.route = road::load_route_file(config.route_file);
   }

@@ -44,8 +44,7 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
                                        const std::string& route_override = "");
 
 // Defaults (no config file): only the flags' road and route, default horizon.
-RoadMapNodeConfig default_road_map_config(const std::string& road_override,
-                                          std::size_t max_samples,
+RoadMapNodeConfig default_road_map_config(const std::string& road_override, std::size_t max_samples,
                                           const std::string& route_override = "");
 
 // Loads the configured road. Throws config::ConfigError (file, line, element) for a bad or

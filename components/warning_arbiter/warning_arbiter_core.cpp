@@ -105,8 +105,8 @@ void WarningArbiterCore::report_unserved(std::int64_t now_ns, std::vector<Public
   });
   for (const std::uint32_t id : due) {
     VehicleOut* o = out_.find(id);
-    const auto warning = arbiter_.report_unassessed(
-        id, seconds_of(now_ns), o->source.publish_stamp().sim_time_s());
+    const auto warning =
+        arbiter_.report_unassessed(id, seconds_of(now_ns), o->source.publish_stamp().sim_time_s());
     o->first_state_ns = 0;
     if (warning) publish(PublicationKind::kChange, *warning, now_ns, out);
   }

@@ -37,7 +37,8 @@ std::optional<VehicleSlice> VehicleSlice::parse(std::string_view text, std::stri
       return std::nullopt;
     }
     if (!slice.ranges_.empty() && *lo <= slice.ranges_.back().second) {
-      error = "'" + std::string(part) + "' does not come after the ids before it (ascending, "
+      error = "'" + std::string(part) +
+              "' does not come after the ids before it (ascending, "
               "not overlapping)";
       return std::nullopt;
     }
@@ -53,9 +54,11 @@ std::optional<VehicleSlice> VehicleSlice::parse(std::string_view text, std::stri
 
 bool VehicleSlice::contains(std::uint32_t vehicle_id) const {
   if (ranges_.empty()) return true;
-  const auto it = std::upper_bound(
-      ranges_.begin(), ranges_.end(), vehicle_id,
-      [](std::uint32_t id, const std::pair<std::uint32_t, std::uint32_t>& r) { return id < r.first; });
+  const auto it =
+      std::upper_bound(ranges_.begin(), ranges_.end(), vehicle_id,
+                       [](std::uint32_t id, const std::pair<std::uint32_t, std::uint32_t>& r) {
+                         return id < r.first;
+                       });
   return it != ranges_.begin() && vehicle_id <= std::prev(it)->second;
 }
 

@@ -55,14 +55,15 @@ int run_node(int argc, char** argv, const NodeSpec& spec,
         std::chrono::nanoseconds(static_cast<long long>(common.health_period_s * 1e9)));
     // Every node refuses a peer of another contract by name (contract.hpp).
     ContractWatch contract_watch(participant, counters, spec.name);
-    spdlog::info("joined domain {} with profile '{}' ({}), mode {}, contract {}, {} naming, "
-                 "vehicles {}, {}",
-                 options.domain_id, options.dds_profile, options.dds_profiles_file,
-                 to_string(options.mode), to_string(kContract),
-                 to_string(participant_config.naming), participant_config.vehicles.text(),
-                 options.security_dir.empty()
-                     ? std::string("no DDS Security")
-                     : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");
+    spdlog::info(
+        "joined domain {} with profile '{}' ({}), mode {}, contract {}, {} naming, "
+        "vehicles {}, {}",
+        options.domain_id, options.dds_profile, options.dds_profiles_file, to_string(options.mode),
+        to_string(kContract), to_string(participant_config.naming),
+        participant_config.vehicles.text(),
+        options.security_dir.empty()
+            ? std::string("no DDS Security")
+            : "DDS Security as '" + options.program + "' (" + options.security_dir + ")");
     NodeContext context{options, participant, counters, loop};
     exit_code = body(context);
     counters.set_state(health::ProcessState::kStopping);

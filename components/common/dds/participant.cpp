@@ -85,9 +85,8 @@ Participant::Participant(const ParticipantConfig& config,
     throw SetupError(text);
   }
   // Every participant knows the vehicle filter, so that a writer can apply it for its readers.
-  if (participant_->register_content_filter_factory(kVehicleSliceFilterClass,
-                                                    &vehicle_slice_filter_factory()) !=
-      ReturnCode::RETCODE_OK) {
+  if (participant_->register_content_filter_factory(
+          kVehicleSliceFilterClass, &vehicle_slice_filter_factory()) != ReturnCode::RETCODE_OK) {
     throw SetupError("Fast DDS refused the vehicle filter class " +
                      std::string(kVehicleSliceFilterClass));
   }

@@ -27,15 +27,18 @@ class VehicleSliceFilter final : public IContentFilter {
 
 class VehicleSliceFilterFactory final : public IContentFilterFactory {
  public:
-  ReturnCode create_content_filter(const char*, const char*, const eprosima::fastdds::dds::TopicDataType*,
+  ReturnCode create_content_filter(const char*, const char*,
+                                   const eprosima::fastdds::dds::TopicDataType*,
                                    const char* filter_expression, const ParameterSeq&,
                                    IContentFilter*& filter_instance) override {
     // A parameter update (no expression) changes nothing: the slice has no parameters.
     if (filter_expression == nullptr) {
-      return filter_instance != nullptr ? ReturnCode::RETCODE_OK : ReturnCode::RETCODE_BAD_PARAMETER;
+      return filter_instance != nullptr ? ReturnCode::RETCODE_OK
+                                        : ReturnCode::RETCODE_BAD_PARAMETER;
     }
     std::string error;
-    std::optional<config::VehicleSlice> slice = config::VehicleSlice::parse(filter_expression, error);
+    std::optional<config::VehicleSlice> slice =
+        config::VehicleSlice::parse(filter_expression, error);
     if (!slice) return ReturnCode::RETCODE_BAD_PARAMETER;
     delete static_cast<VehicleSliceFilter*>(filter_instance);
     filter_instance = new VehicleSliceFilter(std::move(*slice));

@@ -21,10 +21,13 @@ eprosima::fastdds::dds::IContentFilterFactory& vehicle_slice_filter_factory();
 
 // The vehicle_id of a serialized per-vehicle sample; nothing for a payload too short to hold it
 // or in an encapsulation other than plain CDR.
-std::optional<std::uint32_t> serialized_vehicle_id(const eprosima::fastrtps::rtps::SerializedPayload_t& payload);
+std::optional<std::uint32_t> serialized_vehicle_id(
+    const eprosima::fastrtps::rtps::SerializedPayload_t& payload);
 
 // The types the filter applies to: those with a vehicle_id.
 template <class T>
-concept PerVehicle = requires(const T& sample) { sample.vehicle_id(); };
+concept PerVehicle = requires(const T& sample) {
+  sample.vehicle_id();
+};
 
 }  // namespace leanguard::dds

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
     }
     selection.route.start_lane = selection.lane_id;
     selection.route.at_junctions = !selection.route.to_road.empty() ? JunctionChoice::kShortestPath
-                                   : at_junctions == "straightest" ? JunctionChoice::kStraightest
-                                                                   : JunctionChoice::kEnd;
+                                   : at_junctions == "straightest"  ? JunctionChoice::kStraightest
+                                                                    : JunctionChoice::kEnd;
   }
 
   try {

@@ -46,8 +46,8 @@ TEST(NodeCommandLine, DomainComesFromTheEnvironment) {
 
 TEST(NodeCommandLine, BadInputExitsTwo) {
   const std::vector<std::vector<std::string>> bad = {
-      {"--bogus"},        {"--domain", "233"},     {"--domain", "x"},
-      {"--mode", "fast"}, {"--log-level", "loud"}, {"--config", "/nonexistent.yaml"},
+      {"--bogus"},        {"--domain", "233"},         {"--domain", "x"},
+      {"--mode", "fast"}, {"--log-level", "loud"},     {"--config", "/nonexistent.yaml"},
       {"stray"},          {"--serve-vehicles", "3-1"}, {"--serve-vehicles", "x"}};
   int i = 0;
   for (const auto& args : bad) {

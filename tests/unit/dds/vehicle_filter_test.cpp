@@ -46,10 +46,17 @@ TEST(VehicleSlice, RangesAndIds) {
 }
 
 TEST(VehicleSlice, WhatIsNotASliceSaysWhy) {
-  for (const auto& [text, why] : std::vector<std::pair<std::string, std::string>>{
-           {"1-", "neither"}, {"-5", "neither"}, {"a", "neither"}, {"1,,2", "neither"},
-           {"1,", "neither"}, {"5-3", "below its start"}, {"1-10,5", "does not come after"},
-           {"3,2", "does not come after"}, {"4294967296", "neither"}, {" 1", "neither"}}) {
+  for (const auto& [text, why] :
+       std::vector<std::pair<std::string, std::string>>{{"1-", "neither"},
+                                                        {"-5", "neither"},
+                                                        {"a", "neither"},
+                                                        {"1,,2", "neither"},
+                                                        {"1,", "neither"},
+                                                        {"5-3", "below its start"},
+                                                        {"1-10,5", "does not come after"},
+                                                        {"3,2", "does not come after"},
+                                                        {"4294967296", "neither"},
+                                                        {" 1", "neither"}}) {
     std::string error;
     EXPECT_FALSE(VehicleSlice::parse(text, error).has_value()) << text;
     EXPECT_NE(error.find(why), std::string::npos) << text << ": " << error;

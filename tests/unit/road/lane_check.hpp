@@ -28,7 +28,8 @@ struct Checked {
 // derivatives jump and a difference quotient straddles two pieces).
 // With check_rate, also the curvature's rate per metre of lane against differences of the
 // curvature (exact only where k'' = 0 and s is arc length: lines, arcs, spirals).
-inline Checked check_lane_against_positions(const Road& road, double step, bool check_rate = false) {
+inline Checked check_lane_against_positions(const Road& road, double step,
+                                            bool check_rate = false) {
   std::vector<double> breaks{0.0, road.length_m()};
   for (std::size_t k = 0; k < road.segments().size(); ++k)
     breaks.push_back(road.segment_start_s(k));

@@ -31,11 +31,14 @@ Road xodr(const std::string& name, int lane = -1) {
 }
 
 TEST(Reversal, ReversedRoadIsTheSameLineTracedBackwards) {
-  for (const auto& [file, lane] :
-       {std::pair{"leanguard_spirals.xodr", -1}, {"leanguard_poly3.xodr", -1},
-        {"leanguard_parampoly3.xodr", -1}, {"leanguard_superelevation.xodr", -1},
-        {"leanguard_elevation_speed.xodr", -1}, {"leanguard_lanes.xodr", -2},
-        {"leanguard_friction.xodr", -1}, {"leanguard_chain.xodr", -1}}) {
+  for (const auto& [file, lane] : {std::pair{"leanguard_spirals.xodr", -1},
+                                   {"leanguard_poly3.xodr", -1},
+                                   {"leanguard_parampoly3.xodr", -1},
+                                   {"leanguard_superelevation.xodr", -1},
+                                   {"leanguard_elevation_speed.xodr", -1},
+                                   {"leanguard_lanes.xodr", -2},
+                                   {"leanguard_friction.xodr", -1},
+                                   {"leanguard_chain.xodr", -1}}) {
     SCOPED_TRACE(file);
     const Road road = xodr(file, lane);
     const Road back = reversed_road(road, road.name() + "(against s)");

@@ -98,7 +98,8 @@ std::vector<Piece> pieces_of(const Road& route, const tinyxml2::XMLDocument& doc
     }
     EXPECT_NE(piece.road, nullptr) << "no road " << id;
     if (!piece.road) return out;
-    for (const XMLElement* g : geometries(piece.road)) piece.length_m += g->DoubleAttribute("length");
+    for (const XMLElement* g : geometries(piece.road))
+      piece.length_m += g->DoubleAttribute("length");
     piece.start_s = s;
     s += piece.length_m;
     out.push_back(piece);
@@ -153,15 +154,15 @@ int expect_route_follows_records(const Road& route, const std::string& file) {
       } else if (g->FirstChildElement("line")) {
         EXPECT_NEAR(mid.curvature_1pm, 0.0, 1e-12);
       } else if (const XMLElement* spiral = g->FirstChildElement("spiral")) {
-        const double k = 0.5 * (spiral->DoubleAttribute("curvStart") +
-                                 spiral->DoubleAttribute("curvEnd"));
+        const double k =
+            0.5 * (spiral->DoubleAttribute("curvStart") + spiral->DoubleAttribute("curvEnd"));
         EXPECT_NEAR(mid.curvature_1pm, sign * k, 1e-9);
       }
       const RoadSurface surface = route.surface(route_s(piece, s + 0.5 * length));
       const FileCubic bank = file_cubic(piece.road->FirstChildElement("lateralProfile"),
                                         "superelevation", s + 0.5 * length);
-      const FileCubic z = file_cubic(piece.road->FirstChildElement("elevationProfile"),
-                                     "elevation", s + 0.5 * length);
+      const FileCubic z = file_cubic(piece.road->FirstChildElement("elevationProfile"), "elevation",
+                                     s + 0.5 * length);
       EXPECT_NEAR(surface.bank_rad, sign * bank.value, 1e-12) << route.name();
       EXPECT_NEAR(surface.elevation_m, z.value, 1e-9) << route.name();
       EXPECT_NEAR(surface.grade_rad, std::atan(sign * z.slope), 1e-12) << route.name();
@@ -226,7 +227,8 @@ TEST(Routes, TheShippedRoutesCrossJunctionsAndDriveRoadsAgainstTheirS) {
 TEST(Routes, BankAndGradeFollowTheDrivingDirection) {
   // Road 2 of this map is a left bend filed with a favourable -0.1 rad and a 5 % climb; driven
   // against its s it is a right bend, banked into the turn, going down.
-  const std::string file = source_path("tests/data/opendrive_routes/leanguard_banked_reversed.xodr");
+  const std::string file =
+      source_path("tests/data/opendrive_routes/leanguard_banked_reversed.xodr");
   Route route;
   route.start_road = "1";
   const Road road = load_route(file, route);

@@ -71,12 +71,14 @@ TEST(RoadMapConfig, OpenDriveSelection) {
 }
 
 TEST(RoadMapConfig, RouteFileRelativeToTheConfig) {
-  const auto config = read("road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n");
+  const auto config =
+      read("road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n");
   EXPECT_EQ(config.route_file, kSource + "/config/routes/fabriksgatan_turn.yaml");
   const auto road = load_configured_road(config);
   EXPECT_EQ(road->name(), "2+16+3(against s)");
   // --route replaces it (relative to the working directory, as --road).
-  config::YamlMap map = config::YamlMap::load_string("road_file: ../maps/fabriksgatan.xodr\n", kConfigName);
+  config::YamlMap map =
+      config::YamlMap::load_string("road_file: ../maps/fabriksgatan.xodr\n", kConfigName);
   const auto flagged = read_road_map_config(map, "", 1024, "elsewhere.yaml");
   EXPECT_EQ(flagged.route_file, "elsewhere.yaml");
   // Inline, the same route.
@@ -119,9 +121,11 @@ TEST(RoadMapConfig, MistakesAreLocatedAtTheirKey) {
        "route.start.lane"},
       {"road_file: ../roads/tight_circle_r40.yaml\nroute: {start: {road: \"2\"}}\n", 2, "route"},
       {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
-       "road_ids: [\"2\"]\n", 3, "road_ids"},
+       "road_ids: [\"2\"]\n",
+       3, "road_ids"},
       {"road_file: ../maps/fabriksgatan.xodr\nroute: ../routes/fabriksgatan_turn.yaml\n"
-       "lane_id: -1\n", 3, "lane_id"},
+       "lane_id: -1\n",
+       3, "lane_id"},
   };
   for (const Case& c : cases) {
     const config::ConfigError e = error_of(c.text);

@@ -273,8 +273,8 @@ TEST(WarningArbiterCore, AVehicleWhoseStatesComeButNoAssessmentIsToldUnavailable
   bool heartbeat = false;
   for (const Publication& p : periodic) {
     if (p.message.vehicle_id() == 3) {
-      heartbeat = p.kind == PublicationKind::kHeartbeat &&
-                  p.message.level() == msg::WARNING_UNAVAILABLE;
+      heartbeat =
+          p.kind == PublicationKind::kHeartbeat && p.message.level() == msg::WARNING_UNAVAILABLE;
     }
   }
   EXPECT_TRUE(heartbeat);
