@@ -53,6 +53,7 @@ export LG_LOG_DIR="$out/bench_logs"
 source "$repo/launch_scripts/lib/processes.sh"
 source "$repo/bench/lib/measure.sh"
 trap lg_stop_all EXIT
+trap 'exit 143' TERM INT  # so that the EXIT trap stops what was started
 
 # The steady circle (config/scenarios/steady_circle_r60.yaml) at --rate for --seconds, paths
 # made absolute; every vehicle rides it.

@@ -165,6 +165,8 @@ class WarningArbiterCore {
   tracking::VehicleTable<VehicleOut> out_;
   std::vector<Publication> evicted_;  // reused
   double newest_sim_s_ = 0.0;         // lockstep: the simulation clock, from the assessments
+  double supervised_sim_s_ = 0.0;     // lockstep: the simulation time last supervised at
+  bool supervised_once_ = false;
 };
 
 }  // namespace leanguard::warning_arbiter

@@ -10,10 +10,18 @@ bool LockstepGate::settle(std::uint32_t vehicle_id, std::uint64_t seq) {
 }
 
 std::string LockstepGate::describe_pending() const {
+  // A fleet's whole list would be a line of thousands of entries: the first few, then a count.
+  constexpr std::size_t kNamed = 8;
   std::string out;
+  std::size_t named = 0;
   for (const auto& [vehicle, seq] : pending_) {
+    if (named == kNamed) {
+      out += " and " + std::to_string(pending_.size() - kNamed) + " more";
+      break;
+    }
     if (!out.empty()) out += ", ";
     out += "vehicle " + std::to_string(vehicle) + " seq " + std::to_string(seq);
+    ++named;
   }
   return out;
 }
