@@ -752,9 +752,12 @@ class Network {
                "no road with id '" + id + "' in " + reader_.file() + " (it has: " + known + ")");
   }
 
-  bool left_hand_traffic(const std::string& id) const {
+  // Whether traffic drives the lane with the road's s: right lanes (id < 0) under the road's
+  // rule="RHT" (the default), left lanes under "LHT".
+  bool traffic_drives_with_s(const std::string& id, int lane) const {
     const char* rule = element(id)->Attribute("rule");
-    return rule && std::strcmp(rule, "LHT") == 0;
+    const bool left_hand = rule && std::strcmp(rule, "LHT") == 0;
+    return (lane > 0) == left_hand;
   }
 
   // The lane sections, as read_lanes reads them (records at the same s merged).
@@ -995,7 +998,7 @@ Visit visit_at(Network& network, const Reader& quiet, const OpenDriveSelection& 
         const auto& sections = network.sections(id);
         for (const auto& [lane, links] : (against_s ? sections.back() : sections.front()).lanes) {
           // Only the lanes traffic drives this way round.
-          if (((lane > 0) == network.left_hand_traffic(id)) == !against_s) lanes.push_back(lane);
+          if (network.traffic_drives_with_s(id, lane) == !against_s) lanes.push_back(lane);
         }
       } catch (const ConfigError&) {
         continue;  // a road the route could not drive is no start
@@ -1041,7 +1044,7 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
       network.fail_no_road(id, route.every_road_listed ? "road_id" : "route.through",
                            route.through_at);
   }
-  const bool traffic_with_s = (route.start_lane > 0) == network.left_hand_traffic(route.start_road);
+  const bool traffic_with_s = network.traffic_drives_with_s(route.start_road, route.start_lane);
   Visit visit{route.start_road,
               route.direction == RouteDirection::kAgainstS ||
                   (route.direction == RouteDirection::kByTraffic && !traffic_with_s),
@@ -1103,7 +1106,6 @@ std::vector<RoutePiece> walk_route(Network& network, const Route& route, const s
       break;  // at_junctions: end
     }
     if (chosen == next.end()) break;
-    if (!network.has(chosen->road)) break;
     // A route that would drive a road the same way again ends before it (a loop).
     if (driven.count({chosen->road, chosen->against_s})) break;
     visit = *chosen;

@@ -162,10 +162,9 @@ void WarningArbiterCore::on_assessment(const msg::RiskAssessment& in, std::int64
     newest_sim_s_ = std::max(newest_sim_s_, converted->source_stamp.sim_time_s);
     // Once per simulation time: later assessments of the same time only make vehicles fresher,
     // so supervising again would change nothing, and a fleet's step would cost N passes of N.
-    if (!supervised_once_ || newest_sim_s_ > supervised_sim_s_) {
+    if (!supervised_sim_s_ || newest_sim_s_ > *supervised_sim_s_) {
       publish_changes(newest_sim_s_, now_ns, out.publications);
       supervised_sim_s_ = newest_sim_s_;
-      supervised_once_ = true;
     }
   }
 }

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -165,8 +166,7 @@ class WarningArbiterCore {
   tracking::VehicleTable<VehicleOut> out_;
   std::vector<Publication> evicted_;  // reused
   double newest_sim_s_ = 0.0;         // lockstep: the simulation clock, from the assessments
-  double supervised_sim_s_ = 0.0;     // lockstep: the simulation time last supervised at
-  bool supervised_once_ = false;
+  std::optional<double> supervised_sim_s_;  // lockstep: the simulation time last supervised at
 };
 
 }  // namespace leanguard::warning_arbiter
