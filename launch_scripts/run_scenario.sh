@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # run_scenario.sh SCENARIO [--mode lockstep|realtime] [--out DIR] [--no-plots] [--no-recorder]
 #                 [--arbiter-latency-log FILE] [--secure]
+# run_scenario.sh --fleet FLEET [the same options]
 # Runs one scenario through the four processes plus a recorder (docs/operations.md): the
 # scenario is read with scenario_info (the plant's loader); road_map (--road: the scenario's
 # road), risk_estimator (--vehicle: the scenario's vehicle), warning_arbiter and the recorder
@@ -14,6 +15,11 @@
 # name), logs in DIR/logs.
 # Domain: LEANGUARD_DOMAIN (default 0). Binaries: LEANGUARD_BIN_DIR or LEANGUARD_BUILD_DIR/bin
 # (default build/bin; launch_scripts/build.sh is run when one is missing).
+# --fleet FLEET: many vehicles, each riding its own scenario (docs/scenarios.md, "Fleets"), read
+# with fleet_info: one road_map per road (with its route) and one risk_estimator per vehicle
+# file, each serving the fleet's vehicles on it (--serve-vehicles), one warning_arbiter, the
+# plant with --fleet. Also writes DIR/vehicles/ID/trace.csv per vehicle and DIR/vehicles/
+# vehicles.csv, prints a line per vehicle; no plots.
 # --arbiter-latency-log FILE: passed to warning_arbiter as --latency-log (every decision's
 # latency from the VehicleState's publication, CSV, written when the arbiter stops; docs/latency.md).
 # --no-recorder: the four processes only (another stack records, or a latency measurement):
@@ -29,12 +35,13 @@
 # 1 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,35p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "run_scenario.sh: $*" >&2; exit 2; }
 
-scenario="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
+scenario="" fleet="" mode=lockstep out="" plots=1 recorder=1 latency_log="" secure=0
 while [ $# -gt 0 ]; do
   case "$1" in
+    --fleet) [ $# -ge 2 ] || die2 "--fleet needs a value"; fleet="$2"; shift 2 ;;
     --mode) [ $# -ge 2 ] || die2 "--mode needs a value"; mode="$2"; shift 2 ;;
     --out) [ $# -ge 2 ] || die2 "--out needs a value"; out="$2"; shift 2 ;;
     --no-plots) plots=0; shift ;;
@@ -46,10 +53,17 @@ while [ $# -gt 0 ]; do
     *) [ -z "$scenario" ] || die2 "one scenario only (got '$scenario' and '$1')"; scenario="$1"; shift ;;
   esac
 done
-[ -n "$scenario" ] || { usage >&2; exit 2; }
+[ -z "$scenario" ] || [ -z "$fleet" ] || die2 "a scenario or --fleet, not both"
+[ -n "$scenario$fleet" ] || { usage >&2; exit 2; }
 case "$mode" in lockstep|realtime) ;; *) die2 "--mode: '$mode' is neither lockstep nor realtime" ;; esac
-[ -f "$scenario" ] || die2 "$scenario: no such scenario file"
-scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+if [ -n "$fleet" ]; then
+  [ -f "$fleet" ] || die2 "$fleet: no such fleet file"
+  fleet="$(cd "$(dirname "$fleet")" && pwd)/$(basename "$fleet")"
+  plots=0
+else
+  [ -f "$scenario" ] || die2 "$scenario: no such scenario file"
+  scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+fi
 arbiter_args=()
 if [ -n "$latency_log" ]; then
   [ -d "$(dirname "$latency_log")" ] || die2 "--arbiter-latency-log: no such directory $(dirname "$latency_log")"
@@ -60,7 +74,7 @@ fi
 build_dir="${LEANGUARD_BUILD_DIR:-$repo/build}"
 bin="${LEANGUARD_BIN_DIR:-$build_dir/bin}"
 for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor trace_merge \
-           scenario_info keep_all_profiles; do
+           scenario_info fleet_info keep_all_profiles; do
   if [ ! -x "$bin/$exe" ]; then
     echo "run_scenario.sh: $bin/$exe missing; building" >&2
     LEANGUARD_BUILD_DIR="$build_dir" "$repo/launch_scripts/build.sh" >&2
@@ -68,17 +82,32 @@ for exe in plant road_map risk_estimator warning_arbiter recorder health_monitor
   fi
 done
 
-# The scenario as the plant will read it (its own loader; paths resolved against the scenario's
-# folder): a bad file stops here with the loader's file:line:col message, before any process.
+# The scenario or fleet as the plant will read it (its own loader; paths resolved against the
+# file's folder): a bad file stops here with the loader's file:line:col message, before any
+# process. A road group is "SLICE<TAB>ROAD<TAB>ROUTE", a vehicle group "SLICE<TAB>VEHICLE": one
+# scenario is one group of each, serving every vehicle.
 declare -A info=()
-info_text="$("$bin/scenario_info" "$scenario" --field name --field vehicle_file --field road_file \
-  --field route_file --field duration_s)" || exit $?
-while IFS='=' read -r key value; do info[$key]="$value"; done <<< "$info_text"
+road_groups=() vehicle_groups=() fleet_vehicles=()
+if [ -n "$fleet" ]; then
+  info_text="$("$bin/fleet_info" "$fleet")" || exit $?
+  while IFS='=' read -r key value; do
+    case "$key" in
+      road_group) road_groups+=("$value") ;;
+      vehicle_group) vehicle_groups+=("$value") ;;
+      vehicle) fleet_vehicles+=("$value") ;;
+      *) info[$key]="$value" ;;
+    esac
+  done <<< "$info_text"
+  plant_ride=(--fleet "$fleet")
+else
+  info_text="$("$bin/scenario_info" "$scenario" --field name --field vehicle_file --field road_file \
+    --field route_file --field duration_s)" || exit $?
+  while IFS='=' read -r key value; do info[$key]="$value"; done <<< "$info_text"
+  road_groups=("$(printf '\t%s\t%s' "${info[road_file]}" "${info[route_file]}")")
+  vehicle_groups=("$(printf '\t%s' "${info[vehicle_file]}")")
+  plant_ride=(--scenario "$scenario")
+fi
 name="${info[name]}"
-vehicle="${info[vehicle_file]}"
-road="${info[road_file]}"
-route=()
-[ -z "${info[route_file]}" ] || route=(--route "${info[route_file]}")
 duration="${info[duration_s]}"
 out="${out:-$repo/out/$name}"
 mkdir -p "$out"
@@ -112,16 +141,40 @@ if [ "$recorder" = 1 ]; then
     --max-samples 102400000 --max-samples-per-instance 100000 || exit $?
 fi
 
-echo "run_scenario: $name ($scenario), $mode, domain $LEANGUARD_DOMAIN, security $security, output $out"
+what="$scenario"
+[ -z "$fleet" ] || what="fleet $fleet: ${info[count]} vehicles, ${#road_groups[@]} road_map, ${#vehicle_groups[@]} risk_estimator"
+echo "run_scenario: $name ($what), $mode, domain $LEANGUARD_DOMAIN, security $security, output $out"
 started_ms=$(lg_now_ms)
 common=(--mode "$mode" --log-level "${LEANGUARD_LOG_LEVEL:-info}")
-nodes=(road_map risk_estimator warning_arbiter)
-lg_start road_map "$bin/road_map" "${common[@]}" --road "$road" "${route[@]}"
-expect="road_map@$LG_LAST_PID"
-lg_start risk_estimator "$bin/risk_estimator" "${common[@]}" --vehicle "$vehicle"
-expect="$expect,risk_estimator@$LG_LAST_PID"
+nodes=() expect=""
+# One process per group; with several, each serves its slice (a shard, docs/system.md). The
+# first of each keeps the plain name (road_map, risk_estimator), the others get _2, _3, ...
+group_process() {  # PROGRAM INDEX -> node name
+  if [ "$2" -eq 0 ]; then echo "$1"; else echo "$1_$(( $2 + 1 ))"; fi
+}
+for i in "${!road_groups[@]}"; do
+  # Split by hand: read would merge the empty fields (a tab is IFS white space).
+  group="${road_groups[$i]}" tab=$'\t'
+  slice="${group%%"$tab"*}" group="${group#*"$tab"}"
+  road="${group%%"$tab"*}" route="${group#*"$tab"}"
+  args=(--road "$road")
+  [ -z "$route" ] || args+=(--route "$route")
+  [ -z "$slice" ] || [ "${#road_groups[@]}" -eq 1 ] || args+=(--serve-vehicles "$slice")
+  node="$(group_process road_map "$i")"
+  lg_start "$node" "$bin/road_map" "${common[@]}" "${args[@]}"
+  nodes+=("$node") expect="$expect${expect:+,}road_map@$LG_LAST_PID"
+done
+for i in "${!vehicle_groups[@]}"; do
+  group="${vehicle_groups[$i]}" tab=$'\t'
+  slice="${group%%"$tab"*}" vehicle="${group#*"$tab"}"
+  args=(--vehicle "$vehicle")
+  [ -z "$slice" ] || [ "${#vehicle_groups[@]}" -eq 1 ] || args+=(--serve-vehicles "$slice")
+  node="$(group_process risk_estimator "$i")"
+  lg_start "$node" "$bin/risk_estimator" "${common[@]}" "${args[@]}"
+  nodes+=("$node") expect="$expect,risk_estimator@$LG_LAST_PID"
+done
 lg_start warning_arbiter "$bin/warning_arbiter" "${common[@]}" "${arbiter_args[@]}"
-expect="$expect,warning_arbiter@$LG_LAST_PID"
+nodes+=(warning_arbiter) expect="$expect,warning_arbiter@$LG_LAST_PID"
 if [ "$recorder" = 1 ]; then
   nodes+=(recorder)
   lg_start recorder "$bin/recorder" "${common[@]}" --dds-profiles "$out/recorder_profiles.xml" \
@@ -144,8 +197,8 @@ fi
 
 # The plant last: it waits for the VehicleState consumers (road_map, risk_estimator, recorder).
 read -ra plant_launcher <<< "${LEANGUARD_PLANT_LAUNCHER:-}"
-lg_start plant "${plant_launcher[@]}" "$bin/plant" "${common[@]}" --scenario "$scenario" \
-  --state-readers $(( 2 + recorder ))
+lg_start plant "${plant_launcher[@]}" "$bin/plant" "${common[@]}" "${plant_ride[@]}" \
+  --state-readers $(( ${#road_groups[@]} + ${#vehicle_groups[@]} + recorder ))
 echo "plant $LG_LAST_PID" >> "$out/pids.txt"
 plant_timeout=600
 if [ "$mode" = realtime ] && [ -n "$duration" ]; then
@@ -189,9 +242,36 @@ lg_clean_shm "$LEANGUARD_DOMAIN"
 
 merge_rc=0
 if [ "$recorder" = 1 ]; then
+  per_vehicle=()
+  [ -z "$fleet" ] || { rm -rf "$out/vehicles"; per_vehicle=(--vehicles-dir "$out/vehicles"); }
   "$bin/trace_merge" --recorded "$out/recorded" --out "$out/trace.csv" --mode "$mode" \
-    --summary "$out/summary.txt" --plot-data "$out/plot.dat" || merge_rc=$?
+    --summary "$out/summary.txt" --plot-data "$out/plot.dat" "${per_vehicle[@]}" || merge_rc=$?
   [ "$merge_rc" -eq 0 ] || { echo "run_scenario: trace_merge failed (exit $merge_rc)" >&2; status=1; }
+  if [ -n "$fleet" ] && [ "$merge_rc" -eq 0 ]; then
+    # A line per vehicle: its ride (fleet_info) and what happened (trace_merge's vehicles.csv).
+    echo "--- fleet $name: a line per vehicle (DIR/vehicles/ID/trace.csv) ---"
+    printf '%s\n' "${fleet_vehicles[@]}" | awk -F'\t' -v accounts="$out/vehicles/vehicles.csv" '
+      BEGIN {
+        levels[0] = "NONE"; levels[1] = "LOW"; levels[2] = "MEDIUM"; levels[3] = "STRONG"
+        FS = ","
+        while ((getline line < accounts) > 0) {
+          n = split(line, f, ",")
+          if (f[1] == "vehicle_id") { for (i = 1; i <= n; i++) col[f[i]] = i; continue }
+          row[f[1]] = line
+        }
+        FS = "\t"
+        printf "%-8s %-22s %-14s %-10s %7s %-7s %-16s\n", "vehicle", "scenario", "vehicle", "rider", "states", "max", "loss of control"
+      }
+      {
+        n = split(row[$1], f, ",")
+        loc = "none"
+        if (n > 0 && f[col["loss_of_control"]] != "") {
+          loc = f[col["loss_of_control"]] " at " f[col["loss_of_control_s"]] " s"
+          if (f[col["strong_lead_s"]] != "") loc = loc ", STRONG " f[col["strong_lead_s"]] " s before"
+        }
+        printf "%-8s %-22s %-14s %-10s %7s %-7s %s\n", $1, $2, $3, $4, (n ? f[col["states"]] : 0), (n ? levels[f[col["max_level"]]] : "-"), loc
+      }'
+  fi
 fi
 echo "run time: $(awk -v ms="$run_ms" 'BEGIN { printf "%.1f", ms / 1000 }') s wall clock"
 

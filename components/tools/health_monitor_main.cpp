@@ -133,6 +133,7 @@ int run(int argc, char** argv) {
     if (all_running()) {
       std::printf("health_monitor: all %zu expected components RUNNING after %.2f s\n",
                   expected.size(), waited_s);
+      std::fflush(stdout);  // seen even if the shutdown that follows fails
       return 0;
     }
     for (const auto& e : expected) {

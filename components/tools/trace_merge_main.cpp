@@ -7,7 +7,10 @@
 // and checked against the recorded text, so the round trip is exact) and formatted by
 // components/wire/trace_columns.hpp, the same code the batch runner uses.
 //   trace_merge --recorded DIR --out trace.csv [--mode lockstep|realtime] [--summary FILE]
-//               [--plot-data FILE]
+//               [--plot-data FILE] [--vehicles-dir DIR]
+// --vehicles-dir: also each vehicle's rows alone in DIR/ID/trace.csv (a fleet's, as the batch
+// runner writes them) and a row per vehicle in DIR/vehicles.csv (its warnings and its loss of
+// control).
 // Prints the summary (warning level changes with lead times, loss-of-control events, missing
 // samples). Exit 0 done, 1 unreadable or inconsistent recording, 2 bad flags.
 #include <CLI/CLI.hpp>
@@ -16,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -92,6 +96,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--summary", summary_path, "also write the summary here");
   app.add_option("--plot-data", plot_path, "numeric columns for gnuplot (whitespace separated)");
+  std::string vehicles_dir;
+  app.add_option("--vehicles-dir", vehicles_dir,
+                 "also DIR/ID/trace.csv per vehicle and DIR/vehicles.csv, a row per vehicle");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,9 +131,15 @@ int run(int argc, char** argv) {
     const CsvRow r(risks, i);
     risk_of[key_of(r)] = wire::read_sample<msg::RiskAssessment>(r);
   }
-  // Decisions (heartbeats are liveliness, not part of the trace).
+  // Decisions (heartbeats are liveliness, not part of the trace). A warning carries the header
+  // of the newest assessment decided on for its vehicle. Realtime: the newest warning of a key
+  // is the one in force. Lockstep: the first is the decision on that state; a later one is
+  // supervision at a later simulation time (the vehicle's inputs stopped, e.g. its ride ended
+  // before the others' in a fleet), counted, and kept out of that state's row as the batch
+  // keeps it.
   std::map<Key, msg::RiderWarning> warning_of;
   std::size_t heartbeats = 0;
+  std::map<std::uint32_t, std::size_t> supervised_after;  // lockstep, per vehicle
   for (std::size_t i = 0; i < warnings_table.rows.size(); ++i) {
     const CsvRow r(warnings_table, i);
     msg::RiderWarning w = wire::read_sample<msg::RiderWarning>(r);
@@ -134,7 +147,11 @@ int run(int argc, char** argv) {
       ++heartbeats;
       continue;
     }
-    warning_of[key_of(r)] = w;
+    if (realtime) {
+      warning_of[key_of(r)] = w;
+    } else if (!warning_of.emplace(key_of(r), w).second) {
+      ++supervised_after[w.vehicle_id()];
+    }
   }
 
   // Columns: the batch runner's, then the risk and warning cells (unless already among them).
@@ -177,14 +194,66 @@ int run(int argc, char** argv) {
   std::vector<std::string> events;
   std::vector<std::string> unknown_columns;
 
+  // --vehicles-dir: each vehicle's own trace, and its account.
+  struct VehicleAccount {
+    std::size_t states = 0;
+    int max_level = 0;
+    std::optional<double> first_at_level[4];
+    std::size_t level_changes = 0;
+    std::string loss_of_control;  // its first event's kind
+    std::optional<double> loss_of_control_s;
+  };
+  std::ofstream vehicle_trace;
+  std::ofstream accounts;
+  VehicleAccount account;
+  const auto write_header = [&](std::ostream& os) {
+    for (std::size_t i = 0; i < columns.size(); ++i) os << (i ? "," : "") << columns[i];
+    os << '\n';
+  };
+  const auto open_file = [](std::ofstream& file, const std::filesystem::path& path) {
+    std::filesystem::create_directories(path.parent_path());
+    file.open(path);
+    if (!file) throw std::runtime_error(path.string() + ": cannot write");
+  };
+  const auto close_vehicle = [&] {
+    if (!accounts.is_open() || vehicle == UINT32_MAX) return;
+    vehicle_trace.close();
+    if (!vehicle_trace)
+      throw std::runtime_error("vehicle " + std::to_string(vehicle) + ": trace write failed");
+    const auto cell = [](const std::optional<double>& v) {
+      return v ? fixed(*v, 3) : std::string();
+    };
+    accounts << vehicle << ',' << account.states << ',' << account.max_level << ','
+             << cell(account.first_at_level[1]) << ',' << cell(account.first_at_level[2]) << ','
+             << cell(account.first_at_level[3]) << ',' << account.loss_of_control << ','
+             << cell(account.loss_of_control_s) << ','
+             << (account.loss_of_control_s && account.first_at_level[3]
+                     ? fixed(*account.loss_of_control_s - *account.first_at_level[3], 3)
+                     : std::string())
+             << ',' << account.level_changes << '\n';
+  };
+  if (!vehicles_dir.empty()) {
+    open_file(accounts, std::filesystem::path(vehicles_dir) / "vehicles.csv");
+    accounts << "vehicle_id,states,max_level,first_low_s,first_medium_s,first_strong_s,"
+                "loss_of_control,loss_of_control_s,strong_lead_s,level_changes\n";
+  }
+
   for (const auto& [key, state_index] : state_rows) {
     const CsvRow s(states, state_index);
     if (key.first != vehicle) {
+      close_vehicle();
       vehicle = key.first;
       in_force.reset();
       last_level = -2;
       last_event.clear();
+      account = {};
+      if (accounts.is_open()) {
+        open_file(vehicle_trace,
+                  std::filesystem::path(vehicles_dir) / std::to_string(vehicle) / "trace.csv");
+        write_header(vehicle_trace);
+      }
     }
+    ++account.states;
     ++n_states;
     const auto pos_it = position_of.find(key);
     const auto truth_it = truth_of.find(key);
@@ -219,11 +288,14 @@ int run(int argc, char** argv) {
       const std::string name = event_name(loc);
       if (!name.empty() && last_event.empty()) {
         event = name;
+        account.loss_of_control = name;
+        account.loss_of_control_s = truth->d("first_event_time_s");
         std::string line = "loss of control: vehicle " + std::to_string(key.first) + " " + loc +
                            " at t = " + fixed(truth->d("first_event_time_s"), 3) + " s";
-        if (first_strong_s) {
-          line += " (first STRONG warning " +
-                  fixed(truth->d("first_event_time_s") - *first_strong_s, 3) + " s before)";
+        // This vehicle's own first STRONG.
+        if (const auto& strong_s = account.first_at_level[3]) {
+          line += " (first STRONG warning " + fixed(truth->d("first_event_time_s") - *strong_s, 3) +
+                  " s before)";
         } else {
           line += " (no STRONG warning before it)";
         }
@@ -261,15 +333,18 @@ int run(int argc, char** argv) {
     for (std::size_t i = 0; i < wire::warning_column_names().size(); ++i) {
       cells[wire::warning_column_names()[i]] = warning_cells.empty() ? "" : warning_cells[i];
     }
+    std::string line;
     for (std::size_t i = 0; i < columns.size(); ++i) {
       const auto it = cells.find(columns[i]);
       if (it == cells.end() && std::find(unknown_columns.begin(), unknown_columns.end(),
                                          columns[i]) == unknown_columns.end()) {
         unknown_columns.push_back(columns[i]);
       }
-      trace << (i ? "," : "") << (it == cells.end() ? std::string() : it->second);
+      line += (i ? "," : "") + (it == cells.end() ? std::string() : it->second);
     }
-    trace << '\n';
+    line += '\n';
+    trace << line;
+    if (vehicle_trace.is_open()) vehicle_trace << line;
 
     const double t = s.d("source_sim_time_s");
     const double speed = s.d("speed_mps");
@@ -279,6 +354,9 @@ int run(int argc, char** argv) {
       if (level == 3 && !first_strong_s) first_strong_s = t;
       if (level >= 1 && !first_at_level[level]) first_at_level[level] = t;
       if (level != last_level && last_level != -2) ++level_changes;
+      account.max_level = std::max(account.max_level, level);
+      if (level >= 1 && !account.first_at_level[level]) account.first_at_level[level] = t;
+      if (level != last_level && last_level != -2) ++account.level_changes;
       if (level != last_level) {
         summary << "warning: vehicle " << key.first << " t = " << fixed(t, 3) << " s  "
                 << wire::to_string(warning->level()) << "  " << wire::to_string(warning->cause());
@@ -321,6 +399,11 @@ int run(int argc, char** argv) {
            << ' ' << (warning ? std::to_string(level_number(warning->level())) : nan) << '\n';
     }
   }
+  close_vehicle();
+  if (accounts.is_open()) {
+    accounts.close();
+    if (!accounts) throw std::runtime_error(vehicles_dir + "/vehicles.csv: write failed");
+  }
   if (!trace) throw std::runtime_error(out + ": write failed");
 
   const auto pct = [&](std::size_t n) {
@@ -334,6 +417,11 @@ int run(int argc, char** argv) {
        << pct(miss_warning) << " %)\n";
   head << "warning decisions: " << own_warning << " answering their own seq, " << heartbeats
        << " heartbeats skipped\n";
+  for (const auto& [id, count] : supervised_after) {
+    head << "supervision after a decision: vehicle " << id << ", " << count
+         << " later warning(s) naming a decided state (its assessments stopped while the "
+            "simulation went on; not in the trace)\n";
+  }
   if (off_map) head << "off the map: " << off_map << " positions\n";
   const char* level_names[] = {"WARNING_NONE", "WARNING_LOW", "WARNING_MEDIUM", "WARNING_STRONG"};
   head << "max warning level: " << level_names[std::clamp(max_level, 0, 3)] << '\n';

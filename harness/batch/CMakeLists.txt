@@ -14,3 +14,8 @@ leanguard_executable(batch_runner
 leanguard_executable(scenario_info
   SOURCES scenario_info_main.cpp
   DEPS leanguard_scenario CLI11::CLI11)
+# fleet_info: a fleet's vehicles and the road_map and risk_estimator shards that serve them, for
+# the launch scripts.
+leanguard_executable(fleet_info
+  SOURCES fleet_info_main.cpp
+  DEPS leanguard_scenario CLI11::CLI11)

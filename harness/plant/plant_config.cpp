@@ -11,6 +11,10 @@ void PlantFlags::add_to(CLI::App& app) {
   app.add_option("--scenario", scenario_file,
                  "scenario YAML (config/scenarios/*.yaml); overrides the config's scenario_file")
       ->check(CLI::ExistingFile);
+  app.add_option("--fleet", fleet_file,
+                 "fleet YAML (config/fleets/*.yaml): many vehicles, each riding its own scenario; "
+                 "instead of --scenario and --vehicle-id, overrides the config's")
+      ->check(CLI::ExistingFile);
   vehicle_option_ = app.add_option("--vehicle-id", vehicle_ids_,
                                    "simulated vehicle id; repeat for several vehicles riding the "
                                    "same scenario (default 1)");
@@ -36,10 +40,21 @@ void PlantFlags::add_to(CLI::App& app) {
 }
 
 void PlantFlags::apply(PlantNodeConfig& config) const {
+  const bool ids_given = vehicle_option_ && vehicle_option_->count() > 0;
+  if (!fleet_file.empty()) {
+    if (!scenario_file.empty() || ids_given) {
+      throw config::ConfigError("", 0, 0, "--fleet",
+                                "a fleet names its vehicles and their scenarios: give it without "
+                                "--scenario and --vehicle-id");
+    }
+    config.fleet_file = std::filesystem::path(fleet_file).lexically_normal().string();
+    config.scenario_file.clear();
+  }
   if (!scenario_file.empty()) {
     config.scenario_file = std::filesystem::path(scenario_file).lexically_normal().string();
+    config.fleet_file.clear();
   }
-  if (vehicle_option_ && vehicle_option_->count() > 0) {
+  if (ids_given) {
     std::set<std::uint32_t> seen;
     for (std::uint32_t id : vehicle_ids_) {
       if (!seen.insert(id).second) {
@@ -63,15 +78,25 @@ PlantNodeConfig read_plant_config(config::YamlMap& map, const PlantFlags& flags)
   using config::Bounds;
   PlantNodeConfig c;
   const std::string scenario = map.optional_string("scenario_file", "");
-  if (flags.scenario_file.empty()) {
-    if (scenario.empty())
-      map.fail_at("scenario_file", "required key is missing (or give --scenario)");
-    std::filesystem::path p(scenario);
+  const std::string fleet = map.optional_string("fleet_file", "");
+  if (!scenario.empty() && !fleet.empty()) {
+    map.fail_at("fleet_file", "give scenario_file or fleet_file, not both");
+  }
+  const auto resolve = [&](const char* key, const std::string& value) {
+    std::filesystem::path p(value);
     if (p.is_relative()) p = std::filesystem::path(map.file()).parent_path() / p;
-    c.scenario_file = p.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(c.scenario_file)) {
-      map.fail_at("scenario_file", "no such file: " + c.scenario_file);
-    }
+    std::string path = p.lexically_normal().string();
+    if (!std::filesystem::is_regular_file(path)) map.fail_at(key, "no such file: " + path);
+    return path;
+  };
+  if (flags.scenario_file.empty() && flags.fleet_file.empty()) {
+    if (scenario.empty() && fleet.empty())
+      map.fail_at("scenario_file", "required key is missing (or give --scenario or --fleet)");
+    if (!scenario.empty()) c.scenario_file = resolve("scenario_file", scenario);
+    if (!fleet.empty()) c.fleet_file = resolve("fleet_file", fleet);
+  }
+  if (!c.fleet_file.empty() && map.has("vehicle_id")) {
+    map.fail_at("vehicle_id", "a fleet_file names its own vehicles");
   }
   c.vehicle_ids = {static_cast<std::uint32_t>(map.optional_int("vehicle_id", 1, 0, 4294967295LL))};
   c.lockstep_timeout_s =
@@ -92,8 +117,9 @@ PlantNodeConfig default_plant_config(const PlantFlags& flags, const std::string&
   return c;
 }
 
-scenario::Scenario load_configured_scenario(const PlantNodeConfig& config) {
-  return scenario::load_scenario(config.scenario_file);
+scenario::Fleet load_configured_fleet(const PlantNodeConfig& config) {
+  if (!config.fleet_file.empty()) return scenario::load_fleet(config.fleet_file);
+  return scenario::uniform_fleet(scenario::load_scenario(config.scenario_file), config.vehicle_ids);
 }
 
 }  // namespace leanguard::plant

@@ -5,6 +5,8 @@
 //
 //   scenario_file: ../scenarios/default.yaml  # relative to this file's folder, or absolute
 //   vehicle_id: 1                             # the simulated vehicle (--vehicle-id, repeatable)
+//   fleet_file: ../fleets/mixed_traffic.yaml  # instead of the two above: many vehicles, each
+//                                             # riding its own scenario (sim/scenario/fleet.hpp)
 //   lockstep_timeout_s: 5.0                   # lockstep: longest wait for the warning of a state
 //   start_timeout_s: 20.0                     # longest wait for readers / the warning writer
 //   state_readers: 1                          # VehicleState readers to wait for before step 0
@@ -18,12 +20,13 @@
 #include <vector>
 
 #include "components/common/config/yaml_reader.hpp"
-#include "sim/scenario/scenario.hpp"
+#include "sim/scenario/fleet.hpp"
 
 namespace leanguard::plant {
 
 struct PlantNodeConfig {
-  std::string scenario_file;  // resolved path
+  std::string scenario_file;  // resolved path; empty when fleet_file is set
+  std::string fleet_file;     // resolved path; empty when scenario_file is set
   std::vector<std::uint32_t> vehicle_ids{1};
   double lockstep_timeout_s = 5.0;
   double start_timeout_s = 20.0;
@@ -37,10 +40,11 @@ class PlantFlags {
  public:
   void add_to(CLI::App& app);
   // Flags over `config` (the config file's values or the defaults). Throws config::ConfigError
-  // naming the flag for duplicate vehicle ids.
+  // naming the flag for duplicate vehicle ids, and for --fleet with --scenario or --vehicle-id.
   void apply(PlantNodeConfig& config) const;
 
   std::string scenario_file;  // relative to the working directory
+  std::string fleet_file;     // relative to the working directory
 
  private:
   std::vector<std::uint32_t> vehicle_ids_;
@@ -62,7 +66,8 @@ PlantNodeConfig read_plant_config(config::YamlMap& map, const PlantFlags& flags)
 // No config file at all: defaults (config/scenarios/default.yaml from `config_dir`) and flags.
 PlantNodeConfig default_plant_config(const PlantFlags& flags, const std::string& config_dir);
 
-// Loads (and validates) the configured scenario; config::ConfigError for a bad one.
-scenario::Scenario load_configured_scenario(const PlantNodeConfig& config);
+// Loads (and validates) the configured fleet, or the configured scenario ridden by every
+// vehicle id; config::ConfigError for a bad file.
+scenario::Fleet load_configured_fleet(const PlantNodeConfig& config);
 
 }  // namespace leanguard::plant

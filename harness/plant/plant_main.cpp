@@ -1,4 +1,5 @@
-// plant: the simulated vehicle and rider (docs/system.md). Runs one scenario per vehicle with
+// plant: the simulated vehicle and rider (docs/system.md). Runs one scenario per vehicle (a
+// fleet file gives each its own, --scenario the same to every --vehicle-id) with
 // scenario::ScenarioStepper, the batch runner's own stepping code, and publishes VehicleState
 // (seq 1, 2, ..., stamped with simulation time) and PlantTruth for every output sample;
 // RiderWarning feeds the virtual rider's warning reaction, RiderCommand overrides its channels
@@ -13,6 +14,7 @@
 // The loops are PlantRunner's (plant_runner.hpp), the topics and clocks PlantNodeIo's
 // (plant_node_io.hpp); this file is the recipe.
 //   plant [--config config/nodes/plant.yaml] [--scenario FILE] [--vehicle-id N]... [--mode M]
+//   plant [--config config/nodes/plant.yaml] --fleet FILE [--mode M]
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -60,29 +62,27 @@ void report(const plant::PlantRunner& runner, const health::HealthCounters& coun
 int run(int argc, char** argv) {
   plant::PlantFlags flags;
   std::optional<plant::PlantNodeConfig> config;
-  std::optional<scenario::Scenario> sc;
+  std::optional<scenario::Fleet> fleet;
 
   dds::NodeSpec spec{"plant", "LeanGuard plant: DIP vehicle-rider simulation on CVODE",
                      "nodes/plant.yaml"};
   spec.add_options = [&](CLI::App& app) { flags.add_to(app); };
-  spec.read_config = [&](config::YamlMap& map) {
-    config = plant::read_plant_config(map, flags);
-    // Loaded here, not in the body: a bad scenario must end the process before the
-    // participant exists.
-    sc = plant::load_configured_scenario(*config);
-  };
+  spec.read_config = [&](config::YamlMap& map) { config = plant::read_plant_config(map, flags); };
   spec.vehicle_ids = [&] {
     // --config "": no node config file, the defaults under the flags.
     if (!config) config = plant::default_plant_config(flags, config::config_dir());
-    return config->vehicle_ids;
+    // Loaded here, not in the body: a bad scenario or fleet must end the process before the
+    // participant exists.
+    fleet = plant::load_configured_fleet(*config);
+    return fleet->vehicle_ids();
   };
 
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
-    if (!sc) sc = plant::load_configured_scenario(*config);  // --config ""
     const bool lockstep = node.options.mode == dds::TimingMode::kLockstep;
     plant::PlantNodeIo io(node);
-    plant::PlantRunner runner(*sc, config->vehicle_ids, io, node.counters);
-    std::string running_detail = "scenario " + sc->name;
+    plant::PlantRunner runner(*fleet, io, node.counters);
+    std::string running_detail =
+        (config->fleet_file.empty() ? "scenario " : "fleet ") + fleet->name;
     if (!lockstep) {
       const std::string realtime = plant::setup_realtime(*config);
       if (!realtime.empty()) {
@@ -92,8 +92,9 @@ int run(int argc, char** argv) {
     }
     if (auto code = io.wait_to_start(*config, lockstep)) return *code;
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
-    spdlog::info("scenario '{}': {} vehicle(s), {} s at {} Hz, {} mode, incarnation {:#x}",
-                 sc->name, config->vehicle_ids.size(), sc->duration_s, sc->output_rate_hz,
+    spdlog::info("{} '{}': {} vehicle(s), {} s at {} Hz, {} mode, incarnation {:#x}",
+                 config->fleet_file.empty() ? "scenario" : "fleet", fleet->name,
+                 fleet->vehicles.size(), fleet->longest_duration_s(), fleet->output_rate_hz,
                  lockstep ? "lockstep" : "realtime", io.incarnation());
     const auto wall_start = std::chrono::steady_clock::now();
     const plant::RunEnd end =

@@ -4,15 +4,15 @@
 
 namespace leanguard::plant {
 
-PlantRunner::PlantRunner(const scenario::Scenario& scenario,
-                         const std::vector<std::uint32_t>& vehicle_ids, PlantIo& io,
+PlantRunner::PlantRunner(const scenario::Fleet& fleet, PlantIo& io,
                          health::HealthCounters& counters)
-    : scenario_(scenario), io_(io), counters_(counters) {
-  for (std::uint32_t id : vehicle_ids) {
-    PlantVehicle v{
-        id, std::make_unique<scenario::ScenarioStepper>(scenario),
-        ExternalRider(scenario.vehicle, scenario.rider.chest,
-                      scenario.rider.speed.front_brake_share, scenario.rider.roll.max_steer_rad)};
+    : fleet_(fleet), io_(io), counters_(counters) {
+  vehicles_.reserve(fleet.vehicles.size());
+  for (const scenario::FleetVehicle& fv : fleet.vehicles) {
+    const scenario::Scenario& sc = fv.scenario;
+    PlantVehicle v{fv.id, std::make_unique<scenario::ScenarioStepper>(sc),
+                   ExternalRider(sc.vehicle, sc.rider.chest, sc.rider.speed.front_brake_share,
+                                 sc.rider.roll.max_steer_rad)};
     vehicles_.push_back(std::move(v));
   }
   counters_.vehicles = static_cast<std::uint32_t>(vehicles_.size());
@@ -106,7 +106,7 @@ RunEnd PlantRunner::run_lockstep(double lockstep_timeout_s) {
 }
 
 RunEnd PlantRunner::run_realtime() {
-  const auto period_ns = static_cast<std::int64_t>(1e9 / scenario_.output_rate_hz + 0.5);
+  const auto period_ns = static_cast<std::int64_t>(1e9 / fleet_.output_rate_hz + 0.5);
   const DeadlineSchedule schedule(io_.now_ns() + period_ns, period_ns);
   for (long k = 0;; ++k) {
     if (!sleep_until_or_stop(schedule.deadline_ns(k))) return RunEnd::kStopped;

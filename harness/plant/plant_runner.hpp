@@ -15,7 +15,7 @@
 #include "components/common/health/health_counters.hpp"
 #include "components/common/tracking/lockstep_gate.hpp"
 #include "harness/plant/plant_core.hpp"
-#include "sim/scenario/scenario.hpp"
+#include "sim/scenario/fleet.hpp"
 #include "sim/scenario/scenario_stepper.hpp"
 
 namespace leanguard::plant {
@@ -63,10 +63,10 @@ class PlantRunner {
   // (half of risk_estimator's join buffer); further behind, the newest due one alone.
   static constexpr long kMaxCatchUpSamples = 4;
 
-  // One vehicle per id, each riding `scenario` from its start. Writes the vehicle count, and
-  // while running realtime the wake-up lateness (loop_jitter_us) and overruns, to `counters`.
-  PlantRunner(const scenario::Scenario& scenario, const std::vector<std::uint32_t>& vehicle_ids,
-              PlantIo& io, health::HealthCounters& counters);
+  // One vehicle per fleet vehicle, each riding its own scenario from its start (`fleet` must
+  // outlive the runner). Writes the vehicle count, and while running realtime the wake-up
+  // lateness (loop_jitter_us) and overruns, to `counters`.
+  PlantRunner(const scenario::Fleet& fleet, PlantIo& io, health::HealthCounters& counters);
 
   // Lockstep: publish sample k of every vehicle, wait (at most lockstep_timeout_s) for the
   // RiderWarning that answers each, feed it, step to k + 1. Inputs that do not answer the
@@ -93,7 +93,7 @@ class PlantRunner {
   bool sleep_until_or_stop(std::int64_t deadline_ns);
   PlantVehicle* find(std::uint32_t id);
 
-  const scenario::Scenario& scenario_;
+  const scenario::Fleet& fleet_;
   PlantIo& io_;
   health::HealthCounters& counters_;
   std::vector<PlantVehicle> vehicles_;

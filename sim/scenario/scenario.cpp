@@ -1,8 +1,10 @@
 #include "sim/scenario/scenario.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "components/common/config/config_file.hpp"
@@ -90,23 +92,26 @@ rider::TrueAdhesion read_true_adhesion(YamlMap& map) {
   return truth;
 }
 
-}  // namespace
+// The scenario keys of `doc` into `s`. kWhole: a scenario file, every required key. kChanges: a
+// fleet entry, each key optional; a road given without a route drops the scenario's route
+// (it belonged to the other road).
+enum class Reading { kWhole, kChanges };
 
-Scenario load_scenario(const std::string& path) {
-  YamlMap doc = YamlMap::load_file(path);
-  Scenario s;
-  s.file = path;
-  s.name = doc.required_string("name");
-  doc.optional_string("description", "");
-  s.vehicle_file = resolve(doc, "vehicle", doc.required_string("vehicle"));
-  s.road_file = resolve(doc, "road", doc.required_string("road"));
-  if (doc.has("route")) {
-    s.route_file = resolve(doc, "route", doc.required_string("route"));
-    if (std::filesystem::path(s.road_file).extension() != ".xodr")
-      doc.fail_at("route", "applies to OpenDRIVE (.xodr) roads only, not " + s.road_file);
+void read_keys(YamlMap& doc, Scenario& s, Reading reading) {
+  const bool whole = reading == Reading::kWhole;
+  const auto given = [&](const char* key) { return whole || doc.has(key); };
+  if (given("vehicle")) s.vehicle_file = resolve(doc, "vehicle", doc.required_string("vehicle"));
+  if (given("road")) {
+    s.road_file = resolve(doc, "road", doc.required_string("road"));
+    s.route_file.clear();
   }
-  s.rider_file = resolve(doc, "rider", doc.required_string("rider"));
-  {
+  if (doc.has("route")) s.route_file = resolve(doc, "route", doc.required_string("route"));
+  if (!s.route_file.empty() && std::filesystem::path(s.road_file).extension() != ".xodr") {
+    doc.fail_at(doc.has("route") ? "route" : "road",
+                "a route applies to OpenDRIVE (.xodr) roads only, not " + s.road_file);
+  }
+  if (given("rider")) s.rider_file = resolve(doc, "rider", doc.required_string("rider"));
+  if (given("initial")) {
     YamlMap initial = doc.required_map("initial");
     s.initial_s_m = initial.required_double("s_m", Bounds::non_negative());
     s.initial_lateral_offset_m =
@@ -115,7 +120,7 @@ Scenario load_scenario(const std::string& path) {
     if (s.initial_speed_mps < 1.0) initial.fail("speed must be at least 1 m/s (riding model)");
     initial.finish();
   }
-  {
+  if (given("speed_profile")) {
     YamlMap profile = doc.required_map("speed_profile");
     s.speed_profile_mps = read_profile(profile, ProfileKind::kSpeed);
   }
@@ -123,7 +128,61 @@ Scenario load_scenario(const std::string& path) {
     s.chest_lean_profile_rad = read_profile(*profile, ProfileKind::kChestLean);
   }
   if (auto truth = doc.optional_map("true_adhesion")) s.true_adhesion = read_true_adhesion(*truth);
-  s.duration_s = doc.required_double("duration_s", {0.0, 3600.0, false, true});
+  if (given("duration_s")) {
+    s.duration_s = doc.required_double("duration_s", {0.0, 3600.0, false, true});
+  }
+  s.stop_at_first_event = doc.optional_bool("stop_at_first_event", s.stop_at_first_event);
+}
+
+// The vehicle, road and rider the file names, each reporting its own located errors.
+void load_files(Scenario& s, ScenarioFiles& files) {
+  s.vehicle = files.vehicle(s.vehicle_file);
+  s.road = files.road(s.road_file, s.route_file);
+  s.rider = files.rider(s.rider_file);
+}
+
+std::string beyond_road_end(const Scenario& s) {
+  return "beyond the road's end (" + std::to_string(s.road->length_m()) + " m)";
+}
+
+}  // namespace
+
+const model::VehicleParameters& ScenarioFiles::vehicle(const std::string& path) {
+  auto it = vehicles_.find(path);
+  if (it == vehicles_.end())
+    it = vehicles_.emplace(path, model::load_vehicle_parameters(path)).first;
+  return it->second;
+}
+
+std::shared_ptr<const road::Road> ScenarioFiles::road(const std::string& road_file,
+                                                      const std::string& route_file) {
+  const auto key = std::make_pair(road_file, route_file);
+  auto it = roads_.find(key);
+  if (it == roads_.end()) {
+    road::OpenDriveSelection selection;
+    if (!route_file.empty()) selection.route = road::load_route_file(route_file);
+    it =
+        roads_
+            .emplace(key,
+                     std::make_shared<const road::Road>(road::load_road_file(road_file, selection)))
+            .first;
+  }
+  return it->second;
+}
+
+const rider::RiderParameters& ScenarioFiles::rider(const std::string& path) {
+  auto it = riders_.find(path);
+  if (it == riders_.end()) it = riders_.emplace(path, rider::load_rider_parameters(path)).first;
+  return it->second;
+}
+
+Scenario load_scenario(const std::string& path, ScenarioFiles& files) {
+  YamlMap doc = YamlMap::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name = doc.required_string("name");
+  doc.optional_string("description", "");
+  read_keys(doc, s, Reading::kWhole);
   s.output_rate_hz = doc.required_double("output_rate_hz", Bounds::closed(1.0, 10000.0));
   if (auto tol = doc.optional_map("tolerances")) {
     s.relative_tolerance =
@@ -132,21 +191,29 @@ Scenario load_scenario(const std::string& path) {
         tol->optional_double("absolute_scale", 1.0, Bounds::closed(1e-6, 1e6));
     tol->finish();
   }
-  s.stop_at_first_event = doc.optional_bool("stop_at_first_event", true);
   doc.finish();
-
-  // The named files, each reporting its own located errors.
-  s.vehicle = model::load_vehicle_parameters(s.vehicle_file);
-  road::OpenDriveSelection selection;
-  if (!s.route_file.empty()) selection.route = road::load_route_file(s.route_file);
-  s.road = std::make_shared<const road::Road>(road::load_road_file(s.road_file, selection));
-  s.rider = rider::load_rider_parameters(s.rider_file);
+  load_files(s, files);
   if (s.initial_s_m > s.road->length_m()) {
     YamlMap again = YamlMap::load_file(path);
-    again.required_map("initial").fail_at(
-        "s_m", "beyond the road's end (" + std::to_string(s.road->length_m()) + " m)");
+    again.required_map("initial").fail_at("s_m", beyond_road_end(s));
   }
   return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  ScenarioFiles files;
+  return load_scenario(path, files);
+}
+
+void apply_scenario_changes(YamlMap& entry, Scenario& s, ScenarioFiles& files) {
+  read_keys(entry, s, Reading::kChanges);
+  load_files(s, files);
+  if (s.initial_s_m > s.road->length_m()) {
+    if (entry.has("initial")) entry.required_map("initial").fail_at("s_m", beyond_road_end(s));
+    entry.fail_at(
+        entry.has("road") ? "road" : "initial",
+        "the start (s = " + std::to_string(s.initial_s_m) + " m) is " + beyond_road_end(s));
+  }
 }
 
 integrator::CvodeSettings cvode_settings(const Scenario& scenario) {

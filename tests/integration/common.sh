@@ -62,9 +62,11 @@ lg_start_nodes() {
 lg_await_running() {
   local expect="$1"
   shift
-  if ! "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn "$@" \
-      > "$LG_LOG_DIR/health_monitor.log" 2>&1; then
-    lg_fail "the nodes became RUNNING within 30 s"
+  local rc=0
+  "$LG_BIN/health_monitor" --expect "$expect" --timeout 30 --log-level warn "$@" \
+    > "$LG_LOG_DIR/health_monitor.log" 2>&1 || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    lg_fail "the nodes became RUNNING within 30 s (health_monitor: $(lg_exit_text "$rc"))"
     lg_finish
   fi
 }

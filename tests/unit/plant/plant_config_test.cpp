@@ -41,7 +41,38 @@ TEST(PlantConfig, ShippedFileLoadsItsScenario) {
             std::filesystem::path(kConfig + "scenarios/default.yaml").lexically_normal().string());
   EXPECT_EQ(c.vehicle_ids, std::vector<std::uint32_t>{1});
   EXPECT_EQ(c.lockstep_timeout_s, 5.0);
-  EXPECT_EQ(load_configured_scenario(c).name, "default");
+  EXPECT_EQ(load_configured_fleet(c).name, "default");
+  EXPECT_EQ(load_configured_fleet(c).vehicle_ids(), std::vector<std::uint32_t>{1});
+}
+
+TEST(PlantConfig, FleetFromKeyOrFlag) {
+  const PlantNodeConfig key = read("fleet_file: ../fleets/mixed_traffic.yaml\n");
+  EXPECT_TRUE(key.scenario_file.empty());
+  EXPECT_EQ(load_configured_fleet(key).vehicles.size(), 8u);
+  const PlantNodeConfig flag = read("scenario_file: ../scenarios/default.yaml\n",
+                                    {"--fleet", kConfig + "fleets/mixed_traffic.yaml"});
+  EXPECT_TRUE(flag.scenario_file.empty());
+  EXPECT_EQ(load_configured_fleet(flag).name, "mixed_traffic");
+  // A scenario flag replaces the config's fleet.
+  const PlantNodeConfig back = read("fleet_file: ../fleets/mixed_traffic.yaml\n",
+                                    {"--scenario", kConfig + "scenarios/too_fast_bend.yaml"});
+  EXPECT_TRUE(back.fleet_file.empty());
+  EXPECT_EQ(load_configured_fleet(back).name, "too_fast_bend");
+}
+
+TEST(PlantConfig, FleetExcludesScenarioAndIds) {
+  EXPECT_THROW(read("scenario_file: ../scenarios/default.yaml\nfleet_file: "
+                    "../fleets/mixed_traffic.yaml\n"),
+               config::ConfigError);
+  EXPECT_THROW(read("fleet_file: ../fleets/mixed_traffic.yaml\nvehicle_id: 3\n"),
+               config::ConfigError);
+  EXPECT_THROW(read("scenario_file: ../scenarios/default.yaml\n",
+                    {"--fleet", kConfig + "fleets/mixed_traffic.yaml", "--vehicle-id", "2"}),
+               config::ConfigError);
+  EXPECT_THROW(read("scenario_file: ../scenarios/default.yaml\n",
+                    {"--fleet", kConfig + "fleets/mixed_traffic.yaml", "--scenario",
+                     kConfig + "scenarios/default.yaml"}),
+               config::ConfigError);
 }
 
 TEST(PlantConfig, FlagsOverrideKeys) {
@@ -86,7 +117,7 @@ TEST(PlantConfig, DefaultsWithoutConfigFile) {
   PlantFlags flags;
   flags.add_to(app);
   const PlantNodeConfig c = default_plant_config(flags, kConfig);
-  EXPECT_EQ(load_configured_scenario(c).name, "default");
+  EXPECT_EQ(load_configured_fleet(c).name, "default");
 }
 
 }  // namespace

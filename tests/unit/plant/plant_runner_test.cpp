@@ -39,6 +39,8 @@ struct Published {
   std::uint64_t seq = 0;
   std::int64_t at_ns = 0;
   bool speed_capped = false;  // the rider holds a warning's recommended speed
+  double s_m = 0.0;
+  double speed_mps = 0.0;
 };
 
 // The bus and the clock. Every published state is answered (a NONE warning of the same vehicle
@@ -61,7 +63,8 @@ class FakeIo final : public PlantIo {
 
   std::uint64_t publish(std::uint32_t vehicle_id, const scenario::ScenarioStepper& s) override {
     const auto seq = static_cast<std::uint64_t>(s.index() + 1);
-    published.push_back({vehicle_id, seq, now, s.rider().speed_cap().active});
+    published.push_back(
+        {vehicle_id, seq, now, s.rider().speed_cap().active, s.row().s_m, s.row().speed_mps});
     if (silent != vehicle_id) pending_.push_back({vehicle_id, seq});
     return seq;
   }
@@ -106,12 +109,42 @@ class FakeIo final : public PlantIo {
   int waits_ = 0;
 };
 
+// A fleet: each vehicle rides its own scenario to its own end, exactly as it rides alone.
+TEST(PlantRunner, FleetVehiclesRideTheirOwnScenarios) {
+  scenario::Scenario slow = short_ride(0.2, 100.0);
+  scenario::Scenario fast = slow;
+  fast.duration_s = 0.1;
+  fast.initial_s_m = 40.0;
+  fast.initial_speed_mps = slow.initial_speed_mps * 1.5;
+  scenario::Fleet fleet = scenario::uniform_fleet(slow, {5});
+  fleet.vehicles.push_back({9, fast});
+  FakeIo io;
+  health::HealthCounters counters;
+  PlantRunner runner(fleet, io, counters);
+  ASSERT_EQ(runner.run_lockstep(5.0), RunEnd::kFinished);
+  EXPECT_EQ(counters.vehicles, 2u);
+  for (const auto& [id, alone] : {std::pair{5u, slow}, std::pair{9u, fast}}) {
+    scenario::ScenarioStepper stepper(alone);
+    std::size_t k = 0;
+    for (const Published& p : io.published) {
+      if (p.vehicle_id != id) continue;
+      ASSERT_EQ(p.seq, k + 1) << id;
+      EXPECT_EQ(p.s_m, stepper.row().s_m) << id << " sample " << k;
+      EXPECT_EQ(p.speed_mps, stepper.row().speed_mps) << id << " sample " << k;
+      ++k;
+      if (!stepper.done()) stepper.advance();
+    }
+    EXPECT_EQ(k, static_cast<std::size_t>(alone.duration_s * 100.0 + 0.5) + 1) << id;
+  }
+}
+
 TEST(PlantRunner, LockstepPublishesEverySampleOnceAndStepsOnlyWhenAnswered) {
   const scenario::Scenario sc = short_ride(0.2, 100.0);
   FakeIo io;
   io.answer_after_waits = 2;  // the runner must wait for its answers
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1, 2}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1, 2});
+  PlantRunner runner(fleet, io, counters);
   EXPECT_EQ(counters.vehicles.load(), 2u);
   ASSERT_EQ(runner.run_lockstep(5.0), RunEnd::kFinished);
 
@@ -139,7 +172,8 @@ TEST(PlantRunner, LockstepTimeoutNamesTheStateStillAwaited) {
   FakeIo io;
   io.silent = 2;  // vehicle 2's warnings never come
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1, 2}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1, 2});
+  PlantRunner runner(fleet, io, counters);
   const std::int64_t start_ns = io.now;
   ASSERT_EQ(runner.run_lockstep(0.3), RunEnd::kLockstepTimeout);
   EXPECT_EQ(runner.pending(), "vehicle 2 seq 1");
@@ -154,7 +188,8 @@ TEST(PlantRunner, LockstepStopsWithinOnePollSlice) {
   io.silent = 1;
   io.stop_at_ns = io.now + 120 * kMs;
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_lockstep(5.0), RunEnd::kStopped);
   EXPECT_LT(io.now - *io.stop_at_ns, 50 * kMs);
 }
@@ -193,7 +228,8 @@ TEST(PlantRunner, LockstepAppliesOnlyTheWarningThatAnswersThePendingState) {
     return out;
   };
   health::HealthCounters counters;
-  PlantRunner ignoring(sc, {1}, stale, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner ignoring(fleet, stale, counters);
   ASSERT_EQ(ignoring.run_lockstep(5.0), RunEnd::kFinished);
   EXPECT_FALSE(capped_from(stale).has_value());
   EXPECT_EQ(stale.drops.size(), stale.published.size());  // one corrupt warning per state
@@ -207,7 +243,7 @@ TEST(PlantRunner, LockstepAppliesOnlyTheWarningThatAnswersThePendingState) {
     return std::vector<WarningSample>{seq == 11 ? advice(vehicle, seq)
                                                 : FakeIo::none(vehicle, seq)};
   };
-  PlantRunner applying(sc, {1}, answering, counters);
+  PlantRunner applying(fleet, answering, counters);
   ASSERT_EQ(applying.run_lockstep(5.0), RunEnd::kFinished);
   const auto first = capped_from(answering);
   ASSERT_TRUE(first.has_value());
@@ -225,7 +261,8 @@ TEST(PlantRunner, RealtimePublishesOnAbsoluteDeadlinesAndCountsLateWakeUps) {
   io.late_ns[deadline(3)] = 2 * kMs;              // late, within its period
   io.late_ns[deadline(6)] = period_ns + 5 * kMs;  // began after deadline 7: an overrun
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
 
   // Sample k goes out at deadline k plus its wake-up's lateness, or, when the loop is still busy
@@ -255,7 +292,8 @@ TEST(PlantRunner, RealtimeStepsThroughAStallAndPublishesTheNewestDueSample) {
   const auto deadline = [&](long k) { return start_ns + (k + 1) * period_ns; };
   io.late_ns[deadline(5)] = 123 * kMs;  // period 5 wakes 12.3 periods late: deadline 17 passed
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
   ASSERT_GT(12, PlantRunner::kMaxCatchUpSamples);
 
@@ -280,7 +318,8 @@ TEST(PlantRunner, RealtimeStallAtTheEndStillPublishesTheLastSample) {
   const std::int64_t start_ns = io.now;
   io.late_ns[start_ns + 4 * 10 * kMs] = 500 * kMs;  // period 3 wakes long after the ride's end
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kFinished);
   ASSERT_FALSE(io.published.empty());
   EXPECT_EQ(io.published.back().seq, 11u);
@@ -293,7 +332,8 @@ TEST(PlantRunner, RealtimeSleepsInSlicesAndStopsWithinOne) {
   FakeIo io;
   io.stop_at_ns = io.now + 1'520 * kMs;
   health::HealthCounters counters;
-  PlantRunner runner(sc, {1}, io, counters);
+  const scenario::Fleet fleet = scenario::uniform_fleet(sc, {1});
+  PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kStopped);
   EXPECT_EQ(io.published.size(), 1u);  // sample 0 at 1 s; sample 1 would be at 2 s
   EXPECT_LT(io.now - *io.stop_at_ns, 50 * kMs);

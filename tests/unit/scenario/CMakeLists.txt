@@ -1,5 +1,5 @@
 leanguard_gtest(scenario_tests
-  SOURCES steady_turn_test.cpp scenario_file_test.cpp start_of_ride_test.cpp
+  SOURCES steady_turn_test.cpp scenario_file_test.cpp start_of_ride_test.cpp fleet_test.cpp
     rider_advice_test.cpp
   DEPS leanguard_batch
   LABELS scenario TIMEOUT 600)

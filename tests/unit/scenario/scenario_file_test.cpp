@@ -9,6 +9,7 @@
 
 #include "components/common/config/config_error.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "tests/unit/scenario/located_error_files.hpp"
 
 namespace ls = leanguard::scenario;
 
@@ -30,28 +31,8 @@ TEST(ScenarioFiles, ShippedScenariosLoad) {
 }
 
 TEST(ScenarioFiles, BadFilesNameFileLineAndKey) {
-  int count = 0;
-  for (const auto& e : std::filesystem::directory_iterator(src("tests/data/bad_scenarios"))) {
-    if (e.path().extension() != ".yaml") continue;
-    std::ifstream in(e.path());
-    std::string line_comment, key_comment;
-    std::getline(in, line_comment);
-    std::getline(in, key_comment);
-    if (line_comment.rfind("# line ", 0) != 0) continue;  // a helper file (bad rider)
-    ++count;
-    const int line = std::stoi(line_comment.substr(7));
-    const std::string key = key_comment.substr(6);
-    const std::string path = std::filesystem::path(e.path()).string();
-    try {
-      ls::load_scenario(path);
-      ADD_FAILURE() << path << " was accepted";
-    } catch (const leanguard::config::ConfigError& error) {
-      EXPECT_NE(error.file().find(std::string(e.path().stem())), std::string::npos)
-          << path << ": " << error.what();
-      EXPECT_EQ(error.line(), line) << path << ": " << error.what();
-      EXPECT_EQ(error.key(), key) << path << ": " << error.what();
-    }
-  }
+  const int count = leanguard::testing::expect_located_errors(
+      src("tests/data/bad_scenarios"), [](const std::string& path) { ls::load_scenario(path); });
   EXPECT_GE(count, 10);
 }
 
