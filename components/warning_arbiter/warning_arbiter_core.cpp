@@ -190,14 +190,14 @@ void WarningArbiterCore::evict(std::uint32_t vehicle_id, std::int64_t now_ns,
 
 void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& out) {
   out.clear();
+  // Lockstep ticks do nothing (CoreConfig::lockstep): a stalled simulation is the plant's to
+  // report.
+  if (config_.lockstep) return;
   // Heartbeats stop for a vehicle nothing came for within the expiry: its warning has been
   // UNAVAILABLE since the risk deadline, and a table of phantom ids must not cost heartbeats.
-  // Lockstep ticks neither supervise nor expire: a stalled simulation is the plant's to report.
-  if (!config_.lockstep) {
-    out_.expire_idle(now_ns, [&](std::uint32_t id, VehicleOut&) { arbiter_.forget(id); });
-    publish_changes(seconds_of(now_ns), now_ns, out);
-    if (config_.report_unserved) report_unserved(now_ns, out);
-  }
+  out_.expire_idle(now_ns, [&](std::uint32_t id, VehicleOut&) { arbiter_.forget(id); });
+  publish_changes(seconds_of(now_ns), now_ns, out);
+  if (config_.report_unserved) report_unserved(now_ns, out);
   arbiter_.for_each_warning([&](const arbiter::Warning& w) {
     const VehicleOut* o = out_.find(w.vehicle_id);
     if (o != nullptr && now_ns - o->sent_ns >= heartbeat_ns_)

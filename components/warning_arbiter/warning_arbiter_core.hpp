@@ -3,7 +3,8 @@
 // each RiskAssessment it takes and at each wake-up. On top of arbiter::Arbiter (the decision,
 // hysteresis and input supervision) it validates the samples, picks the arbiter's clock for the
 // timing mode, publishes on change (realtime) or every decision (lockstep), repeats each
-// vehicle's warning as a heartbeat when nothing was published for heartbeat_period_s, and
+// vehicle's warning as a heartbeat when nothing was published for heartbeat_period_s
+// (realtime), and
 // gives every warning the header of the newest assessment decided on for its vehicle.
 //
 // Nothing here reads a clock or touches the bus: the caller passes CLOCK_MONOTONIC and writes
@@ -35,8 +36,11 @@ struct CoreConfig {
   double heartbeat_period_s = 0.1;
   // Lockstep: decide on the assessment's simulation time and publish every decision, then
   // supervise at the newest simulation time (bit-identical to the batch); on_tick publishes
-  // heartbeats only, since a stalled simulation is the plant's bounded wait to report, not a
-  // warning. Realtime: decide and supervise on CLOCK_MONOTONIC (hold times and deadlines in the
+  // nothing. A stalled simulation is the plant's bounded wait to report, not a warning, and
+  // every decision is published anyway: heartbeats, paced by the wall clock, would only add one
+  // sample per vehicle per period to every step that lasts longer than it, which is what
+  // stalled a 1000-vehicle fleet (10 000 heartbeats a second, each slower to write than the
+  // last). Realtime: decide and supervise on CLOCK_MONOTONIC (hold times and deadlines in the
   // rider's seconds) and publish a decision only when it tells the rider something new
   // (arbiter::same_message).
   bool lockstep = false;
@@ -121,8 +125,9 @@ class WarningArbiterCore {
   void on_state(std::uint32_t vehicle_id, const msg::SampleHeader& header, std::int64_t now_ns,
                 std::vector<Publication>& out);
 
-  // The node's periodic work at now_ns: vehicles idle beyond the expiry forgotten, realtime
-  // supervision's changes, then the heartbeats due. Fills `out` (cleared first).
+  // The node's periodic work at now_ns (realtime; nothing in lockstep): vehicles idle beyond
+  // the expiry forgotten, supervision's changes, then the heartbeats due. Fills `out` (cleared
+  // first).
   void on_tick(std::int64_t now_ns, std::vector<Publication>& out);
 
   // How often on_tick must run so that a supervision deadline or a heartbeat is late by at most

@@ -1,8 +1,8 @@
 // warning_arbiter: docs/model.md section 9 plus hysteresis and input supervision (docs/system.md,
 // docs/arbiter.md). Subscribes RiskAssessment (every vehicle); publishes RiderWarning per
 // vehicle: in lockstep mode one decision per assessment (the plant waits for the warning of
-// its step), in realtime mode on change; in both a heartbeat per vehicle every
-// heartbeat_period_s, and UNAVAILABLE as soon as a vehicle's inputs stop. All logic is in
+// its step), in realtime mode on change and a heartbeat per vehicle every heartbeat_period_s;
+// in both UNAVAILABLE as soon as a vehicle's inputs stop. All logic is in
 // WarningArbiterCore (warning_arbiter_core.hpp); this file is the recipe: participant from the
 // profile, the two topics, the loop, a clean stop.
 //   warning_arbiter [--config config/nodes/warning_arbiter.yaml] [--mode lockstep]

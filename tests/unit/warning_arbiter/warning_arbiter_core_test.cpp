@@ -150,15 +150,11 @@ TEST(WarningArbiterCore, LockstepPublishesEveryDecisionThenSupervisionAtTheNewes
     EXPECT_EQ(change.message.unavailable_reason(), msg::REASON_RISK_MISSING);
     expect_header_of(change.message, last_of_vehicle_2);  // vehicle 2's newest decided on
   }
-  // Lockstep ticks never supervise (a stalled simulation is not a warning), only heartbeat.
+  // Lockstep ticks publish nothing, however long the wall clock stands still: no supervision
+  // (a stalled simulation is not a warning) and no heartbeat (every decision is published).
   std::vector<Publication> periodic;
   core.on_tick(3'600'000 * kMs, periodic);
-  EXPECT_EQ(periodic.size(), 2u);
-  for (const Publication& p : periodic) {
-    EXPECT_EQ(p.kind, PublicationKind::kHeartbeat);
-    EXPECT_TRUE(p.message.heartbeat());
-  }
-  EXPECT_EQ(periodic.at(0).message.level(), msg::WARNING_NONE);
+  EXPECT_TRUE(periodic.empty());
 }
 
 TEST(WarningArbiterCore, HeartbeatsComeWithinTheirPeriodAndOneWakeUpAfter) {
