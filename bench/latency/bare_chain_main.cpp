@@ -15,6 +15,10 @@
 //   warnings back as the plant does: the bare arbiter writes one per sample, LeanGuard's
 //   realtime arbiter only on a change and as a heartbeat, so a reader there would load the
 //   bare side more.
+//   bare_chain --stage ping --rate 200 --count 12000 --out rtt.txt   (the raw transport floor:
+//   bare_chain --stage pong                                          a VehicleState out, a
+//   RoadPosition echoed back by pong's listener, one at a time at the rate, each round trip
+//   recorded; the chain's QoS profiles, no deadline QoS; half a round trip is one hop)
 //   --topics bare (default) | leanguard: topic names bare/... or LeanGuard's own leanguard/v1/...
 //   with its type names (the contract header, leanguard_idl/contract.h), so that bare stages can
 //   stand in for LeanGuard nodes (what one node costs, docs/latency.md)
@@ -329,6 +333,72 @@ int source(const Options& o) {
   return 0;
 }
 
+// Records each echo's round trip: now less the ping's publication stamp it carries back.
+class RoundTrip : public fdds::DataReaderListener {
+ public:
+  explicit RoundTrip(std::vector<std::int64_t>& round_trips_ns) : round_trips_ns_(round_trips_ns) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&echo_, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      round_trips_ns_.push_back(now_ns() - echo_.header().source_stamp().monotonic_ns());
+      ++received;
+    }
+  }
+  std::atomic<long> received{0};
+
+ private:
+  std::vector<std::int64_t>& round_trips_ns_;
+  msg::RoadPosition echo_;
+};
+
+// The raw floor's ping side: one VehicleState per period, as the source; the echo's round trip
+// recorded by the listener (so the echo wakes a sleeping reader, as every hop of the chain
+// does).
+int ping(const Options& o) {
+  Dds dds(o);
+  auto* writer = dds.publisher->create_datawriter_with_profile(
+      dds.topic<msg::VehicleStatePubSubType>(o.topic("ping")), "vehicle_state.realtime");
+  std::vector<std::int64_t> round_trips;
+  round_trips.reserve(static_cast<std::size_t>(o.count));
+  RoundTrip listener(round_trips);
+  auto* reader = dds.subscriber->create_datareader_with_profile(
+      dds.topic<msg::RoadPositionPubSubType>(o.topic("pong")), "road_position.realtime", &listener,
+      fdds::StatusMask::all());
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 2000 && matched.current_count == 0 && !g_stop; ++i) {
+    writer->get_publication_matched_status(matched);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the echo's writer matches us too
+  msg::VehicleState state;
+  state.vehicle_id(1);
+  const auto period_ns = static_cast<std::int64_t>(1e9 / o.rate_hz);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (long k = 1; k <= o.count && !g_stop; ++k) {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1'000'000'000) {
+      next.tv_nsec -= 1'000'000'000;
+      ++next.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    state.header().source_seq(static_cast<std::uint64_t>(k));
+    state.header().publish_stamp().monotonic_ns(now_ns());
+    writer->write(&state);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  dds.subscriber->delete_datareader(reader);
+  if (!o.out.empty()) {
+    std::ofstream out(o.out);
+    for (auto ns : round_trips) out << ns << "\n";
+  }
+  std::printf("bare_chain: %ld round trips of %ld\n", static_cast<long>(listener.received),
+              o.count);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -352,6 +422,13 @@ int main(int argc, char** argv) {
                  msg::RiderWarningPubSubType>(o, o.topic("risk"), o.topic("warning"),
                                               "risk.realtime", "warning.realtime", true);
   }
-  std::fprintf(stderr, "bare_chain: --stage must be source, map, risk or arbiter\n");
+  if (o.stage == "ping") return ping(o);
+  if (o.stage == "pong") {
+    return relay<msg::VehicleState, msg::RoadPosition, msg::VehicleStatePubSubType,
+                 msg::RoadPositionPubSubType>(o, o.topic("ping"), o.topic("pong"),
+                                              "vehicle_state.realtime", "road_position.realtime",
+                                              false);
+  }
+  std::fprintf(stderr, "bare_chain: --stage must be source, map, risk, arbiter, ping or pong\n");
   return 2;
 }

@@ -9,8 +9,11 @@
 # and transports, no LeanGuard code; --bare-topology pipeline, the default, also delivers each
 # state to the risk stage as LeanGuard's data flow does, chain only the three hops), in one
 # invocation, alternating B L L B B L L B ... (N pairs) so that a drift in the shared machine's
-# load hits both sides alike. Prints p50, p99 and max per run and pooled, the samples logged
-# and lost, the ratios LeanGuard / bare, the machine's load and CPU busy fraction during each
+# load hits both sides alike; each pair starts with the raw transport floor (F: bare_chain's
+# ping-pong, a VehicleState out and a RoadPosition back, the same profiles, no deadline QoS, no
+# relay work; three hops = 1.5 round trips). Prints p50, p99 and max per run and pooled, the
+# samples logged and lost, the ratios LeanGuard / bare (pooled and per pair) and LeanGuard /
+# floor, the issue's targets met or not, the machine's load and CPU busy fraction during each
 # run, and LeanGuard's per-hop split (--no-hops skips it): state -> risk -> decision from the
 # arbiter's log, or with --with-recorder (the recorder runs beside the four, as run_scenario.sh
 # runs it by default; the bare side has no such observer) state -> position -> risk -> decision
@@ -22,7 +25,7 @@
 # build/bin). Exit 2 bad arguments, 1 a run failed, 0 otherwise.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die2() { echo "latency_bench.sh: $*" >&2; exit 2; }
 
 seconds=60 reps=2 rate=200 out="" hops=1 recorder=0 topology=pipeline secure=()
@@ -113,6 +116,28 @@ run_bare() {
   cpu_line "$dir/cpu_ms.txt" "$count" "$run" bare
 }
 
+# The raw transport floor: bare_chain's ping-pong (a VehicleState out, a RoadPosition echoed
+# back, one at a time at --rate, the chain's QoS profiles and transports, no deadline QoS, no
+# LeanGuard code). Half a round trip is one hop; LeanGuard's critical path is three.
+run_floor() {
+  local run="$1" dir="$out/run$1_floor" j0 load rc=0
+  mkdir -p "$dir"
+  local args=(--dds-profiles "$profiles" --domain "$LEANGUARD_DOMAIN" --rate "$rate" --count "$count")
+  load=$(load1)
+  j0=$(cpu_jiffies)
+  lg_start floor_pong "$bin/bare_chain" --stage pong "${args[@]}"
+  lg_start floor_ping "$bin/bare_chain" --stage ping "${args[@]}" --out "$dir/round_trip_ns.txt"
+  lg_wait floor_ping $(( seconds + 60 )) || rc=$?
+  lg_stop floor_pong || rc=$?
+  cp "$LG_LOG_DIR/floor_ping.log" "$LG_LOG_DIR/floor_pong.log" "$dir/"
+  if [ "$rc" -ne 0 ] || [ ! -f "$dir/round_trip_ns.txt" ]; then
+    echo "latency_bench: floor run $run failed (exit $rc); logs in $dir" >&2
+    status=1
+    touch "$dir/round_trip_ns.txt"
+  fi
+  row floor "$run" "$dir/round_trip_ns.txt" "$count" "$load" "$(busy_percent "$j0" "$(cpu_jiffies)")"
+}
+
 run_leanguard() {
   local run="$1" dir="$out/run$1_leanguard" j0 load rc=0
   rm -rf "$dir"
@@ -199,31 +224,71 @@ echo "  bare topology: $topology; LeanGuard side: the four processes$([ "$record
 echo "  machine: $(nproc) cores, $(uptime | sed 's/.*load average/load average/')"
 order=""
 for (( p = 1; p <= reps; p++ )); do
-  if (( p % 2 )); then order="$order B L"; else order="$order L B"; fi
+  if (( p % 2 )); then order="$order F B L"; else order="$order F L B"; fi
 done
-echo "  order:$order"
+echo "  order:$order (F: the raw floor's ping-pong, round trips)"
 run=0
+declare -a pair_of=()  # run -> its pair
 for side in $order; do
   run=$((run + 1))
-  if [ "$side" = B ]; then run_bare "$run"; else run_leanguard "$run"; fi
+  pair_of[$run]=$(( (run + 2) / 3 ))
+  case "$side" in
+    F) run_floor "$run" ;;
+    B) run_bare "$run" ;;
+    L) run_leanguard "$run" ;;
+  esac
 done
 
 # Pooled over every run of a side.
 cat "$out"/run*_bare/latency_ns.txt > "$out/bare_all_ns.txt"
 cat "$out"/run*_leanguard/latency_ns.txt > "$out/leanguard_all_ns.txt"
+cat "$out"/run*_floor/round_trip_ns.txt > "$out/floor_all_ns.txt"
 read -r bn b50 b99 bmax < <(stats "$out/bare_all_ns.txt")
 read -r ln l50 l99 lmax < <(stats "$out/leanguard_all_ns.txt")
+read -r fn f50 f99 fmax < <(stats "$out/floor_all_ns.txt")
 lost_of() { printf '%s\n' "${rows[@]}" | awk -v k="$1" '$2 == k { s += $6 } END { print s + 0 }'; }
 echo
 echo "latency_bench results ($seconds s at $rate Hz, $reps pair(s); end at $(uptime | sed 's/.*load average/load average/')):"
 printf '  %s\n' "${rows[@]}"
 printf '  all bare      n %6d lost %5d  p50 %8s us  p99 %8s us  max %9s us\n' "$bn" "$(lost_of bare)" "$b50" "$b99" "$bmax"
 printf '  all leanguard n %6d lost %5d  p50 %8s us  p99 %8s us  max %9s us\n' "$ln" "$(lost_of leanguard)" "$l50" "$l99" "$lmax"
+printf '  all floor     n %6d lost %5d  p50 %8s us  p99 %8s us  max %9s us  (round trips: 2 hops)\n' "$fn" "$(lost_of floor)" "$f50" "$f99" "$fmax"
 [ "${#hop_lines[@]}" -gt 0 ] && printf '  leanguard %s\n' "${hop_lines[@]}"
 [ "${#cpu_lines[@]}" -gt 0 ] && printf '  %s\n' "${cpu_lines[@]}"
-awk -v b50="$b50" -v b99="$b99" -v bm="$bmax" -v l50="$l50" -v l99="$l99" -v lm="$lmax" 'BEGIN {
+# Per pair, LeanGuard against the bare chain run beside it; then pooled. The floor of three
+# hops is 1.5 round trips (p50 and p99 of the round trips, scaled).
+pair_ratios=""
+for (( p = 1; p <= reps; p++ )); do
+  bare_file="" lg_file=""
+  for r in "${!pair_of[@]}"; do
+    [ "${pair_of[$r]}" = "$p" ] || continue
+    [ -f "$out/run${r}_bare/latency_ns.txt" ] && bare_file="$out/run${r}_bare/latency_ns.txt"
+    [ -f "$out/run${r}_leanguard/latency_ns.txt" ] && lg_file="$out/run${r}_leanguard/latency_ns.txt"
+  done
+  read -r _ pb50 pb99 _ < <(stats "$bare_file")
+  read -r _ pl50 pl99 _ < <(stats "$lg_file")
+  pair_ratios="$pair_ratios $(awk -v b50="$pb50" -v b99="$pb99" -v l50="$pl50" -v l99="$pl99" 'BEGIN {
+    if (b50 + 0 <= 0 || l50 + 0 <= 0) { printf "n/a,n/a"; exit }
+    printf "%.2f,%.2f", l50 / b50, l99 / b99 }')"
+done
+awk -v b50="$b50" -v b99="$b99" -v bm="$bmax" -v l50="$l50" -v l99="$l99" -v lm="$lmax" \
+    -v f50="$f50" -v f99="$f99" -v pairs="$pair_ratios" 'BEGIN {
   if (b50 + 0 <= 0 || l50 + 0 <= 0) { print "ratio leanguard/bare: not available (a side has no samples)"; exit }
   printf "ratio leanguard/bare: p50 %.2f  p99 %.2f  max %.2f\n", l50 / b50, l99 / b99, lm / bm
-  printf "target (p99 < 500 us and <= 1.25x bare): leanguard p99 %s us, %.2fx bare: %s\n", l99, l99 / b99,
-    (l99 < 500 && l99 / b99 <= 1.25) ? "met" : "not met" }'
+  n = split(pairs, pr, " "); each = 1; line = ""
+  for (i = 1; i <= n; i++) {
+    split(pr[i], r, ","); line = line sprintf(" pair %d: p50 %s p99 %s;", i, r[1], r[2])
+    if (r[1] == "n/a" || r[1] + 0 > 1.25 || r[2] + 0 > 1.25) each = 0
+  }
+  printf "ratio leanguard/bare per pair:%s\n", line
+  if (f50 + 0 > 0) {
+    floor50 = 1.5 * f50; floor99 = 1.5 * f99
+    printf "raw floor, three hops (1.5 round trips): p50 %.1f us  p99 %.1f us; leanguard/floor p50 %.2f  p99 %.2f; bare/floor p50 %.2f\n",
+      floor50, floor99, l50 / floor50, l99 / floor99, b50 / floor50
+    printf "target p50 <= 2.5x the floor: %.2fx: %s\n", l50 / floor50, (l50 / floor50 <= 2.5) ? "met" : "not met"
+  }
+  printf "target p99 <= 1 ms: %s us: %s\n", l99, (l99 <= 1000) ? "met" : "not met"
+  printf "target <= 1.25x bare at p50 and p99, pooled and in each pair: pooled %.2f / %.2f, each pair %s: %s\n",
+    l50 / b50, l99 / b99, each ? "within" : "not within",
+    (l50 / b50 <= 1.25 && l99 / b99 <= 1.25 && each) ? "met" : "not met" }'
 exit "$status"

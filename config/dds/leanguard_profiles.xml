@@ -14,8 +14,11 @@
   (the launch scripts use localhost_udp) plus dash-dash-secure DIR (or LEANGUARD_SECURITY_DIR): each process adds
   the security properties for its own credentials in DIR (launch_scripts/make_certs.sh) to the
   profile's QoS, which keeps its transports, so the same policy holds.
-  Deadlines assume the default 100 Hz state rate (3 periods = 30 ms); a 1 kHz deployment uses its
-  own copy with tighter deadlines.
+  The per-sample realtime topics carry no DDS deadline: the deadline that matters (inputs
+  missing -> UNAVAILABLE) is the warning_arbiter's own, one timer for all vehicles
+  (risk_deadline_s, state_deadline_s), while Fast DDS 2.9 restarts a reader's deadline timer
+  and wakes the participant's event thread on every sample (docs/latency.md). The warning
+  keeps its 500 ms deadline: a display's verdict that the arbiter has gone.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -287,7 +290,7 @@
         </builtin>
       </rtps>
     </participant>
-    <!-- vehicle_state, realtime: newest sample wins; deadline 3 periods at 100 Hz -->
+    <!-- vehicle_state, realtime: newest sample wins; no DDS deadline (see the header) -->
     <data_writer profile_name="vehicle_state.realtime">
       <topic>
         <historyQos>
@@ -308,12 +311,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -337,12 +334,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -407,7 +398,7 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- road_position, realtime: newest sample wins; deadline 3 periods at 100 Hz -->
+    <!-- road_position, realtime: newest sample wins; no DDS deadline (see the header) -->
     <data_writer profile_name="road_position.realtime">
       <topic>
         <historyQos>
@@ -428,12 +419,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -457,12 +442,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -527,7 +506,7 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- risk, realtime: newest sample wins; deadline 3 periods at 100 Hz -->
+    <!-- risk, realtime: newest sample wins; no DDS deadline (see the header) -->
     <data_writer profile_name="risk.realtime">
       <topic>
         <historyQos>
@@ -548,12 +527,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -577,12 +550,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -647,7 +614,7 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- plant_truth, realtime: newest sample wins; deadline 3 periods at 100 Hz -->
+    <!-- plant_truth, realtime: newest sample wins; no DDS deadline (see the header) -->
     <data_writer profile_name="plant_truth.realtime">
       <topic>
         <historyQos>
@@ -668,12 +635,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -697,12 +658,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -767,7 +722,7 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- rider_command, realtime: newest sample wins; deadline 3 periods at 100 Hz -->
+    <!-- rider_command, realtime: newest sample wins; no DDS deadline (see the header) -->
     <data_writer profile_name="rider_command.realtime">
       <topic>
         <historyQos>
@@ -788,12 +743,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -817,12 +766,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>30000000</nanosec>
-          </period>
-        </deadline>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

@@ -529,8 +529,8 @@ dds_qos_t *lgcy_qos(int type, lgcy_mode mode, bool writer) {
   dds_qset_durability(qos, t->transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
                                               : DDS_DURABILITY_VOLATILE);
   if (writer) {
-    /* What the shipped writers offer: readers of the realtime profiles request these. */
-    if (t->per_sample && mode == LGCY_REALTIME) dds_qset_deadline(qos, DDS_MSECS(30));
+    /* What the shipped writers offer: the warning's readers request it. The per-sample
+       topics carry no deadline. */
     if (type == LGCY_WARNING) dds_qset_deadline(qos, DDS_MSECS(500));
     if (t->per_sample && mode == LGCY_LOCKSTEP) {
       dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);

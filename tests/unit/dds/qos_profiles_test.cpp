@@ -25,13 +25,13 @@ struct Expected {
 
 std::vector<Expected> system_md_table() {
   std::vector<Expected> table;
-  // "realtime: best effort, keep last 1, deadline 3 periods; lockstep: reliable, keep all" for
+  // "realtime: best effort, keep last 1, no DDS deadline; lockstep: reliable, keep all" for
   // vehicle_state and the topics "as vehicle_state" (road_position, risk); plant_truth and
   // rider_command follow the state they accompany.
   for (const char* topic :
        {"vehicle_state", "road_position", "risk", "plant_truth", "rider_command"}) {
     table.push_back({std::string(topic) + ".realtime", BEST_EFFORT_RELIABILITY_QOS,
-                     VOLATILE_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS, true});
+                     VOLATILE_DURABILITY_QOS, KEEP_LAST_HISTORY_QOS, false});
     table.push_back({std::string(topic) + ".lockstep", RELIABLE_RELIABILITY_QOS,
                      VOLATILE_DURABILITY_QOS, KEEP_ALL_HISTORY_QOS, false});
   }
@@ -88,14 +88,26 @@ TEST_F(QosProfiles, MatchTheSystemTopicTable) {
   }
 }
 
-TEST_F(QosProfiles, RealtimeDeadlineIsThreePeriodsAtTheDefaultRate) {
-  DataWriterQos writer;
-  ASSERT_EQ(
-      participant.publisher().get_datawriter_qos_from_profile("vehicle_state.realtime", writer),
-      ReturnCode_t::RETCODE_OK);
-  constexpr double default_rate_hz = 100.0;
-  EXPECT_DOUBLE_EQ(static_cast<double>(writer.deadline().period.to_ns()) * 1e-9,
-                   3.0 / default_rate_hz);
+// The warning's deadline (docs/system.md's table: 500 ms) is a display's verdict that the
+// arbiter has gone; the per-sample topics have none (MatchTheSystemTopicTable).
+TEST_F(QosProfiles, WarningDeadlineIsHalfASecond) {
+  for (const char* side : {"writer", "reader"}) {
+    SCOPED_TRACE(side);
+    eprosima::fastrtps::Duration_t period;
+    if (std::string(side) == "writer") {
+      DataWriterQos writer;
+      ASSERT_EQ(participant.publisher().get_datawriter_qos_from_profile("warning.realtime", writer),
+                ReturnCode_t::RETCODE_OK);
+      period = writer.deadline().period;
+    } else {
+      DataReaderQos reader;
+      ASSERT_EQ(
+          participant.subscriber().get_datareader_qos_from_profile("warning.realtime", reader),
+          ReturnCode_t::RETCODE_OK);
+      period = reader.deadline().period;
+    }
+    EXPECT_DOUBLE_EQ(static_cast<double>(period.to_ns()) * 1e-9, 0.5);
+  }
 }
 
 TEST_F(QosProfiles, EveryWireTypeHasItsProfilesInBothModes) {
