@@ -28,7 +28,9 @@ ds_last=$((7400 + 250 * ds_domain + 249))
 off_loopback="(dst net 224.0.0.0/4 or (udp and (portrange $first_port-$ds_last or port $ds_port))) and not (src net 127.0.0.0/8 and dst net 127.0.0.0/8)"
 lg_start capture_any tcpdump -i any -n -U -w "$LG_LOG_DIR/any.pcap" "$off_loopback"
 lg_start capture_default tcpdump -i lo -n -U -w "$LG_LOG_DIR/default.pcap" "udp and portrange $first_port-$last_port"
-lg_start capture_shm tcpdump -i any -n -U -w "$LG_LOG_DIR/shm.pcap" "portrange $shm_first-$shm_last"
+# To the shm domain's ports: an ephemeral source port of another domain's participant (the
+# discovery client's, talking to the server) may fall in that range.
+lg_start capture_shm tcpdump -i any -n -U -w "$LG_LOG_DIR/shm.pcap" "dst portrange $shm_first-$shm_last"
 lg_start capture_ds tcpdump -i lo -n -U -w "$LG_LOG_DIR/ds.pcap" "udp and port $ds_port"
 for capture in capture_any capture_default capture_shm capture_ds; do
   for _ in $(seq 100); do grep -q "listening on" "$LG_LOG_DIR/$capture.log" && break; sleep 0.05; done
@@ -41,19 +43,23 @@ for node in plant road_map risk_estimator warning_arbiter; do
 done
 lg_start monitor "$LG_BIN/health_monitor" --expect "$expect" --timeout 20 --log-level warn
 lg_check "nodes up" lg_wait monitor 30
-# round_trip LABEL [FLAGS...]: 2 x 500 VehicleStates from a sender to a receiver process.
+# round_trip LABEL READERS [FLAGS...]: 2 x 500 VehicleStates from a sender to a receiver
+# process; the sender starts once READERS readers matched.
 round_trip() {
-  local label="$1"
-  shift
+  local label="$1" readers="$2"
+  shift 2
   lg_start "receiver$label" "$LG_BIN/state_receiver" "$@" --mode lockstep --vehicles 2 --count 500 --timeout 60 --log-level warn
-  lg_start "sender$label" "$LG_BIN/state_sender" "$@" --mode lockstep --vehicles 2 --count 500 --log-level warn
+  lg_start "sender$label" "$LG_BIN/state_sender" "$@" --mode lockstep --vehicles 2 --count 500 \
+    --readers "$readers" --log-level warn
   lg_check "${label#_}${label:+ }round trip sent" lg_wait "sender$label" 60
   lg_check "${label#_}${label:+ }round trip received" lg_wait "receiver$label" 60
 }
-round_trip ""
-round_trip _localhost_shm --dds-profile localhost_shm --domain "$shm_domain"
+# In the nodes' domain, road_map's and risk_estimator's realtime readers (best effort, no
+# deadline) match the lockstep writer too: the receiver is the third.
+round_trip "" 3
+round_trip _localhost_shm 1 --dds-profile localhost_shm --domain "$shm_domain"
 lg_start discovery_server fast-discovery-server -x "discovery_server@$LG_REPO/config/dds/leanguard_profiles.xml"
-round_trip _discovery_client --dds-profile discovery_client --domain "$ds_domain"
+round_trip _discovery_client 1 --dds-profile discovery_client --domain "$ds_domain"
 # The server has no SIGTERM handler: it ends by the signal (143).
 ds_rc=0
 lg_stop discovery_server || ds_rc=$?
