@@ -24,10 +24,16 @@
   <profiles>
     <transport_descriptors>
       <!-- UDP restricted to loopback. maxInitialPeersRange: unicast discovery probes this many
-           participant ports per peer; the default 4 misses the fifth process on a host. -->
+           participant ports per peer; the default 4 misses the fifth process on a host.
+           Socket buffers of 4 MB: a fleet's plant publishes every vehicle's state at once each
+           period, best effort, and the 208 KB default receive buffer dropped half of a
+           200-vehicle burst at one reader (bench/fleet, docs/performance.md "Fleet"). The
+           kernel caps them at net.core.rmem_max / wmem_max without an error. -->
       <transport_descriptor>
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
@@ -36,6 +42,8 @@
       <transport_descriptor>
         <transport_id>udp_any</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <!-- healthy_check_timeout_ms: how long a process opening a shared-memory port waits for
