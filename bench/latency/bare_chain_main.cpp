@@ -302,23 +302,22 @@ int relay(const Options& o, const std::string& in_topic, const std::string& out_
   return 0;
 }
 
-int source(const Options& o) {
-  Dds dds(o);
-  auto* writer = dds.publisher->create_datawriter_with_profile(
-      dds.topic<msg::VehicleStatePubSubType>(o.topic("vehicle_state")), "vehicle_state.realtime");
-  // Wait until the first relay matched (like the plant waits for its readers).
+// Waits until a reader matched (as the plant waits for its readers) and 1 s more for the rest,
+// then publishes --count VehicleStates on absolute deadlines at --rate, each stamped just
+// before its write, and lets the last ones through.
+void publish_states(const Options& o, fdds::DataWriter* writer) {
   fdds::PublicationMatchedStatus matched;
-  for (int i = 0; i < 2000 && matched.current_count == 0; ++i) {
+  for (int i = 0; i < 2000 && matched.current_count == 0 && !g_stop; ++i) {
     writer->get_publication_matched_status(matched);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // let the rest of the chain match
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   msg::VehicleState state;
   state.vehicle_id(1);
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.rate_hz);
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
-  for (long k = 1; k <= o.count; ++k) {
+  for (long k = 1; k <= o.count && !g_stop; ++k) {
     next.tv_nsec += period_ns;
     while (next.tv_nsec >= 1'000'000'000) {
       next.tv_nsec -= 1'000'000'000;
@@ -330,6 +329,13 @@ int source(const Options& o) {
     writer->write(&state);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
+int source(const Options& o) {
+  Dds dds(o);
+  auto* writer = dds.publisher->create_datawriter_with_profile(
+      dds.topic<msg::VehicleStatePubSubType>(o.topic("vehicle_state")), "vehicle_state.realtime");
+  publish_states(o, writer);
   return 0;
 }
 
@@ -366,29 +372,7 @@ int ping(const Options& o) {
   auto* reader = dds.subscriber->create_datareader_with_profile(
       dds.topic<msg::RoadPositionPubSubType>(o.topic("pong")), "road_position.realtime", &listener,
       fdds::StatusMask::all());
-  fdds::PublicationMatchedStatus matched;
-  for (int i = 0; i < 2000 && matched.current_count == 0 && !g_stop; ++i) {
-    writer->get_publication_matched_status(matched);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // the echo's writer matches us too
-  msg::VehicleState state;
-  state.vehicle_id(1);
-  const auto period_ns = static_cast<std::int64_t>(1e9 / o.rate_hz);
-  timespec next{};
-  clock_gettime(CLOCK_MONOTONIC, &next);
-  for (long k = 1; k <= o.count && !g_stop; ++k) {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1'000'000'000) {
-      next.tv_nsec -= 1'000'000'000;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-    state.header().source_seq(static_cast<std::uint64_t>(k));
-    state.header().publish_stamp().monotonic_ns(now_ns());
-    writer->write(&state);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  publish_states(o, writer);
   dds.subscriber->delete_datareader(reader);
   if (!o.out.empty()) {
     std::ofstream out(o.out);
