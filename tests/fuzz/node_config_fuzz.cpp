@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   read_as_node(text, [](lg::config::YamlMap& map) {
     const lg::plant::PlantFlags flags;
     const auto config = lg::plant::read_plant_config(map, flags);
-    lg::plant::load_configured_scenario(config);
+    lg::plant::load_configured_fleet(config);
   });
   return 0;
 }
