@@ -57,7 +57,8 @@ for t in "${targets[@]}"; do
   before="$(find "$work/corpus" -type f | wc -l)"
   log="$work/fuzz.log"
   code=0
-  # The working directory is the target's own: scenario_yaml writes its input tree there.
+  # The working directory is the target's own: scenario_yaml and fleet_yaml write their input
+  # trees there.
   (cd "$work" && "$fuzz_dir/${t}_fuzz" -max_total_time="$seconds" -timeout="$timeout_s" \
      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" \
      "$work/corpus" "${dirs[@]}") > "$log" 2>&1 || code=$?

@@ -17,7 +17,9 @@ namespace {
 using config::Bounds;
 using config::YamlMap;
 
-constexpr long long kMaxVehicles = 100000;
+// Bounded so that a fleet file cannot ask for unbounded memory; ten times the 1024 vehicles the
+// shipped DDS profiles and node tables provide for.
+constexpr long long kMaxVehicles = 10000;
 
 std::string resolve(const YamlMap& doc, std::string_view key, const std::string& relative) {
   std::filesystem::path p(relative);
@@ -45,6 +47,10 @@ class FleetReader {
 
   // Adds a vehicle; `entry` and `key` locate the errors its id or rate bring.
   void add(std::uint32_t id, Scenario s, const YamlMap& entry, std::string_view key) {
+    if (fleet_.vehicles.size() >= static_cast<std::size_t>(kMaxVehicles)) {
+      entry.fail_at(key,
+                    "the fleet would have more than " + std::to_string(kMaxVehicles) + " vehicles");
+    }
     if (!ids_.insert(id).second) {
       entry.fail_at(key, "vehicle " + std::to_string(id) + " is already in the fleet");
     }
@@ -177,10 +183,6 @@ Fleet load_fleet(const std::string& path) {
   for (YamlMap& group : doc.optional_map_list("generate")) generate(group, reader);
   doc.finish();
   if (fleet.vehicles.empty()) doc.fail("has no vehicle");
-  if (fleet.vehicles.size() > static_cast<std::size_t>(kMaxVehicles)) {
-    doc.fail("has " + std::to_string(fleet.vehicles.size()) + " vehicles, more than " +
-             std::to_string(kMaxVehicles));
-  }
   fleet.output_rate_hz = fleet.vehicles.front().scenario.output_rate_hz;
   return fleet;
 }

@@ -40,6 +40,7 @@ leanguard_fuzz_target(road_yaml_fuzz DEPS leanguard_road)
 leanguard_fuzz_target(vehicle_yaml_fuzz DEPS leanguard_vehicle)
 leanguard_fuzz_target(rider_yaml_fuzz DEPS leanguard_rider)
 leanguard_fuzz_target(scenario_yaml_fuzz DEPS leanguard_scenario)
+leanguard_fuzz_target(fleet_yaml_fuzz DEPS leanguard_scenario)
 leanguard_fuzz_target(node_config_fuzz
   DEPS leanguard_road_map leanguard_risk_estimator leanguard_arbiter leanguard_plant)
 leanguard_fuzz_target(opendrive_fuzz DEPS leanguard_road)
