@@ -7,7 +7,9 @@
 #   - the plant says how many samples it left unpublished, about the stall's length times the
 #     output rate (the test's own clock between SIGSTOP and SIGCONT);
 #   - the display's first warning after the stall already names a state of the present: its seq
-#     is past the last one before the stall by about that many samples;
+#     is past the last one before the stall by about that many samples (a sample the plant had
+#     computed when SIGSTOP came may still go out on SIGCONT, and its warning first);
+#   - no warning names one of the missed periods;
 #   - the warnings never turn UNAVAILABLE for longer than the stall plus 3 risk deadlines;
 #   - risk_estimator drops nothing for a full join buffer (its "overflow" count stays 0).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -42,24 +44,39 @@ lg_pause 1.5
 stall_ms=$(( (cont_ns - stop_ns) / 1000000 ))
 expected=$(awk -v ms="$stall_ms" -v hz="$rate_hz" 'BEGIN { printf "%d", ms * hz / 1000 }')
 
-# The display: the newest seq before the stall, the first warning after it, and UNAVAILABLE.
-verdict=$(awk -v stop="$stop_ns" -v cont="$cont_ns" -v unavailable="$kUnavailable" '
+# The last warning before the stall may be up to a heartbeat old (0.1 s: the arbiter publishes
+# on change, config/nodes/warning_arbiter.yaml). SIGSTOP may also land between a sample's
+# computation and its write, and that sample, already a period late, goes out on SIGCONT: the
+# warnings naming states up to `slack` past the last one seen before the stall are the ones
+# that were in flight, not a catch-up burst.
+heartbeat_samples=$(awk -v hz="$rate_hz" 'BEGIN { printf "%d", 0.1 * hz }')
+slack=$(( heartbeat_samples + 5 ))
+burst_below=$(( expected * 8 / 10 ))
+
+# The display: the newest seq before the stall, the first warning after it naming a state past
+# the in-flight ones, warnings naming the missed periods (a burst), and UNAVAILABLE.
+verdict=$(awk -v stop="$stop_ns" -v cont="$cont_ns" -v unavailable="$kUnavailable" \
+              -v slack="$slack" -v burst_below="$burst_below" '
   $1 == "warning" && $9 <= stop && $6 > before { before = $6 }
-  $1 == "warning" && $9 > cont && $3 != unavailable && !after { after = $6; after_ns = $9 }
+  $1 == "warning" && $9 > cont && $3 != unavailable && $6 - before <= slack { in_flight++ }
+  $1 == "warning" && $9 > cont && $6 - before > slack && $6 - before < burst_below { burst++ }
+  $1 == "warning" && $9 > cont && $3 != unavailable && $6 - before > slack && !after {
+    after = $6; after_ns = $9 }
   $1 == "warning" && $9 > stop && $3 == unavailable && !gone { gone = $9 }
   $1 == "warning" && gone && !back && $9 > gone && $3 != unavailable { back = $9 }
-  END { printf "%d %d %.0f %.0f %.0f\n", before, after, after_ns, gone, back }' "$watch_log")
-read -r seq_before seq_after after_ns gone_ns back_ns <<< "$verdict"
+  END { printf "%d %d %.0f %.0f %.0f %d %d\n", before, after, after_ns, gone, back, in_flight,
+        burst }' "$watch_log")
+read -r seq_before seq_after after_ns gone_ns back_ns in_flight burst <<< "$verdict"
 jump=$(( seq_after - seq_before ))
 first_ms=$(( after_ns > 0 ? (after_ns - cont_ns) / 1000000 : -1 ))
 echo "    stall ${stall_ms} ms (${expected} periods at ${rate_hz} Hz); display: seq ${seq_before} before," \
-     "${seq_after} first after (+${jump}), ${first_ms} ms after SIGCONT"
-# The last warning before the stall may be up to a heartbeat old (0.1 s: the arbiter publishes
-# on change, config/nodes/warning_arbiter.yaml), so the jump is the stall plus up to that.
-heartbeat_samples=$(awk -v hz="$rate_hz" 'BEGIN { printf "%d", 0.1 * hz }')
+     "${seq_after} first after (+${jump}), ${first_ms} ms after SIGCONT;" \
+     "${in_flight} warnings on states in flight at SIGSTOP"
 lg_check "the first warning after the stall names a state of the present (seq +$jump, expected about $expected)" \
-  test "$seq_after" -gt 0 -a "$jump" -ge $(( expected * 8 / 10 )) \
-    -a "$jump" -le $(( expected * 11 / 10 + heartbeat_samples + 5 ))
+  test "$seq_after" -gt 0 -a "$jump" -ge "$burst_below" \
+    -a "$jump" -le $(( expected * 11 / 10 + slack ))
+lg_check "no warning names a missed period ($burst between seq +$slack and +$burst_below)" \
+  test "$burst" -eq 0
 lg_check "it comes within 3 risk deadlines of SIGCONT ($first_ms ms)" \
   test "$first_ms" -ge 0 -a "$first_ms" -le $(( 3 * risk_deadline_ms ))
 if [ "${gone_ns:-0}" != 0 ]; then
