@@ -489,4 +489,18 @@ std::vector<Warning> Arbiter::supervise(double now_s) {
   return changed;
 }
 
+double Arbiter::next_supervision_s() const {
+  double due_s = std::numeric_limits<double>::infinity();
+  for (const auto& [id, track] : vehicles_) {
+    const Warning& w = track.warning;
+    // supervise() looks at the risk deadline first: once told RISK_MISSING, nothing but an
+    // input changes the warning.
+    if (w.level == Level::kUnavailable && w.reason == UnavailableReason::kRiskMissing) continue;
+    due_s = std::min(due_s, track.last_input_now_s + config_.supervision.risk_deadline_s);
+    if (w.level == Level::kUnavailable && w.reason == UnavailableReason::kStateMissing) continue;
+    due_s = std::min(due_s, track.last_advance_now_s + config_.supervision.state_deadline_s);
+  }
+  return due_s;
+}
+
 }  // namespace leanguard::arbiter

@@ -133,6 +133,10 @@ class Arbiter {
   // behind them) stopped for longer than their deadline turns UNAVAILABLE. Returns the
   // warnings that changed (in vehicle id order).
   std::vector<Warning> supervise(double now_s);
+  // The arbiter time after which supervise() changes a warning if no input comes first (a
+  // deadline's end: supervise changes it at any time past this, not at it); +infinity when
+  // none can change (no vehicle, or each already UNAVAILABLE for what its silence says).
+  double next_supervision_s() const;
 
   // The current warning of every tracked vehicle, in vehicle id order (heartbeats).
   template <class F>

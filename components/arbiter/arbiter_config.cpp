@@ -103,12 +103,7 @@ Thresholds load_thresholds_file(const std::string& path) {
 }
 
 std::string resolve_thresholds_file(config::YamlMap& map, const char* key) {
-  // Relative to the config file, so a deployment's folder can move as a whole.
-  std::filesystem::path path(map.required_string(key));
-  if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
-  const std::string resolved = path.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(resolved)) map.fail_at(key, "no such file: " + resolved);
-  return resolved;
+  return map.required_file(key);
 }
 
 ArbiterNodeConfig read_arbiter_node_config(config::YamlMap& map) {

@@ -61,7 +61,21 @@ int run(int argc, char** argv) {
       commands.flush();
       healths.flush();
     };
-    node.loop.on_wake(flush_all);  // at least every 100 ms: a killed recorder loses little
+    // Rows reach the files at most 100 ms after they came, so that a killed recorder loses
+    // little; with nothing new, the loop sleeps.
+    constexpr std::int64_t kFlushPeriodNs = 100'000'000;
+    const auto rows = [&] {
+      return states.rows() + positions.rows() + horizons.rows() + risks.rows() + warnings.rows() +
+             truths.rows() + commands.rows() + healths.rows();
+    };
+    std::size_t flushed_rows = 0;
+    node.loop.on_wake([&] {
+      if (rows() == flushed_rows) return dds::EventLoop::kNothingDue;
+      flush_all();
+      flushed_rows = rows();
+      return dds::monotonic_ns() + kFlushPeriodNs;
+    });
+    node.loop.after_data([&] { node.loop.wake_by(dds::monotonic_ns() + kFlushPeriodNs); });
 
     if (wait_for_pipeline &&
         !dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions.reader(),

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "components/arbiter/arbiter_config.hpp"
+#include "components/common/config/config_file.hpp"
 #include "components/vehicle/vehicle_parameters_yaml.hpp"
 
 namespace leanguard::risk_estimator {
@@ -23,16 +24,14 @@ std::shared_ptr<const risk::RiskVehicle> load_vehicle_at(config::YamlMap& map,
                                                          VehicleCache& cache) {
   const std::string named = map.optional_string(key, "");
   if (named.empty() && fallback.empty()) map.fail_at(key, "required key is missing");
-  std::filesystem::path path(named.empty() ? fallback : named);
-  if (!named.empty() && path.is_relative())
-    path = std::filesystem::path(map.file()).parent_path() / path;
-  resolved = path.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(resolved)) {
-    if (named.empty()) {
+  if (!named.empty()) {
+    resolved = map.resolve_file(key, named);
+  } else {
+    resolved = std::filesystem::path(fallback).lexically_normal().string();
+    if (auto problem = config::config_file_problem(resolved)) {
       throw config::ConfigError(map.file(), map.line(), map.column(), key,
-                                "default vehicle file not found: " + resolved);
+                                "default vehicle file: " + *problem + ": " + resolved);
     }
-    map.fail_at(key, "no such file: " + resolved);
   }
   if (auto it = cache.find(resolved); it != cache.end()) return it->second;
   auto vehicle =

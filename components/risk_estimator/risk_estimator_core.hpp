@@ -147,6 +147,12 @@ class RiskEstimatorCore {
 
   // Forgets the vehicles no input came for within the idle expiry; returns how many.
   std::size_t expire_idle(std::int64_t now_ns) { return vehicles_.expire_idle(now_ns); }
+  // When expire_idle next forgets a vehicle, if no input comes first (kNever: none tracked);
+  // and when it would forget one whose last input came at now_ns. The node sleeps until it.
+  std::int64_t next_expiry_ns() const { return vehicles_.next_expiry_ns(); }
+  std::int64_t expiry_after_input_ns(std::int64_t now_ns) const {
+    return vehicles_.expiry_ns(now_ns);
+  }
 
   std::size_t vehicle_count() const { return vehicles_.size(); }
   // Vehicles forgotten to make room for a newcomer, and for being idle.

@@ -77,6 +77,7 @@ int run(int argc, char** argv) {
     drops.watch_refused([&] { return positions.undecodable(); },
                         "undecodable RoadPosition samples");
     drops.watch_refused([&] { return horizons.undecodable(); }, "undecodable RoadHorizon samples");
+    drops.attach(node.loop);
 
     const auto publish = [&](const std::vector<re::Assessment>& out) {
       for (const re::Assessment& a : out) {
@@ -91,9 +92,11 @@ int run(int argc, char** argv) {
             1e-3);
       }
     };
-    // After every handler: the node's account of what it dropped and whom it tracks.
+    // After every handler: the node's account of what it dropped and whom it tracks, and when
+    // the vehicles it took inputs of expire.
     const auto account = [&] {
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
+      node.loop.wake_by(core.expiry_after_input_ns(dds::monotonic_ns()));
       drops.count_total(core.drops().total(), [&] {
         const re::DropCounts& d = core.drops();
         return fmt::format(
@@ -124,9 +127,10 @@ int run(int argc, char** argv) {
       });
       account();
     });
+    // Woken when a vehicle's idle expiry is due; otherwise asleep.
     node.loop.on_wake([&] {
       if (core.expire_idle(dds::monotonic_ns()) > 0) account();
-      drops.tick();
+      return core.next_expiry_ns();
     });
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), positions, horizons))
       spdlog::warn("no RoadPosition and RoadHorizon writers matched after 10 s; running anyway");

@@ -13,17 +13,6 @@ bool is_opendrive(const std::string& path) {
   return std::filesystem::path(path).extension() == ".xodr";
 }
 
-// A file the config names, relative to the config file's folder (so that a deployment's folder
-// can move as a whole), or absolute; it must exist.
-std::string config_relative_file(const config::YamlMap& map, const std::string& key,
-                                 const std::string& value) {
-  std::filesystem::path path(value);
-  if (path.is_relative()) path = std::filesystem::path(map.file()).parent_path() / path;
-  const std::string resolved = path.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(resolved)) map.fail_at(key, "no such file: " + resolved);
-  return resolved;
-}
-
 }  // namespace
 
 RoadMapNodeConfig default_road_map_config(const std::string& road_override, std::size_t max_samples,
@@ -42,7 +31,7 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
   const std::string road_file = map.optional_string("road_file", "");
   if (road_override.empty()) {
     if (road_file.empty()) map.fail_at("road_file", "required key is missing (or give --road)");
-    config.road_file = config_relative_file(map, "road_file", road_file);
+    config.road_file = map.resolve_file("road_file", road_file);
   }
   // A route inline (a mapping) or in a file of its own; --route replaces either.
   bool inline_route = false;
@@ -58,7 +47,7 @@ RoadMapNodeConfig read_road_map_config(config::YamlMap& map, const std::string& 
     route_file = map.optional_string("route", "");
   }
   if (route_override.empty() && !route_file.empty())
-    config.route_file = config_relative_file(map, "route", route_file);
+    config.route_file = map.resolve_file("route", route_file);
 
   config.selection.road_ids = map.optional_string_list("road_ids");
   const bool lane_given = map.has("lane_id");

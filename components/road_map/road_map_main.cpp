@@ -70,6 +70,7 @@ int run(int argc, char** argv) {
     std::uint64_t write_failures = 0;
     dds::DropCounter drops(node.counters, "dropping invalid or stale VehicleState samples");
     drops.watch_refused([&] { return states.undecodable(); }, "undecodable VehicleState samples");
+    drops.attach(node.loop);
 
     node.loop.on_data(states, [&] {
       states.take_each([&](const msg::VehicleState& state, const auto&) {
@@ -96,11 +97,13 @@ int run(int argc, char** argv) {
             1e-3);
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
+      node.loop.wake_by(core.expiry_after_input_ns(dds::monotonic_ns()));
     });
+    // Woken when a vehicle's idle expiry is due; otherwise asleep.
     node.loop.on_wake([&] {
       if (core.expire_idle(dds::monotonic_ns()) > 0)
         node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
-      drops.tick();
+      return core.next_expiry_ns();
     });
     node.counters.set_state(health::ProcessState::kRunning, running_detail);
     spdlog::info("serving {} with horizon ds {} m, length {} m", running_detail,

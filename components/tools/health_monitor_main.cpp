@@ -90,7 +90,8 @@ int run(int argc, char** argv) {
   };
   return dds::run_node(argc, argv, spec, [&](dds::NodeContext& node) {
     auto expected = parse_expectations(expect_text);
-    dds::PeerHealth peers(node.participant, &node.counters, "health_monitor");
+    dds::PeerHealth peers(node.participant, &node.counters, "health_monitor",
+                          [&] { node.loop.wake_now(); });
     const bool printing = follow || expect_text.empty();
     const auto start = std::chrono::steady_clock::now();
     const auto all_running = [&] {
@@ -116,17 +117,19 @@ int run(int argc, char** argv) {
           [&](const msg::ComponentHealth&, const std::string& refusal) { print_refused(refusal); });
       if (!expected.empty() && !follow && all_running()) node.loop.request_stop();
     });
+    // Woken by health samples, a writer that went, and --expect's timeout.
+    const std::int64_t timeout_ns =
+        dds::monotonic_ns() + static_cast<std::int64_t>(timeout_s * 1e9);
     node.loop.on_wake([&] {
       for (const auto& gone : peers.take_gone()) {
         if (printing) print_gone(gone);
       }
-      if (follow || expected.empty()) return;
-      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
-        node.loop.request_stop();
-      }
+      if (follow || expected.empty()) return dds::EventLoop::kNothingDue;
+      if (dds::monotonic_ns() > timeout_ns) node.loop.request_stop();
+      return timeout_ns + 1;
     });
     node.counters.set_state(health::ProcessState::kRunning);
-    node.loop.run(std::chrono::milliseconds(50));
+    node.loop.run();
     if (expected.empty() || follow) return 0;
     const double waited_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

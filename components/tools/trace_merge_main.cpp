@@ -168,10 +168,13 @@ int run(int argc, char** argv) {
   // State rows by (vehicle, seq).
   std::map<Key, std::size_t> state_rows = index_rows(states);
 
+  const auto write_header = [&](std::ostream& os) {
+    for (std::size_t i = 0; i < columns.size(); ++i) os << (i ? "," : "") << columns[i];
+    os << '\n';
+  };
   std::ofstream trace(out);
   if (!trace) throw std::runtime_error(out + ": cannot write");
-  for (std::size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
-  trace << '\n';
+  write_header(trace);
   std::ofstream plot;
   if (!plot_path.empty()) {
     plot.open(plot_path);
@@ -206,10 +209,6 @@ int run(int argc, char** argv) {
   std::ofstream vehicle_trace;
   std::ofstream accounts;
   VehicleAccount account;
-  const auto write_header = [&](std::ostream& os) {
-    for (std::size_t i = 0; i < columns.size(); ++i) os << (i ? "," : "") << columns[i];
-    os << '\n';
-  };
   const auto open_file = [](std::ofstream& file, const std::filesystem::path& path) {
     std::filesystem::create_directories(path.parent_path());
     file.open(path);

@@ -14,6 +14,10 @@ double seconds_of(std::int64_t ns) {
   return static_cast<double>(ns) * 1e-9;
 }
 
+std::int64_t ns_of(double s) {
+  return static_cast<std::int64_t>(s * 1e9);
+}
+
 }  // namespace
 
 NodeConfig read_node_config(config::YamlMap& map) {
@@ -47,13 +51,41 @@ WarningArbiterCore::WarningArbiterCore(CoreConfig config)
     throw std::invalid_argument("heartbeat_period_s must be positive and finite, not " +
                                 std::to_string(config_.heartbeat_period_s));
   }
-  heartbeat_ns_ = static_cast<std::int64_t>(config_.heartbeat_period_s * 1e9);
+  heartbeat_ns_ = ns_of(config_.heartbeat_period_s);
+  const arbiter::Supervision& supervision = config_.arbiter.supervision;
+  shortest_due_ns_ = std::min({heartbeat_ns_, ns_of(supervision.risk_deadline_s),
+                               ns_of(supervision.state_deadline_s), out_.expiry_ns(0)});
 }
 
-std::chrono::nanoseconds WarningArbiterCore::tick_period() const {
-  const double tick_s =
-      std::min(config_.heartbeat_period_s, config_.arbiter.supervision.risk_deadline_s) / 4.0;
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(tick_s * 1e9));
+std::int64_t WarningArbiterCore::next_due_ns() const {
+  if (config_.lockstep) return kNothingDue;
+  std::int64_t due_ns = std::min(out_.next_expiry_ns(), kNothingDue);
+  const double supervision_s = arbiter_.next_supervision_s();
+  // supervise() compares seconds as doubles: a microsecond past the deadline's nanosecond it
+  // has certainly passed.
+  if (std::isfinite(supervision_s))
+    due_ns = std::min(due_ns, static_cast<std::int64_t>(std::ceil(supervision_s * 1e9)) + 1000);
+  if (config_.report_unserved) {
+    const std::int64_t deadline_ns = ns_of(config_.arbiter.supervision.risk_deadline_s);
+    out_.for_each([&](std::uint32_t, const VehicleOut& o) {
+      if (!o.assessed && o.first_state_ns != 0)
+        due_ns = std::min(due_ns, o.first_state_ns + deadline_ns + 1);
+    });
+  }
+  arbiter_.for_each_warning([&](const arbiter::Warning& w) {
+    if (const VehicleOut* o = out_.find(w.vehicle_id))
+      due_ns = std::min(due_ns, o->sent_ns + heartbeat_ns_);
+  });
+  return due_ns;
+}
+
+std::int64_t WarningArbiterCore::earliest_due_after_input_ns(std::int64_t now_ns) const {
+  return config_.lockstep ? kNothingDue : now_ns + shortest_due_ns_;
+}
+
+void WarningArbiterCore::forget(std::uint32_t vehicle_id, const VehicleOut& o) {
+  if (o.ever_sent && o.sent.level == arbiter::Level::kUnavailable) --unavailable_sent_;
+  arbiter_.forget(vehicle_id);
 }
 
 void WarningArbiterCore::publish(PublicationKind kind, const arbiter::Warning& w,
@@ -70,9 +102,14 @@ void WarningArbiterCore::publish(PublicationKind kind, const arbiter::Warning& w
   arbiter_wire::to_rider_warning(w, kind == PublicationKind::kHeartbeat, p.message);
   p.message.header(o.source);
   p.message.header().publish_stamp().sim_time_s(w.source_stamp.sim_time_s);
+  const auto unavailable = [](const VehicleOut& v) {
+    return v.ever_sent && v.sent.level == arbiter::Level::kUnavailable;
+  };
+  unavailable_sent_ -= unavailable(o);
   o.sent = w;
   o.ever_sent = true;
   o.sent_ns = now_ns;
+  unavailable_sent_ += unavailable(o);
 }
 
 void WarningArbiterCore::publish_changes(double arbiter_now_s, std::int64_t now_ns,
@@ -96,8 +133,7 @@ void WarningArbiterCore::on_state(std::uint32_t vehicle_id, const msg::SampleHea
 }
 
 void WarningArbiterCore::report_unserved(std::int64_t now_ns, std::vector<Publication>& out) {
-  const auto deadline_ns =
-      static_cast<std::int64_t>(config_.arbiter.supervision.risk_deadline_s * 1e9);
+  const std::int64_t deadline_ns = ns_of(config_.arbiter.supervision.risk_deadline_s);
   std::vector<std::uint32_t> due;
   out_.for_each([&](std::uint32_t id, const VehicleOut& o) {
     if (!o.assessed && o.first_state_ns != 0 && now_ns - o.first_state_ns > deadline_ns)
@@ -185,7 +221,7 @@ void WarningArbiterCore::evict(std::uint32_t vehicle_id, std::int64_t now_ns,
     w.level_changes = current->level_changes + 1;
     publish(PublicationKind::kChange, w, now_ns, out);
   }
-  arbiter_.forget(vehicle_id);
+  if (const VehicleOut* o = out_.find(vehicle_id)) forget(vehicle_id, *o);
 }
 
 void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& out) {
@@ -195,7 +231,7 @@ void WarningArbiterCore::on_tick(std::int64_t now_ns, std::vector<Publication>& 
   if (config_.lockstep) return;
   // Heartbeats stop for a vehicle nothing came for within the expiry: its warning has been
   // UNAVAILABLE since the risk deadline, and a table of phantom ids must not cost heartbeats.
-  out_.expire_idle(now_ns, [&](std::uint32_t id, VehicleOut&) { arbiter_.forget(id); });
+  out_.expire_idle(now_ns, [&](std::uint32_t id, const VehicleOut& o) { forget(id, o); });
   publish_changes(seconds_of(now_ns), now_ns, out);
   if (config_.report_unserved) report_unserved(now_ns, out);
   arbiter_.for_each_warning([&](const arbiter::Warning& w) {

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -130,9 +131,18 @@ class WarningArbiterCore {
   // first).
   void on_tick(std::int64_t now_ns, std::vector<Publication>& out);
 
-  // How often on_tick must run so that a supervision deadline or a heartbeat is late by at most
-  // a quarter of it.
-  std::chrono::nanoseconds tick_period() const;
+  // When on_tick next has something to do if no input comes first (CLOCK_MONOTONIC [ns]): the
+  // first heartbeat due, supervision deadline passed, unserved vehicle's deadline passed or
+  // vehicle expired; kNothingDue when none (no vehicle, or lockstep). The node sleeps until it.
+  static constexpr std::int64_t kNothingDue = std::numeric_limits<std::int64_t>::max();
+  std::int64_t next_due_ns() const;
+  // The earliest an input taken at now_ns can make on_tick's work due (the shortest of the
+  // deadlines, heartbeat period and idle expiry after it): a node whose loop sleeps past it
+  // wakes to plan again (a vehicle's first sample, or one after its warning went UNAVAILABLE).
+  std::int64_t earliest_due_after_input_ns(std::int64_t now_ns) const;
+  // How many vehicles' last published warning is UNAVAILABLE (unavailable_summary's count,
+  // without its pass over the vehicles).
+  std::size_t unavailable_count() const { return unavailable_sent_; }
 
   std::size_t vehicle_count() const { return arbiter_.vehicle_count(); }
   // What the node's health says of the warnings it publishes: empty while every vehicle's last
@@ -164,10 +174,14 @@ class WarningArbiterCore {
   void report_unserved(std::int64_t now_ns, std::vector<Publication>& out);
   // A vehicle leaves the table to make room: UNAVAILABLE unless it is already, then forgotten.
   void evict(std::uint32_t vehicle_id, std::int64_t now_ns, std::vector<Publication>& out);
+  // The arbiter forgets the vehicle as the table does.
+  void forget(std::uint32_t vehicle_id, const VehicleOut& o);
 
   CoreConfig config_;
   arbiter::Arbiter arbiter_;
   std::int64_t heartbeat_ns_ = 0;
+  std::int64_t shortest_due_ns_ = 0;  // earliest_due_after_input_ns's interval
+  std::size_t unavailable_sent_ = 0;
   tracking::VehicleTable<VehicleOut> out_;
   std::vector<Publication> evicted_;  // reused
   double newest_sim_s_ = 0.0;         // lockstep: the simulation clock, from the assessments

@@ -94,11 +94,29 @@ int run(int argc, char** argv) {
     dds::DropCounter drops(node.counters, "dropping invalid or implausible RiskAssessment samples");
     drops.watch_refused([&] { return assessments.undecodable(); },
                         "undecodable RiskAssessment samples");
+    drops.attach(node.loop);
+
+    // The node's health tells what its warnings tell: DEGRADED while any vehicle's is
+    // UNAVAILABLE, naming them (one cause of health's; dropped samples and lost peers are
+    // others). Told after each wake-up, and by the data handlers when the count changed.
+    const std::string kUnavailableCause = "vehicles unavailable";
+    std::size_t reported_unavailable = 0;
+    const auto report_unavailable = [&] {
+      reported_unavailable = core.unavailable_count();
+      const std::string unavailable = core.unavailable_summary();
+      if (!unavailable.empty()) {
+        node.counters.set_degraded_cause(kUnavailableCause, unavailable);
+      } else {
+        node.counters.clear_degraded_cause(kUnavailableCause);
+      }
+    };
 
     warning_arbiter::AssessmentOutcome outcome;
     node.loop.on_data(assessments, [&] {
       assessments.take_each([&](const msg::RiskAssessment& in, const auto&) {
-        core.on_assessment(in, dds::monotonic_ns(), outcome);
+        const std::int64_t now_ns = dds::monotonic_ns();
+        core.on_assessment(in, now_ns, outcome);
+        node.loop.wake_by(core.earliest_due_after_input_ns(now_ns));
         if (outcome.dropped()) {
           drops.drop([&] {
             return fmt::format("assessment vehicle {} seq {} (incarnation {:#x}): {} in {}",
@@ -125,6 +143,7 @@ int run(int argc, char** argv) {
         }
       });
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
+      if (core.unavailable_count() != reported_unavailable) report_unavailable();
     });
 
     // report_unserved_vehicles (realtime): the states say which vehicles exist, so that one no
@@ -135,34 +154,27 @@ int run(int argc, char** argv) {
       states = std::make_unique<dds::Reader<msg::VehicleState>>(node.participant, &node.counters);
       node.loop.on_data(*states, [&] {
         states->take_each([&](const msg::VehicleState& in, const auto&) {
-          core.on_state(in.vehicle_id(), in.header(), dds::monotonic_ns(), evicted);
+          const std::int64_t now_ns = dds::monotonic_ns();
+          core.on_state(in.vehicle_id(), in.header(), now_ns, evicted);
+          node.loop.wake_by(core.earliest_due_after_input_ns(now_ns));
           for (warning_arbiter::Publication& p : evicted) write(p);
         });
+        if (core.unavailable_count() != reported_unavailable) report_unavailable();
       });
     }
 
-    // The node's health tells what its warnings tell: DEGRADED while any vehicle's is
-    // UNAVAILABLE, naming them (one cause of health's; dropped samples and lost peers are
-    // others).
-    const std::string kUnavailableCause = "vehicles unavailable";
-    const auto report_unavailable = [&] {
-      const std::string unavailable = core.unavailable_summary();
-      if (!unavailable.empty()) {
-        node.counters.set_degraded_cause(kUnavailableCause, unavailable);
-      } else {
-        node.counters.clear_degraded_cause(kUnavailableCause);
-      }
-    };
-
     // Supervision of the processes upstream, on the health topic's liveliness: a LOST one with
     // none of its name serving in its place is a cause of DEGRADED until one is heard again.
-    dds::PeerHealth peers(node.participant, &node.counters, "warning_arbiter");
+    // Health samples are handled as they come (on_data, not in the loop's thread), so that
+    // the peers' 2 Hz each do not wake the loop; a writer that goes does.
+    dds::PeerHealth peers(node.participant, &node.counters, "warning_arbiter",
+                          [&] { node.loop.wake_now(); });
     const auto supervised = [&](const std::string& component) {
       const auto& names = node_config.supervised_components;
       return std::find(names.begin(), names.end(), component) != names.end();
     };
     const auto lost_cause = [](const std::string& component) { return "lost " + component; };
-    node.loop.on_condition(peers.reader().data_condition(), [&] {
+    node.loop.on_data(peers.reader(), [&] {
       peers.take([&](const msg::ComponentHealth& h) {
         const std::string component = h.component_name().to_string();
         if (!supervised(component) || h.state() == msg::HEALTH_STOPPING) return;
@@ -189,13 +201,15 @@ int run(int argc, char** argv) {
       }
     };
     std::vector<warning_arbiter::Publication> periodic;
+    // Woken when a heartbeat or deadline is due (core.next_due_ns), an input made one due
+    // sooner, a peer's health writer went, or the drop latch ends; otherwise asleep.
     node.loop.on_wake([&] {
       core.on_tick(dds::monotonic_ns(), periodic);
       for (warning_arbiter::Publication& p : periodic) write(p);
       node.counters.vehicles = static_cast<std::uint32_t>(core.vehicle_count());
-      drops.tick();
       report_unavailable();
       supervise_peers();
+      return core.next_due_ns();
     });
 
     if (!dds::wait_for_upstream(node.loop, std::chrono::seconds(10), assessments))
@@ -217,7 +231,7 @@ int run(int argc, char** argv) {
         a.arbiter.thresholds.min_on_time_s, a.heartbeat_period_s,
         a.arbiter.supervision.risk_deadline_s, a.arbiter.supervision.state_deadline_s,
         node_config.vehicles.max_vehicles, node_config.vehicles.idle_expiry_s);
-    node.loop.run(core.tick_period());
+    node.loop.run();
     if (write_failures) spdlog::warn("{} writes were refused by Fast DDS", write_failures);
     if (latency_log && !latency_log->write()) return 1;
     return 0;

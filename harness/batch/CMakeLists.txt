@@ -18,4 +18,4 @@ leanguard_executable(scenario_info
 # the launch scripts.
 leanguard_executable(fleet_info
   SOURCES fleet_info_main.cpp
-  DEPS leanguard_scenario CLI11::CLI11)
+  DEPS leanguard_scenario leanguard_config CLI11::CLI11)

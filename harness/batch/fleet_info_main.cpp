@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "components/common/config/config_error.hpp"
+#include "components/common/config/vehicle_slice.hpp"
 #include "sim/scenario/fleet.hpp"
 
 namespace {
@@ -33,24 +34,12 @@ std::string absolute_path(const std::string& path) {
   return path.empty() ? "" : std::filesystem::absolute(path).lexically_normal().string();
 }
 
+using leanguard::config::VehicleSlice;
+
 std::string number(double value) {
   char text[64];
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::string(text, result.ptr);
-}
-
-// Ascending ranges and single ids, the text config::VehicleSlice parses.
-std::string slice_text(std::vector<std::uint32_t> ids) {
-  std::sort(ids.begin(), ids.end());
-  std::string text;
-  for (std::size_t i = 0; i < ids.size();) {
-    std::size_t last = i;
-    while (last + 1 < ids.size() && ids[last + 1] == ids[last] + 1) ++last;
-    text += (text.empty() ? "" : ",") + std::to_string(ids[i]);
-    if (last > i) text += "-" + std::to_string(ids[last]);
-    i = last + 1;
-  }
-  return text;
 }
 
 }  // namespace
@@ -74,15 +63,16 @@ int main(int argc, char** argv) {
                       "\noutput_rate_hz=" + number(fleet.output_rate_hz) +
                       "\nduration_s=" + number(fleet.longest_duration_s()) +
                       "\ncount=" + std::to_string(fleet.vehicles.size()) +
-                      "\nvehicles=" + slice_text(fleet.vehicle_ids()) + "\n";
+                      "\nvehicles=" + VehicleSlice::of(fleet.vehicle_ids()).text() + "\n";
     for (const auto& v : fleet.vehicles) {
       const auto& s = v.scenario;
       add(roads, absolute_path(s.road_file) + "\t" + absolute_path(s.route_file), v.id);
       add(vehicles, absolute_path(s.vehicle_file), v.id);
     }
-    for (const auto& [key, ids] : roads) out += "road_group=" + slice_text(ids) + "\t" + key + "\n";
+    for (const auto& [key, ids] : roads)
+      out += "road_group=" + VehicleSlice::of(ids).text() + "\t" + key + "\n";
     for (const auto& [key, ids] : vehicles)
-      out += "vehicle_group=" + slice_text(ids) + "\t" + key + "\n";
+      out += "vehicle_group=" + VehicleSlice::of(ids).text() + "\t" + key + "\n";
     for (const auto& v : fleet.vehicles) {
       out += "vehicle=" + std::to_string(v.id) + "\t" + v.scenario.name + "\t" +
              v.scenario.vehicle.name + "\t" + v.scenario.rider.name + "\n";

@@ -82,18 +82,11 @@ PlantNodeConfig read_plant_config(config::YamlMap& map, const PlantFlags& flags)
   if (!scenario.empty() && !fleet.empty()) {
     map.fail_at("fleet_file", "give scenario_file or fleet_file, not both");
   }
-  const auto resolve = [&](const char* key, const std::string& value) {
-    std::filesystem::path p(value);
-    if (p.is_relative()) p = std::filesystem::path(map.file()).parent_path() / p;
-    std::string path = p.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(path)) map.fail_at(key, "no such file: " + path);
-    return path;
-  };
   if (flags.scenario_file.empty() && flags.fleet_file.empty()) {
     if (scenario.empty() && fleet.empty())
       map.fail_at("scenario_file", "required key is missing (or give --scenario or --fleet)");
-    if (!scenario.empty()) c.scenario_file = resolve("scenario_file", scenario);
-    if (!fleet.empty()) c.fleet_file = resolve("fleet_file", fleet);
+    if (!scenario.empty()) c.scenario_file = map.resolve_file("scenario_file", scenario);
+    if (!fleet.empty()) c.fleet_file = map.resolve_file("fleet_file", fleet);
   }
   if (!c.fleet_file.empty() && map.has("vehicle_id")) {
     map.fail_at("vehicle_id", "a fleet_file names its own vehicles");

@@ -7,6 +7,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <thread>
@@ -53,6 +54,7 @@ PlantNodeIo::PlantNodeIo(dds::NodeContext& node)
       drops_(node.counters) {
   waitset_.attach_condition(warnings_.data_condition());
   waitset_.attach_condition(commands_.data_condition());
+  waitset_.attach_condition(node_.loop.stop_condition());
 }
 
 std::uint64_t PlantNodeIo::publish(std::uint32_t vehicle_id, const scenario::ScenarioStepper& s) {
@@ -75,8 +77,10 @@ void PlantNodeIo::take(const std::function<void(const WarningSample&)>& on_warni
 
 void PlantNodeIo::wait_for_inputs(std::chrono::nanoseconds timeout) {
   eprosima::fastdds::dds::ConditionSeq active;
+  const std::int64_t ns = std::max<std::int64_t>(timeout.count(), 0);
   waitset_.wait(active,
-                eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(timeout.count())));
+                eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                               static_cast<std::uint32_t>(ns % 1'000'000'000)));
 }
 
 std::int64_t PlantNodeIo::now_ns() {

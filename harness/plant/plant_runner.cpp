@@ -99,7 +99,7 @@ RunEnd PlantRunner::run_lockstep(double lockstep_timeout_s) {
       if (gate_.open()) break;
       if (io_.stop_requested()) return RunEnd::kStopped;
       if (io_.now_ns() >= deadline_ns) return RunEnd::kLockstepTimeout;
-      io_.wait_for_inputs(kStopPoll);
+      io_.wait_for_inputs(std::chrono::nanoseconds(deadline_ns - io_.now_ns()));
     }
     if (!advance_all()) return RunEnd::kFinished;
   }

@@ -31,7 +31,7 @@ class PlantIo {
   // order per topic (warnings first).
   virtual void take(const std::function<void(const WarningSample&)>& on_warning,
                     const std::function<void(const CommandSample&)>& on_command) = 0;
-  // Blocks until an input may have arrived, at most `timeout`.
+  // Blocks until an input may have arrived or a stop was requested, at most `timeout`.
   virtual void wait_for_inputs(std::chrono::nanoseconds timeout) = 0;
   // CLOCK_MONOTONIC, and an absolute sleep on it.
   virtual std::int64_t now_ns() = 0;
@@ -57,7 +57,8 @@ enum class RunEnd {
 
 class PlantRunner {
  public:
-  // Waits are sliced so that a stop request is seen within this.
+  // Realtime sleeps (clock_nanosleep, which a stop request does not end) are sliced so that a
+  // stop is seen within this at low output rates; lockstep's waits for inputs end on a stop.
   static constexpr std::chrono::milliseconds kStopPoll{50};
   // Realtime: at most this many late samples are published back to back after an overrun
   // (half of risk_estimator's join buffer); further behind, the newest due one alone.

@@ -21,14 +21,6 @@ using config::YamlMap;
 // shipped DDS profiles and node tables provide for.
 constexpr long long kMaxVehicles = 10000;
 
-std::string resolve(const YamlMap& doc, std::string_view key, const std::string& relative) {
-  std::filesystem::path p(relative);
-  if (p.is_relative()) p = std::filesystem::path(doc.file()).parent_path() / p;
-  if (auto problem = config::config_file_problem(p.string()))
-    doc.fail_at(key, *problem + ": " + p.string());
-  return p.lexically_normal().string();
-}
-
 class FleetReader {
  public:
   explicit FleetReader(Fleet& fleet) : fleet_(fleet) {}
@@ -37,7 +29,7 @@ class FleetReader {
 
   // The base scenario an entry names (each file loaded once), then the entry's changes.
   Scenario ride(YamlMap& entry) {
-    const std::string path = resolve(entry, "scenario", entry.required_string("scenario"));
+    const std::string path = entry.required_file("scenario");
     auto it = bases_.find(path);
     if (it == bases_.end()) it = bases_.emplace(path, load_scenario(path, files_)).first;
     Scenario s = it->second;
@@ -85,7 +77,7 @@ std::uint32_t read_id(YamlMap& map, const char* key) {
 std::vector<std::string> read_files(YamlMap& group, const char* key) {
   std::vector<std::string> paths = group.optional_string_list(key);
   if (group.has(key) && paths.empty()) group.fail_at(key, "needs at least one file");
-  for (std::string& p : paths) p = resolve(group, key, p);
+  for (std::string& p : paths) p = group.resolve_file(key, p);
   return paths;
 }
 

@@ -22,14 +22,6 @@ using config::YamlMap;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kKph = 1.0 / 3.6;
 
-std::string resolve(const YamlMap& doc, const std::string& key, const std::string& relative) {
-  std::filesystem::path p(relative);
-  if (p.is_relative()) p = std::filesystem::path(doc.file()).parent_path() / p;
-  if (auto problem = config::config_file_problem(p.string()))
-    doc.fail_at(key, *problem + ": " + p.string());
-  return p.lexically_normal().string();
-}
-
 // A speed given as speed_kph or speed_mps (exactly one).
 double read_speed(YamlMap& map) {
   const bool kph = map.has("speed_kph"), mps = map.has("speed_mps");
@@ -100,17 +92,17 @@ enum class Reading { kWhole, kChanges };
 void read_keys(YamlMap& doc, Scenario& s, Reading reading) {
   const bool whole = reading == Reading::kWhole;
   const auto given = [&](const char* key) { return whole || doc.has(key); };
-  if (given("vehicle")) s.vehicle_file = resolve(doc, "vehicle", doc.required_string("vehicle"));
+  if (given("vehicle")) s.vehicle_file = doc.required_file("vehicle");
   if (given("road")) {
-    s.road_file = resolve(doc, "road", doc.required_string("road"));
+    s.road_file = doc.required_file("road");
     s.route_file.clear();
   }
-  if (doc.has("route")) s.route_file = resolve(doc, "route", doc.required_string("route"));
+  if (doc.has("route")) s.route_file = doc.required_file("route");
   if (!s.route_file.empty() && std::filesystem::path(s.road_file).extension() != ".xodr") {
     doc.fail_at(doc.has("route") ? "route" : "road",
                 "a route applies to OpenDRIVE (.xodr) roads only, not " + s.road_file);
   }
-  if (given("rider")) s.rider_file = resolve(doc, "rider", doc.required_string("rider"));
+  if (given("rider")) s.rider_file = doc.required_file("rider");
   if (given("initial")) {
     YamlMap initial = doc.required_map("initial");
     s.initial_s_m = initial.required_double("s_m", Bounds::non_negative());

@@ -11,6 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
 #include <string>
 
 #include "components/common/config/config_error.hpp"
@@ -19,6 +22,30 @@ namespace leanguard::fuzz {
 
 inline std::string text_of(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// For a loader that reads a path and resolves the names in it against the file's folder: the
+// path `tree`/`own_folder`/fuzz.yaml under the working directory, in a tree whose `linked`
+// folders link to those of `config_dir` (the shipped configs), so that the shipped files'
+// relative names resolve and mutated ones reach other files, folders and devices as a user's
+// typo would.
+inline std::filesystem::path config_tree_file(const char* tree, const char* own_folder,
+                                              std::initializer_list<const char*> linked,
+                                              const std::filesystem::path& config_dir) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::current_path() / tree;
+  fs::create_directories(root / own_folder);
+  for (const char* folder : linked) {
+    const fs::path link = root / folder;
+    if (!fs::exists(fs::symlink_status(link)))
+      fs::create_directory_symlink(config_dir / folder, link);
+  }
+  return root / own_folder / "fuzz.yaml";
+}
+
+inline void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
 }
 
 [[noreturn]] inline void finding(const std::string& what) {

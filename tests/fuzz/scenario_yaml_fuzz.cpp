@@ -4,7 +4,6 @@
 // scenarios' relative names ("../vehicles/sport_tourer.yaml") resolve, and mutated names reach
 // other files, folders and devices as a user's typo would.
 #include <filesystem>
-#include <fstream>
 
 #include "sim/scenario/scenario.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
@@ -16,24 +15,15 @@ std::filesystem::path scenario_path;
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  namespace fs = std::filesystem;
-  const fs::path tree = fs::current_path() / "scenario_fuzz_tree";
-  fs::create_directories(tree / "scenarios");
-  for (const char* folder : {"vehicles", "roads", "riders"}) {
-    const fs::path link = tree / folder;
-    if (!fs::exists(fs::symlink_status(link)))
-      fs::create_directory_symlink(fs::path(LEANGUARD_FUZZ_CONFIG_DIR) / folder, link);
-  }
-  scenario_path = tree / "scenarios" / "fuzz.yaml";
+  scenario_path =
+      leanguard::fuzz::config_tree_file("scenario_fuzz_tree", "scenarios",
+                                        {"vehicles", "roads", "riders"}, LEANGUARD_FUZZ_CONFIG_DIR);
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = leanguard::fuzz::text_of(data, size);
-  {
-    std::ofstream out(scenario_path, std::ios::binary | std::ios::trunc);
-    out << text;
-  }
+  leanguard::fuzz::write_file(scenario_path, text);
   leanguard::fuzz::expect_accepted_or_located(
       text, [&] { leanguard::scenario::load_scenario(scenario_path.string()); });
   return 0;

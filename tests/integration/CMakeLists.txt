@@ -6,6 +6,8 @@ set(scripts ${CMAKE_CURRENT_SOURCE_DIR})
 
 leanguard_script_test(node_flags ${scripts}/node_flags.sh TIMEOUT 300)
 leanguard_script_test(node_shutdown ${scripts}/node_shutdown.sh TIMEOUT 120)
+# No node polls: idle, their main threads do not wake; riding, only when their own work is due.
+leanguard_script_test(idle_wakeups ${scripts}/idle_wakeups.sh TIMEOUT 120)
 leanguard_script_test(state_roundtrip ${scripts}/state_roundtrip.sh TIMEOUT 180)
 leanguard_script_test(recorder ${scripts}/recorder.sh TIMEOUT 180)
 # The layer lint (launch_scripts/lint_layers.sh) on this tree and on copies with an upward include.

@@ -138,7 +138,7 @@ bad rider_gain "rider" --scenario "$BAD/rider_missing_gain.yaml"
 printf 'scenario_file: %s\nlockstep_timeout: 5\n' "$SCENARIOS/default.yaml" > "$WORK/typo.yaml"
 bad config_typo "$WORK/typo.yaml:2:1: lockstep_timeout: unknown key" --config "$WORK/typo.yaml"
 printf 'scenario_file: no_such.yaml\n' > "$WORK/missing.yaml"
-bad config_missing "$WORK/missing.yaml:1:[0-9]+: scenario_file: no such file" --config "$WORK/missing.yaml"
+bad config_missing "$WORK/missing.yaml:1:[0-9]+: scenario_file: .*no such file" --config "$WORK/missing.yaml"
 printf 'scenario_file: %s\nrt_priority: 120\n' "$SCENARIOS/default.yaml" > "$WORK/prio.yaml"
 bad config_priority "$WORK/prio.yaml:2:[0-9]+: rt_priority" --config "$WORK/prio.yaml"
 

@@ -84,7 +84,7 @@ bad share_with_paper "$WORK/share.yaml:1:[0-9]+: front_brake_share: applies to" 
 printf 'join_buffer_size: 0\n' > "$WORK/buffer.yaml"
 bad join_buffer "$WORK/buffer.yaml:1:[0-9]+: join_buffer_size: " --config "$WORK/buffer.yaml"
 printf 'vehicle_file: no_such_vehicle.yaml\n' > "$WORK/missing.yaml"
-bad missing_vehicle "$WORK/missing.yaml:1:[0-9]+: vehicle_file: no such file" --config "$WORK/missing.yaml"
+bad missing_vehicle "$WORK/missing.yaml:1:[0-9]+: vehicle_file: .*no such file" --config "$WORK/missing.yaml"
 printf 'vehicle_overrides:\n  - vehicle_id: 2\n    vehicle_fle: x.yaml\n' > "$WORK/override.yaml"
 bad override_key "$WORK/override.yaml:[23]:[0-9]+: vehicle_overrides\[0\]\.vehicle_f" --config "$WORK/override.yaml"
 # A broken vehicle file: reported inside that file, at its own line and key.

@@ -70,7 +70,7 @@ printf 'road_file: %s\nhorizon_ds_m: 0.5\nhorizon_length_m: 600\n' \
   "$LG_REPO/config/roads/mountain_pass.yaml" > "$WORK/too_long.yaml"
 bad too_long "$WORK/too_long.yaml:3:[0-9]+: horizon_length_m: .*1201 samples.*1024" --config "$WORK/too_long.yaml"
 printf 'road_file: no_such_road.yaml\n' > "$WORK/missing.yaml"
-bad missing_road "$WORK/missing.yaml:1:[0-9]+: road_file: no such file" --config "$WORK/missing.yaml"
+bad missing_road "$WORK/missing.yaml:1:[0-9]+: road_file: .*no such file" --config "$WORK/missing.yaml"
 printf 'road_file: %s\nroad_ids: ["1"]\n' "$LG_REPO/config/roads/mountain_pass.yaml" > "$WORK/ids.yaml"
 bad ids_on_yaml "$WORK/ids.yaml:2:[0-9]+: road_ids: applies to OpenDRIVE" --config "$WORK/ids.yaml"
 BAD_ROAD="$LG_REPO/tests/data/bad_roads/yaml/negative_length.yaml"

@@ -91,10 +91,12 @@ lg_start rt_plant "$LG_BIN/plant" "${common[@]}" --scenario "$steady" --vehicle-
 lg_check "vehicle 1 is warned as usual" wait_for_line '^warning [0-9]+ [0-3] 0 ' "$LG_LOG_DIR/watch1.log" 20
 lg_check "vehicle 3, served by no risk_estimator, is told UNAVAILABLE (risk_missing)" \
   wait_for_line '^warning [0-9]+ 4 1 ' "$LG_LOG_DIR/watch3.log" 20
-first_state=$(sed -n 's/^state \([0-9]*\) .*/\1/p' "$LG_LOG_DIR/watch3.log" | head -n 1)
+# From the first state's publication (the arbiter took it no earlier; the display may have taken
+# it later than the arbiter did).
+first_state=$(awk '$1 == "state" { print $5; exit }' "$LG_LOG_DIR/watch3.log")
 first_unavailable=$(awk '$1 == "warning" && $3 == 4 && $4 == 1 { print $2; exit }' "$LG_LOG_DIR/watch3.log")
 delay_ms=$(( (${first_unavailable:-0} - ${first_state:-0}) / 1000000 ))
-echo "    realtime: vehicle 3's first state at ${first_state:-?} ns, its UNAVAILABLE $delay_ms ms later"
+echo "    realtime: vehicle 3's first state published at ${first_state:-?} ns, its UNAVAILABLE $delay_ms ms later"
 lg_check "vehicle 3's UNAVAILABLE comes within 0.1 s risk deadline + 0.5 s of its first state ($delay_ms ms)" \
   test -n "$first_state" -a "$delay_ms" -ge 100 -a "$delay_ms" -le 600
 lg_check "vehicle 3 never hears anything but UNAVAILABLE" \

@@ -60,7 +60,7 @@ bad typo "$WORK/typo.yaml:3:1: heartbeat_perod_s: unknown key" --config "$WORK/t
 printf 'heartbeat_period_s: 0.6\n' > "$WORK/slow_heartbeat.yaml"
 bad slow_heartbeat "$WORK/slow_heartbeat.yaml:1:[0-9]+: heartbeat_period_s: " --config "$WORK/slow_heartbeat.yaml"
 printf 'risk_thresholds_file: no_such_risk.yaml\n' > "$WORK/missing.yaml"
-bad missing_thresholds "$WORK/missing.yaml:1:[0-9]+: risk_thresholds_file: no such file" --config "$WORK/missing.yaml"
+bad missing_thresholds "$WORK/missing.yaml:1:[0-9]+: risk_thresholds_file: .*no such file" --config "$WORK/missing.yaml"
 sed 's/^  utilization: 0.90/  utilization: 0.70/' "$THRESHOLDS" > "$WORK/non_monotonic_risk.yaml"
 printf 'risk_thresholds_file: non_monotonic_risk.yaml\n' > "$WORK/non_monotonic.yaml"
 bad non_monotonic "$WORK/non_monotonic_risk.yaml:[0-9]+:[0-9]+: strong.utilization: must be above medium.utilization" \

@@ -62,6 +62,20 @@ bool VehicleSlice::contains(std::uint32_t vehicle_id) const {
   return it != ranges_.begin() && vehicle_id <= std::prev(it)->second;
 }
 
+VehicleSlice VehicleSlice::of(std::vector<std::uint32_t> ids) {
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  VehicleSlice slice;
+  for (const std::uint32_t id : ids) {
+    if (!slice.ranges_.empty() && slice.ranges_.back().second + 1 == id) {
+      slice.ranges_.back().second = id;
+    } else {
+      slice.ranges_.emplace_back(id, id);
+    }
+  }
+  return slice;
+}
+
 std::string VehicleSlice::text() const {
   if (ranges_.empty()) return "all";
   std::string out;

@@ -20,6 +20,9 @@ class VehicleSlice {
   // "1-100,200": ranges and ids in ascending order, not overlapping, each within 0-4294967295.
   // Nothing (and `error` says why, naming the part) for anything else.
   static std::optional<VehicleSlice> parse(std::string_view text, std::string& error);
+  // The slice of exactly these ids (any order, repeats allowed), runs of consecutive ids as
+  // ranges; every vehicle for none.
+  static VehicleSlice of(std::vector<std::uint32_t> ids);
 
   bool all() const { return ranges_.empty(); }
   bool contains(std::uint32_t vehicle_id) const;

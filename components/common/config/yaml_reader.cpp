@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -183,6 +184,18 @@ YAML::Node YamlMap::child(std::string_view key) const {
 
 void YamlMap::fail(const std::string& reason) const {
   throw ConfigError(file_, line(), column(), key_path_, reason);
+}
+
+std::string YamlMap::resolve_file(std::string_view key, const std::string& value) const {
+  std::filesystem::path path(value);
+  if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+  std::string resolved = path.lexically_normal().string();
+  if (auto problem = config_file_problem(resolved)) fail_at(key, *problem + ": " + resolved);
+  return resolved;
+}
+
+std::string YamlMap::required_file(std::string_view key) {
+  return resolve_file(key, required_string(key));
 }
 
 void YamlMap::fail_at(std::string_view key, const std::string& reason) const {

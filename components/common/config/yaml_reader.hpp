@@ -62,6 +62,13 @@ class YamlMap {
   // A list of scalars read as strings (ids); absent: empty.
   std::vector<std::string> optional_string_list(std::string_view key);
 
+  // The file `value` names (given as `key`'s value), relative to this file's folder unless it
+  // is absolute, so that a folder of configs moves as a whole; normalised. Fails at `key` when
+  // config_file_problem() refuses the file ("cannot open file (no such file): PATH").
+  std::string resolve_file(std::string_view key, const std::string& value) const;
+  // resolve_file of the key's own string value.
+  std::string required_file(std::string_view key);
+
   YamlMap required_map(std::string_view key);
   std::optional<YamlMap> optional_map(std::string_view key);
   std::vector<YamlMap> required_map_list(std::string_view key);

@@ -2,7 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <type_traits>
 #include <utility>
+
+#include "components/common/dds/event_loop.hpp"
 
 namespace leanguard::dds {
 namespace {
@@ -44,6 +47,7 @@ bool DropCounter::add(std::uint64_t n, const std::function<std::string()>& descr
     degraded_ = true;
     counters_.set_degraded_cause(kCauseKey, options_.degraded_detail);
   }
+  if (degraded_ && loop_ != nullptr) loop_->wake_by(next_due().time_since_epoch().count());
   // The first drops one line each; then a line once the interval has passed since the last.
   const bool log = total_ - n < options_.logged_each || now - last_log_ >= options_.log_interval;
   if (!log) {
@@ -65,7 +69,7 @@ void DropCounter::watch_refused(std::function<std::uint64_t()> total, std::strin
   refused_.push_back(std::move(source));
 }
 
-void DropCounter::tick() {
+void DropCounter::take_refused() {
   for (RefusedSource& source : refused_) {
     const std::uint64_t total = source.total();
     if (total <= source.seen) continue;
@@ -73,10 +77,33 @@ void DropCounter::tick() {
     source.seen = total;
     add(n, [&] { return std::to_string(n) + " " + source.what; }, false);
   }
+}
+
+void DropCounter::tick() {
+  take_refused();
   if (degraded_ && options_.clock() - last_drop_ > options_.hold) {
     degraded_ = false;
     counters_.clear_degraded_cause(kCauseKey);
   }
+}
+
+std::chrono::steady_clock::time_point DropCounter::next_due() const {
+  if (!degraded_) return std::chrono::steady_clock::time_point::max();
+  return last_drop_ +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(options_.hold) +
+         std::chrono::nanoseconds(1);
+}
+
+void DropCounter::attach(EventLoop& loop) {
+  static_assert(std::is_same_v<std::chrono::steady_clock::duration, std::chrono::nanoseconds>);
+  loop_ = &loop;
+  loop.after_data([this] { take_refused(); });
+  loop.on_wake([this] {
+    tick();
+    const auto due = next_due();
+    return due == std::chrono::steady_clock::time_point::max() ? EventLoop::kNothingDue
+                                                               : due.time_since_epoch().count();
+  });
 }
 
 }  // namespace leanguard::dds

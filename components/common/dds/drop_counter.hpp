@@ -7,7 +7,8 @@
 // without one.
 //
 // The clock is injected (steady_clock by default) so that the latch and the throttling are
-// testable; the log line goes to spdlog's warn unless a sink is given.
+// testable; the log line goes to spdlog's warn unless a sink is given. A node attaches it to its
+// EventLoop, which then runs its periodic work when it is due and not otherwise.
 
 #include <chrono>
 #include <cstdint>
@@ -18,6 +19,8 @@
 #include "components/common/health/health_counters.hpp"
 
 namespace leanguard::dds {
+
+class EventLoop;
 
 class DropCounter {
  public:
@@ -53,6 +56,14 @@ class DropCounter {
   // The node's periodic work: the refused samples above, then the cause clears once `hold`
   // passed since the last drop.
   void tick();
+  // When tick() next has something to do: the latch's end (the clock's time point past the
+  // hold), or time_point::max() when nothing is latched.
+  std::chrono::steady_clock::time_point next_due() const;
+  // Runs the refused samples' count after each of the loop's data handlers (where the takes
+  // counted them), and tick() when the loop wakes; a drop latched in a data handler wakes the
+  // loop by the latch's end. With the default clock only (the loop's is CLOCK_MONOTONIC). The
+  // counter must outlive loop.run().
+  void attach(EventLoop& loop);
 
   std::uint64_t total() const { return total_; }
   bool degraded() const { return degraded_; }
@@ -60,6 +71,7 @@ class DropCounter {
  private:
   bool add(std::uint64_t n, const std::function<std::string()>& describe,
            bool count_in_health = true);
+  void take_refused();
 
   struct RefusedSource {
     std::function<std::uint64_t()> total;
@@ -76,6 +88,7 @@ class DropCounter {
   std::chrono::steady_clock::time_point last_log_{};  // the epoch: long before any drop
   std::chrono::steady_clock::time_point last_drop_{};
   bool degraded_ = false;
+  EventLoop* loop_ = nullptr;
 };
 
 }  // namespace leanguard::dds

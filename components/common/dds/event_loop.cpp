@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "components/common/dds/clock.hpp"
+
 namespace leanguard::dds {
 
 using eprosima::fastdds::dds::Condition;
@@ -9,6 +11,7 @@ using eprosima::fastdds::dds::ConditionSeq;
 
 EventLoop::EventLoop(DataDispatch dispatch) : dispatch_(dispatch) {
   waitset_.attach_condition(stop_condition_);
+  waitset_.attach_condition(wake_condition_);
 }
 
 EventLoop::~EventLoop() {
@@ -18,6 +21,7 @@ EventLoop::~EventLoop() {
   }
   for (auto& handler : handlers_) waitset_.detach_condition(*handler.condition);
   waitset_.detach_condition(stop_condition_);
+  waitset_.detach_condition(wake_condition_);
 }
 
 void EventLoop::on_condition(Condition& condition, std::function<void()> handler) {
@@ -25,8 +29,17 @@ void EventLoop::on_condition(Condition& condition, std::function<void()> handler
   waitset_.attach_condition(condition);
 }
 
-void EventLoop::on_wake(std::function<void()> handler) {
+void EventLoop::on_wake(std::function<std::int64_t()> handler) {
   wake_handlers_.push_back(std::move(handler));
+}
+
+void EventLoop::after_data(std::function<void()> handler) {
+  after_data_.push_back(std::move(handler));
+}
+
+void EventLoop::wake_by(std::int64_t due_ns) {
+  if (due_ns < planned_wake_ns_.load(std::memory_order_relaxed))
+    wake_condition_.set_trigger_value(true);
 }
 
 void EventLoop::request_stop() {
@@ -38,6 +51,7 @@ void EventLoop::dispatch(const std::function<void()>& handler) {
   std::lock_guard<std::mutex> lock(node_lock_);
   if (data_state_ == DataState::kRunning) {
     handler();
+    for (auto& after : after_data_) after();
   } else if (data_state_ == DataState::kBeforeRun) {
     data_came_before_run_ = true;  // left for take_what_came_before_run()
   }
@@ -56,28 +70,52 @@ void EventLoop::take_what_came_before_run() {
     }
     for (auto& handler : data_handlers_) (*handler)();
     std::lock_guard<std::mutex> lock(node_lock_);
+    for (auto& after : after_data_) after();
     if (!data_came_before_run_) break;
   }
   std::lock_guard<std::mutex> lock(node_lock_);
   data_state_ = DataState::kRunning;
 }
 
-void EventLoop::run(std::chrono::nanoseconds max_sleep) {
-  const auto ns = max_sleep.count();
-  const eprosima::fastrtps::Duration_t timeout(static_cast<std::int32_t>(ns / 1'000'000'000),
-                                               static_cast<std::uint32_t>(ns % 1'000'000'000));
+namespace {
+
+// A due instant already past still sleeps this long: a handler whose due instant does not move
+// once it ran (a comparison rounded the other way) cannot spin the loop.
+constexpr std::int64_t kMinSleepNs = 100'000;
+
+eprosima::fastrtps::Duration_t sleep_until(std::int64_t due_ns) {
+  if (due_ns == EventLoop::kNothingDue) return eprosima::fastrtps::c_TimeInfinite;
+  const std::int64_t ns = std::max(due_ns - monotonic_ns(), kMinSleepNs);
+  return {static_cast<std::int32_t>(std::min<std::int64_t>(ns / 1'000'000'000, 1 << 30)),
+          static_cast<std::uint32_t>(ns % 1'000'000'000)};
+}
+
+}  // namespace
+
+void EventLoop::run() {
   take_what_came_before_run();
   ConditionSeq active;
+  std::int64_t due_ns = kNothingDue;
+  {
+    std::lock_guard<std::mutex> lock(node_lock_);
+    for (auto& handle : wake_handlers_) due_ns = std::min(due_ns, handle());
+    planned_wake_ns_ = due_ns;
+  }
   while (!stop_requested_) {
     active.clear();
-    waitset_.wait(active, timeout);  // RETCODE_TIMEOUT simply means "periodic wake-up"
+    waitset_.wait(active, sleep_until(due_ns));  // RETCODE_TIMEOUT: work is due
     std::lock_guard<std::mutex> lock(node_lock_);
+    // Reset before the handlers run: a wake_by from now on (a data handler, after this lock)
+    // triggers it again for the next wait.
+    wake_condition_.set_trigger_value(false);
     for (auto& handler : handlers_) {
       if (std::find(active.begin(), active.end(), handler.condition) != active.end()) {
         handler.handle();
       }
     }
-    for (auto& handle : wake_handlers_) handle();
+    due_ns = kNothingDue;
+    for (auto& handle : wake_handlers_) due_ns = std::min(due_ns, handle());
+    planned_wake_ns_ = due_ns;
   }
   std::lock_guard<std::mutex> lock(node_lock_);
   data_state_ = DataState::kOff;

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "components/common/config/config_dir.hpp"
+#include "components/common/config/vehicle_slice.hpp"
 
 namespace leanguard::dds {
 
@@ -22,23 +23,20 @@ std::string default_profiles_file() {
 std::string participant_name(const std::string& program, std::vector<std::uint32_t> vehicle_ids) {
   std::string name = "leanguard/" + program + "/vehicles=";
   if (vehicle_ids.empty()) return name + "all";
-  std::sort(vehicle_ids.begin(), vehicle_ids.end());
-  vehicle_ids.erase(std::unique(vehicle_ids.begin(), vehicle_ids.end()), vehicle_ids.end());
   // Fast DDS keeps a participant's name in a string_255.
   constexpr std::size_t kMaxName = 255;
   constexpr std::string_view kMore = ",...";
   const std::size_t head = name.size();
-  for (std::size_t i = 0; i < vehicle_ids.size();) {
-    std::size_t last = i;  // the run of consecutive ids from i
-    while (last + 1 < vehicle_ids.size() && vehicle_ids[last + 1] == vehicle_ids[last] + 1) ++last;
+  const auto ranges = config::VehicleSlice::of(std::move(vehicle_ids)).ranges();
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const auto [lo, hi] = ranges[i];
     std::string run = name.size() > head ? "," : "";
-    run += std::to_string(vehicle_ids[i]);
-    if (last > i) run.append("-").append(std::to_string(vehicle_ids[last]));
-    if (name.size() + run.size() + (last + 1 < vehicle_ids.size() ? kMore.size() : 0) > kMaxName) {
+    run += std::to_string(lo);
+    if (hi != lo) run.append("-").append(std::to_string(hi));
+    if (name.size() + run.size() + (i + 1 < ranges.size() ? kMore.size() : 0) > kMaxName) {
       return name + std::string(kMore);
     }
     name += run;
-    i = last + 1;
   }
   return name;
 }

@@ -9,6 +9,8 @@
 // never expire: the in-process batch). Least recently used is counted in uses, not time, so
 // that eviction does not depend on the clock either.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -92,6 +94,21 @@ class VehicleTable {
   }
   std::size_t expire_idle(std::int64_t now_ns) {
     return expire_idle(now_ns, [](std::uint32_t, Track&) {});
+  }
+
+  // The instant (the callers' clock) from which expire_idle forgets the track idle longest;
+  // kNever for an empty table.
+  static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+  std::int64_t next_expiry_ns() const {
+    if (entries_.empty()) return kNever;
+    std::int64_t oldest_ns = kNever;
+    for (const auto& [id, entry] : entries_) oldest_ns = std::min(oldest_ns, entry.last_seen_ns);
+    return expiry_ns(oldest_ns);
+  }
+  // The instant from which expire_idle forgets a track last used at used_ns: the first whole
+  // nanosecond more than idle_expiry_s later.
+  std::int64_t expiry_ns(std::int64_t used_ns) const {
+    return used_ns + static_cast<std::int64_t>(std::floor(config_.idle_expiry_s * 1e9)) + 1;
   }
 
   // Calls visit(id, track) for every track, in no particular order.

@@ -62,10 +62,10 @@ int run(int argc, char** argv) {
       });
       if (real) node.loop.request_stop();
     });
-    const auto start = std::chrono::steady_clock::now();
+    const std::int64_t give_up_ns = dds::monotonic_ns() + 20'000'000'000;
     node.loop.on_wake([&] {
-      if (std::chrono::steady_clock::now() - start > std::chrono::seconds(20))
-        node.loop.request_stop();
+      if (dds::monotonic_ns() >= give_up_ns) node.loop.request_stop();
+      return give_up_ns;
     });
     if (!real) node.loop.run();
     if (!real) {

@@ -57,11 +57,11 @@ int run(int argc, char** argv) {
       });
       if (received >= expected_total) node.loop.request_stop();
     });
-    const auto start = std::chrono::steady_clock::now();
+    const std::int64_t give_up_ns =
+        dds::monotonic_ns() + static_cast<std::int64_t>(timeout_s * 1e9);
     node.loop.on_wake([&] {
-      if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(timeout_s)) {
-        node.loop.request_stop();
-      }
+      if (dds::monotonic_ns() >= give_up_ns) node.loop.request_stop();
+      return give_up_ns;
     });
     node.counters.set_state(health::ProcessState::kRunning);
     node.loop.run();

@@ -72,17 +72,21 @@ int run(int argc, char** argv) {
         std::fflush(stdout);
       });
     });
+    // The warning reader's deadline misses, looked at every 20 ms (they come from Fast DDS's
+    // own timer, which does not wake this loop).
     std::uint64_t misses_seen = 0;
     node.loop.on_wake([&] {
+      const std::int64_t next_look_ns = dds::monotonic_ns() + 20'000'000;
       const std::uint64_t misses = warning_counters.deadline_misses;
-      if (misses == misses_seen) return;
+      if (misses == misses_seen) return next_look_ns;
       misses_seen = misses;
       std::printf("silence %" PRId64 " %" PRIu64 " %" PRId64 "\n", dds::monotonic_ns(), misses,
                   dds::realtime_ns());
       std::fflush(stdout);
+      return next_look_ns;
     });
     node.counters.set_state(health::ProcessState::kRunning);
-    node.loop.run(std::chrono::milliseconds(20));
+    node.loop.run();
     std::printf("end %" PRIu64 " %" PRIu64 " %d %d\n", states_taken, warnings_taken,
                 states.matched_writers(), warnings.matched_writers());
     return 0;

@@ -499,6 +499,34 @@ TEST(Arbiter, RiskMissingOutranksStateMissing) {
   ASSERT_EQ(arbiter.supervise(0.11).at(0).reason, UnavailableReason::kRiskMissing);
 }
 
+// next_supervision_s is the deadline supervise() acts past: nothing changes a moment before
+// it, the warning changes a moment after; in turn the state deadline, then the risk deadline; once
+// RISK_MISSING is told, nothing is due until an input comes.
+TEST(Arbiter, NextSupervisionIsTheDeadlineSuperviseActsJustPast) {
+  ArbiterConfig c = config();
+  c.supervision.risk_deadline_s = 0.1;
+  c.supervision.state_deadline_s = 0.2;
+  Arbiter arbiter(c);
+  EXPECT_EQ(arbiter.next_supervision_s(), std::numeric_limits<double>::infinity());
+  arbiter.decide(calm(10), 1.0);
+  arbiter.decide(calm(10), 1.15);  // the same state again: it stopped at 1.0
+  double due_s = arbiter.next_supervision_s();
+  EXPECT_DOUBLE_EQ(due_s, 1.2);  // the state's, before the risk's 1.25
+  EXPECT_TRUE(arbiter.supervise(due_s - 1e-6).empty());
+  auto changed = arbiter.supervise(due_s + 1e-6);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].reason, UnavailableReason::kStateMissing);
+  due_s = arbiter.next_supervision_s();
+  EXPECT_DOUBLE_EQ(due_s, 1.25);
+  EXPECT_TRUE(arbiter.supervise(due_s - 1e-6).empty());
+  changed = arbiter.supervise(due_s + 1e-6);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].reason, UnavailableReason::kRiskMissing);
+  EXPECT_EQ(arbiter.next_supervision_s(), std::numeric_limits<double>::infinity());
+  arbiter.decide(calm(11), 2.0);  // back: due again from this input
+  EXPECT_DOUBLE_EQ(arbiter.next_supervision_s(), 2.1);
+}
+
 TEST(Arbiter, InvalidInputAndMissingHorizonAndRecovery) {
   Arbiter arbiter(config());
   feed(arbiter, 1, 10, [](std::uint64_t k) { return with_util(calm(k), 0.8); });

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "components/common/dds/clock.hpp"
 #include "components/common/dds/contract.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/event_loop.hpp"
@@ -126,8 +127,9 @@ TEST(Contract, WatchIsDegradedWhileAForeignPeerIsOnTheBus) {
     }
     if (degraded_seen && counters.state() == ProcessState::kRunning) loop.request_stop();
     if (std::chrono::steady_clock::now() - start > std::chrono::seconds(20)) loop.request_stop();
+    return dds::monotonic_ns() + 20'000'000;  // the test looks every 20 ms
   });
-  loop.run(std::chrono::milliseconds(20));
+  loop.run();
   ASSERT_TRUE(degraded_seen);
   EXPECT_NE(degraded_detail.find("contract mismatch: old_node (instance 9) " +
                                  dds::to_string({dds::kContract.version, dds::kContract.hash ^ 1})),

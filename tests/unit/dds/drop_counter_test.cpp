@@ -90,6 +90,24 @@ TEST(DropCounter, DegradedFromADropUntilTwoSecondsWithoutOne) {
   EXPECT_EQ(rig.counters.detail(), "serving");
 }
 
+// next_due is what a node's loop sleeps until: tick() keeps the latch a nanosecond before it
+// and clears it at it; nothing latched, nothing is due.
+TEST(DropCounter, NextDueIsTheFirstInstantTheLatchClears) {
+  Rig rig;
+  DropCounter drops(rig.counters, rig.options());
+  EXPECT_EQ(drops.next_due(), std::chrono::steady_clock::time_point::max());
+  drops.drop([] { return std::string("x"); });
+  const auto due = drops.next_due();
+  EXPECT_GT(due, rig.now + 2s);
+  rig.now = due - 1ns;
+  drops.tick();
+  EXPECT_TRUE(drops.degraded());
+  rig.now = due;
+  drops.tick();
+  EXPECT_FALSE(drops.degraded());
+  EXPECT_EQ(drops.next_due(), std::chrono::steady_clock::time_point::max());
+}
+
 TEST(DropCounter, WithoutALatchTheStateNeverChanges) {
   Rig rig;
   rig.counters.set_state(health::ProcessState::kRunning, "scenario x");

@@ -5,15 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <set>
 #include <thread>
+#include <vector>
 
+#include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/event_loop.hpp"
 #include "tests/unit/dds/dds_test_support.hpp"
 
 using leanguard::dds::EventLoop;
+using leanguard::dds::monotonic_ns;
 using leanguard::dds::Participant;
 using leanguard::dds::Reader;
 using leanguard::dds::Writer;
@@ -77,17 +81,73 @@ TEST(Endpoints, ReliableSamplesArriveWholeWithKeysAndStamps) {
 TEST(EventLoop, StopsPromptlyWhenAskedFromAnotherThread) {
   EventLoop loop;
   int wakes = 0;
-  loop.on_wake([&] { ++wakes; });
+  loop.on_wake([&] {
+    ++wakes;
+    return EventLoop::kNothingDue;  // only the stop request can end this wait
+  });
   const auto start = std::chrono::steady_clock::now();
   std::thread stopper([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
     loop.request_stop();
   });
-  loop.run(std::chrono::seconds(30));  // only the stop request can end this wait early
+  loop.run();
   stopper.join();
   const auto elapsed = std::chrono::steady_clock::now() - start;
   EXPECT_LT(elapsed, std::chrono::seconds(5));
   EXPECT_GE(wakes, 1);
+}
+
+// No idle polling: the loop wakes at the instant its wake handler said (not before), and with
+// nothing due it sleeps until something happens. Its wake handlers run once when run() starts
+// (to plan), then once per wake-up.
+TEST(EventLoop, SleepsUntilTheDueInstantAndNotOtherwise) {
+  EventLoop loop;
+  std::vector<std::int64_t> wakes_ns;
+  const std::int64_t due_ns = monotonic_ns() + 200'000'000;
+  loop.on_wake([&] {
+    wakes_ns.push_back(monotonic_ns());
+    return wakes_ns.size() == 1 ? due_ns : EventLoop::kNothingDue;
+  });
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    loop.request_stop();
+  });
+  loop.run();
+  stopper.join();
+  // Planning, the due instant, the stop: nothing else in 0.8 s.
+  ASSERT_EQ(wakes_ns.size(), 3u);
+  EXPECT_GE(wakes_ns[1], due_ns);
+  EXPECT_LT(wakes_ns[1], due_ns + 150'000'000);  // a loaded 2-core VM's scheduling, at most
+  EXPECT_GE(wakes_ns[2], due_ns + 500'000'000);
+}
+
+// wake_by wakes a sleeping loop only when the instant it names comes before the one the loop
+// sleeps until; wake_now always does.
+TEST(EventLoop, WakeByWakesOnlyForSoonerWork) {
+  EventLoop loop;
+  std::atomic<int> wakes{0};
+  const std::int64_t far_ns = monotonic_ns() + 60'000'000'000;
+  loop.on_wake([&] {
+    ++wakes;
+    return far_ns;
+  });
+  std::thread other([&] {
+    const auto settle = [] { std::this_thread::sleep_for(std::chrono::milliseconds(150)); };
+    settle();
+    const int planned = wakes;
+    loop.wake_by(far_ns + 1);  // later than planned: no wake-up
+    settle();
+    EXPECT_EQ(wakes, planned);
+    loop.wake_by(far_ns - 1);  // sooner: the handlers plan again
+    settle();
+    EXPECT_EQ(wakes, planned + 1);
+    loop.wake_now();
+    settle();
+    EXPECT_EQ(wakes, planned + 2);
+    loop.request_stop();
+  });
+  loop.run();
+  other.join();
 }
 
 // on_data: every sample is handled once, in order, whether it came before run() (taken by run()
@@ -131,10 +191,11 @@ TEST(EventLoop, DataHandlersRunInTheDeliveringThreadUnderTheNodeLock) {
   };
   loop.on_data(positions_in, [&] { handle_all(positions_in, last_position, positions); });
   loop.on_data(risks_in, [&] { handle_all(risks_in, last_risk, risks); });
-  loop.on_wake([&] {
+  loop.on_wake([&] {  // due again 2 ms on: wake handlers often, to give overlaps a chance
     if (inside.fetch_add(1) != 0) ++overlaps;
     std::this_thread::sleep_for(std::chrono::microseconds(500));
     --inside;
+    return monotonic_ns() + 2'000'000;
   });
 
   constexpr std::uint64_t kBefore = 20, kTotal = 200;
@@ -172,7 +233,7 @@ TEST(EventLoop, DataHandlersRunInTheDeliveringThreadUnderTheNodeLock) {
     loop.request_stop();
   });
   loop_running = true;
-  loop.run(std::chrono::milliseconds(2));  // wake handlers often, to give overlaps a chance
+  loop.run();
   loop_running = false;
   feeder.join();
 
@@ -220,7 +281,7 @@ TEST(EventLoop, LoopThreadDispatchRunsDataHandlersInTheLoopThread) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     loop.request_stop();
   });
-  loop.run(std::chrono::milliseconds(20));
+  loop.run();
   feeder.join();
   EXPECT_EQ(received, 50);
   EXPECT_EQ(elsewhere, 0);

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "components/common/dds/clock.hpp"
 #include "components/common/dds/endpoints.hpp"
 #include "components/common/dds/event_loop.hpp"
 #include "components/common/dds/health_publisher.hpp"
@@ -56,8 +57,9 @@ TEST(HealthPublisher, PublishesIdentityCountersAndStates) {
       publisher.reset();  // sends STOPPING
     }
     if (stopping_seen || elapsed > std::chrono::seconds(20)) loop.request_stop();
+    return leanguard::dds::monotonic_ns() + 20'000'000;  // woken by the samples, and so on
   });
-  loop.run(std::chrono::milliseconds(20));
+  loop.run();
 
   ASSERT_TRUE(stopping_seen) << samples.size() << " samples";
   ASSERT_GE(samples.size(), 6u);

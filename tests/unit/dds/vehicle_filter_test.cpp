@@ -9,6 +9,7 @@
 #include <fastcdr/FastBuffer.h>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +44,21 @@ TEST(VehicleSlice, RangesAndIds) {
   EXPECT_EQ(slice("0-4294967295").text(), "0-4294967295");
   EXPECT_TRUE(slice("7-7").contains(7));
   EXPECT_EQ(slice("7-7").text(), "7");
+}
+
+// A slice of given ids holds exactly those ids, whatever their order and repeats, and its text
+// parses back to the same set.
+TEST(VehicleSlice, OfIdsHoldsExactlyThem) {
+  const std::vector<std::uint32_t> ids{9, 3, 4, 5, 1, 4, 12, 11, 4294967295u};
+  const VehicleSlice s = VehicleSlice::of(ids);
+  for (std::uint32_t id = 0; id <= 14; ++id) {
+    const bool given = std::find(ids.begin(), ids.end(), id) != ids.end();
+    EXPECT_EQ(s.contains(id), given) << id;
+  }
+  EXPECT_TRUE(s.contains(4294967295u));
+  EXPECT_EQ(s.text(), "1,3-5,9,11-12,4294967295");
+  EXPECT_EQ(slice(s.text()).ranges(), s.ranges());
+  EXPECT_TRUE(VehicleSlice::of({}).all());
 }
 
 TEST(VehicleSlice, WhatIsNotASliceSaysWhy) {

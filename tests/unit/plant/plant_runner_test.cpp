@@ -81,9 +81,10 @@ class FakeIo final : public PlantIo {
     pending_.clear();
     waits_ = 0;
   }
+  // A wait ends when an input may have come, here each millisecond, or at its timeout.
   void wait_for_inputs(std::chrono::nanoseconds timeout) override {
     waits_ns.push_back(timeout.count());
-    now += timeout.count();
+    now += std::min<std::int64_t>(timeout.count(), kMs);
     ++waits_;
   }
   std::int64_t now_ns() override { return now; }
@@ -157,9 +158,13 @@ TEST(PlantRunner, LockstepPublishesEverySampleOnceAndStepsOnlyWhenAnswered) {
     EXPECT_EQ(io.published[2 * k].seq, k + 1);
     EXPECT_EQ(io.published[2 * k + 1].seq, k + 1);
   }
-  // Two waits per sample, 50 ms each at most (a stop is seen within a slice).
+  // Two waits per sample, each for the time left to the lockstep timeout (not sliced: a stop
+  // request ends the real wait).
   EXPECT_EQ(io.waits_ns.size(), 2 * samples);
-  for (std::int64_t w : io.waits_ns) EXPECT_LE(w, 50 * kMs);
+  for (std::int64_t w : io.waits_ns) {
+    EXPECT_LE(w, 5'000 * kMs);
+    EXPECT_GT(w, 5'000 * kMs - 2 * kMs);
+  }
   for (const auto& v : runner.vehicles()) {
     EXPECT_TRUE(v.finished);
     EXPECT_EQ(v.stepper->index(), static_cast<long>(samples - 1));
@@ -182,7 +187,7 @@ TEST(PlantRunner, LockstepTimeoutNamesTheStateStillAwaited) {
   EXPECT_LT(io.now - start_ns, 300 * kMs + 50 * kMs);
 }
 
-TEST(PlantRunner, LockstepStopsWithinOnePollSlice) {
+TEST(PlantRunner, LockstepSeesAStopWhileWaiting) {
   const scenario::Scenario sc = short_ride(1.0, 100.0);
   FakeIo io;
   io.silent = 1;

@@ -31,13 +31,8 @@ const ls::FleetVehicle& vehicle(const ls::Fleet& fleet, std::uint32_t id) {
 }
 
 TEST(Fleet, ShippedFleetsLoad) {
-  int count = 0;
-  for (const auto& e : std::filesystem::directory_iterator(src("config/fleets"))) {
-    if (e.path().extension() != ".yaml") continue;
-    ++count;
-    EXPECT_NO_THROW(ls::load_fleet(e.path().string())) << e.path();
-  }
-  EXPECT_GT(count, 0) << "no fleet file in " << src("config/fleets");
+  leanguard::testing::expect_all_load(src("config/fleets"),
+                                      [](const std::string& path) { ls::load_fleet(path); });
 }
 
 TEST(Fleet, ListedVehiclesRideTheirScenarioWithTheEntrysChanges) {

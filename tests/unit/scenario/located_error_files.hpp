@@ -1,6 +1,7 @@
 #pragma once
-// Every file of a folder of bad inputs is rejected with a ConfigError naming that file, the
-// hand-counted line (first comment line "# line N") and the key (second comment line
+// Every file of a folder of good inputs loads. Every file of a folder of bad inputs is rejected
+// with a ConfigError naming that file, the hand-counted line (first comment line "# line N") and
+// the key (second comment line
 // "# key K"); files without the first comment are helpers (named by the bad ones) and skipped.
 #include <gtest/gtest.h>
 
@@ -37,6 +38,20 @@ int expect_located_errors(const std::string& folder, Load load) {
       EXPECT_EQ(error.key(), key) << path << ": " << error.what();
     }
   }
+  return count;
+}
+
+// `load` reads one good file (a shipped one, and must not throw); returns how many of the
+// folder's .yaml files were loaded, so that an empty or moved folder cannot pass as "all load".
+template <typename Load>
+int expect_all_load(const std::string& folder, Load load) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    if (e.path().extension() != ".yaml") continue;
+    ++count;
+    EXPECT_NO_THROW(load(e.path().string())) << e.path();
+  }
+  EXPECT_GT(count, 0) << "no .yaml file in " << folder;
   return count;
 }
 

@@ -20,14 +20,8 @@ std::string src(const std::string& p) {
 }
 
 TEST(ScenarioFiles, ShippedScenariosLoad) {
-  int count = 0;
-  for (const auto& e : std::filesystem::directory_iterator(src("config/scenarios"))) {
-    if (e.path().extension() != ".yaml") continue;
-    ++count;
-    EXPECT_NO_THROW(ls::load_scenario(e.path().string())) << e.path();
-  }
-  // An empty or moved folder must not pass as "every scenario loads".
-  EXPECT_GT(count, 0) << "no scenario file in " << src("config/scenarios");
+  leanguard::testing::expect_all_load(src("config/scenarios"),
+                                      [](const std::string& path) { ls::load_scenario(path); });
 }
 
 TEST(ScenarioFiles, BadFilesNameFileLineAndKey) {

@@ -68,6 +68,25 @@ TEST(VehicleTable, IdleTracksExpire) {
   EXPECT_EQ(table.expirations(), 1u);
 }
 
+// The instant a node sleeps until: expire_idle forgets nothing a nanosecond before it and the
+// idlest track at it, for expiries that are not a whole number of nanoseconds too.
+TEST(VehicleTable, NextExpiryIsTheFirstInstantExpireIdleForgets) {
+  for (const double expiry_s : {1.0, 0.3, 1e-9 * 7.5}) {
+    VehicleTableConfig c;
+    c.idle_expiry_s = expiry_s;
+    VehicleTable<Track> table(c);
+    EXPECT_EQ(table.next_expiry_ns(), VehicleTable<Track>::kNever);
+    table.use(2, 40 * kS, [] { return Track{}; });
+    table.use(1, 30 * kS, [] { return Track{}; });
+    const std::int64_t due_ns = table.next_expiry_ns();
+    EXPECT_EQ(due_ns, table.expiry_ns(30 * kS));
+    EXPECT_EQ(table.expire_idle(due_ns - 1), 0u) << expiry_s;
+    EXPECT_EQ(table.expire_idle(due_ns), 1u) << expiry_s;
+    EXPECT_EQ(table.find(1), nullptr);
+    EXPECT_EQ(table.next_expiry_ns(), table.expiry_ns(40 * kS));
+  }
+}
+
 TEST(VehicleTable, RefusesAConfigurationOutsideItsBounds) {
   VehicleTableConfig c;
   c.max_vehicles = 0;

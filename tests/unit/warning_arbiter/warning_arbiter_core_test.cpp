@@ -157,52 +157,90 @@ TEST(WarningArbiterCore, LockstepPublishesEveryDecisionThenSupervisionAtTheNewes
   EXPECT_TRUE(periodic.empty());
 }
 
-TEST(WarningArbiterCore, HeartbeatsComeWithinTheirPeriodAndOneWakeUpAfter) {
+// The node sleeps until next_due_ns: woken there, a heartbeat goes out exactly one period after
+// the last publication; woken a nanosecond before (any earlier wake-up), nothing does.
+TEST(WarningArbiterCore, HeartbeatsComeAtTheInstantNextDueNames) {
   CoreConfig c = config(false);
   c.heartbeat_period_s = 0.1;
   c.arbiter.supervision.risk_deadline_s = 30.0;  // no supervision change in this test
   c.arbiter.supervision.state_deadline_s = 30.0;
   WarningArbiterCore core(c);
-  const std::int64_t tick_ns = core.tick_period().count();
   const std::int64_t period_ns = 100 * kMs;
-  ASSERT_GT(tick_ns, 0);
-  ASSERT_LE(tick_ns, period_ns / 4);  // late by at most a quarter period
+  std::vector<Publication> periodic;
+  EXPECT_EQ(core.next_due_ns(), WarningArbiterCore::kNothingDue);  // no vehicle: nothing due
 
   AssessmentOutcome out;
   const std::int64_t start_ns = 1'000 * kMs;
   core.on_assessment(wire(calm(1)), start_ns, out);
   ASSERT_TRUE(out.decision_published());
-  std::vector<std::int64_t> sent_ns{start_ns};
-  std::vector<Publication> periodic;
-  // Wake-ups off the decision's grid, as a node's are.
-  for (std::int64_t now_ns = start_ns + 7 * kMs; now_ns <= start_ns + 2'000 * kMs;
-       now_ns += tick_ns) {
-    core.on_tick(now_ns, periodic);
-    for (const Publication& p : periodic) {
-      EXPECT_EQ(p.kind, PublicationKind::kHeartbeat);
-      EXPECT_TRUE(p.message.heartbeat());
-      EXPECT_EQ(p.message.level(), msg::WARNING_NONE);
-      EXPECT_EQ(p.message.header().source_seq(), 1u);
-      sent_ns.push_back(now_ns);
-    }
+  EXPECT_LE(core.earliest_due_after_input_ns(start_ns), core.next_due_ns());
+  std::int64_t last_sent_ns = start_ns;
+  int heartbeats = 0;
+  while (last_sent_ns < start_ns + 2'000 * kMs) {
+    const std::int64_t due_ns = core.next_due_ns();
+    EXPECT_EQ(due_ns, last_sent_ns + period_ns);
+    core.on_tick(due_ns - 1, periodic);
+    EXPECT_TRUE(periodic.empty());
+    core.on_tick(due_ns, periodic);
+    ASSERT_EQ(periodic.size(), 1u);
+    EXPECT_EQ(periodic[0].kind, PublicationKind::kHeartbeat);
+    EXPECT_TRUE(periodic[0].message.heartbeat());
+    EXPECT_EQ(periodic[0].message.level(), msg::WARNING_NONE);
+    EXPECT_EQ(periodic[0].message.header().source_seq(), 1u);
+    last_sent_ns = due_ns;
+    ++heartbeats;
   }
-  ASSERT_GE(sent_ns.size(), 2000u / (100 + 25));
-  for (std::size_t i = 1; i < sent_ns.size(); ++i) {
-    const std::int64_t gap_ns = sent_ns[i] - sent_ns[i - 1];
-    EXPECT_GE(gap_ns, period_ns) << "heartbeat " << i;
-    EXPECT_LT(gap_ns, period_ns + tick_ns) << "heartbeat " << i;
-  }
+  EXPECT_EQ(heartbeats, 20);
   // A decision that is published restarts the period: no heartbeat right after it.
-  const std::int64_t later_ns = sent_ns.back() + period_ns - tick_ns;
+  const std::int64_t later_ns = last_sent_ns + period_ns / 2;
   arbiter::Assessment low = calm(2);
   low.util_now_front = 0.65;
   core.on_assessment(wire(low), later_ns, out);
   ASSERT_TRUE(out.decision_published());
+  EXPECT_EQ(core.next_due_ns(), later_ns + period_ns);
   core.on_tick(later_ns + period_ns - 1, periodic);
   EXPECT_TRUE(periodic.empty());
   core.on_tick(later_ns + period_ns, periodic);
   ASSERT_EQ(periodic.size(), 1u);
   EXPECT_EQ(periodic[0].message.level(), msg::WARNING_LOW);
+}
+
+// The risk deadline, then the idle expiry, each the next due instant in turn: woken there,
+// on_tick does what it says, and woken before, nothing; then nothing is due until an input
+// comes. Lockstep is never due. (The arbiter's own deadlines: tests/unit/arbiter.)
+TEST(WarningArbiterCore, NextDueNamesEachDeadlineAndNothingOnceTheyAllPassed) {
+  CoreConfig c = config(false);  // risk deadline 0.1 s
+  c.heartbeat_period_s = 10.0;   // out of the way
+  c.vehicles.idle_expiry_s = 1.0;
+  WarningArbiterCore core(c);
+  AssessmentOutcome out;
+  const std::int64_t t0_ns = 1'000 * kMs;
+  core.on_assessment(wire(calm(5)), t0_ns, out);
+  EXPECT_LE(core.earliest_due_after_input_ns(t0_ns), core.next_due_ns());
+  std::vector<Publication> periodic;
+  std::int64_t due_ns = core.next_due_ns();
+  EXPECT_GT(due_ns, t0_ns + 100 * kMs);  // just past the deadline
+  EXPECT_LT(due_ns, t0_ns + 101 * kMs);
+  core.on_tick(t0_ns + 99 * kMs, periodic);
+  EXPECT_TRUE(periodic.empty());
+  core.on_tick(due_ns, periodic);
+  ASSERT_EQ(periodic.size(), 1u);
+  EXPECT_EQ(periodic[0].message.unavailable_reason(), msg::REASON_RISK_MISSING);
+  EXPECT_EQ(core.unavailable_count(), 1u);
+  // Nothing more can change; the idle expiry is left (the heartbeat is 10 s away).
+  due_ns = core.next_due_ns();
+  EXPECT_EQ(due_ns, t0_ns + 1'000 * kMs + 1);
+  core.on_tick(due_ns - 1, periodic);
+  EXPECT_EQ(core.vehicle_count(), 1u);
+  core.on_tick(due_ns, periodic);
+  EXPECT_EQ(core.vehicle_count(), 0u);
+  EXPECT_EQ(core.unavailable_count(), 0u);
+  EXPECT_EQ(core.next_due_ns(), WarningArbiterCore::kNothingDue);
+
+  WarningArbiterCore lockstep(config(true));
+  lockstep.on_assessment(wire(calm(5)), t0_ns, out);
+  EXPECT_EQ(lockstep.next_due_ns(), WarningArbiterCore::kNothingDue);
+  EXPECT_EQ(lockstep.earliest_due_after_input_ns(t0_ns), WarningArbiterCore::kNothingDue);
 }
 
 TEST(WarningArbiterCore, StaleInputTurnsUnavailableAfterTheRiskDeadlineAndRecovers) {
