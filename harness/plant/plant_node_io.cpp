@@ -55,6 +55,7 @@ PlantNodeIo::PlantNodeIo(dds::NodeContext& node)
   waitset_.attach_condition(warnings_.data_condition());
   waitset_.attach_condition(commands_.data_condition());
   waitset_.attach_condition(node_.loop.stop_condition());
+  stop_waitset_.attach_condition(node_.loop.stop_condition());
 }
 
 std::uint64_t PlantNodeIo::publish(std::uint32_t vehicle_id, const scenario::ScenarioStepper& s) {
@@ -88,6 +89,17 @@ std::int64_t PlantNodeIo::now_ns() {
 }
 
 void PlantNodeIo::sleep_until_ns(std::int64_t deadline_ns) {
+  // Up to the last millisecond on the stop condition, so that a stop ends a long sleep (a low
+  // output rate) without polling; the rest with clock_nanosleep, whose absolute wake-up is the
+  // precise one (and the one SCHED_FIFO schedules promptly).
+  constexpr std::int64_t kPreciseNs = 1'000'000;
+  if (const std::int64_t coarse_ns = deadline_ns - kPreciseNs - now_ns(); coarse_ns > 0) {
+    eprosima::fastdds::dds::ConditionSeq active;
+    stop_waitset_.wait(active, eprosima::fastrtps::Duration_t(
+                                   static_cast<std::int32_t>(coarse_ns / 1'000'000'000),
+                                   static_cast<std::uint32_t>(coarse_ns % 1'000'000'000)));
+    if (node_.loop.stop_requested()) return;
+  }
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(deadline_ns / 1'000'000'000);
   ts.tv_nsec = static_cast<long>(deadline_ns % 1'000'000'000);

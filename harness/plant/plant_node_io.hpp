@@ -55,7 +55,8 @@ class PlantNodeIo final : public PlantIo {
   dds::Writer<msg::PlantTruth> truths_;
   dds::Reader<msg::RiderWarning> warnings_;
   dds::Reader<msg::RiderCommand> commands_;
-  eprosima::fastdds::dds::WaitSet waitset_;
+  eprosima::fastdds::dds::WaitSet waitset_;       // inputs and the stop request
+  eprosima::fastdds::dds::WaitSet stop_waitset_;  // the stop request alone
   msg::VehicleState state_;
   msg::PlantTruth truth_;
   std::uint64_t incarnation_;

@@ -136,18 +136,11 @@ RunEnd PlantRunner::run_realtime() {
   }
 }
 
-// Sleeps to an absolute instant in slices, so that a stop is seen even at low output rates;
-// false when a stop was requested.
+// False when a stop was requested, before or during the sleep (which it ends).
 bool PlantRunner::sleep_until_or_stop(std::int64_t deadline_ns) {
-  const std::int64_t slice_ns = std::chrono::nanoseconds(kStopPoll).count();
-  for (;;) {
-    if (io_.stop_requested()) return false;
-    const std::int64_t slice_end_ns = io_.now_ns() + slice_ns;
-    if (slice_end_ns >= deadline_ns) break;
-    io_.sleep_until_ns(slice_end_ns);
-  }
+  if (io_.stop_requested()) return false;
   io_.sleep_until_ns(deadline_ns);
-  return true;
+  return !io_.stop_requested();
 }
 
 }  // namespace leanguard::plant

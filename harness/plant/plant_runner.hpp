@@ -33,7 +33,7 @@ class PlantIo {
                     const std::function<void(const CommandSample&)>& on_command) = 0;
   // Blocks until an input may have arrived or a stop was requested, at most `timeout`.
   virtual void wait_for_inputs(std::chrono::nanoseconds timeout) = 0;
-  // CLOCK_MONOTONIC, and an absolute sleep on it.
+  // CLOCK_MONOTONIC, and an absolute sleep on it that a stop request ends early.
   virtual std::int64_t now_ns() = 0;
   virtual void sleep_until_ns(std::int64_t deadline_ns) = 0;
   virtual bool stop_requested() = 0;
@@ -57,9 +57,6 @@ enum class RunEnd {
 
 class PlantRunner {
  public:
-  // Realtime sleeps (clock_nanosleep, which a stop request does not end) are sliced so that a
-  // stop is seen within this at low output rates; lockstep's waits for inputs end on a stop.
-  static constexpr std::chrono::milliseconds kStopPoll{50};
   // Realtime: at most this many late samples are published back to back after an overrun
   // (half of risk_estimator's join buffer); further behind, the newest due one alone.
   static constexpr long kMaxCatchUpSamples = 4;

@@ -88,8 +88,13 @@ class FakeIo final : public PlantIo {
     ++waits_;
   }
   std::int64_t now_ns() override { return now; }
+  // A stop request ends a sleep, as the node's does.
   void sleep_until_ns(std::int64_t deadline_ns) override {
     sleeps_ns.push_back(deadline_ns - now);
+    if (stop_at_ns && *stop_at_ns > now && *stop_at_ns <= deadline_ns) {
+      now = *stop_at_ns;
+      return;
+    }
     const auto late = late_ns.find(deadline_ns);
     now = std::max(now, deadline_ns) + (late == late_ns.end() ? 0 : late->second);
   }
@@ -332,7 +337,7 @@ TEST(PlantRunner, RealtimeStallAtTheEndStillPublishesTheLastSample) {
   EXPECT_EQ(runner.unpublished_samples(), 7u);
 }
 
-TEST(PlantRunner, RealtimeSleepsInSlicesAndStopsWithinOne) {
+TEST(PlantRunner, RealtimeSleepsWholePeriodsAndAStopEndsThem) {
   const scenario::Scenario sc = short_ride(10.0, 1.0);  // 1 s periods
   FakeIo io;
   io.stop_at_ns = io.now + 1'520 * kMs;
@@ -341,8 +346,12 @@ TEST(PlantRunner, RealtimeSleepsInSlicesAndStopsWithinOne) {
   PlantRunner runner(fleet, io, counters);
   ASSERT_EQ(runner.run_realtime(), RunEnd::kStopped);
   EXPECT_EQ(io.published.size(), 1u);  // sample 0 at 1 s; sample 1 would be at 2 s
-  EXPECT_LT(io.now - *io.stop_at_ns, 50 * kMs);
-  for (std::int64_t s : io.sleeps_ns) EXPECT_LE(s, 50 * kMs);
+  EXPECT_EQ(io.now, *io.stop_at_ns);   // the stop ended the sleep it came in
+  // One sleep to each instant of the schedule: to sample 0's deadline (1 s), half a period to
+  // its successor's computation, then toward sample 1's deadline until the stop.
+  ASSERT_EQ(io.sleeps_ns.size(), 3u);
+  EXPECT_EQ(io.sleeps_ns[0], 1'000 * kMs);
+  EXPECT_EQ(io.sleeps_ns[1], 500 * kMs);
 }
 
 }  // namespace
