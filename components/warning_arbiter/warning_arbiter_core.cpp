@@ -59,7 +59,7 @@ WarningArbiterCore::WarningArbiterCore(CoreConfig config)
 
 std::int64_t WarningArbiterCore::next_due_ns() const {
   if (config_.lockstep) return kNothingDue;
-  std::int64_t due_ns = std::min(out_.next_expiry_ns(), kNothingDue);
+  std::int64_t due_ns = out_.next_expiry_ns();
   const double supervision_s = arbiter_.next_supervision_s();
   // supervise() compares seconds as doubles: a microsecond past the deadline's nanosecond it
   // has certainly passed.
@@ -84,7 +84,7 @@ std::int64_t WarningArbiterCore::earliest_due_after_input_ns(std::int64_t now_ns
 }
 
 void WarningArbiterCore::forget(std::uint32_t vehicle_id, const VehicleOut& o) {
-  if (o.ever_sent && o.sent.level == arbiter::Level::kUnavailable) --unavailable_sent_;
+  if (o.told_unavailable()) --unavailable_sent_;
   arbiter_.forget(vehicle_id);
 }
 
@@ -102,14 +102,11 @@ void WarningArbiterCore::publish(PublicationKind kind, const arbiter::Warning& w
   arbiter_wire::to_rider_warning(w, kind == PublicationKind::kHeartbeat, p.message);
   p.message.header(o.source);
   p.message.header().publish_stamp().sim_time_s(w.source_stamp.sim_time_s);
-  const auto unavailable = [](const VehicleOut& v) {
-    return v.ever_sent && v.sent.level == arbiter::Level::kUnavailable;
-  };
-  unavailable_sent_ -= unavailable(o);
+  unavailable_sent_ -= o.told_unavailable();
   o.sent = w;
   o.ever_sent = true;
   o.sent_ns = now_ns;
-  unavailable_sent_ += unavailable(o);
+  unavailable_sent_ += o.told_unavailable();
 }
 
 void WarningArbiterCore::publish_changes(double arbiter_now_s, std::int64_t now_ns,
@@ -246,7 +243,7 @@ std::string WarningArbiterCore::unavailable_summary() const {
   const VehicleOut* first = nullptr;
   std::uint32_t first_id = 0;
   out_.for_each([&](std::uint32_t id, const VehicleOut& v) {
-    if (!v.ever_sent || v.sent.level != arbiter::Level::kUnavailable) return;
+    if (!v.told_unavailable()) return;
     ++unavailable;
     if (!first || id < first_id) {
       first = &v;

@@ -164,6 +164,11 @@ class WarningArbiterCore {
     std::uint64_t fresh_count = 0;  // fresh assessments: the seq the arbiter supervises
     bool assessed = false;          // an assessment of it came (report_unserved)
     std::int64_t first_state_ns = 0;  // when its first state came, before any assessment
+
+    // What unavailable_count counts: its last published warning is UNAVAILABLE.
+    bool told_unavailable() const {
+      return ever_sent && sent.level == arbiter::Level::kUnavailable;
+    }
   };
 
   // Appends the publication of `w` and records it as sent at now_ns.
