@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "components/road/road_limits.hpp"
@@ -197,6 +198,15 @@ Road read_road_yaml(YamlMap& doc) {
     }
     pose = segments.back().end_pose();
     s += length;
+    // Road's constructor bounds the sum of the lengths too, but the profiles are built first,
+    // and past the bound their s stops increasing in doubles (an arc's angle over a huge
+    // radius): the same bound, here, located at the segment.
+    if (s > kL.max_road_length_m) {
+      std::ostringstream out;
+      out << "the road reaches " << s << " m here, longer than the " << kL.max_road_length_m
+          << " m a road may be";
+      item.fail(out.str());
+    }
     z += std::tan(grade) * length;
   }
 

@@ -54,6 +54,8 @@ TEST(BadInput, MalformedYamlRoadsAreLocated) {
       {"grade_too_steep.yaml", 4, "segments[1].grade_deg", "outside [-16.6992, 16.6992]"},
       {"length_too_long.yaml", 3, "segments[0].length_m", "outside (0, 100000]"},
       {"road_too_long.yaml", 4, "segments[1]", "longer than the 100000 m a road may be"},
+      // The arc's length is its angle over a radius no single bound refuses.
+      {"arc_angle_too_long.yaml", 4, "segments[1]", "longer than the 100000 m a road may be"},
   };
   std::size_t files = 0;
   for (const auto& entry :
